@@ -1,0 +1,25 @@
+cmake_minimum_required(VERSION 3.25)
+project(vantage VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(VANTAGE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VANTAGE_BUILD_TESTS "Build the tests and benchmarks" ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(VantageOptions)
+include(VantageDependencies)
+
+add_subdirectory(planner)
+add_subdirectory(sim)
+add_subdirectory(tools)
+if(VANTAGE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,40 @@
+# Every third-party dependency, found once, exposed as a target whose include directories are
+# SYSTEM (so our strict warnings do not fire on their headers). All come from Debian packages
+# that tools/setup.sh installs.
+
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+
+# --- planner side: PCL and Eigen (plus the file formats the planner reads) -------------------
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(PCL 1.12 REQUIRED COMPONENTS common io kdtree search features registration
+                                          sample_consensus segmentation filters)
+add_library(vantage_pcl INTERFACE)
+target_include_directories(vantage_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
+target_link_libraries(vantage_pcl INTERFACE ${PCL_LIBRARIES} Eigen3::Eigen)
+# PCL_DEFINITIONS carries flags such as -march=...; we keep only the -D definitions so that
+# alignment and instruction set match Debian's baseline x86-64 build of PCL.
+foreach(def IN LISTS PCL_DEFINITIONS)
+  if(def MATCHES "^-D")
+    string(REGEX REPLACE "^-D" "" def "${def}")
+    target_compile_definitions(vantage_pcl INTERFACE ${def})
+  endif()
+endforeach()
+
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+# --- sim side: Bullet, urdfdom, assimp, OSMesa, libpng ---------------------------------------
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
+find_package(urdfdom REQUIRED)
+pkg_check_modules(URDFDOM_PC QUIET urdfdom)  # only for its version: the CMake config has none
+find_package(assimp REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(PNG REQUIRED)
+
+# --- tools and tests ---------------------------------------------------------------------------
+find_package(CLI11 REQUIRED)
+if(VANTAGE_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  find_package(benchmark REQUIRED)
+endif()

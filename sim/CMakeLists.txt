@@ -1,0 +1,12 @@
+# vantage_sim: physics world, robot model, laser, renderer, episodes and campaigns.
+file(GLOB_RECURSE sim_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cc")
+file(GLOB_RECURSE sim_headers CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.h")
+
+add_library(vantage_sim ${sim_sources} ${sim_headers})
+target_include_directories(vantage_sim PUBLIC "${PROJECT_SOURCE_DIR}")
+target_link_libraries(
+  vantage_sim
+  PUBLIC vantage_planner PkgConfig::BULLET
+  PRIVATE urdfdom::urdfdom_model assimp::assimp PkgConfig::OSMESA PNG::PNG)
+target_compile_definitions(vantage_sim PRIVATE VANTAGE_URDFDOM_VERSION="${URDFDOM_PC_VERSION}")
+vantage_strict(vantage_sim)

@@ -1,0 +1,37 @@
+# Tests mirror the source tree: tests/planner/core/pose_test.cc tests planner/core/pose.h.
+# Register a GoogleTest file with one line:
+#   vantage_test(planner/core/pose_test.cc vantage_planner)
+include(GoogleTest)
+
+# vantage_test(SOURCE LIBS...): builds SOURCE (relative to tests/) into its own test binary,
+# linked with LIBS and GoogleTest, and registers each of its TESTs with ctest.
+function(vantage_test source)
+  string(REGEX REPLACE "\\.cc$" "" name "${source}")
+  string(REPLACE "/" "_" name "${name}")
+  add_executable(${name} "${PROJECT_SOURCE_DIR}/tests/${source}")
+  target_link_libraries(${name} PRIVATE ${ARGN} vantage_test_support GTest::gmock GTest::gtest_main)
+  vantage_strict(${name})
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST TEST_PREFIX "${name}." PROPERTIES TIMEOUT 600)
+endfunction()
+
+# vantage_bench(SOURCE LIBS...): a Google Benchmark binary, built by default, not run by ctest.
+# `tools/run.sh bench` runs them all.
+function(vantage_bench source)
+  string(REGEX REPLACE "\\.cc$" "" name "${source}")
+  string(REPLACE "/" "_" name "${name}")
+  add_executable(${name} "${PROJECT_SOURCE_DIR}/tests/${source}")
+  target_link_libraries(${name} PRIVATE ${ARGN} vantage_test_support benchmark::benchmark)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bench")
+  vantage_strict(${name})
+endfunction()
+
+add_library(vantage_test_support INTERFACE)
+target_include_directories(vantage_test_support INTERFACE "${PROJECT_SOURCE_DIR}")
+target_compile_definitions(vantage_test_support INTERFACE
+                           VANTAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           VANTAGE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+add_subdirectory(planner)
+add_subdirectory(sim)
+add_subdirectory(tools)
+add_subdirectory(bench)

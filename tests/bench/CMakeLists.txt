@@ -1,0 +1,1 @@
+vantage_bench(bench/pose_bench.cc vantage_sim)

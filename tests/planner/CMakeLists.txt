@@ -1,0 +1,1 @@
+vantage_test(planner/core/pose_test.cc vantage_planner)

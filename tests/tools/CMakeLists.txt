@@ -1,0 +1,20 @@
+# Tests of the command-line tools and of the project's own rules, run as scripts.
+set(tools_dir "${PROJECT_SOURCE_DIR}/tests/tools")
+
+add_test(NAME tools.format_check COMMAND bash "${tools_dir}/format_check.sh" "${PROJECT_SOURCE_DIR}")
+
+# The planner include rule: a forbidden include must fail the scan, a clean file must pass.
+add_test(NAME tools.planner_include_check_rejects_bullet
+         COMMAND "${CMAKE_COMMAND}" "-DSOURCES=${tools_dir}/fixtures/planner_with_bullet.cc.txt"
+                 -P "${PROJECT_SOURCE_DIR}/cmake/CheckPlannerIncludes.cmake")
+set_tests_properties(tools.planner_include_check_rejects_bullet PROPERTIES WILL_FAIL TRUE)
+add_test(NAME tools.planner_include_check_rejects_assimp
+         COMMAND "${CMAKE_COMMAND}" "-DSOURCES=${tools_dir}/fixtures/planner_with_assimp.cc.txt"
+                 -P "${PROJECT_SOURCE_DIR}/cmake/CheckPlannerIncludes.cmake")
+set_tests_properties(tools.planner_include_check_rejects_assimp PROPERTIES WILL_FAIL TRUE)
+add_test(NAME tools.planner_include_check_accepts_clean
+         COMMAND "${CMAKE_COMMAND}" "-DSOURCES=${PROJECT_SOURCE_DIR}/planner/core/pose.cc"
+                 -P "${PROJECT_SOURCE_DIR}/cmake/CheckPlannerIncludes.cmake")
+
+add_test(NAME tools.cli COMMAND bash "${tools_dir}/cli_test.sh" "$<TARGET_FILE:vantage>"
+                                "${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,104 @@
+#!/usr/bin/env bash
+# The single entry point: sets up what is missing, builds what changed, then runs.
+#   tools/run.sh episode [ARGS]   a default closed-loop episode
+#   tools/run.sh test [ARGS]      the whole test suite (ARGS go to ctest)
+# See `tools/run.sh --help` for the rest.
+set -euo pipefail
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+if [ "${VANTAGE_SANITIZE:-0}" = 1 ]; then
+  build=${VANTAGE_BUILD_DIR:-$root/build-asan}
+else
+  build=${VANTAGE_BUILD_DIR:-$root/build}
+fi
+jobs=${VANTAGE_JOBS:-$(nproc)}
+
+usage() {
+  cat <<USAGE
+usage: tools/run.sh COMMAND [ARGS...]
+
+  episode [ARGS]     set up, build, then run 'vantage episode ARGS'
+  test [ARGS]        set up, build, then run the whole test suite with ctest (ARGS go to ctest)
+  bench [FILTER]     set up, build, then run every benchmark (tests/bench), optionally filtered
+  build              set up and build only
+  setup              install the missing Debian packages only (tools/setup.sh)
+  format             apply .clang-format to every C++ file
+  SUBCOMMAND [ARGS]  any other 'vantage' subcommand, e.g. 'tools/run.sh info'
+
+environment: VANTAGE_BUILD_DIR (default build/), VANTAGE_BUILD_TYPE (default Release),
+             VANTAGE_SANITIZE=1 (ASan+UBSan build in build-asan/), VANTAGE_JOBS (default nproc)
+USAGE
+}
+
+setup() { bash "$root/tools/setup.sh"; }
+
+build() {
+  setup
+  if [ ! -f "$build/CMakeCache.txt" ]; then
+    local sanitize=OFF
+    [ "${VANTAGE_SANITIZE:-0}" = 1 ] && sanitize=ON
+    cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE="${VANTAGE_BUILD_TYPE:-Release}" \
+      -DVANTAGE_SANITIZE="$sanitize" >/dev/null
+  fi
+  cmake --build "$build" -j "$jobs"
+}
+
+vantage_bin() { echo "$build/tools/vantage"; }
+
+cmd=${1:-}
+[ $# -gt 0 ] && shift
+case "$cmd" in
+  -h | --help | help)
+    usage
+    ;;
+  "")
+    usage >&2
+    exit 2
+    ;;
+  setup)
+    setup
+    ;;
+  build)
+    build
+    ;;
+  test)
+    build
+    ctest --test-dir "$build" --output-on-failure -j "$jobs" "$@"
+    ;;
+  bench)
+    build
+    filter=${1:-.}
+    status=0
+    for b in "$build"/bench/*; do
+      [ -x "$b" ] || continue
+      echo "== $(basename "$b")"
+      "$b" --benchmark_filter="$filter" || status=1
+    done
+    exit $status
+    ;;
+  format)
+    cd "$root"
+    git ls-files --cached --others --exclude-standard -- '*.cc' '*.h' | xargs -r clang-format -i
+    ;;
+  episode)
+    build
+    # The closed-loop episode arrives with the episodes issue; until then this proves the
+    # build and every dependency by printing their versions.
+    if "$(vantage_bin)" episode --help >/dev/null 2>&1; then
+      exec "$(vantage_bin)" episode "$@"
+    fi
+    echo "tools/run.sh: 'vantage episode' is not built yet; running 'vantage info' instead" >&2
+    exec "$(vantage_bin)" info
+    ;;
+  *)
+    # Reject a typo before paying for a build when the program already exists.
+    if [ ! -x "$(vantage_bin)" ]; then build; fi
+    if ! "$(vantage_bin)" commands | grep -qxF -- "$cmd"; then
+      echo "tools/run.sh: unknown command '$cmd'" >&2
+      usage >&2
+      exit 2
+    fi
+    build
+    exec "$(vantage_bin)" "$cmd" "$@"
+    ;;
+esac

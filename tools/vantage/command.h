@@ -1,0 +1,23 @@
+#pragma once
+// The pieces every subcommand of the `vantage` program shares. A subcommand lives in its own
+// file: it registers its options on a CLI11 sub-app and sets the action to run after parsing.
+// Actions return the process exit code; bad input is reported by throwing std::exception,
+// which main() prints as "vantage: error: ..." with exit code 1.
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace vantage::tools {
+
+/// What main() runs once the command line has parsed.
+using Action = std::function<int()>;
+
+/// Exit codes shared by every subcommand.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitError = 1;  // bad input or a failed run; the message says why
+inline constexpr int kExitUsage = 2;  // the command line itself is wrong
+
+void AddInfoCommand(CLI::App& app, Action& action);
+
+}  // namespace vantage::tools
