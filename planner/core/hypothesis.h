@@ -1,0 +1,25 @@
+#pragma once
+/// @file
+/// A hypothesis φ over the target's state (paper eq. 8): a class of the object database and a
+/// pose in W on the table. Perception creates them (one per candidate class, stable pose and
+/// symmetric pose); the belief update weighs them.
+
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+namespace vantage::planner {
+
+struct Hypothesis {
+  std::string class_name;
+  int class_index = -1;          ///< index into ObjectDatabase::classes()
+  int stable_pose_index = -1;    ///< index into that class's stable_poses
+  int symmetric_pose_index = 0;  ///< which of the j poses spread about the symmetry axis
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  double fitness_m = 0.0;  ///< registration error e: mean corresponding-point distance
+  std::vector<Eigen::Vector3d> cloud_W;    ///< the class's template points at X_WO
+  std::vector<Eigen::Vector3d> normals_W;  ///< their outward unit normals at X_WO
+  double p = 0.0;                          ///< unnormalised belief p_ψ(φ) (paper eq. 15)
+};
+
+}  // namespace vantage::planner
