@@ -84,7 +84,7 @@ case "$cmd" in
     build
     # The closed-loop episode arrives with the episodes issue; until then this proves the
     # build and every dependency by printing their versions.
-    if "$(vantage_bin)" episode --help >/dev/null 2>&1; then
+    if "$(vantage_bin)" commands | grep -qxF episode; then
       exec "$(vantage_bin)" episode "$@"
     fi
     echo "tools/run.sh: 'vantage episode' is not built yet; running 'vantage info' instead" >&2
