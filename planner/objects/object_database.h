@@ -96,4 +96,27 @@ class ObjectDatabase {
 /// The default database location: $VANTAGE_OBJECT_DB if set, else the checkout's assets/objects.
 std::filesystem::path DefaultObjectDatabaseDir();
 
+/// The object.yaml format version this loader reads (the file's `format_version` field).
+inline constexpr int kObjectFormatVersion = 1;
+/// The PR2 gripper's largest finger gap, m (r_gripper_joint upper limit).
+inline constexpr double kMaxGripperOpening_m = 0.09;
+
+/// Loads one class from `<class_dir>/object.yaml`, validating every field and file it names.
+/// @throws std::runtime_error naming the file and field for anything missing or malformed.
+ObjectClass LoadObjectClass(const std::filesystem::path& class_dir);
+
+/// Reads a template cloud from a PCD file with fields x y z normal_x normal_y normal_z label
+/// (ASCII or binary; PCL's pcl::PointXYZLNormal layout). Normals are renormalised.
+/// @throws std::runtime_error naming the file (and field) when it is missing, unreadable,
+///         lacks a field, is empty, or holds a non-finite value or a zero normal.
+TemplateCloud ReadTemplateCloud(const std::filesystem::path& pcd_file);
+
+/// Writes a template cloud as binary PCD (same bytes for the same cloud), through a temporary
+/// file renamed into place. @throws std::runtime_error when the cloud's vectors differ in length
+/// or the file cannot be written.
+void WriteTemplateCloud(const TemplateCloud& cloud, const std::filesystem::path& pcd_file);
+
+/// Name of a symmetry type as object.yaml spells it: "none", "revolution", "n-fold".
+std::string_view ToString(SymmetryType type);
+
 }  // namespace vantage::planner
