@@ -19,6 +19,7 @@ struct Hypothesis {
   double fitness_m = 0.0;  ///< registration error e: mean corresponding-point distance
   std::vector<Eigen::Vector3d> cloud_W;    ///< the class's template points at X_WO
   std::vector<Eigen::Vector3d> normals_W;  ///< their outward unit normals at X_WO
+  std::vector<Eigen::Isometry3d> X_WG;     ///< the class's grasps (ObjectClass::grasps) at X_WO
   double p = 0.0;                          ///< unnormalised belief p_ψ(φ) (paper eq. 15)
 };
 

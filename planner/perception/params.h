@@ -1,0 +1,101 @@
+#pragma once
+/// @file
+/// Every tuning parameter of the planner's perception in one struct, with its unit and the
+/// reason for its default. Loadable from YAML (a flat map of the field names below; fields not
+/// given keep their default). README.md ("Perception parameters") explains the defaults.
+
+#include <filesystem>
+#include <string>
+
+namespace vantage::planner {
+
+struct PerceptionParams {
+  // --- input and table -------------------------------------------------------------------
+  /// Voxel size for the input cloud (centroid per voxel); 0 keeps every point. 4 mm keeps the
+  /// shape of 4 cm-radius objects while bounding the cost of a 300k-point camera frame.
+  double voxel_m = 0.004;
+  /// RANSAC inlier distance for the table plane. 1 cm matches a stereo/RGB-D sensor's noise at
+  /// 1 m; the plane is then refined by least squares on the inliers.
+  double table_distance_m = 0.01;
+  int table_ransac_iterations = 400;
+  /// The table's normal must lie within this angle of W's +z.
+  double table_max_tilt_deg = 20.0;
+  /// Fewest inliers for a plane to count as the table.
+  int table_min_points = 200;
+  /// Points between these heights above the table belong to objects. The lower bound sits just
+  /// above the table's noise band (table_distance_m) so the plane does not leak into clusters.
+  double min_height_m = 0.01;
+  double max_height_m = 0.5;
+  /// An object point must project inside the table inliers' convex hull grown by this margin.
+  double table_hull_margin_m = 0.02;
+
+  // --- clustering ------------------------------------------------------------------------
+  /// Euclidean clustering link distance: about 3 voxels, so a sparse laser row still links.
+  double cluster_tolerance_m = 0.012;
+  /// Radius for point normals (PCA of the neighbours), used by clustering, primitives, FPFH.
+  double normal_radius_m = 0.015;
+  /// Touching objects: a link between neighbours i, j is cut when it is concave,
+  /// (n_i − n_j)·(p_i − p_j) < 0, and the normals differ by more than this angle (the crease
+  /// where two convex objects meet is concave; an object's own edges are convex).
+  double concave_cut_deg = 50.0;
+  /// A fragment cut off that way is merged back into the neighbour it touches most when it has
+  /// fewer points than this fraction of that neighbour (a mug's handle, a bowl's inner lip).
+  double merge_fraction = 0.25;
+  /// Clusters with fewer points are dropped as noise.
+  int min_cluster_points = 20;
+  /// The hint must lie within this distance of the target cluster's nearest point.
+  double hint_max_distance_m = 0.05;
+  /// A target with fewer (registration-voxel) points cannot be registered reliably.
+  int min_target_points = 30;
+
+  // --- obstacle primitives ---------------------------------------------------------------
+  double primitive_distance_m = 0.006;  ///< RANSAC inlier distance to the surface
+  double primitive_normal_deg = 30.0;   ///< inlier normal must agree within this angle
+  /// A sphere or cylinder wins when at least this share of the cluster are inliers; else box.
+  double primitive_min_inlier_fraction = 0.8;
+  int primitive_iterations = 400;
+  double primitive_min_radius_m = 0.01;
+  double primitive_max_radius_m = 0.25;
+
+  // --- registration (FPFH + SAC-IA + ICP in x, y, yaw) -----------------------------------
+  /// Voxel size of model and target for features and ICP.
+  double registration_voxel_m = 0.005;
+  double fpfh_radius_m = 0.03;  ///< FPFH support radius (2× the normal radius, as usual)
+  /// A model point may correspond to a target point only at the same height above the table
+  /// (a planar motion keeps heights) within this tolerance, and with a normal whose vertical
+  /// component (also kept by a yaw) agrees within normal_z_tolerance.
+  double height_tolerance_m = 0.012;
+  double normal_z_tolerance = 0.35;
+  int feature_neighbours = 5;  ///< SAC-IA draws each correspondence from this many best
+  int sac_iterations = 400;
+  double sac_min_sample_distance_m = 0.02;  ///< the two sampled target points are this far apart
+  int sac_eval_points = 120;                ///< target points used to score a SAC-IA sample
+  int icp_starts = 4;                       ///< distinct SAC-IA results refined by ICP
+  int icp_iterations = 30;
+  double icp_max_distance_m = 0.02;  ///< correspondence gate, halved for a second ICP pass
+  double icp_tolerance_m = 1e-5;     ///< stop when the pose moves less than this
+  /// Fitness e = mean over target points of min(distance to the nearest model point, cap).
+  double fitness_cap_m = 0.02;
+  /// e_T: a class is a candidate when its fitness is below this (paper eq. 13).
+  double fitness_threshold_m = 0.006;
+  /// A template point "has a correspondence" when it is a target point's nearest model point
+  /// within this distance (for symmetry labels).
+  double correspondence_distance_m = 0.008;
+  /// j: poses spread about a body-of-revolution axis when the pose about it is undetermined.
+  int symmetric_poses = 8;
+  int threads = 2;         ///< worker threads for registration (results do not depend on it)
+  unsigned long seed = 1;  ///< seeds every random choice, combined with class/pose indices
+};
+
+/// Parses a YAML map of PerceptionParams fields. @throws std::runtime_error naming `origin`
+/// and the field for an unknown field or a value of the wrong type or range.
+PerceptionParams PerceptionParamsFromYaml(const std::string& yaml_text,
+                                          const std::string& origin = "<string>");
+
+/// Reads PerceptionParamsFromYaml from a file. @throws std::runtime_error naming the file.
+PerceptionParams LoadPerceptionParams(const std::filesystem::path& path);
+
+/// The parameters as a YAML map (every field), which PerceptionParamsFromYaml reads back.
+std::string ToYaml(const PerceptionParams& params);
+
+}  // namespace vantage::planner

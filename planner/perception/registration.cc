@@ -1,0 +1,314 @@
+#include "planner/perception/registration.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <random>
+
+#include "planner/perception/cloud_ops.h"
+
+namespace vantage::planner {
+namespace {
+
+using perception::Fpfh;
+using perception::PointGrid;
+
+// A planar transform t = R(yaw)·q + (x, y) acting on the xy part; z is unchanged.
+struct Planar {
+  double yaw = 0.0, x = 0.0, y = 0.0;
+  double c = 1.0, s = 0.0;  // cos, sin of yaw
+  static Planar Make(double yaw, double x, double y) {
+    return Planar{yaw, x, y, std::cos(yaw), std::sin(yaw)};
+  }
+  // Target (T) point into the plane frame P: q = R^T (t − tr).
+  Eigen::Vector3d ToModel(const Eigen::Vector3d& t) const {
+    const double dx = t.x() - x, dy = t.y() - y;
+    return Eigen::Vector3d(c * dx + s * dy, -s * dx + c * dy, t.z());
+  }
+};
+
+// Closed-form least-squares planar motion mapping q_k to t_k (xy parts).
+template <typename GetQ, typename GetT>
+Planar Procrustes2d(std::size_t count, GetQ q, GetT t) {
+  Eigen::Vector2d q_mean = Eigen::Vector2d::Zero(), t_mean = Eigen::Vector2d::Zero();
+  for (std::size_t k = 0; k < count; ++k) {
+    q_mean += q(k);
+    t_mean += t(k);
+  }
+  q_mean /= static_cast<double>(count);
+  t_mean /= static_cast<double>(count);
+  double dot = 0.0, cross = 0.0;
+  for (std::size_t k = 0; k < count; ++k) {
+    const Eigen::Vector2d a = q(k) - q_mean, b = t(k) - t_mean;
+    dot += a.dot(b);
+    cross += a.x() * b.y() - a.y() * b.x();
+  }
+  const double yaw = std::atan2(cross, dot);
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  const Eigen::Vector2d tr =
+      t_mean - Eigen::Vector2d(c * q_mean.x() - s * q_mean.y(), s * q_mean.x() + c * q_mean.y());
+  return Planar{yaw, tr.x(), tr.y(), c, s};
+}
+
+std::uint64_t SplitMix(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+// Truncated mean nearest-neighbour distance of the given target points under `pose`.
+double TruncatedMean(const std::vector<Eigen::Vector3d>& p_T, const std::vector<int>& subset,
+                     const PointGrid& grid, const Planar& pose, double cap) {
+  double sum = 0.0;
+  for (const int i : subset) {
+    double d = cap;
+    if (grid.Nearest(pose.ToModel(p_T[i]), cap, &d) < 0) d = cap;
+    sum += std::min(d, cap);
+  }
+  return sum / static_cast<double>(std::max<std::size_t>(subset.size(), 1));
+}
+
+// ICP from `start`: correspondences gated at `gate`, then the exact planar update.
+Planar Icp(const std::vector<Eigen::Vector3d>& p_T, const PointGrid& grid, Planar pose,
+           const PerceptionParams& params, int* iterations) {
+  std::vector<Eigen::Vector2d> q, t;
+  q.reserve(p_T.size());
+  t.reserve(p_T.size());
+  for (const double gate : {params.icp_max_distance_m, 0.5 * params.icp_max_distance_m}) {
+    for (int it = 0; it < params.icp_iterations; ++it) {
+      ++*iterations;
+      q.clear();
+      t.clear();
+      for (const auto& p : p_T) {
+        const int j = grid.Nearest(pose.ToModel(p), gate);
+        if (j < 0) continue;
+        q.push_back(grid.points()[j].head<2>());
+        t.push_back(p.head<2>());
+      }
+      if (q.size() < 3) break;
+      const Planar next = Procrustes2d(
+          q.size(), [&](std::size_t k) { return q[k]; }, [&](std::size_t k) { return t[k]; });
+      // Own convergence check: how far the pose moved at the object's scale (0.1 m lever).
+      const double moved = std::hypot(next.x - pose.x, next.y - pose.y) +
+                           0.1 * std::abs(WrapAngle(next.yaw - pose.yaw));
+      pose = next;
+      if (moved < params.icp_tolerance_m) break;
+    }
+  }
+  return pose;
+}
+
+}  // namespace
+
+RegistrationModel PrepareModel(const ObjectClass& object_class, int class_index,
+                               const PerceptionParams& params) {
+  RegistrationModel model;
+  model.class_index = class_index;
+  model.class_name = object_class.name;
+  const TemplateCloud& cloud = object_class.cloud;
+  model.labels = cloud.label;
+  model.feature_index = perception::VoxelRepresentatives(cloud.p_O, params.registration_voxel_m);
+  std::vector<Eigen::Vector3d> fp, fn;
+  for (const int i : model.feature_index) {
+    fp.push_back(cloud.p_O[i]);
+    fn.push_back(cloud.n_O[i]);
+  }
+  model.features = perception::ComputeFpfh(fp, fn, params.fpfh_radius_m);
+  const double cell = std::max(params.registration_voxel_m, 0.004);
+  for (int s = 0; s < static_cast<int>(object_class.stable_poses.size()); ++s) {
+    const StablePose& stable = object_class.stable_poses[s];
+    RegistrationModel::PoseModel pose;
+    pose.stable_pose_index = s;
+    pose.X_PO.linear() = stable.R_PO;
+    pose.X_PO.translation() = Eigen::Vector3d(0, 0, stable.z_m);
+    std::vector<Eigen::Vector3d> all_P;
+    all_P.reserve(cloud.p_O.size());
+    for (const auto& p : cloud.p_O) all_P.push_back(pose.X_PO * p);
+    pose.template_P = PointGrid(std::move(all_P), cell);
+    for (std::size_t k = 0; k < fp.size(); ++k) {
+      pose.feature_p_P.push_back(pose.X_PO * fp[k]);
+      pose.feature_nz.push_back((stable.R_PO * fn[k]).z());
+    }
+    pose.feature_by_height.resize(fp.size());
+    for (std::size_t k = 0; k < fp.size(); ++k) pose.feature_by_height[k] = static_cast<int>(k);
+    std::stable_sort(
+        pose.feature_by_height.begin(), pose.feature_by_height.end(),
+        [&](int a, int b) { return pose.feature_p_P[a].z() < pose.feature_p_P[b].z(); });
+    for (const int k : pose.feature_by_height)
+      pose.sorted_height.push_back(pose.feature_p_P[k].z());
+    model.poses.push_back(std::move(pose));
+  }
+  return model;
+}
+
+RegistrationTarget PrepareTarget(const Observation& observation, const PerceptionParams& params) {
+  RegistrationTarget target;
+  Eigen::Vector3d n = observation.table_plane_W.head<3>();
+  const double norm = n.norm();
+  if (!(norm > 0.0)) return target;
+  n /= norm;
+  const double d = observation.table_plane_W(3) / norm;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (const auto& p : observation.target_W) centroid += p;
+  if (!observation.target_W.empty()) centroid /= static_cast<double>(observation.target_W.size());
+  target.X_WT.linear() =
+      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), n).toRotationMatrix();
+  target.X_WT.translation() = centroid - (n.dot(centroid) + d) * n;
+  const Eigen::Isometry3d X_TW = target.X_WT.inverse();
+  std::vector<Eigen::Vector3d> p_T;
+  p_T.reserve(observation.target_W.size());
+  for (const auto& p : observation.target_W) p_T.push_back(X_TW * p);
+  target.p_T = perception::VoxelCentroids(p_T, params.registration_voxel_m);
+  target.n_T = perception::EstimateNormals(target.p_T, params.normal_radius_m,
+                                           {X_TW * observation.sensor_origin_W});
+  target.features = perception::ComputeFpfh(target.p_T, target.n_T, params.fpfh_radius_m);
+  return target;
+}
+
+PlanarRegistration EvaluatePlanarPose(const RegistrationTarget& target,
+                                      const RegistrationModel& model, int pose_slot,
+                                      const PlanarPose& X_TP, const PerceptionParams& params) {
+  const RegistrationModel::PoseModel& pm = model.poses.at(pose_slot);
+  PlanarRegistration out;
+  out.ok = true;
+  out.class_index = model.class_index;
+  out.stable_pose_index = pm.stable_pose_index;
+  out.X_TP = X_TP;
+  out.X_WO = target.X_WT * ToIsometry(X_TP) * pm.X_PO;
+  const Planar pose = Planar::Make(X_TP.yaw_rad, X_TP.x_m, X_TP.y_m);
+  const double cap = params.fitness_cap_m;
+  double sum = 0.0;
+  int inliers = 0;
+  std::vector<int> labels;
+  for (const auto& p : target.p_T) {
+    double dist = cap;
+    const int j = pm.template_P.Nearest(pose.ToModel(p), cap, &dist);
+    if (j < 0) dist = cap;
+    sum += std::min(dist, cap);
+    if (j >= 0 && dist <= params.correspondence_distance_m) {
+      ++inliers;
+      if (j < static_cast<int>(model.labels.size())) labels.push_back(model.labels[j]);
+    }
+  }
+  const double count = static_cast<double>(std::max<std::size_t>(target.p_T.size(), 1));
+  out.fitness_m = target.p_T.empty() ? cap : sum / count;
+  out.inlier_fraction = inliers / count;
+  std::sort(labels.begin(), labels.end());
+  labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
+  out.corresponded_labels = std::move(labels);
+  return out;
+}
+
+PlanarRegistration RegisterPlanar(const RegistrationTarget& target, const RegistrationModel& model,
+                                  int pose_slot, const PerceptionParams& params,
+                                  std::uint64_t seed) {
+  const RegistrationModel::PoseModel& pm = model.poses.at(pose_slot);
+  PlanarRegistration failed;
+  failed.class_index = model.class_index;
+  failed.stable_pose_index = pm.stable_pose_index;
+  failed.fitness_m = params.fitness_cap_m;
+  const std::size_t nt = target.p_T.size();
+  if (nt < 3 || pm.feature_p_P.empty()) return failed;
+
+  // 1. Correspondence candidates: per target point, the model feature points at the same
+  //    height and with a similar vertical normal component, best `feature_neighbours` by FPFH.
+  const int k_best = std::max(1, params.feature_neighbours);
+  std::vector<std::vector<int>> candidates(nt);
+  std::vector<std::pair<float, int>> scored;
+  for (std::size_t i = 0; i < nt; ++i) {
+    const double z = target.p_T[i].z();
+    const auto lo = std::lower_bound(pm.sorted_height.begin(), pm.sorted_height.end(),
+                                     z - params.height_tolerance_m);
+    const auto hi = std::upper_bound(pm.sorted_height.begin(), pm.sorted_height.end(),
+                                     z + params.height_tolerance_m);
+    scored.clear();
+    const double nz = target.n_T[i].z();
+    for (auto it = lo; it != hi; ++it) {
+      const int k = pm.feature_by_height[static_cast<std::size_t>(it - pm.sorted_height.begin())];
+      if (std::abs(pm.feature_nz[k] - nz) > params.normal_z_tolerance) continue;
+      scored.emplace_back((model.features[k] - target.features[i]).squaredNorm(), k);
+    }
+    const std::size_t keep = std::min<std::size_t>(scored.size(), k_best);
+    std::partial_sort(scored.begin(), scored.begin() + keep, scored.end());
+    for (std::size_t r = 0; r < keep; ++r) candidates[i].push_back(scored[r].second);
+  }
+  std::vector<int> usable;
+  for (std::size_t i = 0; i < nt; ++i) {
+    if (!candidates[i].empty()) usable.push_back(static_cast<int>(i));
+  }
+  if (usable.size() < 2) return failed;
+
+  // 2. SAC-IA in 3 DoF: two sampled correspondences fix (x, y, yaw); score each consistent
+  //    sample by the truncated mean distance of a fixed subset of target points.
+  std::vector<int> eval_subset;
+  const std::size_t stride =
+      std::max<std::size_t>(1, nt / static_cast<std::size_t>(std::max(1, params.sac_eval_points)));
+  for (std::size_t i = 0; i < nt; i += stride) eval_subset.push_back(static_cast<int>(i));
+  std::mt19937_64 rng(SplitMix(seed));
+  struct Scored {
+    double score;
+    Planar pose;
+  };
+  std::vector<Scored> results;
+  const double min_sep2 = params.sac_min_sample_distance_m * params.sac_min_sample_distance_m;
+  const double length_tol = 2.0 * params.registration_voxel_m;
+  for (int it = 0; it < params.sac_iterations; ++it) {
+    const int a = usable[rng() % usable.size()];
+    const int b = usable[rng() % usable.size()];
+    const Eigen::Vector2d ta = target.p_T[a].head<2>(), tb = target.p_T[b].head<2>();
+    if ((ta - tb).squaredNorm() < min_sep2) continue;
+    const int ma = candidates[a][rng() % candidates[a].size()];
+    const int mb = candidates[b][rng() % candidates[b].size()];
+    const Eigen::Vector2d qa = pm.feature_p_P[ma].head<2>(), qb = pm.feature_p_P[mb].head<2>();
+    if (std::abs((qa - qb).norm() - (ta - tb).norm()) > length_tol) continue;
+    const std::array<Eigen::Vector2d, 2> q{qa, qb}, t{ta, tb};
+    const Planar pose = Procrustes2d(
+        2, [&](std::size_t k) { return q[k]; }, [&](std::size_t k) { return t[k]; });
+    results.push_back(
+        {TruncatedMean(target.p_T, eval_subset, pm.template_P, pose, params.fitness_cap_m), pose});
+  }
+  // A start from the centred, unrotated pose too, so a target without consistent feature
+  // pairs (tiny, featureless) still gets refined.
+  {
+    Eigen::Vector2d t_mean = Eigen::Vector2d::Zero(), q_mean = Eigen::Vector2d::Zero();
+    for (const auto& p : target.p_T) t_mean += p.head<2>();
+    t_mean /= static_cast<double>(nt);
+    for (const auto& p : pm.feature_p_P) q_mean += p.head<2>();
+    q_mean /= static_cast<double>(pm.feature_p_P.size());
+    const Planar pose = Planar::Make(0.0, t_mean.x() - q_mean.x(), t_mean.y() - q_mean.y());
+    results.push_back(
+        {TruncatedMean(target.p_T, eval_subset, pm.template_P, pose, params.fitness_cap_m), pose});
+  }
+  std::stable_sort(results.begin(), results.end(),
+                   [](const Scored& l, const Scored& r) { return l.score < r.score; });
+
+  // 3. ICP from the best distinct starts; keep the lowest fitness.
+  std::vector<Planar> starts;
+  for (const Scored& r : results) {
+    if (static_cast<int>(starts.size()) >= std::max(1, params.icp_starts)) break;
+    bool distinct = true;
+    for (const Planar& s : starts) {
+      if (std::hypot(s.x - r.pose.x, s.y - r.pose.y) < 0.01 &&
+          std::abs(WrapAngle(s.yaw - r.pose.yaw)) < 15.0 * std::numbers::pi / 180.0) {
+        distinct = false;
+        break;
+      }
+    }
+    if (distinct) starts.push_back(r.pose);
+  }
+  PlanarRegistration best = failed;
+  int iterations = 0;
+  for (const Planar& start : starts) {
+    const Planar refined = Icp(target.p_T, pm.template_P, start, params, &iterations);
+    PlanarRegistration r = EvaluatePlanarPose(
+        target, model, pose_slot, PlanarPose{refined.x, refined.y, WrapAngle(refined.yaw)}, params);
+    if (!best.ok || r.fitness_m < best.fitness_m) best = std::move(r);
+  }
+  best.icp_iterations = iterations;
+  return best;
+}
+
+}  // namespace vantage::planner

@@ -1,0 +1,594 @@
+// Segmentation (paper Algorithm 1, step 1): table plane, object points, clusters with touching
+// objects kept apart, the target, obstacle primitives. See perception.h for the contract.
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <numeric>
+#include <random>
+#include <set>
+#include <stdexcept>
+#include <unordered_set>
+
+#include "planner/perception/cloud_ops.h"
+#include "planner/perception/perception.h"
+#include "planner/perception/point_grid.h"
+#include "planner/perception/primitives.h"
+
+namespace vantage::planner {
+namespace {
+
+using perception::PointGrid;
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+struct Plane {
+  Eigen::Vector4d coeffs = Eigen::Vector4d::Zero();  // (n, d), n oriented by the caller's rule
+  std::vector<int> inliers;                          // indices into the searched points
+  double Distance(const Eigen::Vector3d& p) const { return coeffs.head<3>().dot(p) + coeffs(3); }
+};
+
+std::uint64_t Mix(std::uint64_t a, std::uint64_t b) {
+  std::uint64_t x = a ^ (b + 0x9e3779b97f4a7c15ULL + (a << 6) + (a >> 2));
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+// Sequential RANSAC: up to `max_planes` planes, each with at least `min_points` inliers,
+// removed from the pool in turn. `up` (if non-zero) orients normals and bounds their tilt;
+// otherwise normals face `viewpoint`.
+std::vector<Plane> FindPlanes(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& up,
+                              const Eigen::Vector3d& viewpoint, const PerceptionParams& params,
+                              int max_planes, std::uint64_t seed) {
+  std::vector<Plane> planes;
+  std::vector<int> pool(points.size());
+  std::iota(pool.begin(), pool.end(), 0);
+  std::mt19937_64 rng(seed);
+  const bool constrained = up.squaredNorm() > 0.0;
+  const double cos_tilt = std::cos(params.table_max_tilt_deg * kDegToRad);
+  const double dist = params.table_distance_m;
+  while (static_cast<int>(planes.size()) < max_planes &&
+         static_cast<int>(pool.size()) >= params.table_min_points) {
+    // Score hypotheses on a fixed random subset of the pool (at most 4000 points).
+    std::vector<int> subset = pool;
+    if (subset.size() > 4000) {
+      std::shuffle(subset.begin(), subset.end(), rng);
+      subset.resize(4000);
+    }
+    Eigen::Vector4d best = Eigen::Vector4d::Zero();
+    std::size_t best_count = 0;
+    for (int it = 0; it < params.table_ransac_iterations; ++it) {
+      const Eigen::Vector3d& a = points[pool[rng() % pool.size()]];
+      const Eigen::Vector3d& b = points[pool[rng() % pool.size()]];
+      const Eigen::Vector3d& c = points[pool[rng() % pool.size()]];
+      Eigen::Vector3d n = (b - a).cross(c - a);
+      if (n.norm() < 1e-9) continue;
+      n.normalize();
+      if (constrained) {
+        if (n.dot(up) < 0.0) n = -n;
+        if (n.dot(up) < cos_tilt) continue;
+      } else if (n.dot(viewpoint - a) < 0.0) {
+        n = -n;
+      }
+      const double d = -n.dot(a);
+      std::size_t count = 0;
+      for (const int i : subset) count += std::abs(n.dot(points[i]) + d) < dist ? 1 : 0;
+      if (count > best_count) {
+        best_count = count;
+        best << n, d;
+      }
+    }
+    if (best_count == 0) break;
+    // Inliers on the whole pool, least-squares refinement, inliers again.
+    Plane plane;
+    plane.coeffs = best;
+    for (int pass = 0; pass < 2; ++pass) {
+      plane.inliers.clear();
+      std::vector<Eigen::Vector3d> in;
+      for (const int i : pool) {
+        if (std::abs(plane.Distance(points[i])) < dist) {
+          plane.inliers.push_back(i);
+          in.push_back(points[i]);
+        }
+      }
+      if (in.size() < 3) break;
+      Eigen::Vector4d refined = perception::FitPlane(in);
+      const Eigen::Vector3d orient = constrained ? up : Eigen::Vector3d(best.head<3>());
+      if (refined.head<3>().dot(orient) < 0.0) refined = -refined;
+      plane.coeffs = refined;
+    }
+    if (static_cast<int>(plane.inliers.size()) < params.table_min_points) break;
+    if (constrained && plane.coeffs.head<3>().dot(up) < cos_tilt) break;
+    const std::unordered_set<int> taken(plane.inliers.begin(), plane.inliers.end());
+    std::vector<int> rest;
+    for (const int i : pool) {
+      if (!taken.count(i)) rest.push_back(i);
+    }
+    pool = std::move(rest);
+    planes.push_back(std::move(plane));
+  }
+  return planes;
+}
+
+// A rotation taking W to the table frame (z along the normal).
+Eigen::Matrix3d TableRotation(const Eigen::Vector3d& n) {
+  return Eigen::Quaterniond::FromTwoVectors(n, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
+
+// The inliers connected (2 cm cells, gaps of one cell bridged) to the cell nearest `seed_xy`.
+std::vector<int> ConnectedTablePart(const std::vector<Eigen::Vector3d>& points,
+                                    const std::vector<int>& inliers, const Eigen::Matrix3d& R_TW,
+                                    const Eigen::Vector2d& seed_xy) {
+  constexpr double kCell = 0.02;
+  std::map<std::pair<int, int>, std::vector<int>> cells;
+  for (const int i : inliers) {
+    const Eigen::Vector2d q = (R_TW * points[i]).head<2>();
+    cells[{static_cast<int>(std::floor(q.x() / kCell)),
+           static_cast<int>(std::floor(q.y() / kCell))}]
+        .push_back(i);
+  }
+  if (cells.empty()) return {};
+  std::pair<int, int> start = cells.begin()->first;
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& [key, members] : cells) {
+    const Eigen::Vector2d centre((key.first + 0.5) * kCell, (key.second + 0.5) * kCell);
+    const double d = (centre - seed_xy).squaredNorm();
+    if (d < best) {
+      best = d;
+      start = key;
+    }
+  }
+  std::set<std::pair<int, int>> seen{start};
+  std::vector<std::pair<int, int>> stack{start};
+  std::vector<int> out;
+  while (!stack.empty()) {
+    const auto key = stack.back();
+    stack.pop_back();
+    const auto& members = cells.at(key);
+    out.insert(out.end(), members.begin(), members.end());
+    for (int dx = -2; dx <= 2; ++dx) {
+      for (int dy = -2; dy <= 2; ++dy) {
+        const std::pair<int, int> next{key.first + dx, key.second + dy};
+        if (cells.count(next) && seen.insert(next).second) stack.push_back(next);
+      }
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+struct UnionFind {
+  std::vector<int> parent;
+  explicit UnionFind(int n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  int Find(int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void Unite(int a, int b) {
+    a = Find(a);
+    b = Find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+};
+
+// Euclidean clustering with concave creases cut and small fragments merged back. Returns
+// clusters (point indices, ascending) sorted by their smallest index.
+std::vector<std::vector<int>> ClusterObjects(const std::vector<Eigen::Vector3d>& p,
+                                             const std::vector<Eigen::Vector3d>& n,
+                                             const PerceptionParams& params) {
+  const int count = static_cast<int>(p.size());
+  UnionFind uf(count);
+  std::vector<std::pair<int, int>> cut;
+  const PointGrid grid(p, params.cluster_tolerance_m);
+  const double cos_cut = std::cos(params.concave_cut_deg * kDegToRad);
+  for (int i = 0; i < count; ++i) {
+    grid.ForEachWithin(p[i], params.cluster_tolerance_m, [&](int j, double) {
+      if (j <= i) return;
+      const bool concave = (n[i] - n[j]).dot(p[i] - p[j]) < 0.0;
+      if (concave && n[i].dot(n[j]) < cos_cut) {
+        cut.emplace_back(i, j);
+      } else {
+        uf.Unite(i, j);
+      }
+    });
+  }
+  // Merge fragments: repeatedly, the smallest segment that touches (through cut links) a
+  // segment more than 1/merge_fraction times its size joins the one it touches most.
+  while (true) {
+    std::vector<int> size(count, 0);
+    for (int i = 0; i < count; ++i) ++size[uf.Find(i)];
+    std::map<std::pair<int, int>, int> links;
+    for (const auto& [i, j] : cut) {
+      const int a = uf.Find(i), b = uf.Find(j);
+      if (a == b) continue;
+      ++links[{a, b}];
+      ++links[{b, a}];
+    }
+    int best_small = -1, best_big = -1, best_links = 0;
+    for (const auto& [key, k] : links) {
+      const auto [a, b] = key;
+      if (size[a] >= params.merge_fraction * size[b]) continue;
+      const bool better =
+          best_small < 0 || size[a] < size[best_small] || (a == best_small && k > best_links);
+      if (better) {
+        best_small = a;
+        best_big = b;
+        best_links = k;
+      }
+    }
+    if (best_small < 0) break;
+    uf.Unite(best_small, best_big);
+  }
+  std::map<int, std::vector<int>> groups;
+  for (int i = 0; i < count; ++i) groups[uf.Find(i)].push_back(i);
+  std::vector<std::vector<int>> out;
+  for (auto& [root, members] : groups) out.push_back(std::move(members));
+  return out;
+}
+
+// What Segment and SegmentWithLabels share once the object points and clusters are known.
+struct Prepared {
+  std::vector<Eigen::Vector3d> points;  // finite, voxel-filtered, in W
+  std::vector<int> labels;              // per point (SegmentWithLabels) or empty
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  int dropped = 0;
+};
+
+Prepared Prepare(const Scan& scan, const std::vector<int>* labels, const PerceptionParams& params) {
+  Prepared out;
+  std::vector<Eigen::Vector3d> finite;
+  std::vector<int> finite_labels;
+  Eigen::Vector3d origin_sum = Eigen::Vector3d::Zero();
+  int origins = 0;
+  for (std::size_t i = 0; i < scan.p_W.size(); ++i) {
+    const bool origin_ok = i < scan.origin_W.size() && scan.origin_W[i].allFinite();
+    if (!scan.p_W[i].allFinite() || !origin_ok) {
+      ++out.dropped;
+      continue;
+    }
+    finite.push_back(scan.p_W[i]);
+    origin_sum += scan.origin_W[i];
+    ++origins;
+    if (labels != nullptr) finite_labels.push_back((*labels)[i]);
+  }
+  if (origins > 0) out.origin = origin_sum / origins;
+  if (labels == nullptr) {
+    out.points = perception::VoxelCentroids(finite, params.voxel_m);
+  } else {
+    // Voxel-filter each label apart so that labels never mix.
+    std::map<int, std::vector<Eigen::Vector3d>> by_label;
+    for (std::size_t i = 0; i < finite.size(); ++i) by_label[finite_labels[i]].push_back(finite[i]);
+    for (const auto& [label, pts] : by_label) {
+      for (const auto& q : perception::VoxelCentroids(pts, params.voxel_m)) {
+        out.points.push_back(q);
+        out.labels.push_back(label);
+      }
+    }
+  }
+  return out;
+}
+
+// Chooses the table among horizontal planes: enough support, below `probe_W` (the hint or the
+// target's centroid), the highest of those.
+const Plane* ChooseTable(const std::vector<Plane>& planes, const Eigen::Vector3d& probe_W,
+                         const PerceptionParams& params) {
+  std::size_t most = 0;
+  for (const Plane& pl : planes) most = std::max(most, pl.inliers.size());
+  const Plane* table = nullptr;
+  double table_height = -std::numeric_limits<double>::infinity();
+  for (const Plane& pl : planes) {
+    if (pl.inliers.size() * 10 < most) continue;
+    if (pl.Distance(probe_W) < 0.5 * params.min_height_m) continue;  // not below the probe
+    // The plane's height at the probe's position (planes are near-horizontal).
+    const double height = probe_W.z() - pl.Distance(probe_W) / pl.coeffs.z();
+    if (height > table_height) {
+      table_height = height;
+      table = &pl;
+    }
+  }
+  return table;
+}
+
+Segmentation Finish(const Prepared& prep, const Plane& table, const Eigen::Vector3d& probe_W,
+                    const std::vector<int>& object_points,
+                    const std::vector<Eigen::Vector3d>& normals,
+                    std::vector<std::vector<int>> clusters, int target_cluster_or_hint,
+                    const Eigen::Vector3d* hint_W, const Scan& scan,
+                    const PerceptionParams& params) {
+  (void)probe_W;
+  Segmentation seg;
+  seg.dropped_nonfinite = prep.dropped;
+  Observation& obs = seg.observation;
+  obs.view = scan.view;
+  obs.sensor_origin_W = prep.origin;
+  obs.table_plane_W = table.coeffs;
+  for (const int i : table.inliers) obs.table_W.push_back(prep.points[i]);
+
+  // Drop noise clusters (their points stay obstacle points).
+  std::vector<std::vector<int>> kept;
+  for (auto& c : clusters) {
+    if (static_cast<int>(c.size()) >= params.min_cluster_points) kept.push_back(std::move(c));
+  }
+  int target = -1;
+  if (hint_W != nullptr) {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t c = 0; c < kept.size(); ++c) {
+      for (const int k : kept[c]) {
+        const double d = (prep.points[object_points[k]] - *hint_W).norm();
+        if (d < best) {
+          best = d;
+          target = static_cast<int>(c);
+        }
+      }
+    }
+    if (target < 0 || best > params.hint_max_distance_m) {
+      seg.status = PerceptionStatus::kNoTargetCluster;
+      seg.message = kept.empty() ? "no object cluster above the table"
+                                 : "the hint is " + std::to_string(best) +
+                                       " m from the nearest cluster (hint_max_distance_m = " +
+                                       std::to_string(params.hint_max_distance_m) + ")";
+      return seg;
+    }
+  } else {
+    target = target_cluster_or_hint;
+    if (target < 0 || target >= static_cast<int>(kept.size())) {
+      seg.status = PerceptionStatus::kNoTargetCluster;
+      seg.message = "no point is labelled as the target above the table";
+      return seg;
+    }
+  }
+  std::vector<bool> in_cluster(object_points.size(), false);
+  for (std::size_t c = 0; c < kept.size(); ++c) {
+    if (static_cast<int>(c) == target) {
+      for (const int k : kept[c]) {
+        obs.target_W.push_back(prep.points[object_points[k]]);
+        in_cluster[k] = true;
+      }
+    }
+  }
+  const Eigen::Vector3d n = table.coeffs.head<3>();
+  for (std::size_t c = 0; c < kept.size(); ++c) {
+    if (static_cast<int>(c) == target) continue;
+    std::vector<int> indices;
+    std::vector<Eigen::Vector3d> pts, nrm;
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (const int k : kept[c]) {
+      indices.push_back(static_cast<int>(obs.obstacle_W.size()));
+      obs.obstacle_W.push_back(prep.points[object_points[k]]);
+      pts.push_back(prep.points[object_points[k]]);
+      nrm.push_back(normals[k]);
+      centroid += pts.back();
+      in_cluster[k] = true;
+    }
+    centroid /= static_cast<double>(pts.size());
+    const double table_z = -(table.coeffs(3) + n.x() * centroid.x() + n.y() * centroid.y()) / n.z();
+    obs.obstacle_clusters.push_back(std::move(indices));
+    obs.primitives.push_back(
+        FitObstaclePrimitive(pts, nrm, table_z, params, Mix(params.seed, c)).primitive);
+  }
+  for (std::size_t k = 0; k < object_points.size(); ++k) {
+    if (!in_cluster[k]) obs.obstacle_W.push_back(prep.points[object_points[k]]);
+  }
+  if (static_cast<int>(obs.target_W.size()) < params.min_target_points) {
+    seg.status = PerceptionStatus::kTargetTooSmall;
+    seg.message = "the target cluster has " + std::to_string(obs.target_W.size()) +
+                  " points (min_target_points = " + std::to_string(params.min_target_points) + ")";
+  }
+  return seg;
+}
+
+// Object points: above the table within the height band and inside its (grown) hull.
+std::vector<int> ObjectPoints(const std::vector<Eigen::Vector3d>& points, const Plane& table,
+                              const std::vector<Eigen::Vector3d>& table_points,
+                              const PerceptionParams& params, const std::vector<int>* labels) {
+  const Eigen::Matrix3d R_TW = TableRotation(table.coeffs.head<3>());
+  std::vector<Eigen::Vector2d> xy;
+  for (const auto& p : table_points) xy.push_back((R_TW * p).head<2>());
+  const std::vector<Eigen::Vector2d> hull = perception::ConvexHull(xy);
+  std::vector<int> out;
+  for (int i = 0; i < static_cast<int>(points.size()); ++i) {
+    if (labels != nullptr && (*labels)[i] < 0) continue;
+    const double h = table.Distance(points[i]);
+    const bool labelled_object = labels != nullptr && (*labels)[i] > 0;
+    if (!labelled_object && (h < params.min_height_m || h > params.max_height_m)) continue;
+    if (labelled_object && h < 0.0) continue;
+    if (perception::SignedDistanceToConvexPolygon(hull, (R_TW * points[i]).head<2>()) >
+        params.table_hull_margin_m) {
+      continue;
+    }
+    out.push_back(i);
+  }
+  return out;
+}
+
+Segmentation Fail(PerceptionStatus status, std::string message, int dropped) {
+  Segmentation seg;
+  seg.status = status;
+  seg.message = std::move(message);
+  seg.dropped_nonfinite = dropped;
+  return seg;
+}
+
+}  // namespace
+
+Segmentation Segment(const Scan& scan, const Eigen::Vector3d& hint_W,
+                     const PerceptionParams& params) {
+  const Prepared prep = Prepare(scan, nullptr, params);
+  if (prep.points.empty()) {
+    return Fail(PerceptionStatus::kEmptyCloud, "the scan has no finite point", prep.dropped);
+  }
+  std::vector<Plane> planes = FindPlanes(prep.points, Eigen::Vector3d::UnitZ(), prep.origin, params,
+                                         4, Mix(params.seed, 1));
+  const Plane* chosen = ChooseTable(planes, hint_W, params);
+  if (chosen == nullptr) {
+    return Fail(PerceptionStatus::kNoTablePlane,
+                "no horizontal plane with " + std::to_string(params.table_min_points) +
+                    " or more inliers below the hint",
+                prep.dropped);
+  }
+  Plane table = *chosen;
+  const Eigen::Matrix3d R_TW = TableRotation(table.coeffs.head<3>());
+  table.inliers = ConnectedTablePart(prep.points, table.inliers, R_TW, (R_TW * hint_W).head<2>());
+  std::vector<Eigen::Vector3d> table_points;
+  for (const int i : table.inliers) table_points.push_back(prep.points[i]);
+
+  const std::vector<int> object_points =
+      ObjectPoints(prep.points, table, table_points, params, nullptr);
+  std::vector<Eigen::Vector3d> obj;
+  for (const int i : object_points) obj.push_back(prep.points[i]);
+  const std::vector<Eigen::Vector3d> normals =
+      perception::EstimateNormals(obj, params.normal_radius_m, {prep.origin});
+  std::vector<std::vector<int>> clusters = ClusterObjects(obj, normals, params);
+  return Finish(prep, table, hint_W, object_points, normals, std::move(clusters), -1, &hint_W, scan,
+                params);
+}
+
+Segmentation SegmentWithLabels(const Scan& scan, const std::vector<int>& object_label,
+                               const PerceptionParams& params) {
+  if (object_label.size() != scan.p_W.size()) {
+    throw std::invalid_argument("SegmentWithLabels: " + std::to_string(object_label.size()) +
+                                " labels for " + std::to_string(scan.p_W.size()) + " points");
+  }
+  const Prepared prep = Prepare(scan, &object_label, params);
+  if (prep.points.empty()) {
+    return Fail(PerceptionStatus::kEmptyCloud, "the scan has no finite point", prep.dropped);
+  }
+  std::vector<Eigen::Vector3d> background;
+  std::vector<int> background_index;
+  Eigen::Vector3d target_centroid = Eigen::Vector3d::Zero();
+  int target_count = 0;
+  for (int i = 0; i < static_cast<int>(prep.points.size()); ++i) {
+    if (prep.labels[i] == 0) {
+      background.push_back(prep.points[i]);
+      background_index.push_back(i);
+    } else if (prep.labels[i] == 1) {
+      target_centroid += prep.points[i];
+      ++target_count;
+    }
+  }
+  if (target_count == 0) {
+    return Fail(PerceptionStatus::kNoTargetCluster, "no point is labelled as the target (1)",
+                prep.dropped);
+  }
+  target_centroid /= target_count;
+  std::vector<Plane> planes =
+      FindPlanes(background, Eigen::Vector3d::UnitZ(), prep.origin, params, 4, Mix(params.seed, 1));
+  const Plane* chosen = ChooseTable(planes, target_centroid, params);
+  if (chosen == nullptr) {
+    return Fail(PerceptionStatus::kNoTablePlane,
+                "no horizontal plane with " + std::to_string(params.table_min_points) +
+                    " or more inliers below the target",
+                prep.dropped);
+  }
+  Plane table = *chosen;
+  for (int& i : table.inliers) i = background_index[i];  // back to prep.points indices
+  const Eigen::Matrix3d R_TW = TableRotation(table.coeffs.head<3>());
+  table.inliers =
+      ConnectedTablePart(prep.points, table.inliers, R_TW, (R_TW * target_centroid).head<2>());
+  std::vector<Eigen::Vector3d> table_points;
+  for (const int i : table.inliers) table_points.push_back(prep.points[i]);
+  const std::unordered_set<int> is_table(table.inliers.begin(), table.inliers.end());
+
+  std::vector<int> object_points =
+      ObjectPoints(prep.points, table, table_points, params, &prep.labels);
+  std::erase_if(object_points, [&](int i) { return is_table.count(i) > 0; });
+  std::vector<Eigen::Vector3d> obj;
+  for (const int i : object_points) obj.push_back(prep.points[i]);
+  const std::vector<Eigen::Vector3d> normals =
+      perception::EstimateNormals(obj, params.normal_radius_m, {prep.origin});
+  // Clusters: one per label ≥ 1 (target first), then the unlabelled points clustered.
+  std::map<int, std::vector<int>> by_label;
+  std::vector<int> unlabelled;
+  for (int k = 0; k < static_cast<int>(object_points.size()); ++k) {
+    const int label = prep.labels[object_points[k]];
+    if (label >= 1) {
+      by_label[label].push_back(k);
+    } else {
+      unlabelled.push_back(k);
+    }
+  }
+  std::vector<std::vector<int>> clusters;
+  for (auto& [label, members] : by_label) clusters.push_back(std::move(members));
+  std::vector<Eigen::Vector3d> un_p, un_n;
+  for (const int k : unlabelled) {
+    un_p.push_back(obj[k]);
+    un_n.push_back(normals[k]);
+  }
+  for (const auto& c : ClusterObjects(un_p, un_n, params)) {
+    std::vector<int> members;
+    for (const int k : c) members.push_back(unlabelled[k]);
+    clusters.push_back(std::move(members));
+  }
+  // The target cluster (label 1) is the first when present; keep it even if small.
+  int target = by_label.count(1) ? 0 : -1;
+  PerceptionParams finish_params = params;
+  if (target == 0) {
+    // Finish drops small clusters; keep the target's index stable by placing it first.
+    finish_params.min_cluster_points =
+        std::min<int>(params.min_cluster_points, static_cast<int>(clusters[0].size()));
+  }
+  return Finish(prep, table, target_centroid, object_points, normals, std::move(clusters), target,
+                nullptr, scan, finish_params);
+}
+
+UpFrame EstimateUpFrame(const std::vector<Eigen::Vector3d>& p_C,
+                        const Eigen::Vector3d& sensor_origin_C,
+                        const std::optional<Eigen::Vector3d>& up_C,
+                        const PerceptionParams& params) {
+  UpFrame out;
+  std::vector<Eigen::Vector3d> finite;
+  for (const auto& p : p_C) {
+    if (p.allFinite()) finite.push_back(p);
+  }
+  const std::vector<Eigen::Vector3d> points = perception::VoxelCentroids(finite, params.voxel_m);
+  if (points.empty()) {
+    out.status = PerceptionStatus::kEmptyCloud;
+    out.message = "the cloud has no finite point";
+    return out;
+  }
+  const Eigen::Vector3d up = up_C ? Eigen::Vector3d(up_C->normalized()) : Eigen::Vector3d::Zero();
+  const std::vector<Plane> planes =
+      FindPlanes(points, up, sensor_origin_C, params, 1, Mix(params.seed, 2));
+  if (planes.empty()) {
+    out.status = PerceptionStatus::kNoTablePlane;
+    out.message = "no plane with " + std::to_string(params.table_min_points) + " or more inliers";
+    return out;
+  }
+  Eigen::Vector4d plane = planes[0].coeffs;
+  // The normal faces the sensor.
+  if (plane.head<3>().dot(sensor_origin_C) + plane(3) < 0.0) plane = -plane;
+  const Eigen::Vector3d z = plane.head<3>();
+  Eigen::Vector3d x = Eigen::Vector3d::UnitZ() - Eigen::Vector3d::UnitZ().dot(z) * z;
+  if (x.norm() < 1e-6) x = Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitX().dot(z) * z;
+  x.normalize();
+  Eigen::Isometry3d X_CW = Eigen::Isometry3d::Identity();
+  X_CW.linear().col(0) = x;
+  X_CW.linear().col(1) = z.cross(x);
+  X_CW.linear().col(2) = z;
+  X_CW.translation() = sensor_origin_C - (z.dot(sensor_origin_C) + plane(3)) * z;
+  out.X_WC = X_CW.inverse();
+  out.plane_C = plane;
+  out.inliers = static_cast<int>(planes[0].inliers.size());
+  return out;
+}
+
+std::string_view ToString(PerceptionStatus status) {
+  switch (status) {
+    case PerceptionStatus::kOk:
+      return "ok";
+    case PerceptionStatus::kEmptyCloud:
+      return "empty_cloud";
+    case PerceptionStatus::kNoTablePlane:
+      return "no_table_plane";
+    case PerceptionStatus::kNoTargetCluster:
+      return "no_target_cluster";
+    case PerceptionStatus::kTargetTooSmall:
+      return "target_too_small";
+  }
+  return "unknown";
+}
+
+}  // namespace vantage::planner
