@@ -1,0 +1,55 @@
+#pragma once
+/// @file
+/// What the world needs to know of an object class: its surface mesh (for the laser and the
+/// renderer), its convex pieces (for the dynamics) and its mass. Built from the object database
+/// (planner/objects/object_database.h) or, for unit tests, from simple shapes made in code.
+/// Frame O: z up when resting on its base, origin at the centre of the resting face.
+
+#include <array>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "planner/objects/object_database.h"
+#include "sim/core/triangle_mesh.h"
+
+namespace vantage::sim {
+
+struct ObjectModel {
+  std::string class_name;
+  std::shared_ptr<const TriangleMesh> mesh;  ///< surface in O
+  /// Convex pieces in O for the dynamics; when empty, the convex hull of `mesh` is used.
+  std::vector<std::shared_ptr<const TriangleMesh>> convex_pieces;
+  double mass_kg = 0.1;
+  std::array<float, 4> rgba{0.8F, 0.5F, 0.2F, 1.0F};
+};
+
+class ObjectCatalog {
+ public:
+  /// Boxes and cylinders built in code, for tests and for runs without a database:
+  /// test_box (0.06 × 0.06 × 0.12 m, 0.2 kg), test_flat_box (0.12 × 0.08 × 0.04, 0.15 kg),
+  /// test_cylinder (r 0.035, h 0.11, 0.25 kg), test_short_cylinder (r 0.045, h 0.05, 0.2 kg).
+  static ObjectCatalog TestShapes();
+
+  /// Every class of the database: `mesh_file` as the surface, `decomposition_files` as the
+  /// convex pieces, `mass_kg`. @throws std::runtime_error naming the class and file when a
+  /// mesh cannot be loaded.
+  static ObjectCatalog FromDatabase(const planner::ObjectDatabase& database);
+
+  /// Adds a model. @throws std::invalid_argument when the class name is taken or the model has
+  /// no mesh or a non-positive mass.
+  void Add(ObjectModel model);
+
+  /// @throws std::runtime_error "unknown object class 'x' (known: ...)".
+  const ObjectModel& Find(std::string_view class_name) const;
+  bool Contains(std::string_view class_name) const;
+  /// Class names in the order they were added.
+  std::vector<std::string> names() const;
+  bool empty() const { return models_.empty(); }
+
+ private:
+  std::vector<ObjectModel> models_;
+};
+
+}  // namespace vantage::sim
