@@ -1,0 +1,514 @@
+#include "sim/campaign/campaign.h"
+
+#include <fcntl.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "planner/core/atomic_file.h"
+#include "sim/campaign/summary.h"
+
+namespace vantage::sim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string ReadText(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path.string());
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+long long ParseInteger(const std::string& text, const std::string& what, const std::string& all) {
+  std::size_t used = 0;
+  long long v = 0;
+  try {
+    v = std::stoll(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size()) {
+    throw std::runtime_error(what + ": '" + all + "' is not an integer or a range A..B");
+  }
+  return v;
+}
+
+double ParseReal(const std::string& text, const std::string& what, const std::string& all) {
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size()) {
+    throw std::runtime_error(what + ": '" + all + "' is not a range A..B of numbers");
+  }
+  return v;
+}
+
+// splitmix64: a fixed, portable mix so the object count of a seed never depends on a library.
+std::uint64_t Mix(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ULL;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+  return x ^ (x >> 31);
+}
+
+std::string ItemKey(long long seed, const std::string& policy) {
+  return std::to_string(seed) + "/" + policy;
+}
+
+std::filesystem::path EpisodeDir(const std::filesystem::path& out, const WorkItem& item) {
+  return out / "episodes" / ("seed-" + std::to_string(item.seed) + "-" + item.policy);
+}
+
+std::string LastLine(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::string line, last;
+  while (std::getline(in, line)) {
+    if (!line.empty()) last = line;
+  }
+  return last;
+}
+
+struct Running {
+  pid_t pid = -1;
+  WorkItem item;
+  Clock::time_point start;
+  std::filesystem::path dir;
+};
+
+pid_t Spawn(const std::vector<std::string>& argv, const std::filesystem::path& log) {
+  std::vector<char*> cargv;
+  for (const std::string& a : argv) cargv.push_back(const_cast<char*>(a.c_str()));
+  cargv.push_back(nullptr);
+  const pid_t parent = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
+  if (pid == 0) {
+    // The worker: its own process group (so a timeout kills all it started), killed with its
+    // parent (so a killed campaign leaves no orphan writing into an episode directory).
+    ::setpgid(0, 0);
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) ::_exit(127);
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      ::dup2(fd, STDOUT_FILENO);
+      ::dup2(fd, STDERR_FILENO);
+      ::close(fd);
+    }
+    const int devnull = ::open("/dev/null", O_RDONLY);
+    if (devnull >= 0) ::dup2(devnull, STDIN_FILENO);
+    ::execv(cargv[0], cargv.data());
+    const std::string msg = std::string("cannot exec ") + cargv[0] + ": " + std::strerror(errno);
+    (void)!::write(STDERR_FILENO, msg.data(), msg.size());
+    ::_exit(127);
+  }
+  ::setpgid(pid, pid);
+  return pid;
+}
+
+class Progress {
+ public:
+  Progress(std::ostream* out, bool tty, int total, int done)
+      : out_(out), tty_(tty), total_(total), done_(done), start_(Clock::now()) {}
+
+  void Record(const ResultLine& r) {
+    ++done_;
+    ++ran_;
+    auto& [succ, n] = per_policy_[r.policy];
+    ++n;
+    if (r.result == "success") ++succ;
+    Print(false);
+  }
+
+  void Finish() { Print(true); }
+
+ private:
+  void Print(bool final_line) {
+    if (out_ == nullptr) return;
+    const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+    if (!tty_ && !final_line && elapsed - last_print_s_ < 10.0 && done_ != total_) return;
+    last_print_s_ = elapsed;
+    std::ostringstream line;
+    line.setf(std::ios::fixed);
+    line.precision(0);
+    const int width = 24;
+    const int filled = total_ > 0 ? width * done_ / total_ : width;
+    if (tty_) line << "\r[" << std::string(filled, '#') << std::string(width - filled, '.') << "] ";
+    line << done_ << "/" << total_;
+    for (const auto& [policy, sn] : per_policy_) {
+      line << "  " << policy << " " << 100.0 * sn.first / std::max(1, sn.second) << "%";
+    }
+    if (ran_ > 0 && done_ < total_) {
+      line << "  ETA " << elapsed / ran_ * (total_ - done_) << " s";
+    }
+    *out_ << line.str() << (tty_ && !final_line ? "" : "\n") << std::flush;
+  }
+
+  std::ostream* out_;
+  bool tty_;
+  int total_;
+  int done_;
+  int ran_ = 0;
+  Clock::time_point start_;
+  double last_print_s_ = -1e9;
+  std::map<std::string, std::pair<int, int>> per_policy_;
+};
+
+}  // namespace
+
+IntRange ParseIntRange(const std::string& text, const std::string& what) {
+  const std::size_t dots = text.find("..");
+  IntRange r;
+  if (dots == std::string::npos) {
+    r.first = r.last = ParseInteger(text, what, text);
+  } else {
+    r.first = ParseInteger(text.substr(0, dots), what, text);
+    r.last = ParseInteger(text.substr(dots + 2), what, text);
+  }
+  if (r.last < r.first) {
+    throw std::runtime_error(what + ": '" + text + "' is empty (B < A)");
+  }
+  return r;
+}
+
+RealRange ParseRealRange(const std::string& text, const std::string& what) {
+  const std::size_t dots = text.find("..");
+  if (dots == std::string::npos) {
+    throw std::runtime_error(what + ": '" + text + "' is not a range A..B");
+  }
+  RealRange r{ParseReal(text.substr(0, dots), what, text),
+              ParseReal(text.substr(dots + 2), what, text)};
+  if (!(r.lo <= r.hi)) throw std::runtime_error(what + ": '" + text + "' is empty (B < A)");
+  return r;
+}
+
+std::pair<int, int> ParseShard(const std::string& text) {
+  const std::size_t slash = text.find('/');
+  if (slash == std::string::npos) {
+    throw std::runtime_error("--shard: '" + text + "' is not of the form i/n");
+  }
+  const long long i = ParseInteger(text.substr(0, slash), "--shard", text);
+  const long long n = ParseInteger(text.substr(slash + 1), "--shard", text);
+  if (n < 1 || i < 0 || i >= n) {
+    throw std::runtime_error("--shard: '" + text + "' needs 0 ≤ i < n");
+  }
+  return {static_cast<int>(i), static_cast<int>(n)};
+}
+
+std::string CampaignSpec::ToJson() const {
+  nlohmann::ordered_json j;
+  j["schema"] = "vantage.campaign/1";
+  j["seeds"] = {seeds.first, seeds.last};
+  j["policies"] = policies;
+  j["objects"] = {objects.first, objects.last};
+  j["visible"] =
+      visible ? nlohmann::ordered_json{visible->lo, visible->hi} : nlohmann::ordered_json(nullptr);
+  j["shard"] = {shard_index, shard_count};
+  j["episode_args"] = episode_args;
+  return j.dump(2) + "\n";
+}
+
+CampaignSpec CampaignSpec::FromJson(const std::string& text, const std::string& source) {
+  CampaignSpec s;
+  std::string field = "(document)";
+  try {
+    const nlohmann::json j = nlohmann::json::parse(text);
+    field = "schema";
+    if (j.at("schema").get<std::string>() != "vantage.campaign/1") {
+      throw std::runtime_error("unsupported schema");
+    }
+    field = "seeds";
+    s.seeds = {j.at("seeds").at(0).get<long long>(), j.at("seeds").at(1).get<long long>()};
+    field = "policies";
+    s.policies = j.at("policies").get<std::vector<std::string>>();
+    field = "objects";
+    s.objects = {j.at("objects").at(0).get<long long>(), j.at("objects").at(1).get<long long>()};
+    field = "visible";
+    if (!j.at("visible").is_null()) {
+      s.visible =
+          RealRange{j.at("visible").at(0).get<double>(), j.at("visible").at(1).get<double>()};
+    }
+    field = "shard";
+    s.shard_index = j.at("shard").at(0).get<int>();
+    s.shard_count = j.at("shard").at(1).get<int>();
+    field = "episode_args";
+    s.episode_args = j.at("episode_args").get<std::vector<std::string>>();
+  } catch (const std::exception& e) {
+    throw std::runtime_error(source + ": field '" + field + "': " + e.what());
+  }
+  return s;
+}
+
+std::string CampaignSpec::FirstDifference(const CampaignSpec& o) const {
+  auto range = [](const IntRange& r) {
+    return std::to_string(r.first) + ".." + std::to_string(r.last);
+  };
+  auto join = [](const std::vector<std::string>& v) {
+    std::string s;
+    for (const std::string& x : v) s += (s.empty() ? "" : ",") + x;
+    return s;
+  };
+  auto band = [](const std::optional<RealRange>& r) {
+    if (!r) return std::string("(none)");
+    std::ostringstream s;
+    s << r->lo << ".." << r->hi;
+    return s.str();
+  };
+  if (seeds.first != o.seeds.first || seeds.last != o.seeds.last) {
+    return "--seeds: " + range(seeds) + " vs " + range(o.seeds);
+  }
+  if (policies != o.policies) return "--policies: " + join(policies) + " vs " + join(o.policies);
+  if (objects.first != o.objects.first || objects.last != o.objects.last) {
+    return "--objects: " + range(objects) + " vs " + range(o.objects);
+  }
+  if (band(visible) != band(o.visible))
+    return "--visible: " + band(visible) + " vs " + band(o.visible);
+  if (shard_index != o.shard_index || shard_count != o.shard_count) {
+    return "--shard: " + std::to_string(shard_index) + "/" + std::to_string(shard_count) + " vs " +
+           std::to_string(o.shard_index) + "/" + std::to_string(o.shard_count);
+  }
+  if (episode_args != o.episode_args) {
+    return "episode options: '" + join(episode_args) + "' vs '" + join(o.episode_args) + "'";
+  }
+  return "";
+}
+
+std::vector<WorkItem> PlanItems(const CampaignSpec& spec) {
+  std::vector<WorkItem> items;
+  for (long long seed = spec.seeds.first; seed <= spec.seeds.last; ++seed) {
+    const long long mod = ((seed % spec.shard_count) + spec.shard_count) % spec.shard_count;
+    if (mod != spec.shard_index) continue;
+    const auto span = static_cast<std::uint64_t>(spec.objects.size());
+    const int objects = static_cast<int>(
+        spec.objects.first + static_cast<long long>(Mix(static_cast<std::uint64_t>(seed)) % span));
+    for (const std::string& policy : spec.policies) items.push_back({seed, policy, objects});
+  }
+  return items;
+}
+
+std::vector<std::string> EpisodeArgv(const CampaignSpec& spec, const RunnerOptions& options,
+                                     const WorkItem& item) {
+  std::vector<std::string> argv = options.episode_command;
+  argv.insert(argv.end(), {"--seed", std::to_string(item.seed), "--policy", item.policy,
+                           "--objects", std::to_string(item.objects)});
+  if (spec.visible) {
+    std::ostringstream band;
+    band << spec.visible->lo << ".." << spec.visible->hi;
+    argv.insert(argv.end(), {"--visible", band.str()});
+  }
+  argv.insert(argv.end(), {"--out", EpisodeDir(options.out_dir, item).string()});
+  argv.insert(argv.end(), spec.episode_args.begin(), spec.episode_args.end());
+  return argv;
+}
+
+ResultLine ReadEpisodeResult(const std::filesystem::path& episode_dir, const WorkItem& item) {
+  const std::filesystem::path path = episode_dir / "episode.json";
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(ReadText(path));
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path.string() + ": " + e.what());
+  }
+  ResultLine r;
+  r.seed = item.seed;
+  r.policy = item.policy;
+  r.objects = item.objects;
+  try {
+    r.result = j.at("result").at("outcome").get<std::string>();
+    r.reason = j.at("result").value("reason", "");
+    r.observations = j.at("totals").at("observations").get<int>();
+    r.cost = j.at("totals").at("cost").at("total").get<double>();
+    r.robot_time_s = j.at("totals").value("robot_time_s", 0.0);
+    if (j.contains("truth") && j["truth"].contains("visible_fraction")) {
+      r.visible_fraction = j["truth"]["visible_fraction"].get<double>();
+    }
+    if (j.contains("inputs") && j["inputs"].contains("objects")) {
+      r.objects = j["inputs"]["objects"].get<int>();
+    }
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path.string() + ": " + e.what());
+  }
+  return r;
+}
+
+void WriteSummary(const std::filesystem::path& dir, double wall_hours, int jobs) {
+  const std::vector<ResultLine> results = ReadResults(dir / "results.jsonl");
+  SummaryOptions options;
+  options.wall_hours = wall_hours;
+  options.jobs = jobs;
+  WriteFileAtomically(dir / "summary.json", SummaryJson(results, options));
+  WriteFileAtomically(dir / "summary.md", SummaryMarkdown(results, options));
+}
+
+CampaignReport RunCampaign(const CampaignSpec& spec, const RunnerOptions& options) {
+  const auto t0 = Clock::now();
+  if (options.episode_command.empty()) throw std::runtime_error("no episode command");
+  if (options.jobs < 1) throw std::runtime_error("--jobs must be at least 1");
+  const std::filesystem::path& out = options.out_dir;
+  std::error_code ec;
+  std::filesystem::create_directories(out / "episodes", ec);
+  if (ec || ::access(out.c_str(), W_OK) != 0) {
+    throw std::runtime_error("cannot write to campaign directory " + out.string() +
+                             (ec ? ": " + ec.message() : std::string(": not writable")));
+  }
+  const std::filesystem::path spec_path = out / "campaign.json";
+  const std::filesystem::path results_path = out / "results.jsonl";
+  if (std::filesystem::exists(spec_path)) {
+    if (!options.resume) {
+      throw std::runtime_error(out.string() +
+                               " already holds a campaign; pass --resume to continue it or "
+                               "choose another --out");
+    }
+    const CampaignSpec stored = CampaignSpec::FromJson(ReadText(spec_path), spec_path.string());
+    const std::string diff = spec.FirstDifference(stored);
+    if (!diff.empty()) {
+      throw std::runtime_error("--resume: " + out.string() + " was made with other options; " +
+                               diff + " (this run vs the stored campaign.json)");
+    }
+  } else {
+    WriteFileAtomically(spec_path, spec.ToJson());
+  }
+
+  // What is done already. Lines that do not parse (a torn write) are rewritten away.
+  int bad_lines = 0;
+  std::size_t valid_bytes = 0;
+  std::vector<ResultLine> existing = ReadResults(results_path, &bad_lines, &valid_bytes);
+  std::set<std::string> done;
+  for (const ResultLine& r : existing) done.insert(ItemKey(r.seed, r.policy));
+  if (bad_lines > 0) {
+    std::string text;
+    for (const ResultLine& r : existing) text += r.ToJsonLine() + "\n";
+    WriteFileAtomically(results_path, text);
+    valid_bytes = text.size();
+  }
+  ResultAppender appender(results_path, valid_bytes);
+
+  const std::vector<WorkItem> items = PlanItems(spec);
+  std::vector<WorkItem> todo;
+  for (const WorkItem& item : items) {
+    if (done.count(ItemKey(item.seed, item.policy)) == 0) todo.push_back(item);
+  }
+  CampaignReport report;
+  report.planned = static_cast<int>(items.size());
+  report.skipped = report.planned - static_cast<int>(todo.size());
+  Progress progress(options.progress, options.progress_is_tty, report.planned, report.skipped);
+
+  std::vector<Running> running;
+  std::size_t next = 0;
+  while (next < todo.size() || !running.empty()) {
+    while (next < todo.size() && static_cast<int>(running.size()) < options.jobs) {
+      Running r;
+      r.item = todo[next++];
+      r.dir = EpisodeDir(out, r.item);
+      std::filesystem::remove_all(r.dir);
+      std::filesystem::create_directories(r.dir);
+      r.start = Clock::now();
+      r.pid = Spawn(EpisodeArgv(spec, options, r.item), r.dir / "worker.log");
+      running.push_back(std::move(r));
+    }
+    bool reaped = false;
+    for (auto it = running.begin(); it != running.end();) {
+      int status = 0;
+      const pid_t got = ::waitpid(it->pid, &status, WNOHANG);
+      const double elapsed = std::chrono::duration<double>(Clock::now() - it->start).count();
+      ResultLine line;
+      line.seed = it->item.seed;
+      line.policy = it->item.policy;
+      line.objects = it->item.objects;
+      if (got == 0 && elapsed <= options.episode_timeout_s) {
+        ++it;
+        continue;
+      }
+      if (got == 0) {  // over time: kill the worker's whole process group
+        ::kill(-it->pid, SIGKILL);
+        ::waitpid(it->pid, &status, 0);
+        line.result = "timeout";
+        std::ostringstream reason;
+        reason << "worker exceeded the episode timeout of " << options.episode_timeout_s << " s";
+        line.reason = reason.str();
+      } else if (WIFSIGNALED(status)) {
+        line.result = "error";
+        line.reason = std::string("worker killed by signal ") + std::to_string(WTERMSIG(status)) +
+                      " (" + ::strsignal(WTERMSIG(status)) + ")";
+      } else if (WIFEXITED(status) && WEXITSTATUS(status) != 0) {
+        line.result = "error";
+        line.reason = "worker exited with status " + std::to_string(WEXITSTATUS(status)) + ": " +
+                      LastLine(it->dir / "worker.log");
+      } else {
+        try {
+          const double wall = line.wall_s;
+          line = ReadEpisodeResult(it->dir, it->item);
+          line.wall_s = wall;
+        } catch (const std::runtime_error& e) {
+          line.result = "error";
+          line.reason = std::string("worker finished but its result is unreadable: ") + e.what();
+        }
+      }
+      line.wall_s = elapsed;
+      appender.Append(line);
+      progress.Record(line);
+      ++report.ran;
+      it = running.erase(it);
+      reaped = true;
+    }
+    if (!reaped) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  progress.Finish();
+  report.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  WriteSummary(out, report.ran > 0 ? report.wall_s / 3600.0 : 0.0, options.jobs);
+  return report;
+}
+
+int MergeCampaigns(const std::vector<std::filesystem::path>& dirs,
+                   const std::filesystem::path& out_dir) {
+  if (dirs.empty()) throw std::runtime_error("campaign merge: no directories given");
+  std::optional<CampaignSpec> merged_spec;
+  std::map<std::string, ResultLine> merged;
+  for (const std::filesystem::path& dir : dirs) {
+    const std::filesystem::path spec_path = dir / "campaign.json";
+    CampaignSpec spec = CampaignSpec::FromJson(ReadText(spec_path), spec_path.string());
+    spec.shard_index = 0;
+    spec.shard_count = 1;
+    if (!merged_spec) {
+      merged_spec = spec;
+    } else if (const std::string diff = spec.FirstDifference(*merged_spec); !diff.empty()) {
+      throw std::runtime_error("campaign merge: " + dir.string() +
+                               " was made with other options: " + diff);
+    }
+    for (const ResultLine& r : ReadResults(dir / "results.jsonl")) {
+      const std::string key = ItemKey(r.seed, r.policy);
+      const auto [it, inserted] = merged.emplace(key, r);
+      if (!inserted && !it->second.SameResult(r)) {
+        throw std::runtime_error("campaign merge: " + key + " has different results in " +
+                                 dir.string() + " and an earlier directory");
+      }
+    }
+  }
+  std::filesystem::create_directories(out_dir);
+  WriteFileAtomically(out_dir / "campaign.json", merged_spec->ToJson());
+  std::string text;
+  for (const auto& [key, r] : merged) text += r.ToJsonLine() + "\n";
+  WriteFileAtomically(out_dir / "results.jsonl", text);
+  WriteSummary(out_dir, 0.0, 1);
+  return static_cast<int>(merged.size());
+}
+
+}  // namespace vantage::sim

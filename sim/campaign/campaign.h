@@ -1,0 +1,106 @@
+#pragma once
+/// @file
+/// Randomized clutter campaigns: many (seed, policy) episodes, each in its own worker process so
+/// that a crash or a hang costs one result and not the campaign, appended to
+/// `DIR/results.jsonl` as they finish, resumable, shardable, summarised.
+
+#include <filesystem>
+#include <functional>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/campaign/results.h"
+
+namespace vantage::sim {
+
+/// An inclusive range of integers written "A..B" (or a single "A").
+struct IntRange {
+  long long first = 0;
+  long long last = 0;
+  long long size() const { return last - first + 1; }
+};
+/// A closed range of reals written "A..B".
+struct RealRange {
+  double lo = 0.0;
+  double hi = 1.0;
+};
+
+/// Parses "A..B" / "A" (A ≤ B). @throws std::runtime_error naming `what` and the text.
+IntRange ParseIntRange(const std::string& text, const std::string& what);
+/// Parses "A..B" with A ≤ B. @throws std::runtime_error naming `what` and the text.
+RealRange ParseRealRange(const std::string& text, const std::string& what);
+/// Parses "i/n" with 0 ≤ i < n. @throws std::runtime_error.
+std::pair<int, int> ParseShard(const std::string& text);
+
+/// What defines a campaign's results (stored in DIR/campaign.json; --resume must match it).
+struct CampaignSpec {
+  IntRange seeds;
+  std::vector<std::string> policies;
+  IntRange objects{4, 10};
+  std::optional<RealRange> visible;  ///< target visible-fraction band, if requested
+  int shard_index = 0;
+  int shard_count = 1;
+  std::vector<std::string> episode_args;  ///< passed to every episode verbatim
+
+  /// Canonical JSON (fixed key order).
+  std::string ToJson() const;
+  /// @throws std::runtime_error naming the file and field.
+  static CampaignSpec FromJson(const std::string& text, const std::string& source);
+  /// The first option that differs from `other`, as "--option: here vs there"; empty if none.
+  std::string FirstDifference(const CampaignSpec& other) const;
+};
+
+/// One episode to run.
+struct WorkItem {
+  long long seed = 0;
+  std::string policy;
+  int objects = 0;  ///< drawn from the spec's range, fixed by the seed
+};
+
+/// The campaign's items in a fixed order (seed-major, policies in the given order), restricted
+/// to this shard: seed ≡ shard_index (mod shard_count), so a seed's policies share a shard.
+std::vector<WorkItem> PlanItems(const CampaignSpec& spec);
+
+/// How the runner starts and reads one episode.
+struct RunnerOptions {
+  std::filesystem::path out_dir;
+  std::vector<std::string> episode_command;  ///< argv prefix, e.g. {"/usr/bin/vantage", "episode"}
+  int jobs = 1;
+  double episode_timeout_s = 600.0;
+  bool resume = false;
+  std::ostream* progress = nullptr;  ///< where progress goes (a bar on a TTY), or nowhere
+  bool progress_is_tty = false;
+};
+
+struct CampaignReport {
+  int planned = 0;
+  int skipped = 0;  ///< already in results.jsonl (resume)
+  int ran = 0;
+  double wall_s = 0.0;
+};
+
+/// The argv of one episode: the command prefix, then --seed, --policy, --objects, --visible,
+/// --out, then the spec's episode_args.
+std::vector<std::string> EpisodeArgv(const CampaignSpec& spec, const RunnerOptions& options,
+                                     const WorkItem& item);
+
+/// Reads an episode directory's episode.json into a result line. @throws std::runtime_error.
+ResultLine ReadEpisodeResult(const std::filesystem::path& episode_dir, const WorkItem& item);
+
+/// Runs (or resumes) the campaign in `options.out_dir`, then writes summary.json and summary.md.
+/// @throws std::runtime_error for an unusable directory, or --resume on a directory made with
+///         other options (the message names the option that differs).
+CampaignReport RunCampaign(const CampaignSpec& spec, const RunnerOptions& options);
+
+/// Merges the results of several campaign directories (e.g. shards) into `out_dir`: their specs
+/// must agree but for the shard; a (seed, policy) present twice must have the same result.
+/// @throws std::runtime_error naming the directory and the conflict.
+int MergeCampaigns(const std::vector<std::filesystem::path>& dirs,
+                   const std::filesystem::path& out_dir);
+
+/// Writes summary.json and summary.md of the results in `dir`.
+void WriteSummary(const std::filesystem::path& dir, double wall_hours, int jobs);
+
+}  // namespace vantage::sim

@@ -1,0 +1,68 @@
+#pragma once
+/// @file
+/// One campaign result line per (seed, policy) in `results.jsonl`, and the file's reader and
+/// appender. The campaign's parent process is the only writer; each line goes out in a single
+/// write(2) on an O_APPEND descriptor, and a reader ignores (and resume truncates) a trailing
+/// line without its newline, so the file holds whole lines only even after kill -9.
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vantage::sim {
+
+/// Outcomes an episode or its worker can end with. The first seven are the episode's own
+/// (episode.json "result"); `timeout` and `error` with a signal come from the campaign runner.
+inline constexpr const char* kOutcomes[] = {
+    "success", "wrong_class",      "wrong_pose", "infeasible_grasp",
+    "gave_up", "budget_exhausted", "error",      "timeout"};
+
+struct ResultLine {
+  long long seed = 0;
+  std::string policy;
+  std::string result;  ///< one of kOutcomes
+  std::string reason;  ///< why, for every outcome but success
+  int observations = 0;
+  double cost = 0.0;               ///< eq. 11 total
+  double robot_time_s = 0.0;       ///< simulated motion + sweep time
+  int objects = 0;                 ///< objects in the scene
+  double visible_fraction = -1.0;  ///< target's visible fraction from the start view; -1 unknown
+  double wall_s = 0.0;             ///< the worker's wall time (not part of result comparisons)
+
+  /// Everything but wall_s, as one compact JSON object (keys in a fixed order).
+  std::string ToJsonLine() const;
+  /// @throws std::runtime_error when the line is not a result object.
+  static ResultLine FromJson(const std::string& line);
+  /// Equality of the results proper (wall time excluded).
+  bool SameResult(const ResultLine& other) const;
+};
+
+/// Reads `results.jsonl`. Lines that do not parse are skipped and counted in `*bad_lines`; a
+/// trailing fragment without '\n' is ignored and its byte offset returned in `*valid_bytes`
+/// (the length of the whole-line prefix). A missing file reads as empty.
+std::vector<ResultLine> ReadResults(const std::filesystem::path& path, int* bad_lines = nullptr,
+                                    std::size_t* valid_bytes = nullptr);
+
+/// Appends result lines to one file: opened O_APPEND, one write(2) per line.
+class ResultAppender {
+ public:
+  /// Opens (creating) `path`; first truncates it to `valid_bytes` when given, which drops a
+  /// half-written last line left by a killed run.
+  /// @throws std::runtime_error naming the path when it cannot be opened.
+  explicit ResultAppender(const std::filesystem::path& path,
+                          std::optional<std::size_t> valid_bytes = std::nullopt);
+  ~ResultAppender();
+  ResultAppender(const ResultAppender&) = delete;
+  ResultAppender& operator=(const ResultAppender&) = delete;
+
+  /// Writes `line.ToJsonLine()` plus '\n' and fsyncs. @throws std::runtime_error on failure.
+  void Append(const ResultLine& line);
+
+ private:
+  std::filesystem::path path_;
+  int fd_ = -1;
+};
+
+}  // namespace vantage::sim

@@ -1,0 +1,274 @@
+#include "sim/campaign/summary.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <set>
+#include <sstream>
+
+namespace vantage::sim {
+namespace {
+
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+
+bool Finished(const ResultLine& r) { return r.result != "error" && r.result != "timeout"; }
+
+double Mean(const std::vector<double>& v) {
+  if (v.empty()) return kNan;
+  double sum = 0.0;
+  for (double x : v) sum += x;
+  return sum / static_cast<double>(v.size());
+}
+
+// JSON has no NaN: unknown values are written as null.
+nlohmann::ordered_json Num(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+}
+
+void SortResults(std::vector<ResultLine>& results) {
+  std::sort(results.begin(), results.end(), [](const ResultLine& a, const ResultLine& b) {
+    return std::tie(a.seed, a.policy) < std::tie(b.seed, b.policy);
+  });
+}
+
+std::vector<std::string> Policies(const std::vector<ResultLine>& results) {
+  std::vector<std::string> policies;
+  for (const ResultLine& r : results) {
+    if (std::find(policies.begin(), policies.end(), r.policy) == policies.end()) {
+      policies.push_back(r.policy);
+    }
+  }
+  std::sort(policies.begin(), policies.end());
+  return policies;
+}
+
+struct PolicyStats {
+  int episodes = 0;
+  int successes = 0;
+  std::vector<double> costs;         // of finished episodes
+  std::vector<double> observations;  // of finished episodes
+  std::map<std::string, int> outcomes;
+  std::map<std::string, int> reasons;  // failure reasons
+};
+
+PolicyStats StatsOf(const std::vector<ResultLine>& results, const std::string& policy) {
+  PolicyStats s;
+  for (const ResultLine& r : results) {
+    if (r.policy != policy) continue;
+    ++s.episodes;
+    ++s.outcomes[r.result];
+    if (r.result == "success") {
+      ++s.successes;
+    } else {
+      ++s.reasons[r.result + ": " + r.reason];
+    }
+    if (Finished(r)) {
+      s.costs.push_back(r.cost);
+      s.observations.push_back(r.observations);
+    }
+  }
+  return s;
+}
+
+struct Paired {
+  std::vector<double> greedy_cost, bfs_cost;
+  int wins = 0, ties = 0, losses = 0;
+};
+
+// Seeds on which both policies finished; a win is a strictly lower greedy cost.
+Paired PairGreedyBfs(const std::vector<ResultLine>& results) {
+  std::map<long long, const ResultLine*> greedy, bfs;
+  for (const ResultLine& r : results) {
+    if (!Finished(r)) continue;
+    if (r.policy == "greedy") greedy[r.seed] = &r;
+    if (r.policy == "bfs") bfs[r.seed] = &r;
+  }
+  Paired p;
+  for (const auto& [seed, g] : greedy) {
+    const auto it = bfs.find(seed);
+    if (it == bfs.end()) continue;
+    p.greedy_cost.push_back(g->cost);
+    p.bfs_cost.push_back(it->second->cost);
+    const double diff = g->cost - it->second->cost;
+    if (std::abs(diff) <= 1e-9) {
+      ++p.ties;
+    } else if (diff < 0) {
+      ++p.wins;
+    } else {
+      ++p.losses;
+    }
+  }
+  return p;
+}
+
+std::string OcclusionBand(double visible_fraction) {
+  if (visible_fraction < 0) return "unknown";
+  const int lo = std::clamp(static_cast<int>(std::floor(visible_fraction * 10.0)), 0, 9);
+  std::ostringstream s;
+  s << lo / 10.0 << "-" << (lo + 1) / 10.0;
+  return s.str();
+}
+
+// Success rate per (policy, key) for a breakdown.
+template <typename KeyFn>
+nlohmann::ordered_json Breakdown(const std::vector<ResultLine>& results, KeyFn key) {
+  std::map<std::string, std::map<std::string, std::pair<int, int>>> table;
+  for (const ResultLine& r : results) {
+    auto& cell = table[key(r)][r.policy];
+    ++cell.second;
+    if (r.result == "success") ++cell.first;
+  }
+  nlohmann::ordered_json out = nlohmann::ordered_json::object();
+  for (const auto& [k, per_policy] : table) {
+    for (const auto& [policy, cell] : per_policy) {
+      out[k][policy] = {{"episodes", cell.second},
+                        {"success_rate", static_cast<double>(cell.first) / cell.second}};
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::pair<double, double> WilsonInterval(int successes, int trials, double z) {
+  if (trials <= 0) return {0.0, 1.0};
+  const double n = trials;
+  const double p = successes / n;
+  const double z2 = z * z;
+  const double denom = 1.0 + z2 / n;
+  const double center = (p + z2 / (2.0 * n)) / denom;
+  const double half = z * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n)) / denom;
+  return {std::max(0.0, center - half), std::min(1.0, center + half)};
+}
+
+std::pair<double, double> BootstrapRatioInterval(const std::vector<double>& a,
+                                                 const std::vector<double>& b, int resamples,
+                                                 std::uint64_t seed, double confidence) {
+  if (a.empty() || a.size() != b.size() || resamples <= 0) return {kNan, kNan};
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<std::size_t> pick(0, a.size() - 1);
+  std::vector<double> ratios;
+  ratios.reserve(static_cast<std::size_t>(resamples));
+  for (int r = 0; r < resamples; ++r) {
+    double sa = 0.0, sb = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const std::size_t k = pick(rng);
+      sa += a[k];
+      sb += b[k];
+    }
+    if (sb > 0.0) ratios.push_back(sa / sb);
+  }
+  if (ratios.empty()) return {kNan, kNan};
+  std::sort(ratios.begin(), ratios.end());
+  const double tail = (1.0 - confidence) / 2.0;
+  auto at = [&](double q) {
+    const auto i = static_cast<std::size_t>(std::floor(q * static_cast<double>(ratios.size() - 1)));
+    return ratios[i];
+  };
+  return {at(tail), at(1.0 - tail)};
+}
+
+double Median(std::vector<double> values) {
+  if (values.empty()) return kNan;
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+std::string SummaryJson(std::vector<ResultLine> results, const SummaryOptions& options) {
+  SortResults(results);
+  nlohmann::ordered_json j;
+  j["schema"] = "vantage.summary/1";
+  j["episodes"] = results.size();
+  std::set<long long> seeds;
+  for (const ResultLine& r : results) seeds.insert(r.seed);
+  j["seeds"] = seeds.size();
+  nlohmann::ordered_json policies = nlohmann::ordered_json::object();
+  for (const std::string& policy : Policies(results)) {
+    const PolicyStats s = StatsOf(results, policy);
+    const auto [lo, hi] = WilsonInterval(s.successes, s.episodes);
+    nlohmann::ordered_json p;
+    p["episodes"] = s.episodes;
+    p["successes"] = s.successes;
+    p["success_rate"] = s.episodes > 0 ? static_cast<double>(s.successes) / s.episodes : 0.0;
+    p["success_rate_wilson95"] = {lo, hi};
+    p["cost_mean"] = Num(Mean(s.costs));
+    p["cost_median"] = Num(Median(s.costs));
+    p["observations_mean"] = Num(Mean(s.observations));
+    p["observations_median"] = Num(Median(s.observations));
+    p["outcomes"] = s.outcomes;
+    p["failure_reasons"] = s.reasons;
+    policies[policy] = p;
+  }
+  j["policies"] = policies;
+  const Paired paired = PairGreedyBfs(results);
+  if (!paired.greedy_cost.empty()) {
+    double sg = 0.0, sb = 0.0;
+    for (double c : paired.greedy_cost) sg += c;
+    for (double c : paired.bfs_cost) sb += c;
+    const auto [lo, hi] = BootstrapRatioInterval(
+        paired.greedy_cost, paired.bfs_cost, options.bootstrap_resamples, options.bootstrap_seed);
+    j["greedy_vs_bfs"] = {{"paired_seeds", paired.greedy_cost.size()},
+                          {"cost_ratio", Num(sb > 0 ? sg / sb : kNan)},
+                          {"cost_ratio_bootstrap95", {Num(lo), Num(hi)}},
+                          {"wins", paired.wins},
+                          {"ties", paired.ties},
+                          {"losses", paired.losses}};
+  }
+  if (options.wall_hours > 0.0) {
+    j["throughput"] = {{"episodes_per_hour", results.size() / options.wall_hours},
+                       {"jobs", options.jobs}};
+  }
+  j["by_occlusion"] =
+      Breakdown(results, [](const ResultLine& r) { return OcclusionBand(r.visible_fraction); });
+  j["by_objects"] =
+      Breakdown(results, [](const ResultLine& r) { return std::to_string(r.objects); });
+  return j.dump(2) + "\n";
+}
+
+std::string SummaryMarkdown(std::vector<ResultLine> results, const SummaryOptions& options) {
+  SortResults(results);
+  std::ostringstream md;
+  md.setf(std::ios::fixed);
+  md.precision(3);
+  md << "# Campaign summary\n\n" << results.size() << " episodes.\n\n";
+  md << "| policy | episodes | success | 95 % Wilson | cost mean | cost median | obs mean | obs "
+        "median |\n|---|---|---|---|---|---|---|---|\n";
+  for (const std::string& policy : Policies(results)) {
+    const PolicyStats s = StatsOf(results, policy);
+    const auto [lo, hi] = WilsonInterval(s.successes, s.episodes);
+    md << "| " << policy << " | " << s.episodes << " | "
+       << (s.episodes > 0 ? static_cast<double>(s.successes) / s.episodes : 0.0) << " | [" << lo
+       << ", " << hi << "] | " << Mean(s.costs) << " | " << Median(s.costs) << " | "
+       << Mean(s.observations) << " | " << Median(s.observations) << " |\n";
+  }
+  md << "\n## Failure reasons\n\n";
+  for (const std::string& policy : Policies(results)) {
+    const PolicyStats s = StatsOf(results, policy);
+    for (const auto& [reason, count] : s.reasons) {
+      md << "- " << policy << ": " << count << " × " << reason << "\n";
+    }
+  }
+  const Paired paired = PairGreedyBfs(results);
+  if (!paired.greedy_cost.empty()) {
+    double sg = 0.0, sb = 0.0;
+    for (double c : paired.greedy_cost) sg += c;
+    for (double c : paired.bfs_cost) sb += c;
+    const auto [lo, hi] = BootstrapRatioInterval(
+        paired.greedy_cost, paired.bfs_cost, options.bootstrap_resamples, options.bootstrap_seed);
+    md << "\n## Greedy vs BFS on the same seeds\n\n"
+       << paired.greedy_cost.size() << " paired seeds; cost ratio greedy/BFS " << sg / sb
+       << " (95 % bootstrap [" << lo << ", " << hi << "]); greedy cheaper on " << paired.wins
+       << ", tied on " << paired.ties << ", dearer on " << paired.losses << ".\n";
+  }
+  if (options.wall_hours > 0.0) {
+    md << "\nThroughput: " << results.size() / options.wall_hours << " episodes/hour with "
+       << options.jobs << " jobs.\n";
+  }
+  return md.str();
+}
+
+}  // namespace vantage::sim

@@ -1,0 +1,42 @@
+#pragma once
+/// @file
+/// The numbers a researcher publishes from a campaign: per-policy success rates with Wilson
+/// intervals, cost and observation statistics, failure reasons, the paired greedy-vs-BFS
+/// comparison on the same seeds, throughput, and breakdowns by occlusion and object count.
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sim/campaign/results.h"
+
+namespace vantage::sim {
+
+/// Wilson score interval for `successes` out of `trials` at confidence z (1.96 → 95 %).
+/// Returns (0, 1) for zero trials.
+std::pair<double, double> WilsonInterval(int successes, int trials, double z = 1.96);
+
+/// Percentile bootstrap interval of Σ a_i / Σ b_i over pairs (a_i, b_i), resampling pairs with
+/// replacement `resamples` times from a generator seeded with `seed`. (NaN, NaN) when empty.
+std::pair<double, double> BootstrapRatioInterval(const std::vector<double>& a,
+                                                 const std::vector<double>& b, int resamples,
+                                                 std::uint64_t seed, double confidence = 0.95);
+
+/// Median of a copy of `values` (mean of the middle two for an even count); NaN when empty.
+double Median(std::vector<double> values);
+
+struct SummaryOptions {
+  double wall_hours = 0.0;  ///< campaign wall time, for throughput (0: not reported)
+  int jobs = 1;
+  std::uint64_t bootstrap_seed = 1;
+  int bootstrap_resamples = 2000;
+};
+
+/// summary.json: results are sorted by (seed, policy) first, so the output depends on the set of
+/// results only, never on the order workers finished in.
+std::string SummaryJson(std::vector<ResultLine> results, const SummaryOptions& options);
+/// summary.md: the same numbers as tables.
+std::string SummaryMarkdown(std::vector<ResultLine> results, const SummaryOptions& options);
+
+}  // namespace vantage::sim

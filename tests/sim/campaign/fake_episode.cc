@@ -1,0 +1,63 @@
+// A stand-in for `vantage episode` in the campaign runner's tests: it takes the same options the
+// runner passes, writes an episode.json whose numbers follow from (seed, policy), and can crash,
+// hang or fail on request, so that the runner's process isolation, timeouts and resume are
+// tested without paying for physics.
+
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
+
+int main(int argc, char** argv) {
+  long long seed = -1, crash_seed = -1, hang_seed = -1, fail_seed = -1;
+  int objects = 0, sleep_ms = 0;
+  std::string policy, out;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string key = argv[i];
+    const std::string value = argv[i + 1];
+    if (key == "--seed") seed = std::stoll(value);
+    if (key == "--policy") policy = value;
+    if (key == "--objects") objects = std::stoi(value);
+    if (key == "--out") out = value;
+    if (key == "--crash-seed") crash_seed = std::stoll(value);
+    if (key == "--hang-seed") hang_seed = std::stoll(value);
+    if (key == "--fail-seed") fail_seed = std::stoll(value);
+    if (key == "--sleep-ms") sleep_ms = std::stoi(value);
+  }
+  if (seed < 0 || policy.empty() || out.empty()) {
+    std::cerr << "fake_episode: missing --seed, --policy or --out\n";
+    return 2;
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(sleep_ms));
+  if (seed == crash_seed) std::abort();
+  if (seed == hang_seed) {
+    for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
+  }
+  if (seed == fail_seed) {
+    std::cerr << "vantage: error: scene of seed " << seed << " did not settle\n";
+    return 1;
+  }
+  const bool bfs = policy == "bfs";
+  nlohmann::ordered_json j;
+  j["schema"] = "vantage.episode/1";
+  j["inputs"] = {{"seed", seed}, {"policy", policy}, {"objects", objects}};
+  j["truth"] = {{"visible_fraction", 0.1 * static_cast<double>(seed % 10)}};
+  const bool success = seed % 4 != 3;
+  j["result"] = {{"outcome", success ? "success" : "gave_up"},
+                 {"reason", success ? "" : "no action has positive gain"}};
+  j["totals"] = {
+      {"observations", 1 + seed % 3 + (bfs ? 2 : 0)},
+      {"cost", {{"total", 1.0 + 0.25 * static_cast<double>(seed % 5) + (bfs ? 1.5 : 0.0)}}},
+      {"robot_time_s", 10.0}};
+  const std::filesystem::path path = std::filesystem::path(out) / "episode.json";
+  std::filesystem::create_directories(out);
+  std::ofstream(path) << j.dump(2) << "\n";
+  return 0;
+}
