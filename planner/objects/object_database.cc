@@ -196,6 +196,8 @@ ObjectClass LoadObjectClass(const fs::path& class_dir) {
   c.mass_kg = in.Double(in.Child(root, "mass_kg", ""), "mass_kg");
   if (c.mass_kg <= 0.0) in.Fail("mass_kg", "mass must be positive");
 
+  c.com_O = in.Vector<3>(in.Child(root, "com_O_m", ""), "com_O_m");
+  c.source = in.String(in.Child(root, "source", ""), "source");
   c.mesh_file = in.File(in.Child(root, "mesh", ""), "mesh");
   c.decomposition_files =
       ParseList(in, root, "decomposition", false,

@@ -64,6 +64,8 @@ struct ObjectClass {
   std::string name;
   Eigen::Vector3d extent_m = Eigen::Vector3d::Zero();  ///< bounding-box size in O
   double mass_kg = 0.0;
+  Eigen::Vector3d com_O = Eigen::Vector3d::Zero();  ///< centre of mass, m, in O
+  std::string source;  ///< where the dimensions (or the mesh) come from, as object.yaml says
   std::vector<SymmetryDef> symmetries;
   std::vector<StablePose> stable_poses;
   std::vector<Grasp> grasps;

@@ -1,0 +1,179 @@
+# vantage object database entry. Written by `vantage objects generate|import`; do not
+# edit by hand (regenerate instead).
+# Frame O: z up when resting on its base, origin at the centre of the resting face, m.
+# template.pcd: points x y z, outward normals normal_x normal_y normal_z, and label:
+#   label 0 = body of revolution: its points are invariant under the motion given in
+#             `symmetry` (so if only these are seen, the rotation about axis_O is
+#             undetermined);
+#   label 1 = asymmetric part (a handle): type none, it pins the pose down.
+# Stable pose on a table (top z = h): X_WO = ToIsometry(planar, h) * [R_PO, (0, 0, z_m)].
+# Grasps: X_OG of the PR2 gripper tool frame G (+x approach, y closing), opening in m.
+format_version: 1
+name: mug
+description: "11 oz mug, ceramic, one loop handle"
+source: "standard 11 oz (325 ml) mug, 82 mm x 95 mm (the common sublimation-blank size); loop handle 56 mm tall standing out 32 mm: typical; 0.34 kg typical ceramic"
+extent_m: [0.1165, 0.0820, 0.0950]
+mass_kg: 0.340
+com_O_m: [0.00350, 0.00000, 0.03720]
+mesh: mesh.obj
+decomposition:
+  - convex/piece_00.obj
+  - convex/piece_01.obj
+  - convex/piece_02.obj
+  - convex/piece_03.obj
+  - convex/piece_04.obj
+  - convex/piece_05.obj
+  - convex/piece_06.obj
+  - convex/piece_07.obj
+  - convex/piece_08.obj
+  - convex/piece_09.obj
+  - convex/piece_10.obj
+  - convex/piece_11.obj
+  - convex/piece_12.obj
+  - convex/piece_13.obj
+  - convex/piece_14.obj
+  - convex/piece_15.obj
+  - convex/piece_16.obj
+  - convex/piece_17.obj
+  - convex/piece_18.obj
+  - convex/piece_19.obj
+  - convex/piece_20.obj
+  - convex/piece_21.obj
+  - convex/piece_22.obj
+  - convex/piece_23.obj
+  - convex/piece_24.obj
+  - convex/piece_25.obj
+  - convex/piece_26.obj
+  - convex/piece_27.obj
+  - convex/piece_28.obj
+  - convex/piece_29.obj
+template_cloud: template.pcd
+symmetry:
+  - label: 0
+    type: revolution
+    axis_O: [0.000000, 0.000000, 1.000000]
+    point_O: [0.00000, 0.00000, 0.00000]
+  - label: 1
+    type: none
+stable_poses:
+  - quaternion_PO_wxyz: [0.707107, -0.613098, 0.352294, 0.000000]
+    z_m: 0.04100
+    probability: 0.3125
+  - quaternion_PO_wxyz: [0.707107, 0.613098, 0.352294, 0.000000]
+    z_m: 0.04100
+    probability: 0.3122
+  - quaternion_PO_wxyz: [1.000000, 0.000000, 0.000000, 0.000000]
+    z_m: 0.00000
+    probability: 0.1779
+  - quaternion_PO_wxyz: [0.000000, 1.000000, 0.000000, 0.000000]
+    z_m: 0.09500
+    probability: 0.0943
+  - quaternion_PO_wxyz: [0.707107, 0.046247, -0.705593, 0.000000]
+    z_m: 0.04091
+    probability: 0.0442
+  - quaternion_PO_wxyz: [0.707107, 0.392847, -0.587938, 0.000000]
+    z_m: 0.04091
+    probability: 0.0297
+  - quaternion_PO_wxyz: [0.707107, -0.137950, -0.693520, 0.000000]
+    z_m: 0.04091
+    probability: 0.0147
+  - quaternion_PO_wxyz: [0.707107, 0.227292, -0.669581, 0.000000]
+    z_m: 0.04091
+    probability: 0.0145
+grasps:
+  - name: g00
+    position_OG_m: [0.01850, 0.03427, 0.07724]
+    quaternion_OG_wxyz: [0.160567, -0.688635, 0.160567, 0.688635]
+    opening_m: 0.0240
+  - name: g01
+    position_OG_m: [0.00034, 0.00172, -0.01071]
+    quaternion_OG_wxyz: [0.448584, -0.546601, -0.448584, -0.546601]
+    opening_m: 0.0900
+  - name: g02
+    position_OG_m: [0.08211, 0.00408, 0.04304]
+    quaternion_OG_wxyz: [0.005391, 0.168105, -0.985248, -0.031595]
+    opening_m: 0.0313
+  - name: g03
+    position_OG_m: [-0.00606, -0.01229, 0.04772]
+    quaternion_OG_wxyz: [0.000000, 0.849202, 0.528068, 0.000000]
+    opening_m: 0.0900
+  - name: g04
+    position_OG_m: [-0.00647, 0.00968, 0.04026]
+    quaternion_OG_wxyz: [0.881921, 0.000000, 0.000000, -0.471397]
+    opening_m: 0.0900
+  - name: g05
+    position_OG_m: [-0.01286, -0.03482, 0.10101]
+    quaternion_OG_wxyz: [0.906711, -0.082576, 0.389392, -0.139393]
+    opening_m: 0.0241
+  - name: g06
+    position_OG_m: [0.00564, -0.00844, 0.09270]
+    quaternion_OG_wxyz: [0.471397, 0.000000, 0.000000, 0.881921]
+    opening_m: 0.0900
+  - name: g07
+    position_OG_m: [0.03495, -0.01362, 0.10142]
+    quaternion_OG_wxyz: [0.391351, -0.475766, 0.784348, 0.072724]
+    opening_m: 0.0239
+  - name: g08
+    position_OG_m: [0.00546, 0.00818, 0.00475]
+    quaternion_OG_wxyz: [0.000000, -0.471397, 0.881921, 0.000000]
+    opening_m: 0.0900
+  - name: g09
+    position_OG_m: [0.00585, -0.01187, 0.00010]
+    quaternion_OG_wxyz: [0.528068, 0.000000, 0.000000, 0.849202]
+    opening_m: 0.0900
+  - name: g10
+    position_OG_m: [-0.00924, -0.00184, 0.00402]
+    quaternion_OG_wxyz: [0.000000, 0.995185, 0.098017, 0.000000]
+    opening_m: 0.0900
+  - name: g11
+    position_OG_m: [-0.01383, -0.00469, 0.09193]
+    quaternion_OG_wxyz: [0.000000, 0.986643, 0.162895, 0.000000]
+    opening_m: 0.0900
+  - name: g12
+    position_OG_m: [0.00251, 0.01262, 0.09212]
+    quaternion_OG_wxyz: [0.000000, -0.634393, 0.773010, 0.000000]
+    opening_m: 0.0900
+  - name: g13
+    position_OG_m: [0.02552, -0.02773, 0.10142]
+    quaternion_OG_wxyz: [0.831345, -0.284994, 0.277891, 0.387841]
+    opening_m: 0.0239
+  - name: g14
+    position_OG_m: [-0.02633, -0.02867, 0.05988]
+    quaternion_OG_wxyz: [0.661785, 0.249078, 0.661785, -0.249078]
+    opening_m: 0.0240
+  - name: g15
+    position_OG_m: [0.00096, 0.00019, 0.08096]
+    quaternion_OG_wxyz: [0.380841, -0.090556, 0.919431, 0.037510]
+    opening_m: 0.0900
+  - name: g16
+    position_OG_m: [0.01010, -0.00066, 0.02294]
+    quaternion_OG_wxyz: [0.030228, 0.382479, -0.012521, 0.923385]
+    opening_m: 0.0900
+  - name: g17
+    position_OG_m: [0.03604, 0.01611, 0.10118]
+    quaternion_OG_wxyz: [0.435514, -0.337497, 0.180396, 0.814789]
+    opening_m: 0.0240
+  - name: g18
+    position_OG_m: [-0.00315, 0.00638, 0.07390]
+    quaternion_OG_wxyz: [0.784561, 0.202083, 0.324976, -0.487871]
+    opening_m: 0.0900
+  - name: g19
+    position_OG_m: [-0.00547, -0.00819, 0.01908]
+    quaternion_OG_wxyz: [0.180396, -0.814789, -0.435514, -0.337497]
+    opening_m: 0.0900
+  - name: g20
+    position_OG_m: [0.01449, 0.03433, 0.10166]
+    quaternion_OG_wxyz: [0.225304, -0.891035, 0.218201, 0.328151]
+    opening_m: 0.0239
+  - name: g21
+    position_OG_m: [-0.00715, 0.00627, 0.01700]
+    quaternion_OG_wxyz: [0.134800, 0.864664, -0.325437, 0.358156]
+    opening_m: 0.0900
+  - name: g22
+    position_OG_m: [-0.00792, 0.00694, 0.09154]
+    quaternion_OG_wxyz: [0.935906, 0.000000, 0.000000, -0.352250]
+    opening_m: 0.0900
+  - name: g23
+    position_OG_m: [0.03223, -0.02181, 0.08176]
+    quaternion_OG_wxyz: [0.623613, -0.333328, 0.623613, 0.333328]
+    opening_m: 0.0240

@@ -1,0 +1,324 @@
+#include "sim/objects/database_entry.h"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <numeric>
+#include <optional>
+#include <random>
+#include <stdexcept>
+
+#include "planner/core/atomic_file.h"
+#include "sim/core/mesh_io.h"
+#include "sim/objects/grasps.h"
+#include "sim/objects/mesh_tools.h"
+#include "sim/objects/stable_poses.h"
+
+namespace vantage::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Num(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
+  std::string s = buf;
+  // "-0.000" and "0.000" are the same number; write it one way.
+  if (s.front() == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
+  return s;
+}
+
+std::string Vec(const Eigen::VectorXd& v, int digits) {
+  std::string s = "[";
+  for (int i = 0; i < v.size(); ++i) s += (i ? ", " : "") + Num(v[i], digits);
+  return s + "]";
+}
+
+std::string Quoted(const std::string& text) {
+  std::string s = "\"";
+  for (const char ch : text) {
+    if (ch == '"' || ch == '\\') s += '\\';
+    s += ch;
+  }
+  return s + "\"";
+}
+
+Eigen::Vector4d Wxyz(const Eigen::Matrix3d& R) {
+  Eigen::Quaterniond q(R);
+  q.normalize();
+  if (q.w() < 0.0 || (q.w() == 0.0 && q.x() < 0.0)) q.coeffs() = -q.coeffs();
+  return Eigen::Vector4d(q.w(), q.x(), q.y(), q.z());
+}
+
+// The symmetry of the whole object: the motions every label of the cloud is invariant under.
+struct WholeSymmetry {
+  std::optional<Eigen::Vector3d> revolution_axis_O;
+  Eigen::Vector3d point_O = Eigen::Vector3d::Zero();
+  int nfold_order = 0;
+  Eigen::Vector3d nfold_axis_O = Eigen::Vector3d::UnitZ();
+};
+
+WholeSymmetry WholeObjectSymmetry(const ObjectModel& model, const planner::TemplateCloud& cloud) {
+  std::vector<const planner::SymmetryDef*> used;
+  for (const auto& s : model.symmetries) {
+    if (std::find(cloud.label.begin(), cloud.label.end(), s.label) != cloud.label.end()) {
+      used.push_back(&s);
+    }
+  }
+  WholeSymmetry whole;
+  if (used.empty()) return whole;
+  const Eigen::Vector3d axis = used.front()->axis_O.normalized();
+  const Eigen::Vector3d point = used.front()->point_O;
+  int order = 0;  // 0: every used label is a revolution
+  for (const planner::SymmetryDef* s : used) {
+    if (s->type == planner::SymmetryType::kNone) return whole;
+    const Eigen::Vector3d offset = s->point_O - point;
+    if ((s->axis_O.normalized() - axis).norm() > 1e-9 ||
+        (offset - offset.dot(axis) * axis).norm() > 1e-9) {
+      return whole;
+    }
+    if (s->type == planner::SymmetryType::kNFold) order = std::gcd(order, s->order);
+  }
+  if (order == 0) {
+    whole.revolution_axis_O = axis;
+    whole.point_O = point;
+  } else if (order >= 2) {
+    whole.nfold_order = order;
+    whole.nfold_axis_O = axis;
+    whole.point_O = point;
+  }
+  return whole;
+}
+
+}  // namespace
+
+DatabaseEntry BuildDatabaseEntry(ObjectModel model, const EntryOptions& options) {
+  if (model.parts.empty()) throw std::runtime_error(model.name + ": the model has no parts");
+  DatabaseEntry entry;
+  std::vector<std::uint32_t> first_triangle;  // per part, in the merged mesh
+  for (const ObjectPart& part : model.parts) {
+    CheckClosedManifold(part.mesh, model.name + " " + part.name);
+    first_triangle.push_back(static_cast<std::uint32_t>(entry.mesh.triangles.size()));
+    AppendMesh(part.mesh, entry.mesh);
+  }
+  first_triangle.push_back(static_cast<std::uint32_t>(entry.mesh.triangles.size()));
+  entry.com_O = ComputeMassProperties(entry.mesh).com_M;
+  const auto box = BoundingBox(entry.mesh);
+  entry.extent_m = box[1] - box[0];
+
+  std::vector<MeshRaycaster> part_rays;
+  for (const ObjectPart& part : model.parts) part_rays.emplace_back(part.mesh);
+  auto part_of = [&](std::uint32_t triangle) {
+    std::size_t i = 0;
+    while (i + 1 < first_triangle.size() && triangle >= first_triangle[i + 1]) ++i;
+    return i;
+  };
+  auto inside_other = [&](const Eigen::Vector3d& p, std::size_t part) {
+    for (std::size_t k = 0; k < part_rays.size(); ++k) {
+      if (k != part && part_rays[k].Inside(p)) return true;
+    }
+    return false;
+  };
+
+  // Dense, uniformly random samples of the real surface (shell faces buried in another shell
+  // are not surface).
+  std::mt19937_64 rng(SeedFromString(model.name));
+  std::vector<SurfacePoint> dense;
+  std::vector<std::size_t> dense_part;
+  for (std::size_t i = 0; i < model.parts.size(); ++i) {
+    const double area = SurfaceArea(model.parts[i].mesh);
+    const auto count = static_cast<std::size_t>(
+        std::ceil(2.0 * area / (options.dense_spacing_m * options.dense_spacing_m)));
+    for (SurfacePoint sp : SampleSurface(model.parts[i].mesh, count, rng)) {
+      if (inside_other(sp.p_M, i)) continue;
+      sp.triangle += first_triangle[i];
+      dense.push_back(sp);
+      dense_part.push_back(i);
+    }
+  }
+  if (dense.empty()) throw std::runtime_error(model.name + ": no surface to sample");
+  double visible_area = 0.0;
+  for (std::size_t i = 0; i < model.parts.size(); ++i) {
+    visible_area += SurfaceArea(model.parts[i].mesh);
+  }
+
+  // The template cloud: an even subset (random sequential adsorption covers about 0.7/s² per
+  // unit area), labelled.
+  const double spacing = std::sqrt(0.697 * visible_area / options.template_points);
+  for (const SurfacePoint& sp : ThinEvenly(dense, spacing)) {
+    entry.cloud.p_O.push_back(sp.p_M);
+    entry.cloud.n_O.push_back(sp.n_M);
+    int label = model.parts[part_of(sp.triangle)].label;
+    if (model.labeler) label = model.labeler(sp.p_M, sp.n_M);
+    entry.cloud.label.push_back(label);
+  }
+
+  // Stable poses, each checked by a drop in Bullet.
+  const WholeSymmetry whole = WholeObjectSymmetry(model, entry.cloud);
+  StablePoseOptions pose_options;
+  pose_options.directions = options.drop_directions;
+  pose_options.min_probability = options.min_pose_probability;
+  pose_options.revolution_axis_O = whole.revolution_axis_O;
+  pose_options.axis_point_O = whole.point_O;
+  pose_options.nfold_order = whole.nfold_order;
+  pose_options.nfold_axis_O = whole.nfold_axis_O;
+  std::vector<TriangleMesh> pieces;
+  for (const ObjectPart& part : model.parts) {
+    pieces.insert(pieces.end(), part.convex_pieces.begin(), part.convex_pieces.end());
+  }
+  double kept = 0.0;
+  for (const planner::StablePose& pose :
+       ComputeStablePoses(entry.mesh, entry.com_O, pose_options)) {
+    const DropResult drop =
+        DropOnPlane(pieces, entry.com_O, model.mass_kg, pose, 0.01, whole.revolution_axis_O);
+    if (drop.tilt_error_rad > kStablePoseTolerance_rad) {
+      char note[160];
+      std::snprintf(note, sizeof(note),
+                    "dropped a stable pose (probability %.3f, z %.4f m): in Bullet it ended "
+                    "%.1f deg away",
+                    pose.probability, pose.z_m, drop.tilt_error_rad * 180.0 / 3.14159265358979);
+      entry.notes.push_back(note);
+      continue;
+    }
+    entry.stable_poses.push_back(pose);
+    kept += pose.probability;
+  }
+  if (entry.stable_poses.empty()) {
+    throw std::runtime_error(model.name + ": no stable pose survived the Bullet drop check");
+  }
+  for (planner::StablePose& pose : entry.stable_poses) pose.probability /= kept;
+
+  // Grasps.
+  std::vector<Eigen::Vector3d> dense_points;
+  dense_points.reserve(dense.size());
+  for (const SurfacePoint& sp : dense) dense_points.push_back(sp.p_M);
+  // Vertices too: thin features (a rim) must not slip between samples.
+  dense_points.insert(dense_points.end(), entry.mesh.vertices_M.begin(),
+                      entry.mesh.vertices_M.end());
+  const PointGrid grid(dense_points, 0.01);
+  const MeshRaycaster rays(entry.mesh);
+  GraspTarget target;
+  target.mesh = &entry.mesh;
+  target.rays = &rays;
+  target.dense = &grid;
+  if (model.parts.size() > 1) {
+    target.on_surface = [&](const Eigen::Vector3d& p, std::uint32_t triangle) {
+      return !inside_other(p, part_of(triangle));
+    };
+  }
+  GraspOptions grasp_options;
+  grasp_options.max_grasps = options.max_grasps;
+  entry.grasps =
+      GenerateGrasps(target, ThinEvenly(dense, grasp_options.contact_spacing_m), grasp_options);
+  if (entry.grasps.empty()) entry.notes.push_back("no grasp fits the PR2 gripper");
+  if (options.verbose) {
+    for (const std::string& note : entry.notes) std::cerr << model.name << ": " << note << "\n";
+  }
+  entry.model = std::move(model);
+  return entry;
+}
+
+void WriteDatabaseEntry(const DatabaseEntry& entry, const fs::path& class_dir) {
+  fs::create_directories(class_dir / "convex");
+  const ObjectModel& m = entry.model;
+  std::vector<std::string> piece_files;
+  int index = 0;
+  for (const ObjectPart& part : m.parts) {
+    for (const TriangleMesh& piece : part.convex_pieces) {
+      char name[32];
+      std::snprintf(name, sizeof(name), "convex/piece_%02d.obj", index++);
+      WriteObj(piece, (class_dir / name).string(),
+               m.name + " convex piece of the " + part.name + ", in O, metres");
+      piece_files.push_back(name);
+    }
+  }
+  for (const fs::directory_entry& f : fs::directory_iterator(class_dir / "convex")) {
+    const std::string rel = "convex/" + f.path().filename().string();
+    if (std::find(piece_files.begin(), piece_files.end(), rel) == piece_files.end()) {
+      fs::remove(f.path());
+    }
+  }
+  WriteObj(entry.mesh, (class_dir / "mesh.obj").string(),
+           m.name +
+               ": closed shells (body and handles), in O (z up, origin at the centre of "
+               "the resting face), metres");
+  planner::WriteTemplateCloud(entry.cloud, class_dir / "template.pcd");
+
+  std::string y;
+  y += "# vantage object database entry. Written by `vantage objects generate|import`; do not\n";
+  y += "# edit by hand (regenerate instead).\n";
+  y += "# Frame O: z up when resting on its base, origin at the centre of the resting face, m.\n";
+  y += "# template.pcd: points x y z, outward normals normal_x normal_y normal_z, and label:\n";
+  y += "#   label 0 = body of revolution: its points are invariant under the motion given in\n";
+  y += "#             `symmetry` (so if only these are seen, the rotation about axis_O is\n";
+  y += "#             undetermined);\n";
+  y += "#   label 1 = asymmetric part (a handle): type none, it pins the pose down.\n";
+  y +=
+      "# Stable pose on a table (top z = h): X_WO = ToIsometry(planar, h) * [R_PO, (0, 0, z_m)].\n";
+  y += "# Grasps: X_OG of the PR2 gripper tool frame G (+x approach, y closing), opening in m.\n";
+  y += "format_version: " + std::to_string(planner::kObjectFormatVersion) + "\n";
+  y += "name: " + m.name + "\n";
+  y += "description: " + Quoted(m.description) + "\n";
+  y += "source: " + Quoted(m.source) + "\n";
+  y += "extent_m: " + Vec(entry.extent_m, 4) + "\n";
+  y += "mass_kg: " + Num(m.mass_kg, 3) + "\n";
+  y += "com_O_m: " + Vec(entry.com_O, 5) + "\n";
+  y += "mesh: mesh.obj\n";
+  y += "decomposition:\n";
+  for (const std::string& f : piece_files) y += "  - " + f + "\n";
+  y += "template_cloud: template.pcd\n";
+  y += "symmetry:\n";
+  for (const planner::SymmetryDef& s : m.symmetries) {
+    y += "  - label: " + std::to_string(s.label) + "\n";
+    y += "    type: " + std::string(planner::ToString(s.type)) + "\n";
+    if (s.type != planner::SymmetryType::kNone) {
+      y += "    axis_O: " + Vec(s.axis_O, 6) + "\n";
+      y += "    point_O: " + Vec(s.point_O, 5) + "\n";
+    }
+    if (s.type == planner::SymmetryType::kNFold)
+      y += "    order: " + std::to_string(s.order) + "\n";
+  }
+  y += "stable_poses:\n";
+  for (const planner::StablePose& p : entry.stable_poses) {
+    y += "  - quaternion_PO_wxyz: " + Vec(Wxyz(p.R_PO), 6) + "\n";
+    y += "    z_m: " + Num(p.z_m, 5) + "\n";
+    y += "    probability: " + Num(p.probability, 4) + "\n";
+  }
+  y += entry.grasps.empty() ? "grasps: []\n" : "grasps:\n";
+  for (const planner::Grasp& g : entry.grasps) {
+    y += "  - name: " + g.name + "\n";
+    y += "    position_OG_m: " + Vec(g.X_OG.translation(), 5) + "\n";
+    y += "    quaternion_OG_wxyz: " + Vec(Wxyz(g.X_OG.linear()), 6) + "\n";
+    y += "    opening_m: " + Num(g.opening_m, 4) + "\n";
+  }
+  WriteFileAtomically(class_dir / "object.yaml", y);
+}
+
+TriangleMesh LoadObjectMesh(const planner::ObjectClass& object_class) {
+  const std::string what =
+      object_class.mesh_file.string() + ": field 'mesh' of class '" + object_class.name + "'";
+  TriangleMesh mesh;
+  try {
+    mesh = WeldVertices(LoadMesh(object_class.mesh_file), 0.0);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(what + ": " + e.what());
+  }
+  CheckClosedManifold(mesh, what);
+  return mesh;
+}
+
+std::vector<TriangleMesh> LoadConvexPieces(const planner::ObjectClass& object_class) {
+  std::vector<TriangleMesh> pieces;
+  for (std::size_t i = 0; i < object_class.decomposition_files.size(); ++i) {
+    const fs::path& file = object_class.decomposition_files[i];
+    try {
+      pieces.push_back(LoadMesh(file));
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error(file.string() + ": field 'decomposition[" + std::to_string(i) +
+                               "]' of class '" + object_class.name + "': " + e.what());
+    }
+  }
+  return pieces;
+}
+
+}  // namespace vantage::sim

@@ -1,0 +1,130 @@
+#pragma once
+/// @file
+/// Geometry on closed triangle meshes that the object-database tools share: validity checks,
+/// mass properties, seeded surface sampling, ray casts, inside tests and a point grid for
+/// neighbourhood queries. All in the mesh frame M, metres.
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "sim/core/triangle_mesh.h"
+
+namespace vantage::sim {
+
+/// Merges vertices closer than `tol_m` (exact duplicates for 0) and drops triangles that become
+/// degenerate; returns the welded mesh. Scanned meshes split vertices along texture seams.
+TriangleMesh WeldVertices(const TriangleMesh& mesh, double tol_m);
+
+/// Checks that `mesh` is non-empty, closed and consistently oriented: every edge is used by
+/// exactly two triangles, once in each direction, and the enclosed volume is positive.
+/// @throws std::runtime_error "<what>: ..." naming the first offending edge.
+void CheckClosedManifold(const TriangleMesh& mesh, const std::string& what);
+
+/// Volume (m³) and centre of mass (m, in M) of the solid a closed mesh bounds, uniform density.
+struct MassProperties {
+  double volume_m3 = 0.0;
+  Eigen::Vector3d com_M = Eigen::Vector3d::Zero();
+};
+MassProperties ComputeMassProperties(const TriangleMesh& mesh);
+
+/// Total surface area, m².
+double SurfaceArea(const TriangleMesh& mesh);
+
+/// A uniformly distributed 64-bit generator's double in [0, 1): the same on every standard
+/// library (std::uniform_real_distribution is not).
+double UnitDouble(std::mt19937_64& rng);
+
+/// A seed from a string (FNV-1a), stable across platforms, for generators seeded from inputs.
+std::uint64_t SeedFromString(const std::string& text);
+
+/// Points drawn uniformly on the surface (area-weighted), with the outward triangle normal and
+/// the triangle index.
+struct SurfacePoint {
+  Eigen::Vector3d p_M;
+  Eigen::Vector3d n_M;
+  std::uint32_t triangle = 0;
+};
+std::vector<SurfacePoint> SampleSurface(const TriangleMesh& mesh, std::size_t count,
+                                        std::mt19937_64& rng);
+
+/// Keeps a subset of `points` no two of which are closer than `spacing_m`, visiting them in the
+/// given order (Poisson-disk thinning of a dense random sample: an even sampling).
+std::vector<SurfacePoint> ThinEvenly(const std::vector<SurfacePoint>& points, double spacing_m);
+
+/// Exact ray casts and inside tests against one mesh (brute force over precomputed triangles,
+/// with a bounding-box early out; meshes here have a few thousand triangles).
+class MeshRaycaster {
+ public:
+  explicit MeshRaycaster(const TriangleMesh& mesh);
+
+  struct Hit {
+    double t = 0.0;       ///< distance along the unit direction, m
+    Eigen::Vector3d n_M;  ///< outward unit normal of the triangle hit
+    std::uint32_t triangle = 0;
+  };
+  /// Every hit of the ray origin + t·dir, t in (t_min, t_max), sorted by t. `dir` is unit.
+  std::vector<Hit> AllHits(const Eigen::Vector3d& origin_M, const Eigen::Vector3d& dir_M,
+                           double t_min = 0.0, double t_max = 1e9) const;
+  /// The same, testing only the listed triangles (from TrianglesInBox).
+  std::vector<Hit> AllHits(const Eigen::Vector3d& origin_M, const Eigen::Vector3d& dir_M,
+                           double t_min, double t_max,
+                           const std::vector<std::uint32_t>& subset) const;
+  /// Triangles whose bounding boxes overlap the box [lo, hi] (in M).
+  std::vector<std::uint32_t> TrianglesInBox(const Eigen::Vector3d& lo,
+                                            const Eigen::Vector3d& hi) const;
+  /// Whether the point lies inside the closed mesh (parity of crossings along a fixed ray).
+  bool Inside(const Eigen::Vector3d& p_M) const;
+
+  const Eigen::Vector3d& box_min() const { return box_min_; }
+  const Eigen::Vector3d& box_max() const { return box_max_; }
+
+ private:
+  struct Tri {
+    Eigen::Vector3d a, e1, e2, n, lo, hi;
+  };
+  bool Intersect(const Tri& tri, const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
+                 double t_min, double t_max, double& t) const;
+  std::vector<Tri> tris_;
+  Eigen::Vector3d box_min_, box_max_;
+};
+
+/// Points hashed into a uniform grid, for radius and box queries.
+class PointGrid {
+ public:
+  PointGrid(std::vector<Eigen::Vector3d> points, double cell_m);
+
+  /// Distance from `q` to the nearest point, or nullopt when none lies within `max_m`.
+  std::optional<double> NearestDistance(const Eigen::Vector3d& q, double max_m) const;
+  /// Whether any point lies inside the box {X·[x, y, z] : lo ≤ (x, y, z) ≤ hi} (X maps box
+  /// coordinates into the grid's frame).
+  bool AnyInBox(const Eigen::Isometry3d& X, const Eigen::Vector3d& lo,
+                const Eigen::Vector3d& hi) const;
+  const std::vector<Eigen::Vector3d>& points() const { return points_; }
+
+ private:
+  std::int64_t Key(std::int64_t i, std::int64_t j, std::int64_t k) const;
+  Eigen::Vector3i CellOf(const Eigen::Vector3d& p) const;
+  template <typename F>
+  void ForEachIn(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, F f) const;
+
+  std::vector<Eigen::Vector3d> points_;
+  double cell_m_;
+  Eigen::Vector3d origin_;
+  std::vector<std::int64_t> sorted_keys_;    // one per point, sorted
+  std::vector<std::uint32_t> sorted_index_;  // point index per sorted key
+};
+
+/// Writes a mesh as Wavefront OBJ ("v x y z" with 6 decimals, "f a b c", 1-based), atomically.
+void WriteObj(const TriangleMesh& mesh, const std::string& path, const std::string& comment);
+
+/// Appends `part` to `mesh` (vertex indices shifted).
+void AppendMesh(const TriangleMesh& part, TriangleMesh& mesh);
+
+/// Convex hull of points as a closed triangle mesh (Bullet's btConvexHullComputer).
+TriangleMesh ConvexHullMesh(const std::vector<Eigen::Vector3d>& points);
+
+}  // namespace vantage::sim
