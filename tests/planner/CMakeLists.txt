@@ -1,2 +1,8 @@
 vantage_test(planner/core/pose_test.cc vantage_planner)
 vantage_test(planner/core/atomic_file_test.cc vantage_planner)
+vantage_test(planner/core/primitive_test.cc vantage_planner)
+vantage_test(planner/decision/actions_test.cc vantage_planner)
+vantage_test(planner/decision/point_grid_test.cc vantage_planner)
+vantage_test(planner/decision/prediction_test.cc vantage_planner)
+vantage_test(planner/decision/belief_test.cc vantage_planner)
+vantage_test(planner/decision/utility_test.cc vantage_planner)

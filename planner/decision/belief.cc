@@ -1,0 +1,194 @@
+#include "planner/decision/belief.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "planner/decision/parallel.h"
+
+namespace vantage::planner {
+namespace {
+
+double Finite(double v) { return std::isfinite(v) ? v : 0.0; }
+
+// Signed distance of q from the template surface along the nearest point's outward normal
+// (negative inside). Falls back to a full scan when no template point is within the grid cell.
+double SignedDistance(const Hypothesis& h, const HypothesisGeometry& g, const Eigen::Vector3d& q) {
+  decision::PointGrid::Hit hit = g.grid.Nearest(q, g.grid.cell_m());
+  if (hit.index < 0) {
+    double best = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < h.cloud_W.size(); ++i) {
+      const double d2 = (h.cloud_W[i] - q).squaredNorm();
+      if (d2 < best) {
+        best = d2;
+        hit.index = static_cast<int>(i);
+      }
+    }
+    if (hit.index < 0) return std::numeric_limits<double>::infinity();
+  }
+  if (static_cast<size_t>(hit.index) >= h.normals_W.size()) {
+    return std::numeric_limits<double>::infinity();
+  }
+  return (q - h.cloud_W[hit.index]).dot(h.normals_W[hit.index]);
+}
+
+}  // namespace
+
+std::string WeightRecord::PenaltyReasons() const {
+  std::string s;
+  auto add = [&](bool on, const char* name) {
+    if (!on) return;
+    if (!s.empty()) s += ',';
+    s += name;
+  };
+  add(collision, "collision");
+  add(visibility, "visibility");
+  add(free_space, "free_space");
+  add(shape, "shape");
+  return s;
+}
+
+double Mass(const std::vector<Hypothesis>& belief) {
+  double m = 0.0;
+  for (const auto& h : belief) {
+    if (std::isfinite(h.p) && h.p > 0.0) m += h.p;
+  }
+  return m;
+}
+
+double Utility(const std::vector<Hypothesis>& belief) {
+  return std::clamp(1.0 - Mass(belief), 0.0, 1.0);
+}
+
+WeightRecord WeighHypothesis(const Hypothesis& hypothesis, const HypothesisGeometry& geometry,
+                             const Observation& observation, const PrimitiveSet& primitives,
+                             const decision::PointGrid& target_grid,
+                             const decision::PointGrid& explained_grid,
+                             const BeliefParams& params) {
+  WeightRecord r;
+  const Eigen::Vector3d& sensor = observation.sensor_origin_W;
+  const double c = params.max_correspondence_m;
+  int visible_count = 0;
+  const std::vector<std::uint8_t> visible =
+      PredictVisible(hypothesis, geometry, sensor, primitives, params, &visible_count);
+  r.predicted_visible = visible_count;
+
+  // Fitness (eq. 13): observed → predicted and predicted → observed.
+  double sum_obs = 0.0;
+  int n_obs = 0;
+  int unexplained_target = 0;
+  for (const auto& o : observation.target_W) {
+    if (!o.allFinite()) continue;
+    const decision::PointGrid::Hit hit = geometry.grid.Nearest(o, c, visible.data());
+    sum_obs += hit.index >= 0 ? hit.distance_m : c;
+    ++n_obs;
+    if (geometry.grid.Nearest(o, params.visibility_radius_m).index < 0) ++unexplained_target;
+  }
+  r.observed_points = n_obs;
+  double sum_pred = 0.0;
+  int unexplained = 0;
+  for (size_t i = 0; i < visible.size(); ++i) {
+    if (!visible[i]) continue;
+    const decision::PointGrid::Hit hit = target_grid.Nearest(hypothesis.cloud_W[i], c);
+    sum_pred += hit.index >= 0 ? hit.distance_m : c;
+    if (explained_grid.Nearest(hypothesis.cloud_W[i], params.visibility_radius_m).index < 0) {
+      ++unexplained;
+    }
+  }
+  double e = 0.0;
+  int terms = 0;
+  if (n_obs > 0) {
+    e += sum_obs / n_obs;
+    ++terms;
+  }
+  if (visible_count > 0) {
+    e += sum_pred / visible_count;
+    ++terms;
+  }
+  if (terms > 0) e /= terms;
+  r.fitness_m = Finite(e);
+  const double e_t = params.fitness_threshold_m;
+  r.fitness_weight = e_t > 0.0 ? 1.0 - std::min(r.fitness_m / e_t, 1.0) : 0.0;
+
+  // Priors (eq. 14).
+  r.unexplained_points = unexplained;
+  r.unexplained_fraction = visible_count > 0 ? double(unexplained) / visible_count : 0.0;
+  r.unexplained_target_points = unexplained_target;
+  r.unexplained_target_fraction = n_obs > 0 ? double(unexplained_target) / n_obs : 0.0;
+  if (params.use_priors) {
+    r.shape = unexplained_target >= params.visibility_min_points &&
+              r.unexplained_target_fraction >= params.visibility_max_fraction;
+    r.visibility = unexplained >= params.visibility_min_points &&
+                   r.unexplained_fraction >= params.visibility_max_fraction;
+
+    Eigen::AlignedBox3d box = geometry.box_W;
+    for (const auto& q : observation.obstacle_W) {
+      if (!q.allFinite() || !box.contains(q)) continue;
+      if (SignedDistance(hypothesis, geometry, q) < -params.collision_margin_m) {
+        ++r.collision_points;
+      }
+    }
+    r.collision = r.collision_points >= params.collision_min_points;
+
+    const DepthImage image(hypothesis, geometry, sensor);
+    if (image.valid()) {
+      auto check = [&](const std::vector<Eigen::Vector3d>& points) {
+        for (const auto& q : points) {
+          if (!q.allFinite()) continue;
+          const int cell = image.CellOf(q);
+          if (cell < 0) continue;
+          const double range = (q - sensor).norm();
+          if (image.solid(cell) < range - params.free_space_margin_m) ++r.free_space_points;
+        }
+      };
+      check(observation.table_W);
+      check(observation.obstacle_W);
+    }
+    r.free_space = r.free_space_points >= params.free_space_min_points;
+  }
+  double w = r.fitness_weight;
+  const int violations = int(r.collision) + int(r.visibility) + int(r.free_space) + int(r.shape);
+  for (int i = 0; i < violations; ++i) w *= params.prior_penalty;
+  r.weight = std::clamp(Finite(w), 0.0, 1.0);
+  return r;
+}
+
+BeliefUpdate UpdateBelief(std::vector<Hypothesis> belief, const Observation& observation,
+                          const BeliefParams& params,
+                          const std::vector<HypothesisGeometry>& geometries, int num_threads) {
+  BeliefUpdate out;
+  out.mass_before = Mass(belief);
+  const int n = static_cast<int>(belief.size());
+  std::vector<HypothesisGeometry> built;
+  const std::vector<HypothesisGeometry>* geo = &geometries;
+  if (static_cast<int>(geometries.size()) != n) {
+    built.resize(belief.size());
+    decision::ParallelFor(n, num_threads,
+                          [&](int i) { built[i] = MakeHypothesisGeometry(belief[i], params); });
+    geo = &built;
+  }
+  const PrimitiveSet primitives(observation.primitives);
+  const double cell = std::max({params.max_correspondence_m, params.visibility_radius_m, 1e-4});
+  const decision::PointGrid target_grid(observation.target_W, cell);
+  std::vector<Eigen::Vector3d> explained = observation.target_W;
+  explained.insert(explained.end(), observation.obstacle_W.begin(), observation.obstacle_W.end());
+  const decision::PointGrid explained_grid(explained, cell);
+
+  out.weights.resize(belief.size());
+  decision::ParallelFor(n, num_threads, [&](int i) {
+    out.weights[i] = WeighHypothesis(belief[i], (*geo)[i], observation, primitives, target_grid,
+                                     explained_grid, params);
+  });
+  for (int i = 0; i < n; ++i) {
+    WeightRecord& r = out.weights[i];
+    r.p_before = std::isfinite(belief[i].p) ? std::max(belief[i].p, 0.0) : 0.0;
+    r.p_after = r.weight * r.p_before;
+    belief[i].p = r.p_after;
+  }
+  out.belief = std::move(belief);
+  out.mass_after = Mass(out.belief);
+  out.utility = std::clamp(1.0 - out.mass_after, 0.0, 1.0);
+  return out;
+}
+
+}  // namespace vantage::planner

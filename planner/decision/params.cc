@@ -1,0 +1,79 @@
+#include "planner/decision/params.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace vantage::planner {
+namespace {
+
+std::string Describe(const char* field, double value, const char* rule) {
+  std::ostringstream s;
+  s << field << " = " << value << " " << rule;
+  return s.str();
+}
+
+}  // namespace
+
+std::optional<std::string> Validate(const DecisionParams& p) {
+  auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  auto non_negative = [](double v) { return std::isfinite(v) && v >= 0.0; };
+  if (!(p.utility_threshold > 0.0 && p.utility_threshold < 1.0)) {
+    return Describe("utility_threshold", p.utility_threshold, "is outside (0, 1)");
+  }
+  const BeliefParams& b = p.belief;
+  if (!positive(b.fitness_threshold_m)) {
+    return Describe("belief.fitness_threshold_m", b.fitness_threshold_m, "must be > 0");
+  }
+  if (!positive(b.max_correspondence_m)) {
+    return Describe("belief.max_correspondence_m", b.max_correspondence_m, "must be > 0");
+  }
+  if (!(b.prior_penalty > 0.0 && b.prior_penalty <= 1.0)) {
+    return Describe("belief.prior_penalty", b.prior_penalty, "is outside (0, 1]");
+  }
+  if (!(b.max_incidence_rad > 0.0 && b.max_incidence_rad < 1.5707963267948966)) {
+    return Describe("belief.max_incidence_rad", b.max_incidence_rad, "is outside (0, π/2)");
+  }
+  if (!positive(b.min_splat_m)) return Describe("belief.min_splat_m", b.min_splat_m, "must be > 0");
+  if (!non_negative(b.splat_spacing_factor) || !non_negative(b.depth_tolerance_m) ||
+      !non_negative(b.occlusion_start_offset_m) || !non_negative(b.collision_margin_m) ||
+      !non_negative(b.free_space_margin_m)) {
+    return std::string("belief: factors, tolerances and margins must be finite and >= 0");
+  }
+  if (!positive(b.visibility_radius_m) || b.visibility_radius_m > b.max_correspondence_m) {
+    return Describe("belief.visibility_radius_m", b.visibility_radius_m,
+                    "must be > 0 and <= max_correspondence_m");
+  }
+  if (!(b.visibility_max_fraction >= 0.0 && b.visibility_max_fraction <= 1.0)) {
+    return Describe("belief.visibility_max_fraction", b.visibility_max_fraction,
+                    "is outside [0, 1]");
+  }
+  if (!positive(p.grid.base_step_rad)) {
+    return Describe("grid.base_step_rad", p.grid.base_step_rad, "must be > 0");
+  }
+  if (p.grid.base_steps_each_side < 0) {
+    return Describe("grid.base_steps_each_side", p.grid.base_steps_each_side, "must be >= 0");
+  }
+  if (!(p.grid.torso_min_m <= p.grid.torso_max_m)) {
+    return std::string("grid.torso_min_m must be <= grid.torso_max_m");
+  }
+  if (!non_negative(p.cost.c_theta_per_rad) || !non_negative(p.cost.c_h_per_m) ||
+      !positive(p.cost.c_0)) {
+    return std::string("cost: c_theta_per_rad and c_h_per_m must be >= 0 and c_0 > 0 (eq. 10)");
+  }
+  if (!(p.grasp.reach_z_min_m <= p.grasp.reach_z_max_m)) {
+    return std::string("grasp.reach_z_min_m must be <= grasp.reach_z_max_m");
+  }
+  if (p.max_observations < 1) {
+    return Describe("max_observations", p.max_observations, "must be >= 1");
+  }
+  if (!non_negative(p.min_gain)) return Describe("min_gain", p.min_gain, "must be >= 0");
+  if (p.num_threads < 1) return Describe("num_threads", p.num_threads, "must be >= 1");
+  if (!p.rig.table_center_xy_W.allFinite() || !positive(p.rig.base_circle_radius_m) ||
+      !std::isfinite(p.rig.laser_forward_m) || !std::isfinite(p.rig.laser_lateral_m) ||
+      !std::isfinite(p.rig.laser_height_m)) {
+    return std::string("rig: every field must be finite and base_circle_radius_m > 0");
+  }
+  return std::nullopt;
+}
+
+}  // namespace vantage::planner

@@ -1,0 +1,104 @@
+#pragma once
+/// @file
+/// Every tuning number of the decision step (paper Algorithm 1, steps 3–5) in one place, with
+/// the defaults the README justifies. Lengths in m, angles in rad. `Validate` checks them.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vantage::planner {
+
+/// Where the tilting laser is for a view pose (θ, h), without knowing the simulator.
+///
+/// The base stands on a circle of radius `base_circle_radius_m` around the table centre at
+/// angle θ: p_WB = table_center + r·(cos θ, sin θ) (at floor height), and faces the centre
+/// (base +x axis = −(cos θ, sin θ)). The laser_tilt_link is `laser_forward_m` ahead of the base
+/// centre along base +x and `laser_lateral_m` along base +y, at floor height
+/// `laser_height_m + h` (PR2 facts: 0.0489 m and 1.0477 m with the torso down).
+struct SensorRigParams {
+  Eigen::Vector2d table_center_xy_W = Eigen::Vector2d::Zero();  ///< W origin is under it
+  double base_circle_radius_m = 1.0;
+  double laser_forward_m = 0.0489;
+  double laser_lateral_m = 0.0;
+  double laser_height_m = 1.0477;
+};
+
+/// What the belief update weighs (paper eq. 13–14) and how a hypothesis' observation is
+/// predicted (self-occlusion by its own surface, virtual occlusion by the primitives).
+struct BeliefParams {
+  double fitness_threshold_m = 0.015;       ///< e_T of eq. 13
+  double max_correspondence_m = 0.03;       ///< per-point distances are clamped at this
+  double prior_penalty = 0.05;              ///< ε_p of eq. 14, in (0, 1]
+  bool use_priors = true;                   ///< false: eq. 14 off (the no-priors ablation)
+  double max_incidence_rad = 1.3089969;     ///< 75°: points seen more obliquely are not predicted
+  double min_splat_m = 0.004;               ///< lower bound of the z-buffer cell size
+  double splat_spacing_factor = 1.0;        ///< z-buffer cell = factor × template point spacing
+  double depth_tolerance_m = 0.005;         ///< base depth slack of the self-occlusion test
+  double occlusion_start_offset_m = 0.002;  ///< rays to the sensor start this far off the surface
+  // (a) collision: observed obstacle points deeper than the margin inside φ.
+  double collision_margin_m = 0.01;
+  int collision_min_points = 5;
+  // (b) visibility: predicted-visible points with no observed point within the radius.
+  double visibility_radius_m = 0.015;
+  double visibility_max_fraction = 0.05;
+  int visibility_min_points = 6;
+  // (c) free space: table / obstacle points observed through φ's body.
+  double free_space_margin_m = 0.02;
+  int free_space_min_points = 10;
+};
+
+/// The discrete actions: view poses on a grid of base angles around the start angle and torso
+/// heights (paper section III-A and VI: base steps of 0.2 rad, a few torso levels).
+struct ActionGridParams {
+  double base_step_rad = 0.2;
+  int base_steps_each_side = 6;  ///< angles θ_0 + k·step for k = −n..n
+  std::vector<double> torso_levels_m = {0.0, 0.1, 0.2, 0.3};
+  double torso_min_m = 0.0;  ///< PR2 torso_lift_joint limits
+  double torso_max_m = 0.33;
+};
+
+/// c(a) = c_θ|Δθ| + c_h|Δh| + c_0 (paper eq. 10). Unitless weights; pass seconds if you like.
+struct CostParams {
+  double c_theta_per_rad = 1.0;
+  double c_h_per_m = 2.0;
+  double c_0 = 1.0;
+};
+
+/// Grasp filtering: the gripper as boxes in G, clearance to the table, a reach height band.
+struct GraspParams {
+  double reach_z_min_m = 0.55;  ///< the PR2 arm's comfortable band for X_WG's origin height
+  double reach_z_max_m = 1.35;
+  double table_clearance_m = 0.005;
+  double max_approach_up = 0.3;    ///< reject approaches (G +x) with a z component above this
+  int obstacle_max_points = 2;     ///< obstacle points tolerated inside the gripper boxes
+  double share_position_m = 0.01;  ///< grasp-share rule: two grasps are "the same" within these
+  double share_angle_rad = 0.1745;
+};
+
+enum class TerminationRule {
+  kUtility,     ///< f ≥ Q (paper Algorithm 1 line 24)
+  kGraspShare,  ///< one feasible grasp serves hypotheses holding ≥ Q of the normalised mass
+};
+
+struct DecisionParams {
+  SensorRigParams rig;
+  BeliefParams belief;
+  ActionGridParams grid;
+  CostParams cost;
+  GraspParams grasp;
+  TerminationRule termination = TerminationRule::kUtility;
+  double utility_threshold = 0.9;  ///< Q, in (0, 1)
+  int max_observations = 10;       ///< budget on scans, including the first
+  double min_gain = 1e-9;          ///< actions with Δ_f at or below this are not informative
+  int num_threads = 2;             ///< action selection threads; results do not depend on it
+  std::uint64_t seed = 0;          ///< the random policy's generator seed
+  bool record_gains_for_all_policies = true;  ///< BFS / random records still carry Δ_f
+};
+
+/// The first invalid field ("utility_threshold = 1.5 is outside (0, 1)"), or nullopt.
+std::optional<std::string> Validate(const DecisionParams& params);
+
+}  // namespace vantage::planner

@@ -1,0 +1,76 @@
+#pragma once
+/// @file
+/// The observation a hypothesis predicts from a sensor position (paper V-E, Algorithm 1 line 31):
+/// which of its template points the laser would hit. A point is predicted visible when it faces
+/// the sensor (incidence ≤ max_incidence_rad), is not hidden by the hypothesis' own surface
+/// (a z-buffer of the template points splatted from the sensor) and the segment from it to the
+/// sensor misses every obstacle primitive (virtual occlusion).
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <vector>
+
+#include "planner/core/hypothesis.h"
+#include "planner/core/primitive.h"
+#include "planner/decision/params.h"
+#include "planner/decision/point_grid.h"
+
+namespace vantage::planner {
+
+/// What the decision step keeps of a hypothesis independently of any view.
+struct HypothesisGeometry {
+  decision::PointGrid grid;  ///< over cloud_W, cell = max_correspondence_m
+  Eigen::Vector3d center_W = Eigen::Vector3d::Zero();  ///< centre of the bounding box
+  double radius_m = 0.0;                               ///< bounding-sphere radius about center_W
+  double spacing_m = 0.0;     ///< median distance between neighbouring template points
+  double splat_m = 0.0;       ///< z-buffer cell size at the object's distance
+  Eigen::AlignedBox3d box_W;  ///< axis-aligned bounds of cloud_W
+};
+
+HypothesisGeometry MakeHypothesisGeometry(const Hypothesis& hypothesis, const BeliefParams& params);
+
+/// A depth image of a hypothesis' template points as seen from `sensor_W`, on a gnomonic grid
+/// around the direction to its centre. `splat` holds, per cell, the nearest range of any point
+/// whose 3×3 neighbourhood covers it (for self-occlusion); `solid` the largest splat range over
+/// the cell's 5×5 neighbourhood (for the free-space prior: the silhouette is eroded by a cell
+/// beyond the splat's growth, so rays grazing the object are not counted as passing through).
+class DepthImage {
+ public:
+  DepthImage(const Hypothesis& hypothesis, const HypothesisGeometry& geometry,
+             const Eigen::Vector3d& sensor_W);
+  /// False when the sensor is inside (or almost inside) the hypothesis' bounding sphere.
+  bool valid() const { return valid_; }
+  /// Cell of `p_W` or −1 when it projects outside the image or behind the sensor.
+  int CellOf(const Eigen::Vector3d& p_W) const;
+  float splat(int cell) const { return splat_[cell]; }
+  float solid(int cell) const;
+  /// Width of one cell, m, at range `range_m`.
+  double CellWidthAt(double range_m) const { return cell_tan_ * range_m; }
+
+ private:
+  bool valid_ = false;
+  Eigen::Vector3d sensor_W_, u_, e1_, e2_;
+  double half_ = 0.0, cell_tan_ = 1.0, inv_cell_tan_ = 1.0;
+  int n_ = 0;
+  std::vector<float> splat_;
+};
+
+/// Precomputed bounds that let ray tests skip primitives a segment cannot reach.
+struct PrimitiveSet {
+  std::vector<ObstaclePrimitive> primitives;
+  std::vector<Eigen::Vector3d> bound_center_W;
+  std::vector<double> bound_radius_m;  ///< +inf when no bound is known
+  explicit PrimitiveSet(const std::vector<ObstaclePrimitive>& primitives);
+  /// Whether the segment from `from_W` to `to_W` touches any primitive.
+  bool Blocks(const Eigen::Vector3d& from_W, const Eigen::Vector3d& to_W) const;
+};
+
+/// Mask over hypothesis.cloud_W: 1 where the point is predicted visible from `sensor_W`.
+/// Writes the number of visible points to `*count` when not null.
+std::vector<std::uint8_t> PredictVisible(const Hypothesis& hypothesis,
+                                         const HypothesisGeometry& geometry,
+                                         const Eigen::Vector3d& sensor_W,
+                                         const PrimitiveSet& primitives, const BeliefParams& params,
+                                         int* count = nullptr);
+
+}  // namespace vantage::planner

@@ -1,0 +1,321 @@
+#include "planner/decision/recognizer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "planner/decision/actions.h"
+
+namespace vantage::planner {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::time_point from, Clock::time_point to) {
+  return std::chrono::duration<double>(to - from).count();
+}
+
+Decision GiveUp(GiveUpReason reason, std::string message) {
+  Decision d;
+  d.kind = DecisionKind::kGiveUp;
+  d.reason = reason;
+  d.message = std::move(message);
+  return d;
+}
+
+}  // namespace
+
+std::string_view ToString(DecisionKind kind) {
+  switch (kind) {
+    case DecisionKind::kMoveTo:
+      return "move_to";
+    case DecisionKind::kGrasp:
+      return "grasp";
+    case DecisionKind::kGiveUp:
+      return "give_up";
+  }
+  return "unknown";
+}
+
+std::string_view ToString(GiveUpReason reason) {
+  switch (reason) {
+    case GiveUpReason::kNone:
+      return "none";
+    case GiveUpReason::kInvalidInput:
+      return "invalid_input";
+    case GiveUpReason::kPerceptionFailed:
+      return "perception_failed";
+    case GiveUpReason::kNoHypotheses:
+      return "no_hypotheses";
+    case GiveUpReason::kBeliefEmpty:
+      return "belief_empty";
+    case GiveUpReason::kNoFeasibleGrasp:
+      return "no_feasible_grasp";
+    case GiveUpReason::kNoFeasibleAction:
+      return "no_feasible_action";
+    case GiveUpReason::kNothingInformative:
+      return "nothing_informative";
+    case GiveUpReason::kBudgetExhausted:
+      return "budget_exhausted";
+  }
+  return "unknown";
+}
+
+std::vector<double> NormalisedBelief(const std::vector<Hypothesis>& belief) {
+  const double m = Mass(belief);
+  std::vector<double> out(belief.size(), 0.0);
+  if (!(m > 0.0)) return out;
+  for (size_t i = 0; i < belief.size(); ++i) {
+    const double p = belief[i].p;
+    out[i] = std::isfinite(p) && p > 0.0 ? p / m : 0.0;
+  }
+  return out;
+}
+
+int MostProbable(const std::vector<Hypothesis>& belief) {
+  int best = -1;
+  for (size_t i = 0; i < belief.size(); ++i) {
+    const double p = belief[i].p;
+    if (!(std::isfinite(p) && p > 0.0)) continue;
+    if (best < 0 || p > belief[best].p) best = static_cast<int>(i);
+  }
+  return best;
+}
+
+Recognizer::Recognizer(const std::vector<ObjectClass>& classes, const Eigen::Vector3d& hint_W,
+                       DecisionParams params, std::unique_ptr<Policy> policy,
+                       PerceptionFunctions perception)
+    : classes_(&classes),
+      hint_W_(hint_W),
+      params_(std::move(params)),
+      policy_(std::move(policy)),
+      perception_(std::move(perception)),
+      rng_(params_.seed) {
+  if (const auto error = Validate(params_)) {
+    throw std::invalid_argument("decision parameters: " + *error);
+  }
+  if (!hint_W_.allFinite()) throw std::invalid_argument("recognizer: the hint point is not finite");
+  if (policy_ == nullptr) throw std::invalid_argument("recognizer: policy is null");
+  if (!perception_.segment || !perception_.hypothesize) {
+    throw std::invalid_argument("recognizer: perception.segment and .hypothesize are required");
+  }
+}
+
+Decision Recognizer::Finish(StepRecord& record, Decision decision) {
+  if (decision.kind != DecisionKind::kMoveTo) finished_ = true;
+  record.decision = decision;
+  records_.push_back(record);
+  return decision;
+}
+
+Decision Recognizer::Step(const Scan& scan, const ViewPose& view) {
+  const Clock::time_point t0 = Clock::now();
+  StepRecord record;
+  record.step = static_cast<int>(records_.size());
+  record.view = view;
+  if (finished_) {
+    // Not recorded: the episode is over.
+    return GiveUp(GiveUpReason::kInvalidInput, "Step called after a final decision");
+  }
+  if (scan.p_W.size() != scan.origin_W.size() || !std::isfinite(view.base_angle_rad) ||
+      !std::isfinite(view.torso_m)) {
+    return Finish(record, GiveUp(GiveUpReason::kInvalidInput,
+                                 "scan.p_W and scan.origin_W differ in size, or the view is "
+                                 "not finite"));
+  }
+
+  // 1. Perception.
+  const Segmentation segmentation = perception_.segment(scan, hint_W_);
+  record.perception_status = segmentation.status;
+  record.perception_message = segmentation.message;
+  const bool segmented = segmentation.status == PerceptionStatus::kOk;
+  if (segmented) {
+    const Observation& o = segmentation.observation;
+    record.sensor_origin_W =
+        o.sensor_origin_W.allFinite() ? o.sensor_origin_W : Eigen::Vector3d::Zero();
+    record.target_points = static_cast<int>(o.target_W.size());
+    record.obstacle_points = static_cast<int>(o.obstacle_W.size());
+    record.primitives = static_cast<int>(o.primitives.size());
+  }
+  if (!started_) {
+    if (!segmented) {
+      record.timings.total_s = record.timings.perception_s = Seconds(t0, Clock::now());
+      return Finish(record,
+                    GiveUp(GiveUpReason::kPerceptionFailed, "first scan: " + segmentation.message));
+    }
+    HypothesisSet set = perception_.hypothesize(segmentation.observation);
+    if (set.status != PerceptionStatus::kOk || set.hypotheses.empty()) {
+      record.timings.total_s = record.timings.perception_s = Seconds(t0, Clock::now());
+      const std::string why = set.status != PerceptionStatus::kOk
+                                  ? set.message
+                                  : std::string("no class registered below the fitness threshold");
+      return Finish(record, GiveUp(GiveUpReason::kNoHypotheses, "first scan: " + why));
+    }
+    belief_ = std::move(set.hypotheses);
+    started_ = true;
+    start_ = view;
+    grid_ = MakeActionGrid(params_.grid, start_);
+  }
+  visited_.push_back(view);
+  const Clock::time_point t1 = Clock::now();
+  record.timings.perception_s = Seconds(t0, t1);
+
+  // 2. Belief update.
+  std::vector<WeightRecord> weights(belief_.size());
+  if (segmented) {
+    BeliefUpdate update = UpdateBelief(std::move(belief_), segmentation.observation, params_.belief,
+                                       {}, params_.num_threads);
+    belief_ = std::move(update.belief);
+    weights = std::move(update.weights);
+    last_observation_ = segmentation.observation;
+    have_observation_ = true;
+    record.belief_updated = true;
+  } else {
+    for (size_t i = 0; i < belief_.size(); ++i) {
+      weights[i].p_before = weights[i].p_after = std::max(belief_[i].p, 0.0);
+    }
+  }
+  record.mass = Mass(belief_);
+  record.utility = Utility(belief_);
+  const std::vector<double> normalised = NormalisedBelief(belief_);
+  for (size_t i = 0; i < belief_.size(); ++i) {
+    const Hypothesis& h = belief_[i];
+    HypothesisRecord hr;
+    hr.class_name = h.class_name;
+    hr.class_index = h.class_index;
+    hr.stable_pose_index = h.stable_pose_index;
+    hr.symmetric_pose_index = h.symmetric_pose_index;
+    hr.pose = ToPlanarPose(h.X_WO);
+    hr.z_m = h.X_WO.translation().z();
+    hr.p = std::isfinite(h.p) ? std::max(h.p, 0.0) : 0.0;
+    hr.p_normalised = normalised[i];
+    hr.weight = weights[i];
+    record.hypotheses.push_back(std::move(hr));
+  }
+  record.map_index = MostProbable(belief_);
+  record.map_probability = record.map_index >= 0 ? normalised[record.map_index] : 0.0;
+  const Clock::time_point t2 = Clock::now();
+  record.timings.update_s = Seconds(t1, t2);
+  auto finish = [&](Decision d) {
+    const Clock::time_point t3 = Clock::now();
+    record.timings.selection_s = Seconds(t2, t3);
+    record.timings.total_s = Seconds(t0, t3);
+    return Finish(record, std::move(d));
+  };
+
+  // 3. Termination.
+  if (record.map_index < 0) {
+    return finish(GiveUp(GiveUpReason::kBeliefEmpty, "every hypothesis has probability 0"));
+  }
+  const Hypothesis& map = belief_[record.map_index];
+  auto grasp_decision = [&](const GraspCandidate& g) {
+    Decision d;
+    d.kind = DecisionKind::kGrasp;
+    d.class_name = map.class_name;
+    d.class_index = map.class_index;
+    d.hypothesis_index = record.map_index;
+    d.X_WO = map.X_WO;
+    d.X_WG = g.X_WG;
+    d.grasp_name = g.name;
+    return d;
+  };
+  const ObjectClass* map_class =
+      map.class_index >= 0 && map.class_index < static_cast<int>(classes_->size())
+          ? &(*classes_)[map.class_index]
+          : nullptr;
+  const double q = params_.utility_threshold;
+  if (params_.termination == TerminationRule::kUtility && record.utility >= q) {
+    if (map_class == nullptr) {
+      return finish(GiveUp(GiveUpReason::kNoFeasibleGrasp,
+                           "the most probable hypothesis names no class of the database"));
+    }
+    record.grasps = EvaluateGrasps(map, *map_class, last_observation_, params_.grasp);
+    for (const auto& g : record.grasps) {
+      if (g.feasible) return finish(grasp_decision(g));
+    }
+    return finish(GiveUp(GiveUpReason::kNoFeasibleGrasp,
+                         "f >= Q but no grasp of " + map.class_name + " is feasible"));
+  }
+  if (params_.termination == TerminationRule::kGraspShare && map_class != nullptr) {
+    record.grasps = EvaluateGrasps(map, *map_class, last_observation_, params_.grasp);
+    int best = -1;
+    double best_share = 0.0;
+    for (size_t g = 0; g < record.grasps.size(); ++g) {
+      if (!record.grasps[g].feasible) continue;
+      double share = 0.0;
+      for (size_t i = 0; i < belief_.size(); ++i) {
+        if (normalised[i] <= 0.0) continue;
+        const Hypothesis& h = belief_[i];
+        if (h.class_index < 0 || h.class_index >= static_cast<int>(classes_->size())) continue;
+        for (const Grasp& other : (*classes_)[h.class_index].grasps) {
+          if (SameGrasp(record.grasps[g].X_WG, h.X_WO * other.X_OG, params_.grasp)) {
+            share += normalised[i];
+            break;
+          }
+        }
+      }
+      if (best < 0 || share > best_share) {
+        best = static_cast<int>(g);
+        best_share = share;
+      }
+    }
+    record.grasp_share = best_share;
+    if (best >= 0 && best_share >= q) return finish(grasp_decision(record.grasps[best]));
+  }
+  if (static_cast<int>(visited_.size()) >= params_.max_observations) {
+    return finish(GiveUp(GiveUpReason::kBudgetExhausted,
+                         std::to_string(visited_.size()) + " observations taken, f = " +
+                             std::to_string(record.utility) + " < Q"));
+  }
+
+  // 4. Action selection.
+  std::vector<int> candidates;
+  std::vector<ViewPose> candidate_views;
+  for (size_t i = 0; i < grid_.size(); ++i) {
+    const bool seen = std::any_of(visited_.begin(), visited_.end(),
+                                  [&](const ViewPose& v) { return SameView(v, grid_[i]); });
+    if (seen) continue;
+    candidates.push_back(static_cast<int>(i));
+    candidate_views.push_back(grid_[i]);
+  }
+  if (candidates.empty()) {
+    return finish(GiveUp(GiveUpReason::kNoFeasibleAction,
+                         grid_.empty() ? "the action grid has no feasible view"
+                                       : "every view of the action grid was observed"));
+  }
+  std::vector<ActionGain> gains;
+  if (policy_->NeedsGains() || params_.record_gains_for_all_policies) {
+    const ExpectedUtilityModel model(belief_, params_.belief, params_.num_threads);
+    gains = model.EvaluateAll(
+        candidate_views,
+        have_observation_ ? last_observation_.primitives : std::vector<ObstaclePrimitive>{},
+        params_.rig, params_.num_threads);
+    for (auto& g : gains) {
+      g.cost = ActionCost(view, g.view, params_.cost);
+      g.gain_per_cost = g.cost > 0.0 ? g.gain / g.cost : 0.0;
+    }
+  }
+  record.actions = gains;
+  if (record.actions.empty()) {
+    for (const ViewPose& v : candidate_views) {
+      ActionGain g;
+      g.view = v;
+      g.cost = ActionCost(view, v, params_.cost);
+      record.actions.push_back(g);
+    }
+  }
+  const PolicyContext context{grid_, candidates, gains, visited_, start_, view, params_, rng_};
+  const PolicyChoice choice = policy_->Choose(context);
+  record.policy_reason = choice.reason;
+  if (choice.candidate < 0 || choice.candidate >= static_cast<int>(candidates.size())) {
+    return finish(GiveUp(GiveUpReason::kNothingInformative, choice.reason));
+  }
+  record.chosen_action = choice.candidate;
+  Decision move;
+  move.kind = DecisionKind::kMoveTo;
+  move.view = grid_[candidates[choice.candidate]];
+  return finish(move);
+}
+
+}  // namespace vantage::planner

@@ -1,0 +1,176 @@
+#pragma once
+/// @file
+/// The recognizer: paper Algorithm 1 as a stateful loop around pure functions. Each Step takes
+/// one scan and the view it was taken from and returns what to do next, plus a record of why.
+///
+///   Step(scan, view):
+///     1. perception: segment (target = cluster nearest the hint) and, on the first scan only,
+///        generate the hypotheses (p = 1/N); later scans reuse them (the world frame is fixed)
+///     2. belief update (UpdateBelief, eq. 13–15) against this observation; f = 1 − M
+///     3. termination: empty belief → GiveUp; f ≥ Q (or the grasp-share rule) → Grasp the MAP
+///        hypothesis with its first feasible grasp, or GiveUp if it has none; the observation
+///        budget → GiveUp
+///     4. candidates: the action grid around the first view minus the views already observed;
+///        Δ_f for each (ExpectedUtilityModel) when the policy wants it; the policy picks one →
+///        MoveTo, or none → GiveUp(nothing informative)
+///
+/// Never throws for data: failures are GiveUp decisions with a reason. Only construction with
+/// invalid parameters throws (std::invalid_argument naming the field).
+
+#include <Eigen/Geometry>
+#include <functional>
+#include <memory>
+#include <random>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "planner/core/hypothesis.h"
+#include "planner/core/observation.h"
+#include "planner/core/pose.h"
+#include "planner/core/scan.h"
+#include "planner/decision/belief.h"
+#include "planner/decision/grasp.h"
+#include "planner/decision/params.h"
+#include "planner/decision/policy.h"
+#include "planner/decision/utility.h"
+#include "planner/objects/object_database.h"
+#include "planner/perception/perception.h"
+
+namespace vantage::planner {
+
+/// The perception the recognizer calls (injectable so tests can fake it).
+struct PerceptionFunctions {
+  /// Segments a scan; the target is the cluster nearest `hint_W`.
+  std::function<Segmentation(const Scan& scan, const Eigen::Vector3d& hint_W)> segment;
+  /// Registers the database to the observation's target and returns the hypotheses.
+  std::function<HypothesisSet(const Observation& observation)> hypothesize;
+};
+
+enum class DecisionKind { kMoveTo, kGrasp, kGiveUp };
+
+enum class GiveUpReason {
+  kNone,
+  kInvalidInput,        ///< a malformed scan, or Step after a final decision
+  kPerceptionFailed,    ///< the first scan could not be segmented
+  kNoHypotheses,        ///< perception found no candidate class
+  kBeliefEmpty,         ///< every hypothesis has p = 0
+  kNoFeasibleGrasp,     ///< confident, but the chosen hypothesis has no feasible grasp
+  kNoFeasibleAction,    ///< the action grid is empty or every view was visited
+  kNothingInformative,  ///< no action is expected to gain anything (or the policy declined)
+  kBudgetExhausted,     ///< max_observations scans taken without reaching the threshold
+};
+
+std::string_view ToString(DecisionKind kind);
+std::string_view ToString(GiveUpReason reason);
+
+struct Decision {
+  DecisionKind kind = DecisionKind::kGiveUp;
+  ViewPose view;  ///< kMoveTo: where to go next
+  // kGrasp:
+  std::string class_name;
+  int class_index = -1;
+  int hypothesis_index = -1;  ///< into the belief
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d X_WG = Eigen::Isometry3d::Identity();
+  std::string grasp_name;
+  // kGiveUp:
+  GiveUpReason reason = GiveUpReason::kNone;
+  std::string message;
+};
+
+/// One hypothesis as the step left it.
+struct HypothesisRecord {
+  std::string class_name;
+  int class_index = -1;
+  int stable_pose_index = -1;
+  int symmetric_pose_index = 0;
+  PlanarPose pose;  ///< x, y, yaw of X_WO
+  double z_m = 0.0;
+  double p = 0.0;             ///< after this step's update
+  double p_normalised = 0.0;  ///< p / M (0 when M = 0)
+  WeightRecord weight;        ///< this step's weight (weight = 1 when there was no update)
+};
+
+/// Wall times of the step's parts, s. Not deterministic: keep them apart when comparing records.
+struct StepTimings {
+  double perception_s = 0.0;
+  double update_s = 0.0;
+  double selection_s = 0.0;
+  double total_s = 0.0;
+};
+
+/// Everything one Step saw and decided. Every number is finite.
+struct StepRecord {
+  int step = 0;  ///< 0-based
+  ViewPose view;
+  Eigen::Vector3d sensor_origin_W = Eigen::Vector3d::Zero();  ///< from the observation
+  PerceptionStatus perception_status = PerceptionStatus::kOk;
+  std::string perception_message;
+  int target_points = 0;
+  int obstacle_points = 0;
+  int primitives = 0;
+  bool belief_updated = false;
+  std::vector<HypothesisRecord> hypotheses;
+  double mass = 0.0;
+  double utility = 0.0;          ///< f after this step
+  int map_index = -1;            ///< most probable hypothesis (lowest index on ties), −1 if none
+  double map_probability = 0.0;  ///< its normalised probability
+  std::vector<ActionGain> actions;  ///< the candidates with Δ_f, cost and Δ_f / cost
+  int chosen_action = -1;           ///< index into actions for kMoveTo, else −1
+  std::string policy_reason;
+  std::vector<GraspCandidate> grasps;  ///< the MAP hypothesis' grasps, when checked
+  double grasp_share = 0.0;  ///< grasp-share rule: normalised mass served by the chosen grasp
+  Decision decision;
+  StepTimings timings;
+};
+
+class Recognizer {
+ public:
+  /// `classes` (the object database's classes, for grasps and names) must outlive the
+  /// recognizer. `policy` must not be null; `perception` must have both functions.
+  /// @throws std::invalid_argument for invalid params (the message names the field), a null
+  ///         policy or missing perception functions.
+  Recognizer(const std::vector<ObjectClass>& classes, const Eigen::Vector3d& hint_W,
+             DecisionParams params, std::unique_ptr<Policy> policy, PerceptionFunctions perception);
+
+  /// One iteration of Algorithm 1 for the scan taken from `view`.
+  Decision Step(const Scan& scan, const ViewPose& view);
+
+  const std::vector<StepRecord>& records() const { return records_; }
+  const std::vector<Hypothesis>& belief() const { return belief_; }
+  const std::vector<ViewPose>& visited() const { return visited_; }
+  const std::vector<ViewPose>& action_grid() const { return grid_; }
+  const DecisionParams& params() const { return params_; }
+  const Policy& policy() const { return *policy_; }
+  /// True once a Grasp or GiveUp was returned.
+  bool finished() const { return finished_; }
+
+ private:
+  Decision Finish(StepRecord& record, Decision decision);
+
+  const std::vector<ObjectClass>* classes_;
+  Eigen::Vector3d hint_W_;
+  DecisionParams params_;
+  std::unique_ptr<Policy> policy_;
+  PerceptionFunctions perception_;
+  std::mt19937_64 rng_;
+
+  bool started_ = false;
+  bool finished_ = false;
+  ViewPose start_;
+  std::vector<ViewPose> grid_;
+  std::vector<ViewPose> visited_;
+  std::vector<Hypothesis> belief_;
+  Observation last_observation_;
+  bool have_observation_ = false;
+  std::vector<StepRecord> records_;
+};
+
+/// The normalised probability of each hypothesis (p / M; all 0 when M = 0).
+std::vector<double> NormalisedBelief(const std::vector<Hypothesis>& belief);
+
+/// Index of the most probable hypothesis (lowest index on ties), −1 when none has p > 0.
+int MostProbable(const std::vector<Hypothesis>& belief);
+
+}  // namespace vantage::planner

@@ -1,0 +1,83 @@
+#pragma once
+/// @file
+/// Expected marginal utility of a view (paper eq. 19–23, Algorithm 1 lines 27–34):
+///   Δ_f(a) = Σ_φ P(φ) · Σ_φ' (1 − w(o_φ(a), φ')) · p(φ'),   P(φ) = p(φ) / M,
+/// where o_φ(a) is the observation φ predicts from view a (virtual occlusion by the current
+/// primitives plus self-occlusion) and w(o, φ') the weight φ' would get for it: the fitness term
+/// of eq. 13 between the two predicted clouds and the visibility and shape priors (belief.h (b),
+/// (d)). The collision
+/// and free-space priors are left out of the prediction: they depend on obstacle points that a
+/// prediction does not have, and re-applying the known ones would count them again for every view.
+///
+/// The cost is dominated by nearest-neighbour queries between predicted clouds (A·H²·P). An
+/// ExpectedUtilityModel precomputes, once per belief, for every ordered pair of live hypotheses
+/// (p > 0) and every template point, its few nearest template points of the other hypothesis
+/// within max_correspondence_m. For a view, the nearest *visible* one is then the first visible
+/// entry of that list (exact: the list is sorted); only when all listed points are hidden and the
+/// list is full is a masked grid query made. Actions are evaluated in parallel, each by one thread,
+/// so results are identical for any thread count.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "planner/core/hypothesis.h"
+#include "planner/core/primitive.h"
+#include "planner/core/scan.h"
+#include "planner/decision/params.h"
+#include "planner/decision/prediction.h"
+
+namespace vantage::planner {
+
+/// Δ_f for one view, with the numbers behind it.
+struct ActionGain {
+  ViewPose view;
+  double gain = 0.0;  ///< Δ_f(a) ≥ 0
+  double cost = 0.0;  ///< c(a) from the current view (filled by the caller)
+  double gain_per_cost = 0.0;
+  int hypotheses_seen = 0;  ///< live hypotheses with at least one predicted-visible point
+};
+
+class ExpectedUtilityModel {
+ public:
+  /// Neighbours kept per point and pair.
+  static constexpr int kNeighbours = 4;
+
+  /// Precomputes what does not depend on the view. `belief` must outlive the model.
+  ExpectedUtilityModel(const std::vector<Hypothesis>& belief, const BeliefParams& params,
+                       int num_threads = 1);
+
+  /// Δ_f for the sensor at `sensor_W` with the obstacle primitives `primitives`.
+  ActionGain Evaluate(const Eigen::Vector3d& sensor_W, const PrimitiveSet& primitives) const;
+
+  /// Δ_f for every view (sensor origin from `rig`); cost and gain_per_cost are left 0.
+  std::vector<ActionGain> EvaluateAll(const std::vector<ViewPose>& views,
+                                      const std::vector<ObstaclePrimitive>& primitives,
+                                      const SensorRigParams& rig, int num_threads) const;
+
+  const std::vector<HypothesisGeometry>& geometries() const { return geometries_; }
+  /// Indices (into the belief) of the hypotheses with p > 0.
+  const std::vector<int>& live() const { return live_; }
+
+ private:
+  struct Neighbour {
+    std::int32_t index;
+    float distance_m;
+  };
+  // Pair (x, y) of live slots: lists of the kNeighbours nearest points of y for each point of x.
+  size_t PairOffset(int x, int y) const {
+    return pair_offset_[static_cast<size_t>(x) * live_.size() + y];
+  }
+
+  const std::vector<Hypothesis>* belief_;
+  BeliefParams params_;
+  std::vector<HypothesisGeometry> geometries_;  ///< one per hypothesis of the belief
+  std::vector<int> live_;
+  std::vector<double> p_live_;
+  double mass_ = 0.0;
+  std::vector<size_t> pair_offset_;    ///< into neighbours_ / counts_, per (x, y)
+  std::vector<Neighbour> neighbours_;  ///< kNeighbours per point per pair
+  std::vector<std::uint8_t> counts_;   ///< entries used per point per pair
+};
+
+}  // namespace vantage::planner

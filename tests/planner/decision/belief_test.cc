@@ -1,0 +1,251 @@
+#include "planner/decision/belief.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "tests/planner/decision/decision_fixtures.h"
+
+namespace vantage::planner {
+namespace {
+
+// A 10 × 10 patch at x = 0, y, z ∈ {0, …, 9} cm, normals −x (towards the sensor at x = −1).
+Hypothesis Patch() {
+  Hypothesis h;
+  h.class_name = "patch";
+  for (int i = 0; i < 10; ++i) {
+    for (int j = 0; j < 10; ++j) {
+      h.cloud_W.emplace_back(0.0, 0.01 * i, 0.01 * j);
+      h.normals_W.emplace_back(-1, 0, 0);
+    }
+  }
+  h.p = 0.5;
+  return h;
+}
+
+// A closed cube of side 0.1 m centred at c, faces sampled every 1 cm, outward normals.
+Hypothesis Cube(const Eigen::Vector3d& c) {
+  Hypothesis h;
+  h.class_name = "cube";
+  for (int axis = 0; axis < 3; ++axis) {
+    for (double side : {-1.0, 1.0}) {
+      for (int i = 0; i <= 10; ++i) {
+        for (int j = 0; j <= 10; ++j) {
+          Eigen::Vector3d p;
+          p[axis] = 0.05 * side;
+          p[(axis + 1) % 3] = -0.05 + 0.01 * i;
+          p[(axis + 2) % 3] = -0.05 + 0.01 * j;
+          Eigen::Vector3d n = Eigen::Vector3d::Zero();
+          n[axis] = side;
+          h.cloud_W.push_back(c + p);
+          h.normals_W.push_back(n);
+        }
+      }
+    }
+  }
+  h.p = 0.5;
+  return h;
+}
+
+Observation SensorAt(const Eigen::Vector3d& s) {
+  Observation o;
+  o.sensor_origin_W = s;
+  return o;
+}
+
+// Tolerance: sums of a few hundred doubles.
+constexpr double kTol = 1e-12;
+
+TEST(WeighHypothesis, FitnessWeightIsEquation13) {
+  const BeliefParams params;  // e_T = 0.015
+  Observation o = SensorAt({-1.0, 0.045, 0.045});
+  const Hypothesis h = Patch();
+  // Every observed point 5 mm in front of its template point: both directed means are 5 mm.
+  for (const auto& p : h.cloud_W) o.target_W.push_back(p + Eigen::Vector3d(-0.005, 0, 0));
+  const BeliefUpdate u = UpdateBelief({h}, o, params);
+  const WeightRecord& r = u.weights[0];
+  EXPECT_EQ(r.predicted_visible, 100);
+  EXPECT_EQ(r.observed_points, 100);
+  EXPECT_NEAR(r.fitness_m, 0.005, kTol);
+  EXPECT_NEAR(r.fitness_weight, 1.0 - 0.005 / 0.015, kTol);
+  EXPECT_EQ(r.PenaltyReasons(), "");
+  EXPECT_NEAR(r.weight, 2.0 / 3.0, kTol);
+  EXPECT_NEAR(u.belief[0].p, 0.5 * 2.0 / 3.0, kTol);
+  EXPECT_NEAR(u.utility, 1.0 - 0.5 * 2.0 / 3.0, kTol);
+}
+
+TEST(WeighHypothesis, HalfSeenPatchViolatesVisibility) {
+  const BeliefParams params;
+  Observation o = SensorAt({-1.0, 0.045, 0.045});
+  const Hypothesis h = Patch();
+  for (const auto& p : h.cloud_W) {
+    if (p.y() < 0.045) o.target_W.push_back(p);  // columns y = 0 … 4 cm
+  }
+  const WeightRecord r = UpdateBelief({h}, o, params).weights[0];
+  // Observed → predicted: 0. Predicted → observed: columns 5 … 9 cm are 1, 2, 3, 4, 5 cm from
+  // column 4, clamped at 3 cm: (1 + 2 + 3 + 3 + 3) cm × 10 rows / 100 points = 1.2 cm.
+  EXPECT_NEAR(r.fitness_m, 0.5 * 0.012, kTol);
+  EXPECT_NEAR(r.fitness_weight, 1.0 - 0.006 / 0.015, kTol);
+  // Unexplained: columns 6 … 9 cm (> 1.5 cm from any observed point).
+  EXPECT_EQ(r.unexplained_points, 40);
+  EXPECT_NEAR(r.unexplained_fraction, 0.4, kTol);
+  EXPECT_TRUE(r.visibility);
+  EXPECT_FALSE(r.shape);
+  EXPECT_EQ(r.PenaltyReasons(), "visibility");
+  EXPECT_NEAR(r.weight, params.prior_penalty * 0.6, kTol);
+  // The same with the priors off.
+  BeliefParams off = params;
+  off.use_priors = false;
+  const WeightRecord r_off = UpdateBelief({h}, o, off).weights[0];
+  EXPECT_FALSE(r_off.visibility);
+  EXPECT_NEAR(r_off.weight, 0.6, kTol);
+}
+
+TEST(WeighHypothesis, ObservedPointsOffTheSurfaceViolateShape) {
+  const BeliefParams params;
+  Observation o = SensorAt({-1.0, 0.045, 0.045});
+  const Hypothesis h = Patch();
+  o.target_W = h.cloud_W;
+  // Ten extra target points 2.5 cm in front of the patch: nothing of φ explains them.
+  for (int i = 0; i < 10; ++i) o.target_W.emplace_back(-0.025, 0.01 * i, 0.02);
+  const WeightRecord r = UpdateBelief({h}, o, params).weights[0];
+  EXPECT_EQ(r.unexplained_target_points, 10);
+  EXPECT_NEAR(r.unexplained_target_fraction, 10.0 / 110.0, kTol);
+  EXPECT_TRUE(r.shape);
+  EXPECT_FALSE(r.visibility);
+  // Observed → predicted: 10 points at 2.5 cm over 110; predicted → observed: 0.
+  EXPECT_NEAR(r.fitness_m, 0.5 * (10 * 0.025 / 110.0), kTol);
+  EXPECT_NEAR(r.weight, params.prior_penalty * (1.0 - r.fitness_m / 0.015), kTol);
+}
+
+TEST(WeighHypothesis, ObstaclePointsInsideCollide) {
+  const BeliefParams params;
+  const Eigen::Vector3d c(0.0, 0.0, 0.8);
+  const Hypothesis h = Cube(c);
+  Observation o = SensorAt({-1.0, 0.0, 1.2});
+  o.target_W = {c + Eigen::Vector3d(-0.05, 0, 0)};
+  // 6 points deep inside, 4 only 5 mm inside (within the margin), 20 outside.
+  for (int i = 0; i < 6; ++i) o.obstacle_W.push_back(c + Eigen::Vector3d(0.005 * i, 0.01, -0.01));
+  for (int i = 0; i < 4; ++i) o.obstacle_W.push_back(c + Eigen::Vector3d(0.045, 0.01 * i, 0));
+  for (int i = 0; i < 20; ++i) o.obstacle_W.push_back(c + Eigen::Vector3d(0.06 + 0.002 * i, 0, 0));
+  const WeightRecord r = UpdateBelief({h}, o, params).weights[0];
+  EXPECT_EQ(r.collision_points, 6);
+  EXPECT_TRUE(r.collision);
+  EXPECT_NE(r.PenaltyReasons().find("collision"), std::string::npos);
+  // Five deep points would still collide; four would not.
+  o.obstacle_W.erase(o.obstacle_W.begin(), o.obstacle_W.begin() + 2);
+  EXPECT_FALSE(UpdateBelief({h}, o, params).weights[0].collision);
+}
+
+TEST(WeighHypothesis, TableSeenThroughTheBodyViolatesFreeSpace) {
+  const BeliefParams params;
+  const Eigen::Vector3d c(0.0, 0.0, 0.8);
+  const Hypothesis h = Cube(c);
+  const Eigen::Vector3d s(-1.0, 0.0, 1.2);
+  Observation o = SensorAt(s);
+  const Eigen::Vector3d u = (c - s).normalized();
+  const Eigen::Vector3d e1 = Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d e2 = u.cross(e1);
+  // 12 table points straight behind the cube (within its silhouette, 30 cm beyond it) ...
+  for (int i = 0; i < 12; ++i) {
+    const Eigen::Vector3d d =
+        (u + 0.01 * (i % 4 - 1.5) * e1 + 0.01 * (i / 4 - 1) * e2).normalized();
+    o.table_W.push_back(s + ((c - s).norm() + 0.3) * d);
+  }
+  // ... and 30 beside it (10 cm outside the silhouette).
+  for (int i = 0; i < 30; ++i) {
+    const Eigen::Vector3d d = (u + (0.16 + 0.001 * i) * e1).normalized();
+    o.table_W.push_back(s + ((c - s).norm() + 0.3) * d);
+  }
+  const WeightRecord r = UpdateBelief({h}, o, params).weights[0];
+  EXPECT_EQ(r.free_space_points, 12);
+  EXPECT_TRUE(r.free_space);
+}
+
+TEST(UpdateBelief, NeverRenormalisesAndIgnoresThreadCount) {
+  const BeliefParams params;
+  const auto belief = testing::CupVsMugBelief();
+  const testing::World world = testing::MugWorld(testing::PoseOnTable(0, 0, 0.0), true, {});
+  const Eigen::Vector3d s = SensorOrigin({testing::kPi, 0.0}, SensorRigParams{});
+  const Observation o = testing::Render(world, s, {0, 0, 0.8}, 0.004, 0.12, 0.001, 5);
+  const BeliefUpdate one = UpdateBelief(belief, o, params, {}, 1);
+  const BeliefUpdate two = UpdateBelief(belief, o, params, {}, 2);
+  double mass = 0.0;
+  for (size_t i = 0; i < belief.size(); ++i) {
+    EXPECT_EQ(one.belief[i].p, two.belief[i].p);
+    EXPECT_EQ(one.weights[i].fitness_m, two.weights[i].fitness_m);
+    EXPECT_EQ(one.belief[i].p, belief[i].p * one.weights[i].weight);
+    EXPECT_GE(one.weights[i].weight, 0.0);
+    EXPECT_LE(one.weights[i].weight, 1.0);
+    mass += one.belief[i].p;
+  }
+  EXPECT_DOUBLE_EQ(one.mass_after, mass);
+  EXPECT_LT(mass, 1.0);
+  EXPECT_DOUBLE_EQ(one.utility, 1.0 - mass);
+  // The handle is hidden: the cup and the mug whose handle points away (k = 0) are not
+  // penalised; the mugs with the handle towards the sensor (k = 3, 4, 5) are.
+  EXPECT_EQ(one.weights[0].PenaltyReasons(), "");
+  EXPECT_EQ(one.weights[1].PenaltyReasons(), "");
+  for (int k : {3, 4, 5}) {
+    EXPECT_NE(one.weights[1 + k].PenaltyReasons(), "") << "mug yaw index " << k;
+  }
+  EXPECT_GT(one.weights[0].weight, 0.5);
+  EXPECT_GT(one.weights[1].weight, 0.5);
+}
+
+TEST(Mass, IgnoresNonFiniteAndNegative) {
+  std::vector<Hypothesis> b(4);
+  b[0].p = 0.25;
+  b[1].p = std::nan("");
+  b[2].p = -1.0;
+  b[3].p = 0.5;
+  EXPECT_DOUBLE_EQ(Mass(b), 0.75);
+  EXPECT_DOUBLE_EQ(Utility(b), 0.25);
+  EXPECT_DOUBLE_EQ(Utility({}), 1.0);
+}
+
+// Adaptive monotonicity and diminishing returns of the realised utility on seeded random
+// scenes: f never decreases along a sequence of observations, and the gain an observation o
+// brings after a sequence A is at least the gain it brings after a longer sequence B ⊇ A.
+TEST(UpdateBelief, MonotoneAndDiminishingOnRandomScenes) {
+  const BeliefParams params;
+  std::mt19937_64 rng(2024);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int scene = 0; scene < 6; ++scene) {
+    const double yaw = 2.0 * testing::kPi * u(rng);
+    const bool mug = u(rng) < 0.5;
+    std::vector<ObstaclePrimitive> obstacles = {testing::BoxPrimitive(
+        {-0.12 + 0.05 * u(rng), -0.1 + 0.2 * u(rng), 0.8}, u(rng), {0.02, 0.04, 0.05})};
+    const testing::World world = testing::MugWorld(testing::PoseOnTable(0, 0, yaw), mug, obstacles);
+    std::vector<Hypothesis> belief = testing::CupVsMugBelief();
+    std::vector<Observation> obs;
+    for (int k = 0; k < 4; ++k) {
+      const ViewPose v{testing::kPi + (u(rng) - 0.5) * 2.4, 0.1 * (k % 3)};
+      const Eigen::Vector3d s = SensorOrigin(v, SensorRigParams{});
+      obs.push_back(testing::Render(world, s, {0, 0, 0.8}, 0.006, 0.1, 0.001, scene * 10 + k));
+    }
+    // Monotone along the sequence.
+    double f = Utility(belief);
+    std::vector<std::vector<Hypothesis>> after = {belief};
+    for (const auto& o : obs) {
+      belief = UpdateBelief(belief, o, params).belief;
+      const double next = Utility(belief);
+      EXPECT_GE(next, f - 1e-15);
+      f = next;
+      after.push_back(belief);
+    }
+    // Diminishing returns: the last observation's gain after ψ_0 ⊆ ψ_1 ⊆ ψ_2.
+    const Observation& last = obs.back();
+    double previous_gain = 2.0;
+    for (int a = 0; a < 3; ++a) {
+      const double gain = Utility(UpdateBelief(after[a], last, params).belief) - Utility(after[a]);
+      EXPECT_GE(gain, -1e-15);
+      EXPECT_LE(gain, previous_gain + 1e-15) << "scene " << scene << " prefix " << a;
+      previous_gain = gain;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace vantage::planner

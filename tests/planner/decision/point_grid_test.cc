@@ -1,0 +1,70 @@
+#include "planner/decision/point_grid.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+namespace vantage::planner::decision {
+namespace {
+
+TEST(PointGrid, MatchesBruteForce) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-0.2, 0.2);
+  std::vector<Eigen::Vector3d> points(700);
+  for (auto& p : points) p = Eigen::Vector3d(u(rng), u(rng), u(rng));
+  std::vector<std::uint8_t> mask(points.size());
+  for (auto& m : mask) m = rng() % 3 != 0;
+  const PointGrid grid(points, 0.03);
+  for (int trial = 0; trial < 2000; ++trial) {
+    const Eigen::Vector3d q(u(rng), u(rng), u(rng));
+    const double r = 0.03 * (trial % 4 + 1) / 4.0;
+    // Brute force, masked and unmasked.
+    for (const std::uint8_t* m : {static_cast<const std::uint8_t*>(nullptr),
+                                  static_cast<const std::uint8_t*>(mask.data())}) {
+      int best = -1;
+      double best_d = r;
+      for (size_t i = 0; i < points.size(); ++i) {
+        if (m != nullptr && !m[i]) continue;
+        const double d = (points[i] - q).norm();
+        if (d <= best_d && (best < 0 || d < best_d)) {
+          best = static_cast<int>(i);
+          best_d = d;
+        }
+      }
+      const PointGrid::Hit hit = grid.Nearest(q, r, m);
+      ASSERT_EQ(hit.index, best);
+      if (best >= 0) {
+        EXPECT_NEAR(hit.distance_m, best_d, 1e-15);
+      }
+    }
+    // k nearest.
+    std::vector<std::pair<double, int>> all;
+    for (size_t i = 0; i < points.size(); ++i) {
+      const double d = (points[i] - q).norm();
+      if (d <= r) all.emplace_back(d, static_cast<int>(i));
+    }
+    std::sort(all.begin(), all.end());
+    PointGrid::Hit hits[4];
+    const int k = grid.KNearest(q, r, 4, hits);
+    ASSERT_EQ(k, std::min<int>(4, static_cast<int>(all.size())));
+    for (int j = 0; j < k; ++j) {
+      EXPECT_EQ(hits[j].index, all[j].second);
+      EXPECT_NEAR(hits[j].distance_m, all[j].first, 1e-15);
+    }
+  }
+}
+
+TEST(PointGrid, EmptyAndNonFinite) {
+  const PointGrid empty({}, 0.01);
+  EXPECT_EQ(empty.Nearest({0, 0, 0}, 0.01).index, -1);
+  const PointGrid one({Eigen::Vector3d(0, 0, 0)}, 0.01);
+  EXPECT_EQ(one.Nearest({0.005, 0, 0}, 0.01).index, 0);
+  EXPECT_EQ(one.Nearest({0.02, 0, 0}, 0.01).index, -1);
+  EXPECT_EQ(one.Nearest({std::nan(""), 0, 0}, 0.01).index, -1);
+  // Radii above the cell size are clamped to it.
+  EXPECT_EQ(one.Nearest({0.015, 0, 0}, 1.0).index, -1);
+}
+
+}  // namespace
+}  // namespace vantage::planner::decision

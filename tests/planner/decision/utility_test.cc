@@ -1,0 +1,163 @@
+#include "planner/decision/utility.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "planner/decision/actions.h"
+#include "tests/planner/decision/decision_fixtures.h"
+
+namespace vantage::planner {
+namespace {
+
+using testing::kPi;
+
+// Δ_f straight from its definition, with brute-force nearest neighbours.
+double ReferenceGain(const std::vector<Hypothesis>& belief, const Eigen::Vector3d& sensor,
+                     const std::vector<ObstaclePrimitive>& primitives, const BeliefParams& params) {
+  const PrimitiveSet set(primitives);
+  std::vector<int> live;
+  double mass = 0.0;
+  for (size_t i = 0; i < belief.size(); ++i) {
+    if (belief[i].p > 0.0) {
+      live.push_back(static_cast<int>(i));
+      mass += belief[i].p;
+    }
+  }
+  std::vector<std::vector<std::uint8_t>> masks;
+  std::vector<int> counts;
+  for (int i : live) {
+    int c = 0;
+    masks.push_back(PredictVisible(belief[i], MakeHypothesisGeometry(belief[i], params), sensor,
+                                   set, params, &c));
+    counts.push_back(c);
+  }
+  const double cmax = params.max_correspondence_m;
+  // Directed mean of clamped distances from V_a to V_b, and counts beyond the radius.
+  auto directed = [&](int a, int b, int* unexplained, int* unshaped) {
+    double sum = 0.0;
+    *unexplained = 0;
+    *unshaped = 0;
+    const auto& ca = belief[live[a]].cloud_W;
+    const auto& cb = belief[live[b]].cloud_W;
+    for (size_t i = 0; i < ca.size(); ++i) {
+      if (!masks[a][i]) continue;
+      double best = cmax, any = cmax + 1;
+      for (size_t j = 0; j < cb.size(); ++j) {
+        const double d = (ca[i] - cb[j]).norm();
+        if (d <= cmax) any = std::min(any, d);
+        if (masks[b][j] && d < best) best = d;
+      }
+      sum += best;
+      if (best > params.visibility_radius_m) ++*unexplained;
+      if (any > params.visibility_radius_m) ++*unshaped;
+    }
+    return sum;
+  };
+  double gain = 0.0;
+  for (size_t x = 0; x < live.size(); ++x) {
+    double loss = 0.0;
+    for (size_t y = 0; y < live.size(); ++y) {
+      if (x == y) continue;
+      int u_xy, s_xy, u_yx, s_yx;
+      const double d_xy = directed(x, y, &u_xy, &s_xy);
+      const double d_yx = directed(y, x, &u_yx, &s_yx);
+      double e = 0.0;
+      int terms = 0;
+      if (counts[x] > 0) e += d_xy / counts[x], ++terms;
+      if (counts[y] > 0) e += d_yx / counts[y], ++terms;
+      if (terms) e /= terms;
+      double w = 1.0 - std::min(e / params.fitness_threshold_m, 1.0);
+      if (counts[y] > 0) {
+        const int u = counts[x] > 0 ? u_yx : counts[y];
+        if (u >= params.visibility_min_points &&
+            double(u) / counts[y] >= params.visibility_max_fraction) {
+          w *= params.prior_penalty;
+        }
+      }
+      if (counts[x] > 0 && s_xy >= params.visibility_min_points &&
+          double(s_xy) / counts[x] >= params.visibility_max_fraction) {
+        w *= params.prior_penalty;
+      }
+      loss += (1.0 - w) * belief[live[y]].p;
+    }
+    gain += belief[live[x]].p / mass * loss;
+  }
+  return gain;
+}
+
+std::vector<ObstaclePrimitive> Obstacles() {
+  return {testing::BoxPrimitive({-0.02, 0.13, 0.8}, 0.2, {0.03, 0.03, 0.05})};
+}
+
+TEST(ExpectedUtilityModel, MatchesTheDefinition) {
+  const BeliefParams params;
+  auto belief = testing::CupVsMugBelief();
+  // Uneven probabilities and one dead hypothesis.
+  for (size_t i = 0; i < belief.size(); ++i) belief[i].p = 0.02 * (i + 1);
+  belief[6].p = 0.0;
+  const ExpectedUtilityModel model(belief, params, 2);
+  EXPECT_EQ(model.live().size(), 8u);
+  const SensorRigParams rig;
+  for (const ViewPose v : {ViewPose{kPi, 0.0}, ViewPose{kPi - 0.8, 0.1}, ViewPose{kPi + 1.2, 0.3},
+                           ViewPose{kPi / 2, 0.2}}) {
+    const Eigen::Vector3d s = SensorOrigin(v, rig);
+    const double expected = ReferenceGain(belief, s, Obstacles(), params);
+    const ActionGain got = model.Evaluate(s, PrimitiveSet(Obstacles()));
+    // The model stores neighbour distances as float (relative error 2^-24, so ≤ 2e-9 m per
+    // distance and ≤ 2e-7 on a weight); the reference uses doubles throughout.
+    EXPECT_NEAR(got.gain, expected, 2e-7) << v.base_angle_rad;
+    EXPECT_GT(got.gain, 0.0);
+  }
+}
+
+TEST(ExpectedUtilityModel, IdenticalForOneOrTwoThreads) {
+  const BeliefParams params;
+  const auto belief = testing::CupVsMugBelief();
+  ActionGridParams grid;
+  const auto views = MakeActionGrid(grid, {kPi, 0.0});
+  const ExpectedUtilityModel m1(belief, params, 1);
+  const ExpectedUtilityModel m2(belief, params, 2);
+  const auto a = m1.EvaluateAll(views, Obstacles(), SensorRigParams{}, 1);
+  const auto b = m2.EvaluateAll(views, Obstacles(), SensorRigParams{}, 2);
+  ASSERT_EQ(a.size(), views.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].gain, b[i].gain);
+    EXPECT_EQ(a[i].hypotheses_seen, b[i].hypotheses_seen);
+    EXPECT_TRUE(SameView(a[i].view, views[i]));
+  }
+}
+
+TEST(ExpectedUtilityModel, NothingToLearnGivesZero) {
+  const BeliefParams params;
+  // One hypothesis: no other to prune.
+  const auto full = testing::CupVsMugBelief();
+  const std::vector<Hypothesis> one = {full[1]};
+  EXPECT_EQ(ExpectedUtilityModel(one, params).Evaluate({-1, 0, 1.05}, PrimitiveSet({})).gain, 0.0);
+  // Two copies of the same hypothesis: indistinguishable from every view.
+  const std::vector<Hypothesis> twins = {full[1], full[1]};
+  const ExpectedUtilityModel m(twins, params);
+  for (double a : {0.0, 1.0, 2.0, 3.0}) {
+    EXPECT_EQ(m.Evaluate(SensorOrigin({a, 0.0}, SensorRigParams{}), PrimitiveSet({})).gain, 0.0);
+  }
+  // Nothing alive.
+  std::vector<Hypothesis> dead = full;
+  for (auto& h : dead) h.p = 0.0;
+  EXPECT_EQ(ExpectedUtilityModel(dead, params).Evaluate({-1, 0, 1.05}, PrimitiveSet({})).gain, 0.0);
+}
+
+TEST(ExpectedUtilityModel, ShrinksAsTheBeliefIsPrunedUniformly) {
+  // Scaling every p by α scales Δ_f by α (P is normalised, the losses are linear in p).
+  const BeliefParams params;
+  auto belief = testing::CupVsMugBelief();
+  const Eigen::Vector3d s = SensorOrigin({kPi - 1.0, 0.0}, SensorRigParams{});
+  const double g1 = ExpectedUtilityModel(belief, params).Evaluate(s, PrimitiveSet({})).gain;
+  for (auto& h : belief) h.p *= 0.25;
+  const double g2 = ExpectedUtilityModel(belief, params).Evaluate(s, PrimitiveSet({})).gain;
+  EXPECT_NEAR(g2, 0.25 * g1, 1e-15);
+  EXPECT_GT(g1, 0.0);
+}
+
+}  // namespace
+}  // namespace vantage::planner
