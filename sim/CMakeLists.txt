@@ -8,7 +8,8 @@ target_link_libraries(
   vantage_sim
   PUBLIC vantage_planner PkgConfig::BULLET
   PRIVATE urdfdom::urdfdom_model assimp::assimp PkgConfig::OSMESA PNG::PNG)
-target_compile_definitions(vantage_sim PRIVATE VANTAGE_URDFDOM_VERSION="${URDFDOM_PC_VERSION}")
+target_compile_definitions(vantage_sim PRIVATE VANTAGE_URDFDOM_VERSION="${URDFDOM_PC_VERSION}"
+                                               VANTAGE_VERSION_STRING="${PROJECT_VERSION}")
 # The checkout, for data defaults such as robots/pr2/pr2.urdf (each overridable by a variable).
 target_compile_definitions(vantage_sim PRIVATE VANTAGE_SIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 vantage_strict(vantage_sim)

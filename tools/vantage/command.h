@@ -19,5 +19,6 @@ inline constexpr int kExitError = 1;  // bad input or a failed run; the message 
 inline constexpr int kExitUsage = 2;  // the command line itself is wrong
 
 void AddInfoCommand(CLI::App& app, Action& action);
+void AddEpisodeCommand(CLI::App& app, Action& action);
 
 }  // namespace vantage::tools

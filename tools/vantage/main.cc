@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
 
   Action action;
   AddInfoCommand(app, action);
+  AddEpisodeCommand(app, action);
 
   // Hidden: the subcommand names, one a line, for tools/run.sh to tell a typo from a command.
   CLI::App* commands = app.add_subcommand("commands", "list the subcommands")->group("");

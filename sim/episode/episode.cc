@@ -1,0 +1,579 @@
+#include "sim/episode/episode.h"
+
+#include <unistd.h>
+
+#include <yaml-cpp/yaml.h>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <numeric>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+
+#include "planner/core/atomic_file.h"
+#include "planner/core/pose.h"
+#include "planner/decision/actions.h"
+#include "planner/decision/policy.h"
+#include "planner/decision/recognizer.h"
+#include "planner/perception/params.h"
+#include "planner/perception/perception.h"
+#include "sim/core/version.h"
+#include "sim/episode/grasp_check.h"
+#include "sim/laser/laser.h"
+#include "sim/laser/ray_scene.h"
+#include "sim/render/image.h"
+#include "sim/render/snapshot.h"
+#include "sim/world/object_catalog.h"
+#include "sim/world/world.h"
+
+namespace vantage::sim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using Json = nlohmann::ordered_json;
+
+double Since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// splitmix64 of (seed, index): each sweep's noise seed.
+std::uint64_t SweepSeed(std::uint64_t seed, int index) {
+  std::uint64_t x = seed * 0x100000001B3ULL + static_cast<std::uint64_t>(index) + 1;
+  x += 0x9E3779B97F4A7C15ULL;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+  return x ^ (x >> 31);
+}
+
+Json PoseJson(const Eigen::Isometry3d& X) {
+  const Eigen::Quaterniond q(X.linear());
+  const Eigen::Vector3d t = X.translation();
+  return Json{{"position", {t.x(), t.y(), t.z()}},
+              {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}},
+              {"yaw", planner::YawOf(X.linear())}};
+}
+
+Json ViewJson(const planner::ViewPose& v) {
+  return Json{{"base_angle_rad", v.base_angle_rad}, {"torso_m", v.torso_m}};
+}
+
+std::string ViewText(const planner::ViewPose& v) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(3) << "(θ " << v.base_angle_rad << ", h " << v.torso_m
+    << ")";
+  return s.str();
+}
+
+bool Has(const std::vector<std::string>& list, const std::string& item) {
+  return std::find(list.begin(), list.end(), item) != list.end();
+}
+
+struct LoadedParams {
+  planner::PerceptionParams perception;
+  planner::DecisionParams decision;
+  std::string perception_yaml;  // for the record
+};
+
+LoadedParams LoadParams(const std::optional<std::filesystem::path>& file) {
+  LoadedParams params;
+  if (!file) return params;
+  if (!std::filesystem::is_regular_file(*file)) {
+    throw std::runtime_error("params file not found: " + file->string());
+  }
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file->string());
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(file->string() + ": " + e.what());
+  }
+  if (!root.IsMap()) throw std::runtime_error(file->string() + ": expected a map at the top");
+  for (const auto& entry : root) {
+    const std::string key = entry.first.as<std::string>();
+    if (key == "perception") {
+      YAML::Emitter out;
+      out << entry.second;
+      params.perception =
+          planner::PerceptionParamsFromYaml(out.c_str(), file->string() + ": perception");
+    } else if (key == "decision") {
+      const YAML::Node& d = entry.second;
+      for (const auto& field : d) {
+        const std::string name = field.first.as<std::string>();
+        const std::string where = file->string() + ": decision." + name;
+        try {
+          if (name == "utility_threshold") {
+            params.decision.utility_threshold = field.second.as<double>();
+          } else if (name == "max_observations") {
+            params.decision.max_observations = field.second.as<int>();
+          } else if (name == "c_theta_per_rad") {
+            params.decision.cost.c_theta_per_rad = field.second.as<double>();
+          } else if (name == "c_h_per_m") {
+            params.decision.cost.c_h_per_m = field.second.as<double>();
+          } else if (name == "c_0") {
+            params.decision.cost.c_0 = field.second.as<double>();
+          } else if (name == "fitness_threshold_m") {
+            params.decision.belief.fitness_threshold_m = field.second.as<double>();
+          } else if (name == "prior_penalty") {
+            params.decision.belief.prior_penalty = field.second.as<double>();
+          } else if (name == "base_step_rad") {
+            params.decision.grid.base_step_rad = field.second.as<double>();
+          } else if (name == "base_steps_each_side") {
+            params.decision.grid.base_steps_each_side = field.second.as<int>();
+          } else if (name == "torso_levels_m") {
+            params.decision.grid.torso_levels_m = field.second.as<std::vector<double>>();
+          } else if (name == "termination") {
+            const std::string rule = field.second.as<std::string>();
+            if (rule == "utility") {
+              params.decision.termination = planner::TerminationRule::kUtility;
+            } else if (rule == "grasp-share") {
+              params.decision.termination = planner::TerminationRule::kGraspShare;
+            } else {
+              throw std::runtime_error("'" + rule + "' is not utility or grasp-share");
+            }
+          } else {
+            throw std::runtime_error("unknown field");
+          }
+        } catch (const YAML::Exception& e) {
+          throw std::runtime_error(where + ": " + e.what());
+        } catch (const std::runtime_error& e) {
+          throw std::runtime_error(where + ": " + e.what());
+        }
+      }
+    } else {
+      throw std::runtime_error(file->string() + ": unknown key '" + key +
+                               "' (known: perception, decision)");
+    }
+  }
+  params.perception_yaml = planner::ToYaml(params.perception);
+  return params;
+}
+
+Json WeightJson(const planner::WeightRecord& w) {
+  return Json{{"fitness_m", w.fitness_m},
+              {"fitness_weight", w.fitness_weight},
+              {"weight", w.weight},
+              {"predicted_visible", w.predicted_visible},
+              {"observed_points", w.observed_points},
+              {"penalties", w.PenaltyReasons()}};
+}
+
+Json StepJson(const planner::StepRecord& r) {
+  Json hypotheses = Json::array();
+  for (const planner::HypothesisRecord& h : r.hypotheses) {
+    hypotheses.push_back(Json{
+        {"class", h.class_name},
+        {"stable_pose", h.stable_pose_index},
+        {"symmetric_pose", h.symmetric_pose_index},
+        {"pose", {{"x", h.pose.x_m}, {"y", h.pose.y_m}, {"z", h.z_m}, {"yaw", h.pose.yaw_rad}}},
+        {"p", h.p},
+        {"p_normalised", h.p_normalised},
+        {"update", WeightJson(h.weight)}});
+  }
+  Json actions = Json::array();
+  for (const planner::ActionGain& a : r.actions) {
+    actions.push_back(Json{{"view", ViewJson(a.view)},
+                           {"delta_f", a.gain},
+                           {"cost", a.cost},
+                           {"delta_f_per_cost", a.gain_per_cost}});
+  }
+  Json grasps = Json::array();
+  for (const planner::GraspCandidate& g : r.grasps) {
+    grasps.push_back(Json{{"name", g.name}, {"feasible", g.feasible}, {"reason", g.reason}});
+  }
+  return Json{{"perception",
+               {{"status", std::string(planner::ToString(r.perception_status))},
+                {"message", r.perception_message},
+                {"target_points", r.target_points},
+                {"obstacle_points", r.obstacle_points},
+                {"primitives", r.primitives}}},
+              {"belief_updated", r.belief_updated},
+              {"mass", r.mass},
+              {"f", r.utility},
+              {"map_index", r.map_index},
+              {"map_probability", r.map_probability},
+              {"hypotheses", hypotheses},
+              {"actions", actions},
+              {"chosen_action", r.chosen_action},
+              {"policy_reason", r.policy_reason},
+              {"grasps", grasps}};
+}
+
+}  // namespace
+
+double RotationErrorModuloSymmetry(const planner::ObjectClass& object_class,
+                                   const Eigen::Matrix3d& R_W_true,
+                                   const Eigen::Matrix3d& R_W_chosen) {
+  bool all_revolution = !object_class.cloud.label.empty();
+  int n_fold = 1;
+  for (int label : object_class.cloud.label) {
+    const planner::SymmetryDef& def = object_class.Symmetry(label);
+    if (def.type != planner::SymmetryType::kRevolution) all_revolution = false;
+  }
+  if (!all_revolution) {
+    // n-fold symmetry counts when every label shares it.
+    int common = 0;
+    bool all_nfold = !object_class.cloud.label.empty();
+    for (int label : object_class.cloud.label) {
+      const planner::SymmetryDef& def = object_class.Symmetry(label);
+      if (def.type != planner::SymmetryType::kNFold) {
+        all_nfold = false;
+        break;
+      }
+      common = common == 0 ? def.order : std::gcd(common, def.order);
+    }
+    if (all_nfold && common > 1) n_fold = common;
+  }
+  const Eigen::Matrix3d R_rel = R_W_true.transpose() * R_W_chosen;  // in the true O frame
+  if (all_revolution) {
+    const double c = std::clamp(R_rel.col(2).dot(Eigen::Vector3d::UnitZ()), -1.0, 1.0);
+    return std::acos(c);
+  }
+  double best = std::numbers::pi;
+  for (int k = 0; k < n_fold; ++k) {
+    const Eigen::Matrix3d S =
+        Eigen::AngleAxisd(2.0 * std::numbers::pi * k / n_fold, Eigen::Vector3d::UnitZ())
+            .toRotationMatrix();
+    best = std::min(best, Eigen::AngleAxisd(R_rel * S.transpose()).angle());
+  }
+  return best;
+}
+
+EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
+                          const planner::ObjectDatabase& database, const Pr2Model& pr2,
+                          std::ostream* log) {
+  const auto t_start = Clock::now();
+  // --- inputs ----------------------------------------------------------------------------
+  std::unique_ptr<planner::Policy> policy = planner::MakePolicy(options.policy);
+  if (!policy) {
+    std::string known;
+    for (const std::string& n : planner::PolicyNames()) known += (known.empty() ? "" : ", ") + n;
+    throw std::runtime_error("unknown policy '" + options.policy + "' (known: " + known + ")");
+  }
+  for (const std::string& a : options.ablations) {
+    if (std::find(std::begin(kAblations), std::end(kAblations), a) == std::end(kAblations)) {
+      throw std::runtime_error("unknown ablation '" + a +
+                               "' (known: oracle-segmentation, no-priors, no-symmetry)");
+    }
+  }
+  if (scene.target.empty()) throw std::runtime_error("the scene names no target object");
+  std::error_code ec;
+  std::filesystem::create_directories(options.out_dir, ec);
+  if (ec || ::access(options.out_dir.c_str(), W_OK) != 0) {
+    throw std::runtime_error("cannot write to output directory " + options.out_dir.string() +
+                             (ec ? ": " + ec.message() : std::string(": not writable")));
+  }
+  LoadedParams params = LoadParams(options.params_file);
+  planner::PerceptionParams& pp = params.perception;
+  planner::DecisionParams& dp = params.decision;
+  pp.threads = options.threads;
+  dp.num_threads = options.threads;
+  dp.seed = scene.seed;
+  if (options.max_observations > 0) dp.max_observations = options.max_observations;
+  if (Has(options.ablations, "no-priors")) dp.belief.use_priors = false;
+  if (Has(options.ablations, "no-symmetry")) pp.symmetric_poses = 1;
+  const bool oracle = Has(options.ablations, "oracle-segmentation");
+  const LaserParams laser = LaserPreset(options.laser_preset);
+
+  // --- world -----------------------------------------------------------------------------
+  Json timings;
+  auto t0 = Clock::now();
+  const ObjectCatalog catalog = ObjectCatalog::FromDatabase(database);
+  World world = World::Build(scene, catalog, pr2);
+  timings["settle_s"] = Since(t0);
+  const std::vector<ObjectState> objects = world.Objects();
+  const auto truth_it = std::find_if(objects.begin(), objects.end(),
+                                     [&](const ObjectState& o) { return o.name == scene.target; });
+  if (truth_it == objects.end()) {
+    throw std::runtime_error("scene target '" + scene.target + "' is not an object of the scene");
+  }
+  const ObjectState truth = *truth_it;
+  const planner::ObjectClass& truth_class = database.Find(truth.class_name);
+
+  // The planner's sensor rig, from the robot model (the planner never reads the URDF).
+  const Eigen::Vector3d p_BL = pr2.X_BL(0.0, 0.0).translation();
+  dp.rig.base_circle_radius_m = world.ring_radius_m();
+  dp.rig.laser_forward_m = p_BL.x();
+  dp.rig.laser_lateral_m = p_BL.y();
+  dp.rig.laser_height_m = p_BL.z();
+
+  // --- the loop --------------------------------------------------------------------------
+  double scan_s = 0.0, render_s = 0.0;
+  std::vector<int> labels;  // oracle segmentation: per point of the current scan
+  struct SweepInfo {
+    int points = 0, target_points = 0, self_hits = 0;
+    double duration_s = 0.0;
+  };
+  int target_body = -1;
+  std::vector<int> object_label_of_body;
+  auto sweep = [&](int index, SweepInfo& info) {
+    const auto ts = Clock::now();
+    const WorldGeometry geometry = world.Geometry();
+    if (object_label_of_body.empty()) {
+      int next_obstacle = 2;
+      for (const BodyGeometry& b : geometry.bodies) {
+        const auto id = static_cast<std::size_t>(b.body_id);
+        if (object_label_of_body.size() <= id) object_label_of_body.resize(id + 1, 0);
+        if (b.kind == BodyKind::kObject) {
+          if (b.name == scene.target) {
+            target_body = b.body_id;
+            object_label_of_body[id] = 1;
+          } else {
+            object_label_of_body[id] = next_obstacle++;
+          }
+        }
+      }
+    }
+    std::vector<Eigen::Isometry3d> X_WL;
+    for (double tilt : TiltAngles(laser)) X_WL.push_back(world.LaserPose(world.view(), tilt));
+    const RayScene rays(geometry);
+    SweepResult result =
+        Sweep(rays, geometry, laser, X_WL, SweepSeed(scene.seed, index), options.threads);
+    result.scan.view = world.view();
+    labels.assign(result.hit_body_id.size(), 0);
+    info = SweepInfo{};
+    for (std::size_t i = 0; i < result.hit_body_id.size(); ++i) {
+      const auto id = static_cast<std::size_t>(result.hit_body_id[i]);
+      labels[i] = id < object_label_of_body.size() ? object_label_of_body[id] : 0;
+      if (result.hit_body_id[i] == target_body) ++info.target_points;
+    }
+    info.points = static_cast<int>(result.scan.p_W.size());
+    info.self_hits = result.self_hits;
+    info.duration_s = result.duration_s;
+    scan_s += Since(ts);
+    return result;
+  };
+
+  SweepInfo info;
+  SweepResult current = sweep(0, info);
+  if (info.target_points == 0) {
+    throw std::runtime_error("target '" + scene.target +
+                             "' is hidden completely from the start view " +
+                             ViewText(world.view()) + ": no laser point hit it");
+  }
+  Eigen::Vector3d hint_W = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < current.hit_body_id.size(); ++i) {
+    if (current.hit_body_id[i] == target_body) hint_W += current.scan.p_W[i];
+  }
+  hint_W /= info.target_points;
+  const int first_target_points = info.target_points;
+
+  t0 = Clock::now();
+  const planner::PreparedDatabase prepared = planner::PrepareDatabase(database, pp);
+  const double prepare_s = Since(t0);
+  planner::PerceptionFunctions perception;
+  perception.segment = [&](const planner::Scan& scan, const Eigen::Vector3d& hint) {
+    return oracle ? planner::SegmentWithLabels(scan, labels, pp) : planner::Segment(scan, hint, pp);
+  };
+  perception.hypothesize = [&](const planner::Observation& observation) {
+    return planner::GenerateHypotheses(observation, database, prepared, pp);
+  };
+  const std::string policy_name = policy->name();
+  planner::Recognizer recognizer(database.classes(), hint_W, dp, std::move(policy), perception);
+
+  std::unique_ptr<SnapshotRenderer> renderer;
+  Json steps = Json::array();
+  double cost_theta = 0.0, cost_h = 0.0, cost_0 = 0.0, motion_s = 0.0, sweep_s = 0.0;
+  double perception_s = prepare_s, decision_s = 0.0;
+  planner::Decision decision;
+  std::string outcome, reason;
+  for (int k = 0;; ++k) {
+    sweep_s += info.duration_s;
+    const planner::ViewPose view = world.view();
+    decision = recognizer.Step(current.scan, view);
+    const planner::StepRecord& record = recognizer.records().back();
+    perception_s += record.timings.perception_s;
+    decision_s += record.timings.update_s + record.timings.selection_s;
+    Json step = StepJson(record);
+    Json head{{"index", k},
+              {"view", ViewJson(view)},
+              {"scan",
+               {{"points", info.points},
+                {"target_points", info.target_points},
+                {"self_hits", info.self_hits},
+                {"sweep_s", info.duration_s}}}};
+    head.update(step);
+    head["decision"] = std::string(planner::ToString(decision.kind));
+
+    if (options.snapshots) {
+      const auto tr = Clock::now();
+      if (!renderer) {
+        renderer = std::make_unique<SnapshotRenderer>(options.snapshot_width_px,
+                                                      options.snapshot_height_px);
+      }
+      const WorldGeometry geometry = world.Geometry();
+      SnapshotOverlays overlays;
+      overlays.points_W = current.scan.p_W;
+      for (int id : current.hit_body_id) overlays.point_is_target.push_back(id == target_body);
+      overlays.sensor_origins_W.push_back(current.scan.origin_W.front());
+      for (const planner::Hypothesis& h : recognizer.belief()) {
+        if (h.p <= 0.0) continue;
+        overlays.hypotheses.push_back({h, catalog.Find(h.class_name).mesh});
+      }
+      WritePng(options.out_dir / ("step_" + std::to_string(k) + ".png"),
+               renderer->Render(geometry, OverviewCamera(geometry), overlays));
+      render_s += Since(tr);
+    }
+
+    if (log != nullptr) {
+      *log << "step " << k << "  view " << ViewText(view) << "  points " << info.points
+           << " (target " << info.target_points << ")  hypotheses " << record.hypotheses.size()
+           << "  f " << std::fixed << std::setprecision(3) << record.utility << "  → "
+           << planner::ToString(decision.kind);
+      if (decision.kind == planner::DecisionKind::kMoveTo) *log << " " << ViewText(decision.view);
+      *log << "\n";
+    }
+
+    if (decision.kind != planner::DecisionKind::kMoveTo) {
+      steps.push_back(head);
+      break;
+    }
+    // Drive there: the cost of eq. 10 and the simulated duration.
+    const double d_theta =
+        std::abs(planner::AngleDifference(decision.view.base_angle_rad, view.base_angle_rad));
+    const double d_h = std::abs(decision.view.torso_m - view.torso_m);
+    const MoveResult move = world.MoveTo(decision.view);
+    head["move"] = {{"to", ViewJson(decision.view)},
+                    {"ok", move.ok},
+                    {"duration_s", move.duration_s},
+                    {"reason", move.reason},
+                    {"cost",
+                     {{"theta", dp.cost.c_theta_per_rad * d_theta},
+                      {"h", dp.cost.c_h_per_m * d_h},
+                      {"c0", dp.cost.c_0},
+                      {"total", planner::ActionCost(view, decision.view, dp.cost)}}}};
+    steps.push_back(head);
+    if (!move.ok) {
+      outcome = "gave_up";
+      reason = "the sim refused the move to " + ViewText(decision.view) + ": " + move.reason;
+      break;
+    }
+    cost_theta += dp.cost.c_theta_per_rad * d_theta;
+    cost_h += dp.cost.c_h_per_m * d_h;
+    cost_0 += dp.cost.c_0;
+    motion_s += move.duration_s;
+    current = sweep(k + 1, info);
+  }
+
+  // --- scoring ---------------------------------------------------------------------------
+  Json score;
+  if (outcome.empty() && decision.kind == planner::DecisionKind::kGiveUp) {
+    outcome =
+        decision.reason == planner::GiveUpReason::kBudgetExhausted ? "budget_exhausted" : "gave_up";
+    reason = std::string(planner::ToString(decision.reason)) + ": " + decision.message;
+  } else if (outcome.empty()) {  // kGrasp
+    const bool class_right = decision.class_name == truth.class_name;
+    score["class_right"] = class_right;
+    if (!class_right) {
+      outcome = "wrong_class";
+      reason = "chose " + decision.class_name + ", the target is a " + truth.class_name;
+    } else {
+      const double translation_m = (decision.X_WO.translation() - truth.X_WO.translation()).norm();
+      const double rotation_rad =
+          RotationErrorModuloSymmetry(truth_class, truth.X_WO.linear(), decision.X_WO.linear());
+      const ScoringParams tolerances;
+      score["translation_error_m"] = translation_m;
+      score["rotation_error_rad"] = rotation_rad;
+      if (translation_m > tolerances.max_translation_error_m ||
+          rotation_rad > tolerances.max_yaw_error_rad) {
+        std::ostringstream s;
+        s << std::fixed << std::setprecision(3) << "pose off by " << translation_m * 100.0
+          << " cm and " << rotation_rad * 180.0 / std::numbers::pi
+          << "° modulo symmetry (tolerance 2 cm, 15°)";
+        outcome = "wrong_pose";
+        reason = s.str();
+      } else {
+        const auto grasp_it =
+            std::find_if(truth_class.grasps.begin(), truth_class.grasps.end(),
+                         [&](const planner::Grasp& g) { return g.name == decision.grasp_name; });
+        const double opening = grasp_it != truth_class.grasps.end() ? grasp_it->opening_m : 0.09;
+        const GraspChecker checker(world.Geometry(), pr2);
+        const GraspCheck check = checker.Check(decision.X_WG, opening, scene.target);
+        score["grasp"] = {{"name", decision.grasp_name},
+                          {"opening_m", opening},
+                          {"feasible", check.feasible},
+                          {"collisions", check.collisions},
+                          {"left_finger_contact", check.left_finger_contact},
+                          {"right_finger_contact", check.right_finger_contact}};
+        outcome = check.feasible ? "success" : "infeasible_grasp";
+        reason = check.reason;
+      }
+    }
+  }
+
+  // --- episode.json ----------------------------------------------------------------------
+  const int observations = static_cast<int>(recognizer.records().size());
+  const double cost_total = cost_theta + cost_h + cost_0;
+  Json j;
+  j["schema"] = kEpisodeSchema;
+  j["inputs"] = {{"scene", options.scene_name},
+                 {"seed", scene.seed},
+                 {"objects", scene.objects.size()},
+                 {"target", scene.target},
+                 {"policy", policy_name},
+                 {"ablations", options.ablations},
+                 {"max_observations", dp.max_observations},
+                 {"laser_preset", laser.preset},
+                 {"utility_threshold", dp.utility_threshold},
+                 {"cost",
+                  {{"c_theta_per_rad", dp.cost.c_theta_per_rad},
+                   {"c_h_per_m", dp.cost.c_h_per_m},
+                   {"c_0", dp.cost.c_0}}},
+                 {"perception_params", params.perception_yaml},
+                 {"versions", {{"vantage", VANTAGE_VERSION_STRING}, {"bullet", BulletVersion()}}}};
+  j["truth"] = {{"target", truth.name},
+                {"class", truth.class_name},
+                {"X_WO", PoseJson(truth.X_WO)},
+                {"first_scan_target_points", first_target_points},
+                {"objects", Json::array()}};
+  for (const ObjectState& o : objects) {
+    j["truth"]["objects"].push_back(
+        Json{{"name", o.name}, {"class", o.class_name}, {"X_WO", PoseJson(o.X_WO)}});
+  }
+  j["steps"] = steps;
+  Json d{{"kind", std::string(planner::ToString(decision.kind))}};
+  if (decision.kind == planner::DecisionKind::kGrasp) {
+    d["class"] = decision.class_name;
+    d["X_WO"] = PoseJson(decision.X_WO);
+    d["X_WG"] = PoseJson(decision.X_WG);
+    d["grasp"] = decision.grasp_name;
+  } else if (decision.kind == planner::DecisionKind::kGiveUp) {
+    d["reason"] = std::string(planner::ToString(decision.reason));
+    d["message"] = decision.message;
+  }
+  j["decision"] = d;
+  j["result"] = {{"outcome", outcome}, {"reason", reason}, {"score", score}};
+  j["totals"] = {
+      {"observations", observations},
+      {"cost", {{"total", cost_total}, {"theta", cost_theta}, {"h", cost_h}, {"c0", cost_0}}},
+      {"robot_time_s", motion_s + sweep_s},
+      {"motion_s", motion_s},
+      {"sweep_s", sweep_s}};
+  timings["scan_s"] = scan_s;
+  timings["perception_s"] = perception_s;
+  timings["decision_s"] = decision_s;
+  timings["render_s"] = render_s;
+  timings["total_s"] = Since(t_start);
+  timings["threads"] = options.threads;
+  j["timings"] = timings;
+
+  EpisodeSummary summary;
+  summary.outcome = outcome;
+  summary.reason = reason;
+  summary.observations = observations;
+  summary.cost = cost_total;
+  summary.robot_time_s = motion_s + sweep_s;
+  summary.episode_json = options.out_dir / "episode.json";
+  WriteFileAtomically(summary.episode_json, j.dump(2) + "\n");
+  if (log != nullptr) {
+    *log << "result " << outcome << (reason.empty() ? "" : " (" + reason + ")") << "  observations "
+         << observations << "  cost " << std::fixed << std::setprecision(3) << cost_total
+         << "  robot time " << std::setprecision(1) << summary.robot_time_s << " s  wall "
+         << Since(t_start) << " s\n";
+  }
+  return summary;
+}
+
+}  // namespace vantage::sim

@@ -1,0 +1,74 @@
+#pragma once
+/// @file
+/// One closed-loop episode: build and settle the world, place the PR2 at the start view, sweep
+/// the laser, hand the scan to the planner's Recognizer, drive the base and torso where it says,
+/// sweep again, until it grasps, gives up or runs out of observations; then score the outcome
+/// against ground truth. Only planner::Scan crosses to the planner (except under the explicit
+/// oracle-segmentation ablation); ground truth stays here.
+
+#include <filesystem>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planner/objects/object_database.h"
+#include "sim/robot/pr2.h"
+#include "sim/world/scene.h"
+
+namespace vantage::sim {
+
+inline constexpr const char* kEpisodeSchema = "vantage.episode/1";
+
+/// The ablations a study may switch on; each is recorded in episode.json's inputs.
+inline constexpr const char* kAblations[] = {"oracle-segmentation", "no-priors", "no-symmetry"};
+
+struct EpisodeOptions {
+  std::string scene_name = "scene";  ///< for records and the default output directory
+  std::string policy = "greedy";     ///< planner::PolicyNames()
+  std::optional<std::filesystem::path> params_file;  ///< YAML: `perception:` and `decision:`
+  std::filesystem::path out_dir;  ///< where episode.json (and the rest) go; must be writable
+  bool snapshots = false;         ///< step_K.png per observation
+  bool clouds = false;            ///< step_K.pcd per observation
+  int max_observations = 0;       ///< 0: the decision parameters' default
+  std::vector<std::string> ablations;
+  int threads = 2;  ///< laser, registration, action selection; never in outputs
+  std::string laser_preset = "pr2";
+  int snapshot_width_px = 640;
+  int snapshot_height_px = 480;
+};
+
+/// What the caller prints and a campaign reads (the full story is in episode.json).
+struct EpisodeSummary {
+  std::string outcome;  ///< success | wrong_class | wrong_pose | infeasible_grasp | gave_up |
+                        ///< budget_exhausted | error
+  std::string reason;   ///< why, for every outcome but success
+  int observations = 0;
+  double cost = 0.0;
+  double robot_time_s = 0.0;
+  std::filesystem::path episode_json;
+};
+
+/// Scoring tolerances (defaults from the episodes issue).
+struct ScoringParams {
+  double max_translation_error_m = 0.02;
+  double max_yaw_error_rad = 0.2617993877991494;  ///< 15°
+};
+
+/// Rotation error between a chosen and the true object orientation, modulo the class's
+/// symmetry: for a class whose every label is a body of revolution about O's z axis only the
+/// tilt between the z axes counts; n-fold symmetry takes the best of the n rotations.
+double RotationErrorModuloSymmetry(const planner::ObjectClass& object_class,
+                                   const Eigen::Matrix3d& R_W_true,
+                                   const Eigen::Matrix3d& R_W_chosen);
+
+/// Runs one episode and writes `options.out_dir/episode.json` atomically (plus snapshots and
+/// clouds on request). Prints one line per step and a summary to `log` (if not null).
+/// @throws std::runtime_error for bad input (unknown policy or ablation, a scene that does not
+///         settle, a target hidden from the start view, an unwritable directory); nothing
+///         half-written remains.
+EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
+                          const planner::ObjectDatabase& database, const Pr2Model& pr2,
+                          std::ostream* log);
+
+}  // namespace vantage::sim
