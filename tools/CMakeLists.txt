@@ -2,5 +2,6 @@
 file(GLOB vantage_cli_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/vantage/*.cc")
 add_executable(vantage ${vantage_cli_sources})
 target_link_libraries(vantage PRIVATE vantage_sim vantage_planner CLI11::CLI11)
-target_compile_definitions(vantage PRIVATE VANTAGE_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(vantage PRIVATE VANTAGE_VERSION="${PROJECT_VERSION}"
+                                          VANTAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 vantage_strict(vantage)

@@ -7,6 +7,8 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <string>
+#include <vector>
 
 namespace vantage::tools {
 
@@ -20,5 +22,10 @@ inline constexpr int kExitUsage = 2;  // the command line itself is wrong
 
 void AddInfoCommand(CLI::App& app, Action& action);
 void AddEpisodeCommand(CLI::App& app, Action& action);
+void AddCampaignCommand(CLI::App& app, Action& action);
+void AddReportCommand(CLI::App& app, Action& action);
+
+/// Runs tools/SCRIPT with /usr/bin/python3 and ARGS; @throws std::runtime_error when it fails.
+int RunPythonTool(const std::string& script, const std::vector<std::string>& args);
 
 }  // namespace vantage::tools

@@ -12,7 +12,8 @@ namespace vantage::tools {
 
 void AddEpisodeCommand(CLI::App& app, Action& action) {
   CLI::App* cmd = app.add_subcommand(
-      "episode", "run one closed-loop episode: settle, scan, recognise, move, ..., grasp; score it");
+      "episode",
+      "run one closed-loop episode: settle, scan, recognise, move, ..., grasp; score it");
   struct Args {
     std::string scene;
     std::string policy = "greedy";
@@ -22,6 +23,7 @@ void AddEpisodeCommand(CLI::App& app, Action& action) {
     std::string preset = "pr2";
     bool snapshots = false;
     bool clouds = false;
+    bool plots = false;
     int max_observations = 0;
     int threads = 2;
     std::vector<std::string> ablations;
@@ -35,6 +37,8 @@ void AddEpisodeCommand(CLI::App& app, Action& action) {
   cmd->add_option("--preset", args->preset, "laser preset: pr2 | utm30lx")->capture_default_str();
   cmd->add_flag("--snapshots", args->snapshots, "write step_K.png per observation");
   cmd->add_flag("--clouds", args->clouds, "write step_K.pcd per observation");
+  cmd->add_flag("--plots", args->plots,
+                "write utility.png and probabilities.png (tools/plot_episode.py)");
   cmd->add_option("--max-observations", args->max_observations,
                   "observation budget (default: the decision parameters' 10)");
   cmd->add_option("--threads", args->threads, "worker threads (results do not depend on it)")
@@ -52,11 +56,11 @@ void AddEpisodeCommand(CLI::App& app, Action& action) {
       options.scene_name = scene_path.stem().string();
       options.policy = args->policy;
       if (!args->params.empty()) options.params_file = args->params;
-      options.out_dir = args->out.empty()
-                            ? std::filesystem::path("runs") /
-                                  (options.scene_name + "-" + args->policy + "-" +
-                                   std::to_string(scene.seed))
-                            : std::filesystem::path(args->out);
+      options.out_dir =
+          args->out.empty()
+              ? std::filesystem::path("runs") /
+                    (options.scene_name + "-" + args->policy + "-" + std::to_string(scene.seed))
+              : std::filesystem::path(args->out);
       options.snapshots = args->snapshots;
       options.clouds = args->clouds;
       options.max_observations = args->max_observations;
@@ -66,6 +70,7 @@ void AddEpisodeCommand(CLI::App& app, Action& action) {
       const sim::EpisodeSummary summary =
           sim::RunEpisode(scene, options, database, pr2, &std::cout);
       std::cout << "wrote " << summary.episode_json.string() << "\n";
+      if (args->plots) RunPythonTool("plot_episode.py", {summary.episode_json.string()});
       return kExitOk;
     };
   });

@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   Action action;
   AddInfoCommand(app, action);
   AddEpisodeCommand(app, action);
+  AddReportCommand(app, action);
+  AddCampaignCommand(app, action);
 
   // Hidden: the subcommand names, one a line, for tools/run.sh to tell a typo from a command.
   CLI::App* commands = app.add_subcommand("commands", "list the subcommands")->group("");
