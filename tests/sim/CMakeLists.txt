@@ -15,3 +15,7 @@ vantage_strict(sim_campaign_fake_episode)
 target_compile_definitions(sim_campaign_campaign_test PRIVATE
                            FAKE_EPISODE="$<TARGET_FILE:sim_campaign_fake_episode>")
 add_dependencies(sim_campaign_campaign_test sim_campaign_fake_episode)
+vantage_test(sim/world/scene_test.cc vantage_sim)
+vantage_test(sim/world/world_test.cc vantage_sim)
+vantage_test(sim/objects/object_database_sim_test.cc vantage_sim)
+vantage_test(sim/objects/importer_test.cc vantage_sim)
