@@ -101,7 +101,9 @@ Scene ParseScene(std::string_view yaml, std::string_view source = "<scene>");
 /// Reads a scene file. @throws std::runtime_error as ParseScene, or naming a missing file.
 Scene LoadScene(const std::filesystem::path& path);
 /// The YAML text of a scene. Doubles are written with 17 significant digits, so
-/// ParseScene(SceneToYaml(s)) gives back exactly the same numbers.
+/// ParseScene(SceneToYaml(s)) gives back exactly the same numbers, except rotations, which
+/// travel as quaternions and come back equal to within 1e-15. The same scene always gives
+/// the same bytes.
 std::string SceneToYaml(const Scene& scene);
 /// Writes SceneToYaml(scene) atomically (temporary file, then rename).
 /// @throws std::runtime_error naming the path when it cannot be written.

@@ -169,6 +169,8 @@ struct World::Impl {
     world = std::make_unique<btDiscreteDynamicsWorld>(dispatcher.get(), broadphase.get(),
                                                       solver.get(), configuration.get());
     world->setGravity(btVector3(0, 0, btScalar(-9.81)));
+    // Only moving bodies need their boxes refreshed each step; PlaceRobot refreshes the robot's.
+    world->setForceUpdateAllAabbs(false);
   }
 
   ~Impl() {
@@ -201,8 +203,22 @@ struct World::Impl {
     return index;
   }
 
+  // Collision groups: robot links meet only objects (and are queried against the table and
+  // objects by RobotTouches); the floor meets only objects.
+  static constexpr int kRobotGroup = 64;
+  static constexpr int kFloorGroup = 128;
   void Insert(int index) {
-    world->addRigidBody(bodies[static_cast<std::size_t>(index)]->rigid.get());
+    Body& body = *bodies[static_cast<std::size_t>(index)];
+    switch (body.geometry.kind) {
+      case BodyKind::kRobot:
+        world->addRigidBody(body.rigid.get(), kRobotGroup, btBroadphaseProxy::DefaultFilter);
+        break;
+      case BodyKind::kFloor:
+        world->addRigidBody(body.rigid.get(), kFloorGroup, btBroadphaseProxy::DefaultFilter);
+        break;
+      default:
+        world->addRigidBody(body.rigid.get());
+    }
   }
 
   Eigen::Isometry3d BodyPose(const Body& body) const {
@@ -219,8 +235,8 @@ struct World::Impl {
       body.rigid->setInterpolationWorldTransform(X);
       body.motion->setWorldTransform(X);
       body.geometry.X_WB = X_WL[static_cast<std::size_t>(body.robot_link)];
+      world->updateSingleAabb(body.rigid.get());
     }
-    world->updateAabbs();
   }
 
   std::set<int> RobotTouches() {
@@ -228,6 +244,9 @@ struct World::Impl {
     for (int b : robot_bodies) {
       TouchCallback callback;
       callback.query = bodies[static_cast<std::size_t>(b)]->rigid.get();
+      callback.m_collisionFilterGroup = kRobotGroup;
+      callback.m_collisionFilterMask =
+          btBroadphaseProxy::DefaultFilter | btBroadphaseProxy::StaticFilter;
       world->contactTest(bodies[static_cast<std::size_t>(b)]->rigid.get(), callback);
       for (int other : callback.touched) {
         const BodyKind kind = bodies[static_cast<std::size_t>(other)]->geometry.kind;
@@ -261,6 +280,10 @@ std::unique_ptr<World::Impl::Body> StaticBox(const Eigen::Vector3d& size, BodyKi
 World World::Build(const Scene& scene, const ObjectCatalog& catalog, const Pr2Model& pr2,
                    const WorldOptions& options) {
   auto impl = std::make_unique<Impl>();
+  if (options.multipoint_iterations > 0) {
+    impl->configuration->setConvexConvexMultipointIterations(options.multipoint_iterations, 3);
+    impl->configuration->setPlaneConvexMultipointIterations(options.multipoint_iterations, 3);
+  }
   impl->solver->reset();
   impl->world->getSolverInfo().m_numIterations = options.solver_iterations;
   const TableSpec& table = scene.table;
@@ -364,7 +387,7 @@ World World::Build(const Scene& scene, const ObjectCatalog& catalog, const Pr2Mo
     const int index = w.Add(std::move(body), 0.0, Eigen::Isometry3d::Identity(), -1);
     btRigidBody& rigid = *w.bodies[static_cast<std::size_t>(index)]->rigid;
     rigid.setCollisionFlags(rigid.getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
-    rigid.setActivationState(DISABLE_DEACTIVATION);
+    rigid.setActivationState(ISLAND_SLEEPING);  // moved only by PlaceRobot, between steps
     w.Insert(index);
     w.robot_bodies.push_back(index);
   }
@@ -424,6 +447,7 @@ void World::AddObject(int object, const ObjectModel& model, const Eigen::Isometr
     }
     hull->recalcLocalAabb();
     hull->setMargin(btScalar(options_.hull_margin_m));
+    if (options_.polyhedral_contacts) hull->initializePolyhedralFeatures();
     body->shape->addChildShape(btTransform::getIdentity(), hull.get());
     body->children.push_back(std::move(hull));
   }
@@ -618,6 +642,17 @@ void World::Step(double seconds) {
 }
 
 double World::time_s() const { return impl_->time_s; }
+
+bool World::AtRest() const {
+  for (int b : impl_->object_bodies) {
+    const btRigidBody& rigid = *impl_->bodies[static_cast<std::size_t>(b)]->rigid;
+    if (rigid.isActive() && (rigid.getLinearVelocity().length() >= options_.settle_linear_mps ||
+                             rigid.getAngularVelocity().length() >= options_.settle_angular_rps)) {
+      return false;
+    }
+  }
+  return true;
+}
 
 WorldGeometry World::Geometry() const {
   WorldGeometry geometry;

@@ -38,23 +38,30 @@ struct MotionLimits {
 /// Physics settings, each chosen on purpose (see README "Simulated world").
 struct WorldOptions {
   double step_hz = 240.0;
-  double friction = 0.6;           ///< objects; the table 0.6, the floor 0.8
-  double rolling_friction = 0.002;  ///< m (Bullet rolling/spinning friction): stops cylinders rolling forever
+  double friction = 0.6;  ///< objects; the table 0.6, the floor 0.8
+  double rolling_friction =
+      0.002;  ///< m (Bullet rolling/spinning friction): stops cylinders rolling forever
   double restitution = 0.0;
   double hull_margin_m = 0.001;  ///< Bullet's default 0.04 m floats objects visibly
   int max_hull_vertices = 48;    ///< hulls are reduced to this many support points
   double linear_damping = 0.05;
   double angular_damping = 0.1;
   /// Settled: every object's speed below these for `settle_window_s` (or asleep in Bullet).
-  double settle_linear_mps = 0.01;
-  double settle_angular_rps = 0.1;
-  double settle_window_s = 0.2;
+  double settle_linear_mps = 0.005;
+  double settle_angular_rps = 0.05;
+  double settle_window_s = 0.3;
   double settle_timeout_s = 10.0;  ///< simulated seconds before "did not settle"
   /// Bullet's own sleeping thresholds (its defaults 0.8 m/s and 1 rad/s freeze small objects
   /// mid-motion); set below the settle thresholds so bodies sleep only once truly at rest.
-  double sleep_linear_mps = 0.005;
-  double sleep_angular_rps = 0.05;
+  double sleep_linear_mps = 0.003;
+  double sleep_angular_rps = 0.03;
   int solver_iterations = 10;
+  /// Contact generation between convex hulls: with Bullet's default (0) a contact gains one
+  /// point per step, so a reloaded leaning object slips before its manifold fills (measured:
+  /// up to 30 mm in the first second); 3 perturbed queries give the full manifold at once.
+  int multipoint_iterations = 3;
+  /// Polyhedral clipping for hull contacts (face contacts in one step, more work per pair).
+  bool polyhedral_contacts = true;
   MotionLimits motion;
 };
 
@@ -129,6 +136,8 @@ class World {
   /// Steps until every object has settled. @throws std::runtime_error "did not settle" naming
   /// the objects still moving, after options.settle_timeout_s simulated seconds.
   SettleReport Settle();
+  /// Whether every object is asleep or below the settle speed thresholds right now.
+  bool AtRest() const;
 
   const planner::ViewPose& view() const { return view_; }
   double ring_radius_m() const { return ring_radius_m_; }
