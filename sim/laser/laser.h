@@ -39,10 +39,12 @@ struct LaserParams {
   double range_max_m = 10.0;     ///< no return beyond this
   double noise_sigma_m = 0.005;  ///< Gaussian range noise σ (0 for exact ranges)
   /// The sweep: `lines` scan lines at tilts evenly spaced over [tilt_min_rad, tilt_max_rad].
-  /// The default covers a 0.5 m-radius table (top at 0.75 m) from a base 0.9–1.4 m from the
-  /// table centre at any torso height, objects up to 0.3 m tall included.
+  /// The default covers a 0.5 m-radius table (top at 0.75 m) from a base 0.88–1.4 m from the
+  /// table centre (the world's default ring is 0.884 m) at any torso height, objects up to
+  /// 0.3 m tall included: the near rim at full torso needs 1.08 rad, the top of a tall object
+  /// on the far side at the lowest torso about −0.05 rad.
   double tilt_min_rad = -0.10;
-  double tilt_max_rad = 1.00;
+  double tilt_max_rad = 1.15;
   int lines = 400;
   double line_rate_hz = 40.0;  ///< scan lines per second (the Hokuyo's 40 Hz)
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <stdexcept>
@@ -106,7 +107,7 @@ TEST(Sweep, BareTableReturnsTheTablePlaneAtTheRightHeight) {
 TEST(Sweep, DefaultSweepSeesTheTargetAndTheTableFromEveryViewHeight) {
   WorldGeometry geometry = testing::ClutteredTable(10);
   for (double torso : {0.0, 0.31}) {
-    for (double radius : {0.9, 1.4}) {
+    for (double radius : {0.884, 1.4}) {
       const LaserParams params;
       const SweepResult sweep = Sweep(
           geometry, params, LaserPoses(BasePose(1.0, radius), torso, TiltAngles(params)), 3, 1);
@@ -122,6 +123,17 @@ TEST(Sweep, DefaultSweepSeesTheTargetAndTheTableFromEveryViewHeight) {
       int objects_seen = 0;
       for (int id = 10; id < 20; ++id) objects_seen += seen.count(id) > 0 ? 1 : 0;
       EXPECT_GE(objects_seen, 7) << "torso " << torso << " radius " << radius;
+      // The sweep reaches the table's rim nearest the robot and its far rim.
+      const Eigen::Vector3d near_rim(0.5 * std::cos(1.0), 0.5 * std::sin(1.0), testing::kTableTop);
+      double nearest = 1e9, farthest = 0.0;
+      for (std::size_t i = 0; i < sweep.scan.p_W.size(); ++i) {
+        if (sweep.hit_body_id[i] != 1) continue;
+        const double d = (sweep.scan.p_W[i] - near_rim).norm();
+        nearest = std::min(nearest, d);
+        farthest = std::max(farthest, d);
+      }
+      EXPECT_LT(nearest, 0.03) << "torso " << torso << " radius " << radius;
+      EXPECT_GT(farthest, 0.95) << "torso " << torso << " radius " << radius;
     }
   }
 }
