@@ -141,47 +141,28 @@ struct TriangleBatch {
   }
 };
 
-// Camera-facing squares of a given size in pixels, unlit, with a colour each.
-class SquareBatch {
+// Points of one size in pixels, unlit, with a colour each, drawn from arrays as GL_POINTS.
+class PointBatch {
  public:
-  SquareBatch(const Camera& camera, int height_px)
-      : eye_W_(camera.eye_W),
-        metres_per_px_at_1m_(2.0 * std::tan(0.5 * camera.fov_y_rad) / height_px) {
-    const Eigen::Vector3d forward = (camera.target_W - camera.eye_W).normalized();
-    right_W_ = forward.cross(camera.up_W);
-    if (right_W_.norm() < 1e-9) right_W_ = forward.cross(Eigen::Vector3d::UnitY());
-    right_W_.normalize();
-    up_W_ = right_W_.cross(forward);
+  void Add(const Eigen::Vector3d& p_W, const std::array<float, 3>& rgb, float alpha = 1.0F) {
+    positions_.insert(positions_.end(), {static_cast<float>(p_W.x()), static_cast<float>(p_W.y()),
+                                         static_cast<float>(p_W.z())});
+    colours_.insert(colours_.end(), {rgb[0], rgb[1], rgb[2], alpha});
   }
 
-  void Add(const Eigen::Vector3d& p_W, double size_px, const std::array<float, 3>& rgb,
-           float alpha = 1.0F) {
-    const double half = 0.5 * size_px * metres_per_px_at_1m_ * (p_W - eye_W_).norm();
-    const Eigen::Vector3d r = half * right_W_, u = half * up_W_;
-    const Eigen::Vector3d corners[6] = {p_W - r - u, p_W + r - u, p_W + r + u,
-                                        p_W - r - u, p_W + r + u, p_W - r + u};
-    for (const Eigen::Vector3d& c : corners) {
-      positions_.insert(positions_.end(), {static_cast<float>(c.x()), static_cast<float>(c.y()),
-                                           static_cast<float>(c.z())});
-      colours_.insert(colours_.end(), {rgb[0], rgb[1], rgb[2], alpha});
-    }
-  }
-
-  void Draw() const {
+  void Draw(float size_px) const {
     if (positions_.empty()) return;
+    glPointSize(size_px);
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_COLOR_ARRAY);
     glVertexPointer(3, GL_FLOAT, 0, positions_.data());
     glColorPointer(4, GL_FLOAT, 0, colours_.data());
-    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(positions_.size() / 3));
+    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(positions_.size() / 3));
     glDisableClientState(GL_COLOR_ARRAY);
     glDisableClientState(GL_VERTEX_ARRAY);
   }
 
  private:
-  Eigen::Vector3d eye_W_;
-  double metres_per_px_at_1m_;
-  Eigen::Vector3d right_W_, up_W_;
   std::vector<float> positions_;
   std::vector<float> colours_;
 };
@@ -340,19 +321,16 @@ Image SnapshotRenderer::Render(const WorldGeometry& geometry, const Camera& came
   auto nudge = [&camera](const Eigen::Vector3d& p) -> Eigen::Vector3d {
     return p + 0.01 * (camera.eye_W - p).normalized();
   };
-  // Points as small camera-facing squares of two triangles each: their size in pixels is exact
-  // and they rasterise like the rest of the scene.
-  SquareBatch squares(camera, h);
+  PointBatch points;
   for (std::size_t i = 0; i < overlays.points_W.size(); ++i) {
     const bool target = i < overlays.point_is_target.size() && overlays.point_is_target[i];
-    squares.Add(nudge(overlays.points_W[i]), 2.0,
-                target ? std::array<float, 3>{1.0F, 0.86F, 0.0F}
-                       : std::array<float, 3>{0.35F, 0.35F, 0.38F});
+    points.Add(nudge(overlays.points_W[i]), target ? std::array<float, 3>{1.0F, 0.86F, 0.0F}
+                                                   : std::array<float, 3>{0.35F, 0.35F, 0.38F});
   }
-  for (const Eigen::Vector3d& o : overlays.sensor_origins_W) {
-    squares.Add(o, 9.0, {0.0F, 0.85F, 0.9F});
-  }
-  squares.Draw();
+  points.Draw(2.0F);
+  PointBatch origins;
+  for (const Eigen::Vector3d& o : overlays.sensor_origins_W) origins.Add(o, {0.0F, 0.85F, 0.9F});
+  origins.Draw(9.0F);
 
   // Obstacle primitives, wireframe.
   if (!overlays.obstacles.empty()) {
@@ -378,10 +356,10 @@ Image SnapshotRenderer::Render(const WorldGeometry& geometry, const Camera& came
         batch.Draw();
         glDisable(GL_LIGHTING);
       } else {
-        SquareBatch cloud(camera, h);
+        PointBatch cloud;
         for (const Eigen::Vector3d& p : o.hypothesis.cloud_W)
-          cloud.Add(p, 3.0, {c[0], c[1], c[2]}, c[3]);
-        cloud.Draw();
+          cloud.Add(p, {c[0], c[1], c[2]}, c[3]);
+        cloud.Draw(3.0F);
       }
     }
     glDepthMask(GL_TRUE);
