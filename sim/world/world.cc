@@ -420,7 +420,7 @@ void World::AddObject(int object, const ObjectModel& model, const Eigen::Isometr
   Impl& w = *impl_;
   const SceneObject& spec = scene_.objects[static_cast<std::size_t>(object)];
   std::vector<std::vector<Eigen::Vector3d>> pieces;
-  if (model.convex_pieces.empty()) {
+  if (model.convex_pieces.empty() || !options_.use_decomposition) {
     pieces.push_back(HullPoints(model.mesh->vertices_M, options_.max_hull_vertices));
   } else {
     for (const auto& piece : model.convex_pieces) {

@@ -44,6 +44,9 @@ struct WorldOptions {
   double restitution = 0.0;
   double hull_margin_m = 0.001;  ///< Bullet's default 0.04 m floats objects visibly
   int max_hull_vertices = 48;    ///< hulls are reduced to this many support points
+  /// Dynamics shape of objects: false, one convex hull of the mesh (fast; concave classes such
+  /// as bowls become solid); true, the class's convex decomposition pieces (when it has them).
+  bool use_decomposition = false;
   double linear_damping = 0.05;
   double angular_damping = 0.1;
   /// Settled: every object's speed below these for `settle_window_s` (or asleep in Bullet).

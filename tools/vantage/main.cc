@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   AddInfoCommand(app, action);
   AddEpisodeCommand(app, action);
   AddReportCommand(app, action);
+  AddSceneCommand(app, action);
   AddCampaignCommand(app, action);
 
   // Hidden: the subcommand names, one a line, for tools/run.sh to tell a typo from a command.
