@@ -76,8 +76,10 @@ std::vector<int> VoxelRepresentatives(const std::vector<Eigen::Vector3d>& points
 
 std::vector<Eigen::Vector3d> EstimateNormals(const std::vector<Eigen::Vector3d>& points,
                                              double radius_m,
-                                             const std::vector<Eigen::Vector3d>& viewpoints) {
+                                             const std::vector<Eigen::Vector3d>& viewpoints,
+                                             std::vector<double>* surface_variation) {
   std::vector<Eigen::Vector3d> normals(points.size(), Eigen::Vector3d::UnitZ());
+  if (surface_variation != nullptr) surface_variation->assign(points.size(), 0.0);
   if (points.empty()) return normals;
   const PointGrid grid(points, radius_m);
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -100,6 +102,10 @@ std::vector<Eigen::Vector3d> EstimateNormals(const std::vector<Eigen::Vector3d>&
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
       eig.computeDirect(cov);
       n = eig.eigenvectors().col(0).normalized();
+      const double total = eig.eigenvalues().sum();
+      if (surface_variation != nullptr && total > 0.0) {
+        (*surface_variation)[i] = std::max(0.0, eig.eigenvalues()(0)) / total;
+      }
     }
     if (n.dot(view - points[i]) < 0.0) n = -n;
     if (!n.allFinite()) n = Eigen::Vector3d::UnitZ();
@@ -132,11 +138,11 @@ std::vector<Eigen::Vector2d> ConvexHull(std::vector<Eigen::Vector2d> points) {
   std::vector<Eigen::Vector2d> hull(2 * points.size());
   std::size_t k = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {  // lower hull
-    while (k >= 2 && cross(hull[k - 2], hull[k - 1], points[i]) <= 0) --k;
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], points[i]) <= 1e-12) --k;
     hull[k++] = points[i];
   }
   for (std::size_t i = points.size() - 1, t = k + 1; i-- > 0;) {  // upper hull
-    while (k >= t && cross(hull[k - 2], hull[k - 1], points[i]) <= 0) --k;
+    while (k >= t && cross(hull[k - 2], hull[k - 1], points[i]) <= 1e-12) --k;
     hull[k++] = points[i];
   }
   hull.resize(k - 1);

@@ -1,5 +1,6 @@
 #include "planner/perception/fpfh.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <numbers>

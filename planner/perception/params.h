@@ -38,9 +38,18 @@ struct PerceptionParams {
   /// (n_i − n_j)·(p_i − p_j) < 0, and the normals differ by more than this angle (the crease
   /// where two convex objects meet is concave; an object's own edges are convex).
   double concave_cut_deg = 50.0;
+  /// ... or when it is concave and either end lies on a crease: surface variation
+  /// λ0/(λ0+λ1+λ2) of its PCA neighbourhood above this (a plane gives 0, a 90° crease ~0.1;
+  /// smooth concave surfaces such as a bowl's inside stay far below).
+  double crease_variation = 0.03;
   /// A fragment cut off that way is merged back into the neighbour it touches most when it has
   /// fewer points than this fraction of that neighbour (a mug's handle, a bowl's inner lip).
   double merge_fraction = 0.25;
+  /// Touching objects whose tops meet (coplanar, so no concave crease) are split where their
+  /// table-plane footprint narrows: in the footprint's distance transform, a basin whose peak
+  /// stands this much above the neck where it meets another is an object of its own (a
+  /// handle's or a box ridge's bumps stand lower and merge). 0 disables the split.
+  double footprint_saddle_m = 0.006;
   /// Clusters with fewer points are dropped as noise.
   int min_cluster_points = 20;
   /// The hint must lie within this distance of the target cluster's nearest point.

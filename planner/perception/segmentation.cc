@@ -85,11 +85,14 @@ std::vector<Plane> FindPlanes(const std::vector<Eigen::Vector3d>& points, const 
     // Inliers on the whole pool, least-squares refinement, inliers again.
     Plane plane;
     plane.coeffs = best;
-    for (int pass = 0; pass < 2; ++pass) {
+    // The last pass fits to the inner half of the band: objects' lowest points (just above the
+    // table, inside the band) and outliers pull the least-squares plane less.
+    for (int pass = 0; pass < 3; ++pass) {
       plane.inliers.clear();
       std::vector<Eigen::Vector3d> in;
+      const double band = pass == 2 ? 0.5 * dist : dist;
       for (const int i : pool) {
-        if (std::abs(plane.Distance(points[i])) < dist) {
+        if (std::abs(plane.Distance(points[i])) < band) {
           plane.inliers.push_back(i);
           in.push_back(points[i]);
         }
@@ -99,6 +102,10 @@ std::vector<Plane> FindPlanes(const std::vector<Eigen::Vector3d>& points, const 
       const Eigen::Vector3d orient = constrained ? up : Eigen::Vector3d(best.head<3>());
       if (refined.head<3>().dot(orient) < 0.0) refined = -refined;
       plane.coeffs = refined;
+    }
+    plane.inliers.clear();
+    for (const int i : pool) {
+      if (std::abs(plane.Distance(points[i])) < dist) plane.inliers.push_back(i);
     }
     if (static_cast<int>(plane.inliers.size()) < params.table_min_points) break;
     if (constrained && plane.coeffs.head<3>().dot(up) < cos_tilt) break;
@@ -174,10 +181,130 @@ struct UnionFind {
   }
 };
 
-// Euclidean clustering with concave creases cut and small fragments merged back. Returns
-// clusters (point indices, ascending) sorted by their smallest index.
+// Touching objects whose tops meet (two cans side by side) have no concave crease between
+// them, but in the table-plane projection their footprints meet at a neck. The cluster's
+// footprint (occupancy on a 5 mm grid, closed by one cell) gets a distance transform (distance
+// to the nearest empty cell); a persistence watershed floods it from the highest values down:
+// two basins that meet stay apart when the lower one's peak stands more than
+// footprint_saddle_m above the meeting level (an object's core behind a neck), and merge
+// otherwise (noise on a box's flat ridge, a handle's low spur). Points take their cell's basin.
+std::vector<std::vector<int>> SplitByFootprint(const std::vector<Eigen::Vector2d>& xy,
+                                               const std::vector<int>& cluster,
+                                               const PerceptionParams& params) {
+  const double cell = 0.005;
+  if (!(params.footprint_saddle_m > 0.0) || cluster.size() < 2) return {cluster};
+  Eigen::Vector2d lo = xy[cluster[0]], hi = lo;
+  for (const int i : cluster) {
+    lo = lo.cwiseMin(xy[i]);
+    hi = hi.cwiseMax(xy[i]);
+  }
+  const int pad = 2;
+  const int w = static_cast<int>((hi.x() - lo.x()) / cell) + 1 + 2 * pad;
+  const int h = static_cast<int>((hi.y() - lo.y()) / cell) + 1 + 2 * pad;
+  if (static_cast<double>(w) * h > 4.0e6) return {cluster};
+  const auto cell_of = [&](int i) {
+    const int cx = static_cast<int>((xy[i].x() - lo.x()) / cell) + pad;
+    const int cy = static_cast<int>((xy[i].y() - lo.y()) / cell) + pad;
+    return cy * w + cx;
+  };
+  const int n_cells = w * h;
+  std::vector<char> occ(n_cells, 0);
+  for (const int i : cluster) occ[cell_of(i)] = 1;
+  // Closing by one cell: dilate, then erode.
+  const auto morph = [&](const std::vector<char>& in, bool dilate) {
+    std::vector<char> out(in);
+    for (int y = 1; y < h - 1; ++y) {
+      for (int x = 1; x < w - 1; ++x) {
+        for (int dy = -1; dy <= 1; ++dy) {
+          for (int dx = -1; dx <= 1; ++dx) {
+            const char v = in[(y + dy) * w + x + dx];
+            if (dilate && v) out[y * w + x] = 1;
+            if (!dilate && !v) out[y * w + x] = 0;
+          }
+        }
+      }
+    }
+    return out;
+  };
+  std::vector<char> closed = morph(morph(occ, true), false);
+  for (int c = 0; c < n_cells; ++c) closed[c] = closed[c] || occ[c];
+  // Chamfer distance transform (1, √2) to the nearest empty cell, in cells.
+  constexpr double kInf = 1e18;
+  std::vector<double> dt(n_cells, kInf);
+  for (int c = 0; c < n_cells; ++c) {
+    if (!closed[c]) dt[c] = 0.0;
+  }
+  const double diag = std::sqrt(2.0);
+  for (int y = 1; y < h; ++y) {
+    for (int x = 1; x < w - 1; ++x) {
+      double& d = dt[y * w + x];
+      d = std::min({d, dt[(y - 1) * w + x] + 1, dt[y * w + x - 1] + 1,
+                    dt[(y - 1) * w + x - 1] + diag, dt[(y - 1) * w + x + 1] + diag});
+    }
+  }
+  for (int y = h - 2; y >= 0; --y) {
+    for (int x = w - 2; x >= 1; --x) {
+      double& d = dt[y * w + x];
+      d = std::min({d, dt[(y + 1) * w + x] + 1, dt[y * w + x + 1] + 1,
+                    dt[(y + 1) * w + x + 1] + diag, dt[(y + 1) * w + x - 1] + diag});
+    }
+  }
+  // Persistence watershed: cells from the highest distance down.
+  std::vector<int> order;
+  for (int c = 0; c < n_cells; ++c) {
+    if (closed[c]) order.push_back(c);
+  }
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return dt[a] > dt[b]; });
+  UnionFind uf(n_cells);
+  std::vector<double> peak(n_cells, 0.0);
+  std::vector<char> done(n_cells, 0);
+  const double saddle = params.footprint_saddle_m / cell;
+  std::vector<int> roots;
+  roots.reserve(8);
+  for (const int c : order) {
+    roots.clear();
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int r = c + dy * w + dx;
+        if ((dx == 0 && dy == 0) || r < 0 || r >= n_cells || !done[r]) continue;
+        const int root = uf.Find(r);
+        if (std::find(roots.begin(), roots.end(), root) == roots.end()) roots.push_back(root);
+      }
+    }
+    done[c] = 1;
+    if (roots.empty()) {
+      peak[c] = dt[c];
+      continue;
+    }
+    std::sort(roots.begin(), roots.end(),
+              [&](int a, int b) { return peak[a] > peak[b] || (peak[a] == peak[b] && a < b); });
+    // c joins the highest basin; the others merge into it unless they stand out.
+    const int top = roots[0];
+    uf.parent[c] = top;
+    for (std::size_t k = 1; k < roots.size(); ++k) {
+      if (peak[roots[k]] - dt[c] < saddle) {
+        uf.parent[roots[k]] = top;
+      }
+    }
+  }
+  std::map<int, int> part_of_root;
+  std::vector<std::vector<int>> out;
+  for (const int i : cluster) {
+    const int root = uf.Find(cell_of(i));
+    const auto [it, inserted] = part_of_root.emplace(root, static_cast<int>(out.size()));
+    if (inserted) out.emplace_back();
+    out[it->second].push_back(i);
+  }
+  return out;
+}
+
+// Euclidean clustering with concave creases cut and small fragments merged back, then each
+// cluster split at narrow footprint necks. Returns clusters (point indices, ascending) sorted
+// by their smallest index.
 std::vector<std::vector<int>> ClusterObjects(const std::vector<Eigen::Vector3d>& p,
                                              const std::vector<Eigen::Vector3d>& n,
+                                             const std::vector<double>& variation,
+                                             const Eigen::Matrix3d& R_TW,
                                              const PerceptionParams& params) {
   const int count = static_cast<int>(p.size());
   UnionFind uf(count);
@@ -188,7 +315,11 @@ std::vector<std::vector<int>> ClusterObjects(const std::vector<Eigen::Vector3d>&
     grid.ForEachWithin(p[i], params.cluster_tolerance_m, [&](int j, double) {
       if (j <= i) return;
       const bool concave = (n[i] - n[j]).dot(p[i] - p[j]) < 0.0;
-      if (concave && n[i].dot(n[j]) < cos_cut) {
+      // Creases blur normals over the PCA radius, so a concave link also breaks where either
+      // end is crease-like (high surface variation), as region growing stops at such points.
+      const bool crease =
+          variation[i] > params.crease_variation || variation[j] > params.crease_variation;
+      if (concave && (n[i].dot(n[j]) < cos_cut || crease)) {
         cut.emplace_back(i, j);
       } else {
         uf.Unite(i, j);
@@ -224,8 +355,14 @@ std::vector<std::vector<int>> ClusterObjects(const std::vector<Eigen::Vector3d>&
   }
   std::map<int, std::vector<int>> groups;
   for (int i = 0; i < count; ++i) groups[uf.Find(i)].push_back(i);
+  std::vector<Eigen::Vector2d> xy;
+  xy.reserve(p.size());
+  for (const auto& q : p) xy.push_back((R_TW * q).head<2>());
   std::vector<std::vector<int>> out;
-  for (auto& [root, members] : groups) out.push_back(std::move(members));
+  for (auto& [root, members] : groups) {
+    for (auto& part : SplitByFootprint(xy, members, params)) out.push_back(std::move(part));
+  }
+  std::sort(out.begin(), out.end());
   return out;
 }
 
@@ -439,9 +576,10 @@ Segmentation Segment(const Scan& scan, const Eigen::Vector3d& hint_W,
       ObjectPoints(prep.points, table, table_points, params, nullptr);
   std::vector<Eigen::Vector3d> obj;
   for (const int i : object_points) obj.push_back(prep.points[i]);
+  std::vector<double> variation;
   const std::vector<Eigen::Vector3d> normals =
-      perception::EstimateNormals(obj, params.normal_radius_m, {prep.origin});
-  std::vector<std::vector<int>> clusters = ClusterObjects(obj, normals, params);
+      perception::EstimateNormals(obj, params.normal_radius_m, {prep.origin}, &variation);
+  std::vector<std::vector<int>> clusters = ClusterObjects(obj, normals, variation, R_TW, params);
   return Finish(prep, table, hint_W, object_points, normals, std::move(clusters), -1, &hint_W, scan,
                 params);
 }
@@ -497,8 +635,9 @@ Segmentation SegmentWithLabels(const Scan& scan, const std::vector<int>& object_
   std::erase_if(object_points, [&](int i) { return is_table.count(i) > 0; });
   std::vector<Eigen::Vector3d> obj;
   for (const int i : object_points) obj.push_back(prep.points[i]);
+  std::vector<double> variation;
   const std::vector<Eigen::Vector3d> normals =
-      perception::EstimateNormals(obj, params.normal_radius_m, {prep.origin});
+      perception::EstimateNormals(obj, params.normal_radius_m, {prep.origin}, &variation);
   // Clusters: one per label ≥ 1 (target first), then the unlabelled points clustered.
   std::map<int, std::vector<int>> by_label;
   std::vector<int> unlabelled;
@@ -513,11 +652,13 @@ Segmentation SegmentWithLabels(const Scan& scan, const std::vector<int>& object_
   std::vector<std::vector<int>> clusters;
   for (auto& [label, members] : by_label) clusters.push_back(std::move(members));
   std::vector<Eigen::Vector3d> un_p, un_n;
+  std::vector<double> un_v;
   for (const int k : unlabelled) {
     un_p.push_back(obj[k]);
     un_n.push_back(normals[k]);
+    un_v.push_back(variation[k]);
   }
-  for (const auto& c : ClusterObjects(un_p, un_n, params)) {
+  for (const auto& c : ClusterObjects(un_p, un_n, un_v, R_TW, params)) {
     std::vector<int> members;
     for (const int k : c) members.push_back(unlabelled[k]);
     clusters.push_back(std::move(members));
