@@ -30,6 +30,7 @@ std::string_view RayBackendName(RayBackend backend) {
 namespace {
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
+constexpr std::uint32_t kNoHint = std::numeric_limits<std::uint32_t>::max();
 
 // ---------------------------------------------------------------------------------------------
 // Triangle BVH (backend kBvh).
@@ -112,7 +113,9 @@ class Bvh {
 
   int triangle_count() const { return static_cast<int>(triangles_.size()); }
 
-  RayHit Cast(const Ray& ray) const {
+  /// Casts one ray. `hint` (in/out) is a triangle index to test first, or kNoHint; on return
+  /// it is the hit triangle's index (unchanged on a miss).
+  RayHit Cast(const Ray& ray, std::uint32_t& hint) const {
     RayHit result;
     if (triangles_.empty()) return result;
     const Vec3f o{static_cast<float>(ray.origin_W.x()), static_cast<float>(ray.origin_W.y()),
@@ -141,6 +144,35 @@ class Bvh {
       return t0 <= t1 ? t0 : kInf;
     };
 
+    // The closest hit wins; between hits at the same t the lower triangle index wins, so the
+    // answer does not depend on the order triangles are visited in (nor on the hint).
+    std::uint32_t best_triangle = kNoHint;
+    auto test = [&](std::uint32_t i) {
+      const Triangle& tri = triangles_[i];
+      // Möller–Trumbore, with barycentric limits widened by kEdge so that a ray through a
+      // shared edge or vertex cannot slip between two triangles by rounding.
+      constexpr float kEdge = 1e-6F;
+      const Vec3f e1 = V(tri.e1), e2 = V(tri.e2);
+      const Vec3f p = Cross(d, e2);
+      const float det = Dot(e1, p);
+      if (std::abs(det) < 1e-20F) return;
+      const float inv_det = 1.0F / det;
+      const Vec3f s = Sub(o, V(tri.v0));
+      const float u = Dot(s, p) * inv_det;
+      if (u < -kEdge || u > 1.0F + kEdge) return;
+      const Vec3f q = Cross(s, e1);
+      const float v = Dot(d, q) * inv_det;
+      if (v < -kEdge || u + v > 1.0F + kEdge) return;
+      const float t = Dot(e2, q) * inv_det;
+      if (t >= t_min && (t < t_best || (t == t_best && i < best_triangle))) {
+        t_best = t;
+        best_body = tri.body_index;
+        best_triangle = i;
+      }
+    };
+    // A neighbouring ray's triangle first: its hit bounds t_best before the traversal starts.
+    if (hint < triangles_.size()) test(hint);
+
     struct Entry {
       std::uint32_t node;
       float t;
@@ -152,28 +184,7 @@ class Bvh {
     for (;;) {
       const Node& n = nodes_[current];
       if (n.count > 0) {
-        for (std::uint32_t i = n.first; i < n.first + n.count; ++i) {
-          const Triangle& tri = triangles_[i];
-          // Möller–Trumbore, with barycentric limits widened by kEdge so that a ray through a
-          // shared edge or vertex cannot slip between two triangles by rounding.
-          constexpr float kEdge = 1e-6F;
-          const Vec3f e1 = V(tri.e1), e2 = V(tri.e2);
-          const Vec3f p = Cross(d, e2);
-          const float det = Dot(e1, p);
-          if (std::abs(det) < 1e-20F) continue;
-          const float inv_det = 1.0F / det;
-          const Vec3f s = Sub(o, V(tri.v0));
-          const float u = Dot(s, p) * inv_det;
-          if (u < -kEdge || u > 1.0F + kEdge) continue;
-          const Vec3f q = Cross(s, e1);
-          const float v = Dot(d, q) * inv_det;
-          if (v < -kEdge || u + v > 1.0F + kEdge) continue;
-          const float t = Dot(e2, q) * inv_det;
-          if (t >= t_min && t < t_best) {
-            t_best = t;
-            best_body = tri.body_index;
-          }
-        }
+        for (std::uint32_t i = n.first; i < n.first + n.count; ++i) test(i);
       } else {
         const float t_left = enter(nodes_[n.first]);
         const float t_right = enter(nodes_[n.first + 1]);
@@ -202,6 +213,7 @@ class Bvh {
     if (best_body >= 0) {
       result.body_index = best_body;
       result.distance_m = static_cast<double>(t_best);
+      hint = best_triangle;
     }
     return result;
   }
@@ -419,7 +431,11 @@ struct RayScene::Impl {
 
   void CastRange(std::span<const Ray> rays, std::span<RayHit> hits) const {
     if (backend == RayBackend::kBvh) {
-      for (std::size_t i = 0; i < rays.size(); ++i) hits[i] = bvh->Cast(rays[i]);
+      // Consecutive rays (beams of a scan line) mostly hit the same triangle: start each from the
+      // previous hit. The result does not depend on it (see Bvh::Cast), so blocks may split
+      // anywhere.
+      std::uint32_t hint = kNoHint;
+      for (std::size_t i = 0; i < rays.size(); ++i) hits[i] = bvh->Cast(rays[i], hint);
       return;
     }
     std::unique_ptr<BulletWorld> world = Acquire();
