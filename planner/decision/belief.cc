@@ -13,8 +13,9 @@ double Finite(double v) { return std::isfinite(v) ? v : 0.0; }
 
 // Signed distance of q from the template surface along the nearest point's outward normal
 // (negative inside). Falls back to a full scan when no template point is within the grid cell.
-double SignedDistance(const Hypothesis& h, const HypothesisGeometry& g, const Eigen::Vector3d& q) {
-  decision::PointGrid::Hit hit = g.grid.Nearest(q, g.grid.cell_m());
+double SignedDistance(const Hypothesis& h, const HypothesisGeometry& g, const Eigen::Vector3d& q,
+                      double radius_m) {
+  decision::PointGrid::Hit hit = g.grid.Nearest(q, radius_m);
   if (hit.index < 0) {
     double best = std::numeric_limits<double>::infinity();
     for (size_t i = 0; i < h.cloud_W.size(); ++i) {
@@ -124,7 +125,8 @@ WeightRecord WeighHypothesis(const Hypothesis& hypothesis, const HypothesisGeome
     Eigen::AlignedBox3d box = geometry.box_W;
     for (const auto& q : observation.obstacle_W) {
       if (!q.allFinite() || !box.contains(q)) continue;
-      if (SignedDistance(hypothesis, geometry, q) < -params.collision_margin_m) {
+      if (SignedDistance(hypothesis, geometry, q, params.max_correspondence_m) <
+          -params.collision_margin_m) {
         ++r.collision_points;
       }
     }
@@ -168,7 +170,7 @@ BeliefUpdate UpdateBelief(std::vector<Hypothesis> belief, const Observation& obs
     geo = &built;
   }
   const PrimitiveSet primitives(observation.primitives);
-  const double cell = std::max({params.max_correspondence_m, params.visibility_radius_m, 1e-4});
+  const double cell = std::max(params.visibility_radius_m / 1.5, 1e-3);
   const decision::PointGrid target_grid(observation.target_W, cell);
   std::vector<Eigen::Vector3d> explained = observation.target_W;
   explained.insert(explained.end(), observation.obstacle_W.begin(), observation.obstacle_W.end());

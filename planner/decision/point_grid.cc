@@ -2,89 +2,107 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
+#include <limits>
 
 namespace vantage::planner::decision {
 namespace {
 
-// 21 bits per axis, offset so that negative cells pack too.
-constexpr std::int64_t kOffset = 1 << 20;
-
-std::int64_t Pack(std::int64_t x, std::int64_t y, std::int64_t z) {
-  return ((x + kOffset) << 42) | ((y + kOffset) << 21) | (z + kOffset);
-}
-
-std::uint64_t Hash(std::int64_t key) {
-  std::uint64_t h = static_cast<std::uint64_t>(key);
-  h ^= h >> 33;
-  h *= 0xff51afd7ed558ccdULL;
-  h ^= h >> 33;
-  return h;
-}
-
-std::int64_t Cell(double v, double inv_cell) {
-  const double c = std::floor(v * inv_cell);
-  return static_cast<std::int64_t>(std::clamp(c, -double(kOffset - 2), double(kOffset - 2)));
-}
+constexpr double kMaxCells = 2.0e6;
 
 }  // namespace
 
 PointGrid::PointGrid(const std::vector<Eigen::Vector3d>& points, double cell_m)
-    : cell_m_(cell_m > 0.0 ? cell_m : 1.0), inv_cell_(1.0 / cell_m_) {
-  std::vector<std::int64_t> keys(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) keys[i] = KeyOf(points[i]);
-  index_.resize(points.size());
-  std::iota(index_.begin(), index_.end(), 0);
-  std::stable_sort(index_.begin(), index_.end(), [&](int a, int b) { return keys[a] < keys[b]; });
-  sorted_.resize(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) sorted_[i] = points[index_[i]];
-
-  std::size_t cells = 0;
-  for (std::size_t i = 0; i < index_.size(); ++i) {
-    if (i == 0 || keys[index_[i]] != keys[index_[i - 1]]) ++cells;
+    : cell_m_(cell_m > 0.0 && std::isfinite(cell_m) ? cell_m : 1.0) {
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d hi = -lo;
+  std::vector<int> finite;
+  finite.reserve(points.size());
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (!points[i].allFinite()) continue;
+    finite.push_back(static_cast<int>(i));
+    lo = lo.cwiseMin(points[i]);
+    hi = hi.cwiseMax(points[i]);
   }
-  std::size_t size = 16;
-  while (size < 2 * cells) size *= 2;
-  table_.assign(size, Bucket{});
-  mask_ = size - 1;
-  for (std::size_t i = 0; i < index_.size();) {
-    const std::int64_t key = keys[index_[i]];
-    std::size_t j = i;
-    while (j < index_.size() && keys[index_[j]] == key) ++j;
-    std::uint64_t slot = Hash(key) & mask_;
-    while (table_[slot].end != table_[slot].begin) slot = (slot + 1) & mask_;
-    table_[slot] = {key, static_cast<std::int32_t>(i), static_cast<std::int32_t>(j)};
-    i = j;
+  if (finite.empty()) return;
+  Eigen::Vector3d extent = hi - lo;
+  auto cells_for = [&](double c) {
+    return (std::floor(extent.x() / c) + 1) * (std::floor(extent.y() / c) + 1) *
+           (std::floor(extent.z() / c) + 1);
+  };
+  while (cells_for(cell_m_) > kMaxCells) cell_m_ *= 1.5;
+  inv_cell_ = 1.0 / cell_m_;
+  origin_ = lo;
+  nx_ = static_cast<int>(std::floor(extent.x() * inv_cell_)) + 1;
+  ny_ = static_cast<int>(std::floor(extent.y() * inv_cell_)) + 1;
+  nz_ = static_cast<int>(std::floor(extent.z() * inv_cell_)) + 1;
+  const size_t cells = static_cast<size_t>(nx_) * ny_ * nz_;
+  std::vector<std::int32_t> cell_of(finite.size());
+  cell_start_.assign(cells + 1, 0);
+  for (size_t j = 0; j < finite.size(); ++j) {
+    const Eigen::Vector3d r = (points[finite[j]] - origin_) * inv_cell_;
+    const int x = std::min(static_cast<int>(r.x()), nx_ - 1);
+    const int y = std::min(static_cast<int>(r.y()), ny_ - 1);
+    const int z = std::min(static_cast<int>(r.z()), nz_ - 1);
+    cell_of[j] = (z * ny_ + y) * nx_ + x;
+    ++cell_start_[cell_of[j] + 1];
+  }
+  for (size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
+  std::vector<std::int32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+  sorted_.resize(finite.size());
+  index_.resize(finite.size());
+  // Points enter their cell in index order, so within a cell indices ascend.
+  for (size_t j = 0; j < finite.size(); ++j) {
+    const std::int32_t slot = fill[cell_of[j]]++;
+    sorted_[slot] = points[finite[j]];
+    index_[slot] = finite[j];
   }
 }
 
-std::int64_t PointGrid::KeyOf(const Eigen::Vector3d& p) const {
-  return Pack(Cell(p.x(), inv_cell_), Cell(p.y(), inv_cell_), Cell(p.z(), inv_cell_));
-}
-
-const PointGrid::Bucket* PointGrid::Find(std::int64_t key) const {
-  if (table_.empty()) return nullptr;
-  std::uint64_t slot = Hash(key) & mask_;
-  while (true) {
-    const Bucket& b = table_[slot];
-    if (b.end == b.begin) return nullptr;
-    if (b.key == key) return &b;
-    slot = (slot + 1) & mask_;
-  }
-}
-
+// Calls visit(slot, d2) for candidate points shell by shell; `visit` returns the current
+// squared search bound (it shrinks as better points are found).
 template <typename Visit>
-void PointGrid::ForEachNear(const Eigen::Vector3d& q, Visit&& visit) const {
-  if (!q.allFinite()) return;
-  const std::int64_t cx = Cell(q.x(), inv_cell_);
-  const std::int64_t cy = Cell(q.y(), inv_cell_);
-  const std::int64_t cz = Cell(q.z(), inv_cell_);
-  for (std::int64_t dx = -1; dx <= 1; ++dx) {
-    for (std::int64_t dy = -1; dy <= 1; ++dy) {
-      for (std::int64_t dz = -1; dz <= 1; ++dz) {
-        const Bucket* b = Find(Pack(cx + dx, cy + dy, cz + dz));
-        if (b == nullptr) continue;
-        for (std::int32_t i = b->begin; i < b->end; ++i) visit(i);
+void PointGrid::Search(const Eigen::Vector3d& q, double radius_m, Visit&& visit) const {
+  if (index_.empty() || !q.allFinite() || !(radius_m >= 0.0)) return;
+  double bound2 = radius_m * radius_m;
+  // Farther than the radius from the grid's box: nothing to find.
+  const Eigen::Vector3d box_hi = origin_ + cell_m_ * Eigen::Vector3d(nx_, ny_, nz_);
+  const Eigen::Vector3d outside =
+      (origin_ - q).cwiseMax(q - box_hi).cwiseMax(Eigen::Vector3d::Zero());
+  if (outside.squaredNorm() > bound2) return;
+  // q is now within radius of the box, so its cell index is within max_ring of the grid.
+  const double rings = std::min(std::ceil(radius_m * inv_cell_), 1.0e6);
+  const int max_ring = static_cast<int>(rings) + 1;
+  const Eigen::Vector3d r = (q - origin_) * inv_cell_;
+  const int cx = static_cast<int>(std::floor(r.x()));
+  const int cy = static_cast<int>(std::floor(r.y()));
+  const int cz = static_cast<int>(std::floor(r.z()));
+  for (int ring = 0; ring <= max_ring; ++ring) {
+    // Any point in a cell `ring` shells away is at least (ring − 1)·cell from q.
+    if (ring >= 1) {
+      const double gap = (ring - 1) * cell_m_;
+      if (gap * gap > bound2) break;
+    }
+    const int x0 = std::max(cx - ring, 0), x1 = std::min(cx + ring, nx_ - 1);
+    const int y0 = std::max(cy - ring, 0), y1 = std::min(cy + ring, ny_ - 1);
+    const int z0 = std::max(cz - ring, 0), z1 = std::min(cz + ring, nz_ - 1);
+    if (x0 > x1 || y0 > y1 || z0 > z1) {
+      // The shell lies wholly outside the box; later shells might not (q outside the box).
+      continue;
+    }
+    for (int z = z0; z <= z1; ++z) {
+      const bool z_face = z == cz - ring || z == cz + ring;
+      for (int y = y0; y <= y1; ++y) {
+        const bool yz_face = z_face || y == cy - ring || y == cy + ring;
+        // On inner rows only the two end cells belong to the shell.
+        const int step = yz_face ? 1 : std::max(2 * ring, 1);
+        for (int x = yz_face ? x0 : cx - ring; x <= x1; x += step) {
+          if (x < x0) continue;
+          const int c = (z * ny_ + y) * nx_ + x;
+          for (std::int32_t s = cell_start_[c]; s < cell_start_[c + 1]; ++s) {
+            const double d2 = (sorted_[s] - q).squaredNorm();
+            if (d2 <= bound2) bound2 = visit(s, d2);
+          }
+        }
       }
     }
   }
@@ -92,17 +110,16 @@ void PointGrid::ForEachNear(const Eigen::Vector3d& q, Visit&& visit) const {
 
 PointGrid::Hit PointGrid::Nearest(const Eigen::Vector3d& q, double radius_m,
                                   const std::uint8_t* mask) const {
-  const double r = std::min(radius_m, cell_m_);
-  double best_d2 = r * r;
   int best = -1;
-  ForEachNear(q, [&](std::int32_t i) {
-    const int original = index_[i];
-    if (mask != nullptr && mask[original] == 0) return;
-    const double d2 = (sorted_[i] - q).squaredNorm();
-    if (d2 < best_d2 || (d2 == best_d2 && (best < 0 || original < best))) {
+  double best_d2 = radius_m * radius_m;
+  Search(q, radius_m, [&](std::int32_t s, double d2) {
+    const int original = index_[s];
+    if (mask != nullptr && mask[original] == 0) return best_d2;
+    if (best < 0 || d2 < best_d2 || (d2 == best_d2 && original < best)) {
       best_d2 = d2;
       best = original;
     }
+    return best_d2;
   });
   if (best < 0) return {};
   return {best, std::sqrt(best_d2)};
@@ -110,24 +127,22 @@ PointGrid::Hit PointGrid::Nearest(const Eigen::Vector3d& q, double radius_m,
 
 int PointGrid::KNearest(const Eigen::Vector3d& q, double radius_m, int k, Hit* out) const {
   if (k <= 0) return 0;
-  const double r = std::min(radius_m, cell_m_);
-  const double r2 = r * r;
+  const double r2 = radius_m * radius_m;
   int count = 0;
-  // `out` doubles as a sorted buffer of squared distances until the end.
-  ForEachNear(q, [&](std::int32_t i) {
-    const double d2 = (sorted_[i] - q).squaredNorm();
-    if (d2 > r2) return;
-    const int original = index_[i];
+  // `out` holds squared distances until the end.
+  Search(q, radius_m, [&](std::int32_t s, double d2) {
+    const int original = index_[s];
     auto before = [&](const Hit& h) {
       return d2 < h.distance_m || (d2 == h.distance_m && original < h.index);
     };
-    if (count == k && !before(out[k - 1])) return;
+    if (count == k && !before(out[k - 1])) return out[k - 1].distance_m;
     int pos = count < k ? count++ : k - 1;
     while (pos > 0 && before(out[pos - 1])) {
       out[pos] = out[pos - 1];
       --pos;
     }
     out[pos] = {original, d2};
+    return count == k ? out[k - 1].distance_m : r2;
   });
   for (int i = 0; i < count; ++i) out[i].distance_m = std::sqrt(out[i].distance_m);
   return count;

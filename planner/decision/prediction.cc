@@ -16,7 +16,8 @@ HypothesisGeometry MakeHypothesisGeometry(const Hypothesis& hypothesis,
                                           const BeliefParams& params) {
   HypothesisGeometry g;
   const auto& cloud = hypothesis.cloud_W;
-  g.grid = decision::PointGrid(cloud, std::max(params.max_correspondence_m, 1e-4));
+  // Cells of a third of the correspondence radius: a query usually touches 27 small cells.
+  g.grid = decision::PointGrid(cloud, std::max(params.max_correspondence_m / 3.0, 1e-4));
   g.box_W.setEmpty();
   for (const auto& p : cloud) g.box_W.extend(p);
   if (cloud.empty()) {
@@ -30,7 +31,8 @@ HypothesisGeometry MakeHypothesisGeometry(const Hypothesis& hypothesis,
   spacing.reserve(cloud.size());
   decision::PointGrid::Hit hits[2];
   for (const auto& p : cloud) {
-    if (g.grid.KNearest(p, g.grid.cell_m(), 2, hits) == 2) spacing.push_back(hits[1].distance_m);
+    if (g.grid.KNearest(p, params.max_correspondence_m, 2, hits) == 2)
+      spacing.push_back(hits[1].distance_m);
   }
   if (!spacing.empty()) {
     auto mid = spacing.begin() + static_cast<std::ptrdiff_t>(spacing.size() / 2);

@@ -286,9 +286,11 @@ Decision Recognizer::Step(const Scan& scan, const ViewPose& view) {
   }
   std::vector<ActionGain> gains;
   if (policy_->NeedsGains() || params_.record_gains_for_all_policies) {
-    const ExpectedUtilityModel model(belief_, params_.belief, params_.num_threads);
-    gains = model.EvaluateAll(
-        candidate_views,
+    if (model_ == nullptr || !model_->BuiltFor(belief_)) {
+      model_ = std::make_unique<ExpectedUtilityModel>(belief_, params_.belief, params_.num_threads);
+    }
+    gains = model_->EvaluateAll(
+        Probabilities(belief_), candidate_views,
         have_observation_ ? last_observation_.primitives : std::vector<ObstaclePrimitive>{},
         params_.rig, params_.num_threads);
     for (auto& g : gains) {

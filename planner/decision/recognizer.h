@@ -164,6 +164,7 @@ class Recognizer {
   std::vector<Hypothesis> belief_;
   Observation last_observation_;
   bool have_observation_ = false;
+  std::unique_ptr<ExpectedUtilityModel> model_;  ///< built once: the hypotheses do not move
   std::vector<StepRecord> records_;
 };
 

@@ -14,8 +14,9 @@
 /// (p > 0) and every template point, its few nearest template points of the other hypothesis
 /// within max_correspondence_m. For a view, the nearest *visible* one is then the first visible
 /// entry of that list (exact: the list is sorted); only when all listed points are hidden and the
-/// list is full is a masked grid query made. Actions are evaluated in parallel, each by one thread,
-/// so results are identical for any thread count.
+/// list is full is a masked grid query made, and not even that when a coarse occupancy grid of
+/// the visible points (cells of max_correspondence_m) shows none within reach. Actions are
+/// evaluated in parallel, each by one thread, so results are identical for any thread count.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -38,46 +39,55 @@ struct ActionGain {
   int hypotheses_seen = 0;  ///< live hypotheses with at least one predicted-visible point
 };
 
+/// What Δ_f needs that does not depend on the view or on the probabilities: per hypothesis its
+/// geometry, per ordered pair and point the nearest template points of the other hypothesis.
+/// Build it once per set of hypotheses (the Recognizer keeps one per episode: the hypotheses'
+/// poses do not change between steps, only their p) and evaluate it for any belief over them.
 class ExpectedUtilityModel {
  public:
   /// Neighbours kept per point and pair.
   static constexpr int kNeighbours = 4;
 
-  /// Precomputes what does not depend on the view. `belief` must outlive the model.
-  ExpectedUtilityModel(const std::vector<Hypothesis>& belief, const BeliefParams& params,
+  /// Precomputes for `hypotheses` (their clouds and poses, copied; p is ignored).
+  ExpectedUtilityModel(const std::vector<Hypothesis>& hypotheses, const BeliefParams& params,
                        int num_threads = 1);
 
-  /// Δ_f for the sensor at `sensor_W` with the obstacle primitives `primitives`.
-  ActionGain Evaluate(const Eigen::Vector3d& sensor_W, const PrimitiveSet& primitives) const;
+  /// Whether the model was built for these hypotheses (same count, poses and cloud sizes).
+  bool BuiltFor(const std::vector<Hypothesis>& hypotheses) const;
 
-  /// Δ_f for every view (sensor origin from `rig`); cost and gain_per_cost are left 0.
-  std::vector<ActionGain> EvaluateAll(const std::vector<ViewPose>& views,
+  /// Δ_f for the sensor at `sensor_W`, obstacle primitives `primitives` and belief `p` (one
+  /// unnormalised probability per hypothesis; non-finite or ≤ 0 entries are dead).
+  ActionGain Evaluate(const std::vector<double>& p, const Eigen::Vector3d& sensor_W,
+                      const PrimitiveSet& primitives) const;
+
+  /// Δ_f for every view (sensor origin from `rig`), one thread per share of the views; cost and
+  /// gain_per_cost are left 0. Identical results for any `num_threads`.
+  std::vector<ActionGain> EvaluateAll(const std::vector<double>& p,
+                                      const std::vector<ViewPose>& views,
                                       const std::vector<ObstaclePrimitive>& primitives,
                                       const SensorRigParams& rig, int num_threads) const;
 
   const std::vector<HypothesisGeometry>& geometries() const { return geometries_; }
-  /// Indices (into the belief) of the hypotheses with p > 0.
-  const std::vector<int>& live() const { return live_; }
 
  private:
   struct Neighbour {
     std::int32_t index;
     float distance_m;
   };
-  // Pair (x, y) of live slots: lists of the kNeighbours nearest points of y for each point of x.
   size_t PairOffset(int x, int y) const {
-    return pair_offset_[static_cast<size_t>(x) * live_.size() + y];
+    return pair_offset_[static_cast<size_t>(x) * slots_.size() + y];
   }
 
-  const std::vector<Hypothesis>* belief_;
+  std::vector<Hypothesis> hypotheses_;
   BeliefParams params_;
-  std::vector<HypothesisGeometry> geometries_;  ///< one per hypothesis of the belief
-  std::vector<int> live_;
-  std::vector<double> p_live_;
-  double mass_ = 0.0;
-  std::vector<size_t> pair_offset_;    ///< into neighbours_ / counts_, per (x, y)
-  std::vector<Neighbour> neighbours_;  ///< kNeighbours per point per pair
-  std::vector<std::uint8_t> counts_;   ///< entries used per point per pair
+  std::vector<HypothesisGeometry> geometries_;  ///< one per hypothesis
+  std::vector<int> slots_;                      ///< hypotheses with a non-empty cloud
+  std::vector<size_t> pair_offset_;             ///< into neighbours_ / counts_, per slot pair
+  std::vector<Neighbour> neighbours_;           ///< kNeighbours per point per pair
+  std::vector<std::uint8_t> counts_;            ///< entries used per point per pair
 };
+
+/// The probabilities of a belief, as ExpectedUtilityModel::Evaluate takes them.
+std::vector<double> Probabilities(const std::vector<Hypothesis>& belief);
 
 }  // namespace vantage::planner

@@ -15,10 +15,11 @@ TEST(PointGrid, MatchesBruteForce) {
   for (auto& p : points) p = Eigen::Vector3d(u(rng), u(rng), u(rng));
   std::vector<std::uint8_t> mask(points.size());
   for (auto& m : mask) m = rng() % 3 != 0;
-  const PointGrid grid(points, 0.03);
+  const PointGrid grid(points, 0.01);
   for (int trial = 0; trial < 2000; ++trial) {
-    const Eigen::Vector3d q(u(rng), u(rng), u(rng));
-    const double r = 0.03 * (trial % 4 + 1) / 4.0;
+    // Some queries outside the points' box.
+    const Eigen::Vector3d q(1.2 * u(rng), 1.2 * u(rng), 1.2 * u(rng));
+    const double r = 0.05 * (trial % 4 + 1) / 4.0;
     // Brute force, masked and unmasked.
     for (const std::uint8_t* m : {static_cast<const std::uint8_t*>(nullptr),
                                   static_cast<const std::uint8_t*>(mask.data())}) {
@@ -62,8 +63,10 @@ TEST(PointGrid, EmptyAndNonFinite) {
   EXPECT_EQ(one.Nearest({0.005, 0, 0}, 0.01).index, 0);
   EXPECT_EQ(one.Nearest({0.02, 0, 0}, 0.01).index, -1);
   EXPECT_EQ(one.Nearest({std::nan(""), 0, 0}, 0.01).index, -1);
-  // Radii above the cell size are clamped to it.
-  EXPECT_EQ(one.Nearest({0.015, 0, 0}, 1.0).index, -1);
+  // Radii larger than the cell size search further shells.
+  EXPECT_EQ(one.Nearest({0.015, 0, 0}, 1.0).index, 0);
+  EXPECT_NEAR(one.Nearest({0.3, 0.4, 0}, 1.0).distance_m, 0.5, 1e-15);
+  EXPECT_EQ(one.Nearest({0.3, 0.4, 0}, 0.49).index, -1);
 }
 
 }  // namespace

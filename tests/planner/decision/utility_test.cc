@@ -98,13 +98,13 @@ TEST(ExpectedUtilityModel, MatchesTheDefinition) {
   for (size_t i = 0; i < belief.size(); ++i) belief[i].p = 0.02 * (i + 1);
   belief[6].p = 0.0;
   const ExpectedUtilityModel model(belief, params, 2);
-  EXPECT_EQ(model.live().size(), 8u);
+  EXPECT_TRUE(model.BuiltFor(belief));
   const SensorRigParams rig;
   for (const ViewPose v : {ViewPose{kPi, 0.0}, ViewPose{kPi - 0.8, 0.1}, ViewPose{kPi + 1.2, 0.3},
                            ViewPose{kPi / 2, 0.2}}) {
     const Eigen::Vector3d s = SensorOrigin(v, rig);
     const double expected = ReferenceGain(belief, s, Obstacles(), params);
-    const ActionGain got = model.Evaluate(s, PrimitiveSet(Obstacles()));
+    const ActionGain got = model.Evaluate(Probabilities(belief), s, PrimitiveSet(Obstacles()));
     // The model stores neighbour distances as float (relative error 2^-24, so ≤ 2e-9 m per
     // distance and ≤ 2e-7 on a weight); the reference uses doubles throughout.
     EXPECT_NEAR(got.gain, expected, 2e-7) << v.base_angle_rad;
@@ -119,8 +119,8 @@ TEST(ExpectedUtilityModel, IdenticalForOneOrTwoThreads) {
   const auto views = MakeActionGrid(grid, {kPi, 0.0});
   const ExpectedUtilityModel m1(belief, params, 1);
   const ExpectedUtilityModel m2(belief, params, 2);
-  const auto a = m1.EvaluateAll(views, Obstacles(), SensorRigParams{}, 1);
-  const auto b = m2.EvaluateAll(views, Obstacles(), SensorRigParams{}, 2);
+  const auto a = m1.EvaluateAll(Probabilities(belief), views, Obstacles(), SensorRigParams{}, 1);
+  const auto b = m2.EvaluateAll(Probabilities(belief), views, Obstacles(), SensorRigParams{}, 2);
   ASSERT_EQ(a.size(), views.size());
   for (size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a[i].gain, b[i].gain);
@@ -134,17 +134,26 @@ TEST(ExpectedUtilityModel, NothingToLearnGivesZero) {
   // One hypothesis: no other to prune.
   const auto full = testing::CupVsMugBelief();
   const std::vector<Hypothesis> one = {full[1]};
-  EXPECT_EQ(ExpectedUtilityModel(one, params).Evaluate({-1, 0, 1.05}, PrimitiveSet({})).gain, 0.0);
+  EXPECT_EQ(ExpectedUtilityModel(one, params).Evaluate({1.0}, {-1, 0, 1.05}, PrimitiveSet({})).gain,
+            0.0);
   // Two copies of the same hypothesis: indistinguishable from every view.
   const std::vector<Hypothesis> twins = {full[1], full[1]};
   const ExpectedUtilityModel m(twins, params);
   for (double a : {0.0, 1.0, 2.0, 3.0}) {
-    EXPECT_EQ(m.Evaluate(SensorOrigin({a, 0.0}, SensorRigParams{}), PrimitiveSet({})).gain, 0.0);
+    EXPECT_EQ(
+        m.Evaluate({0.5, 0.5}, SensorOrigin({a, 0.0}, SensorRigParams{}), PrimitiveSet({})).gain,
+        0.0);
   }
   // Nothing alive.
-  std::vector<Hypothesis> dead = full;
-  for (auto& h : dead) h.p = 0.0;
-  EXPECT_EQ(ExpectedUtilityModel(dead, params).Evaluate({-1, 0, 1.05}, PrimitiveSet({})).gain, 0.0);
+  const ExpectedUtilityModel all(full, params);
+  EXPECT_EQ(
+      all.Evaluate(std::vector<double>(full.size(), 0.0), {-1, 0, 1.05}, PrimitiveSet({})).gain,
+      0.0);
+  EXPECT_EQ(all.Evaluate({}, {-1, 0, 1.05}, PrimitiveSet({})).gain, 0.0);
+  // Only one alive among many: nothing to prune either.
+  std::vector<double> p(full.size(), 0.0);
+  p[3] = 0.2;
+  EXPECT_EQ(all.Evaluate(p, {-1, 0, 1.05}, PrimitiveSet({})).gain, 0.0);
 }
 
 TEST(ExpectedUtilityModel, ShrinksAsTheBeliefIsPrunedUniformly) {
@@ -152,9 +161,10 @@ TEST(ExpectedUtilityModel, ShrinksAsTheBeliefIsPrunedUniformly) {
   const BeliefParams params;
   auto belief = testing::CupVsMugBelief();
   const Eigen::Vector3d s = SensorOrigin({kPi - 1.0, 0.0}, SensorRigParams{});
-  const double g1 = ExpectedUtilityModel(belief, params).Evaluate(s, PrimitiveSet({})).gain;
+  const ExpectedUtilityModel model(belief, params);
+  const double g1 = model.Evaluate(Probabilities(belief), s, PrimitiveSet({})).gain;
   for (auto& h : belief) h.p *= 0.25;
-  const double g2 = ExpectedUtilityModel(belief, params).Evaluate(s, PrimitiveSet({})).gain;
+  const double g2 = model.Evaluate(Probabilities(belief), s, PrimitiveSet({})).gain;
   EXPECT_NEAR(g2, 0.25 * g1, 1e-15);
   EXPECT_GT(g1, 0.0);
 }
