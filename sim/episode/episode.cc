@@ -228,8 +228,9 @@ double RotationErrorModuloSymmetry(const planner::ObjectClass& object_class,
   }
   const Eigen::Matrix3d R_rel = R_W_true.transpose() * R_W_chosen;  // in the true O frame
   if (all_revolution) {
-    const double c = std::clamp(R_rel.col(2).dot(Eigen::Vector3d::UnitZ()), -1.0, 1.0);
-    return std::acos(c);
+    // The angle between the z axes, by atan2 (acos loses half the digits near 0).
+    const Eigen::Vector3d z = R_rel.col(2);
+    return std::atan2(z.cross(Eigen::Vector3d::UnitZ()).norm(), z.z());
   }
   double best = std::numbers::pi;
   for (int k = 0; k < n_fold; ++k) {
