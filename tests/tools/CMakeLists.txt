@@ -18,3 +18,6 @@ add_test(NAME tools.planner_include_check_accepts_clean
 
 add_test(NAME tools.cli COMMAND bash "${tools_dir}/cli_test.sh" "$<TARGET_FILE:vantage>"
                                 "${PROJECT_SOURCE_DIR}")
+
+add_test(NAME tools.scene_cli COMMAND bash "${tools_dir}/scene_cli_test.sh" "$<TARGET_FILE:vantage>"
+                                      "${PROJECT_SOURCE_DIR}")

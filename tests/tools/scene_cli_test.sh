@@ -1,0 +1,81 @@
+#!/usr/bin/env bash
+# `vantage scene` as a user calls it: a settled scene from a seed, determinism, reloading, and
+# every bad input giving exit 1 with a clear message and no half-written output.
+set -uo pipefail
+vantage=$1
+root=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+failures=0
+check() {  # check NAME EXPECTED_STATUS PATTERN COMMAND...
+  local name=$1 expected=$2 pattern=$3
+  shift 3
+  local out status
+  out=$("$@" 2>&1)
+  status=$?
+  if [ "$status" != "$expected" ]; then
+    echo "FAIL $name: exit $status (expected $expected)"; printf '%s\n' "$out" | sed 's/^/     /'
+    failures=$((failures + 1))
+  elif [ -n "$pattern" ] && ! grep -qE -- "$pattern" <<<"$out"; then
+    echo "FAIL $name: output lacks /$pattern/"; printf '%s\n' "$out" | sed 's/^/     /'
+    failures=$((failures + 1))
+  else
+    echo "ok   $name"
+  fi
+}
+absent() {  # absent NAME FILE
+  if [ -e "$2" ]; then echo "FAIL $1: $2 exists"; failures=$((failures + 1)); else echo "ok   $1"; fi
+}
+
+check "settle 6 test shapes" 0 'settled 6 objects' \
+  "$vantage" scene --seed 3 --objects 6 --test-shapes --out "$tmp/a.yaml"
+check "the file has 6 posed objects" 0 '' test "$(grep -c quaternion_wxyz "$tmp/a.yaml")" = 6
+check "same seed, same bytes" 0 '' \
+  "$vantage" scene --seed 3 --objects 6 --test-shapes --out "$tmp/b.yaml"
+check "files identical" 0 '' cmp "$tmp/a.yaml" "$tmp/b.yaml"
+check "other seed, other poses" 0 '' \
+  "$vantage" scene --seed 4 --objects 6 --test-shapes --out "$tmp/c.yaml"
+check "files differ" 1 '' cmp -s "$tmp/a.yaml" "$tmp/c.yaml"
+check "a settled scene reloads at rest" 0 'settled 6 objects in 0 s' \
+  "$vantage" scene --in "$tmp/a.yaml" --test-shapes --out "$tmp/d.yaml"
+if [ -d "$root/assets/objects" ]; then
+  check "database classes" 0 'settled 3 objects' \
+    "$vantage" scene --seed 1 --objects 3 --out "$tmp/db.yaml"
+fi
+
+check "unknown class" 1 "unknown object class 'teapot'" \
+  "$vantage" scene --objects 2 --classes teapot --test-shapes --out "$tmp/e.yaml"
+absent "no output after an unknown class" "$tmp/e.yaml"
+printf 'seed: 1\ntabel: {shape: round}\n' >"$tmp/typo.yaml"
+check "unknown scene key" 1 'typo.yaml:2: tabel: unknown key' \
+  "$vantage" scene --in "$tmp/typo.yaml" --test-shapes --out "$tmp/f.yaml"
+absent "no output after a bad scene" "$tmp/f.yaml"
+printf 'drop: {region_radius_m: 0.01, height_range_m: 0.0}\n' >"$tmp/tight.yaml"
+check "drop region too small" 1 'drop region too small for 10 objects' \
+  "$vantage" scene --in "$tmp/tight.yaml" --objects 10 --test-shapes --out "$tmp/g.yaml"
+check "did not settle" 1 'did not settle within 0.01 s' \
+  "$vantage" scene --objects 5 --test-shapes --timeout 0.01 --out "$tmp/h.yaml"
+absent "no output after a failed settle" "$tmp/h.yaml"
+check "missing output directory" 1 'missing' \
+  "$vantage" scene --objects 1 --test-shapes --out "$tmp/missing/x.yaml"
+
+printf '<robot name="r">\n  <link name="a">\n</robot>\n' >"$tmp/bad.urdf"
+check "malformed URDF names the line" 1 'bad.urdf:[0-9]+:[0-9]+: malformed XML' \
+  "$vantage" scene --urdf "$tmp/bad.urdf" --test-shapes --out "$tmp/i.yaml"
+printf '<robot name="r">\n<link name="a"/>\n<joint name="j" type="fixed">\n<parent link="a"/>\n<child link="ghost"/>\n</joint>\n</robot>\n' >"$tmp/ghost.urdf"
+check "joint naming a missing link" 1 "ghost.urdf:5: joint 'j' names child link 'ghost'" \
+  "$vantage" scene --urdf "$tmp/ghost.urdf" --test-shapes --out "$tmp/i.yaml"
+printf '<robot name="r"><link name="a"><visual><geometry><mesh filename="package://kit/m.stl"/></geometry></visual></link></robot>\n' >"$tmp/mesh.urdf"
+check "mesh not found names URI and path" 1 "mesh 'package://kit/m.stl' resolved to $tmp/kit/m.stl, which does not exist" \
+  "$vantage" scene --urdf "$tmp/mesh.urdf" --package-path "kit=$tmp/kit" --test-shapes --out "$tmp/i.yaml"
+check "package path from the environment" 1 "resolved to $tmp/envkit/m.stl" \
+  env VANTAGE_PACKAGE_PATH="kit=$tmp/envkit" "$vantage" scene --urdf "$tmp/mesh.urdf" --test-shapes --out "$tmp/i.yaml"
+absent "no output after a bad robot" "$tmp/i.yaml"
+
+check "negative object count is a usage error" 2 '' "$vantage" scene --objects -1 --out "$tmp/j.yaml"
+check "missing --out is a usage error" 2 '' "$vantage" scene --objects 1
+
+if [ "$failures" -ne 0 ]; then
+  echo "$failures check(s) failed"
+  exit 1
+fi
