@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "planner/decision/actions.h"
+#include "planner/decision/perception_functions.h"
 #include "tests/planner/decision/decision_fixtures.h"
 
 namespace vantage::planner {
@@ -412,6 +413,22 @@ TEST(EvaluateGrasps, FiltersReachTableApproachAndObstacles) {
   Eigen::Isometry3d moved = grasps[0].X_WG;
   moved.translation().x() += 0.02;
   EXPECT_FALSE(SameGrasp(grasps[0].X_WG, moved, params));
+}
+
+// The real perception wired in: an empty scan is reported by Segment and becomes a GiveUp with
+// its message; a scan of nothing but a table finds no target cluster.
+TEST(MakePerceptionFunctions, CallsThePerceptionLibrary) {
+  const auto classes = testing::CupAndMugClasses();
+  const PerceptionParams params;
+  const PreparedDatabase prepared;  // never reached: segmentation fails first
+  PerceptionFunctions f = MakePerceptionFunctions(classes, prepared, params);
+  const Segmentation empty = f.segment(ScanAt(kStart), {0, 0, 0.8});
+  EXPECT_EQ(empty.status, PerceptionStatus::kEmptyCloud);
+  Recognizer r(classes, {0, 0, 0.8}, Params(), MakeGreedyPolicy(), f);
+  const Decision d = r.Step(ScanAt(kStart), kStart);
+  EXPECT_EQ(d.reason, GiveUpReason::kPerceptionFailed);
+  EXPECT_EQ(r.records()[0].perception_status, PerceptionStatus::kEmptyCloud);
+  EXPECT_FALSE(d.message.empty());
 }
 
 }  // namespace
