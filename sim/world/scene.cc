@@ -191,7 +191,9 @@ Scene ParseScene(std::string_view yaml, std::string_view source_name) {
       scene.drop.region_size_m = Eigen::Vector2d(size[0], size[1]);
     }
     scene.drop.height_m = drop.Number("height_m", scene.drop.height_m, 0.0, 2.0);
-    scene.drop.height_range_m = drop.Number("height_range_m", scene.drop.height_range_m, 0.0, 5.0);
+    if (drop.Has("height_range_m")) {
+      scene.drop.height_range_m = drop.Number("height_range_m", 0.0, 0.0, 5.0);
+    }
     const std::string policy = drop.String("off_table", "redrop");
     if (policy == "redrop") {
       scene.drop.off_table = DropSpec::OffTable::kRedrop;
@@ -295,7 +297,9 @@ std::string SceneToYaml(const Scene& scene) {
         << scene.drop.region_size_m->x() << scene.drop.region_size_m->y() << YAML::EndSeq;
   }
   out << YAML::Key << "height_m" << YAML::Value << scene.drop.height_m;
-  out << YAML::Key << "height_range_m" << YAML::Value << scene.drop.height_range_m;
+  if (scene.drop.height_range_m) {
+    out << YAML::Key << "height_range_m" << YAML::Value << *scene.drop.height_range_m;
+  }
   out << YAML::Key << "off_table" << YAML::Value
       << (scene.drop.off_table == DropSpec::OffTable::kRedrop ? "redrop" : "reject");
   out << YAML::Key << "max_redrops" << YAML::Value << scene.drop.max_redrops;

@@ -69,7 +69,9 @@ struct DropSpec {
   std::optional<double> region_radius_m;         ///< round tables; default radius − 0.15
   std::optional<Eigen::Vector2d> region_size_m;  ///< rectangular; default size − 0.3
   double height_m = 0.05;
-  double height_range_m = 0.3;
+  /// Spawn heights spread over this range above `height_m`. Unset: 0.3 m, grown by 0.1 m
+  /// steps (up to 3 m) while the objects do not fit; set: a hard limit.
+  std::optional<double> height_range_m;
   enum class OffTable { kRedrop, kReject };
   OffTable off_table = OffTable::kRedrop;
   int max_redrops = 3;

@@ -498,7 +498,16 @@ void World::Spawn(const std::vector<int>& objects, std::mt19937_64& rng) {
     const double r = object_radius_m_[static_cast<std::size_t>(object)];
     bool ok = false;
     Eigen::Vector3d c;
-    for (int attempt = 0; attempt < kAttempts && !ok; ++attempt) {
+    // Without an explicit range the column of spawn heights grows until the objects fit.
+    const bool fixed_range = drop.height_range_m.has_value();
+    double range = drop.height_range_m.value_or(0.3);
+    constexpr double kMaxAutoRange_m = 3.0;
+    for (int attempt = 0; !ok; ++attempt) {
+      if (attempt == kAttempts) {
+        if (fixed_range || range >= kMaxAutoRange_m) break;
+        range += 0.1;
+        attempt = 0;
+      }
       if (spec.drop_xy_m) {
         c.head<2>() = *spec.drop_xy_m;
       } else if (table.shape == TableSpec::Shape::kRound) {
@@ -512,7 +521,7 @@ void World::Spawn(const std::vector<int>& objects, std::mt19937_64& rng) {
         c.head<2>() =
             Eigen::Vector2d((Uniform(rng) - 0.5) * region.x(), (Uniform(rng) - 0.5) * region.y());
       }
-      c.z() = table.height_m + drop.height_m + r + drop.height_range_m * Uniform(rng);
+      c.z() = table.height_m + drop.height_m + r + range * Uniform(rng);
       ok = std::all_of(placed.begin(), placed.end(),
                        [&](const Sphere& s) { return (s.c - c).norm() >= s.r + r + kGap_m; });
     }
@@ -527,7 +536,7 @@ void World::Spawn(const std::vector<int>& objects, std::mt19937_64& rng) {
       } else {
         message << "drop.region_size_m is set or defaults to the table size less 0.3 m";
       }
-      message << ", drop.height_range_m " << Format(drop.height_range_m)
+      message << ", drop.height_range_m " << Format(range)
               << " (enlarge them or drop fewer objects)";
       throw std::runtime_error(message.str());
     }

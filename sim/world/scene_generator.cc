@@ -1,0 +1,116 @@
+#include "sim/world/scene_generator.h"
+
+#include <algorithm>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+#include "sim/laser/ray_scene.h"
+
+namespace vantage::sim {
+namespace {
+
+std::uint64_t Mix(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ULL;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+  return x ^ (x >> 31);
+}
+
+// An index in [0, n) from 53 random bits: the same on every platform, unlike the standard
+// distributions.
+std::size_t Pick(std::mt19937_64& rng, std::size_t n) {
+  return static_cast<std::size_t>(static_cast<double>(rng() >> 11) * 0x1.0p-53 *
+                                  static_cast<double>(n));
+}
+
+int CountHits(const WorldGeometry& geometry, int body_id, const LaserParams& laser,
+              const std::vector<Eigen::Isometry3d>& X_WL, int threads) {
+  LaserParams exact = laser;
+  exact.noise_sigma_m = 0.0;
+  const SweepResult sweep = Sweep(RayScene(geometry), geometry, exact, X_WL, 0, threads);
+  return static_cast<int>(std::count(sweep.hit_body_id.begin(), sweep.hit_body_id.end(), body_id));
+}
+
+}  // namespace
+
+std::pair<int, int> TargetVisibility(const World& world, const std::string& target,
+                                     const LaserParams& laser, int threads) {
+  const WorldGeometry geometry = world.Geometry();
+  int target_id = -1;
+  WorldGeometry alone;
+  for (const BodyGeometry& body : geometry.bodies) {
+    if (body.kind == BodyKind::kObject && body.name == target) target_id = body.body_id;
+    if (body.kind != BodyKind::kObject || body.name == target) alone.bodies.push_back(body);
+  }
+  if (target_id < 0) throw std::runtime_error("no object named '" + target + "' in the world");
+  std::vector<Eigen::Isometry3d> X_WL;
+  for (double tilt : TiltAngles(laser)) X_WL.push_back(world.LaserPose(world.view(), tilt));
+  return {CountHits(geometry, target_id, laser, X_WL, threads),
+          CountHits(alone, target_id, laser, X_WL, threads)};
+}
+
+GeneratedScene GenerateScene(const RandomSceneSpec& spec, const ObjectCatalog& catalog,
+                             const Pr2Model& pr2, const LaserParams& laser, int threads,
+                             const WorldOptions& options) {
+  if (spec.objects < 1) throw std::runtime_error("a random scene needs at least one object");
+  const std::vector<std::string> classes = spec.classes.empty() ? catalog.names() : spec.classes;
+  for (const std::string& name : classes) catalog.Find(name);  // throws for unknown classes
+  if (classes.empty()) throw std::runtime_error("no object classes to draw from");
+  SceneRejections rejections;
+  for (int draw = 0; draw < spec.max_draws; ++draw) {
+    ++rejections.draws;
+    const std::uint64_t seed = draw == 0 ? spec.seed : Mix(spec.seed * 1000003ULL + draw);
+    std::mt19937_64 rng(Mix(seed ^ 0x5CE11E5ULL));
+    Scene scene;
+    scene.seed = seed;
+    scene.table = spec.table;
+    scene.start_view = spec.start_view;
+    for (int i = 0; i < spec.objects; ++i) {
+      SceneObject object;
+      object.class_name = classes[Pick(rng, classes.size())];
+      object.name = object.class_name + "_" + std::to_string(i);
+      scene.objects.push_back(object);
+    }
+    std::optional<World> world;
+    try {
+      world.emplace(World::Build(scene, catalog, pr2, options));
+    } catch (const std::runtime_error& e) {
+      if (std::string(e.what()).find("settle") == std::string::npos &&
+          std::string(e.what()).find("table") == std::string::npos) {
+        throw;
+      }
+      ++rejections.did_not_settle;
+      continue;
+    }
+    // Try the objects as the target in a seeded order.
+    std::vector<std::size_t> order(scene.objects.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[Pick(rng, i)]);
+    for (std::size_t index : order) {
+      const std::string& name = scene.objects[index].name;
+      const auto [hits, alone] = TargetVisibility(*world, name, laser, threads);
+      if (hits == 0 || alone == 0) continue;
+      const double fraction = static_cast<double>(hits) / alone;
+      if (spec.visible && (fraction < spec.visible->first || fraction > spec.visible->second)) {
+        continue;
+      }
+      GeneratedScene generated;
+      generated.scene = world->SettledScene();
+      generated.scene.target = name;
+      generated.visible_fraction = fraction;
+      generated.target_points = hits;
+      generated.target_points_alone = alone;
+      generated.rejections = rejections;
+      return generated;
+    }
+    ++rejections.target_out_of_band;
+  }
+  std::ostringstream message;
+  message << "seed " << spec.seed << ": no scene in " << rejections.draws
+          << " draws had a target in the visible band (" << rejections.did_not_settle
+          << " did not settle, " << rejections.target_out_of_band << " had no object in the band)";
+  throw std::runtime_error(message.str());
+}
+
+}  // namespace vantage::sim
