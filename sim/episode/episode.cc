@@ -28,6 +28,7 @@
 #include "sim/render/image.h"
 #include "sim/render/snapshot.h"
 #include "sim/world/object_catalog.h"
+#include "sim/world/scene_generator.h"
 #include "sim/world/world.h"
 
 namespace vantage::sim {
@@ -291,6 +292,10 @@ EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
     throw std::runtime_error("scene target '" + scene.target + "' is not an object of the scene");
   }
   const ObjectState truth = *truth_it;
+  const auto [visible_hits, alone_hits] =
+      TargetVisibility(world, scene.target, laser, options.threads);
+  const double visible_fraction =
+      alone_hits > 0 ? static_cast<double>(visible_hits) / alone_hits : 0.0;
   const planner::ObjectClass& truth_class = database.Find(truth.class_name);
 
   // The planner's sensor rig, from the robot model (the planner never reads the URDF).
@@ -528,6 +533,7 @@ EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
                 {"class", truth.class_name},
                 {"X_WO", PoseJson(truth.X_WO)},
                 {"first_scan_target_points", first_target_points},
+                {"visible_fraction", visible_fraction},
                 {"objects", Json::array()}};
   for (const ObjectState& o : objects) {
     j["truth"]["objects"].push_back(

@@ -24,9 +24,11 @@ void AddInfoCommand(CLI::App& app, Action& action);
 void AddEpisodeCommand(CLI::App& app, Action& action);
 void AddCampaignCommand(CLI::App& app, Action& action);
 void AddReportCommand(CLI::App& app, Action& action);
-void AddSceneCommand(CLI::App& app, Action& action);
 
 /// Runs tools/SCRIPT with /usr/bin/python3 and ARGS; @throws std::runtime_error when it fails.
 int RunPythonTool(const std::string& script, const std::vector<std::string>& args);
+void AddScanCommand(CLI::App& app, Action& action);
+void AddRenderCommand(CLI::App& app, Action& action);
+void AddSceneCommand(CLI::App& app, Action& action);
 
 }  // namespace vantage::tools

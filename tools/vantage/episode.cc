@@ -3,9 +3,12 @@
 #include <iostream>
 
 #include "planner/objects/object_database.h"
+#include "sim/campaign/campaign.h"
 #include "sim/episode/episode.h"
+#include "sim/laser/laser.h"
 #include "sim/robot/pr2.h"
 #include "sim/world/scene.h"
+#include "sim/world/scene_generator.h"
 #include "tools/vantage/command.h"
 
 namespace vantage::tools {
@@ -16,6 +19,9 @@ void AddEpisodeCommand(CLI::App& app, Action& action) {
       "run one closed-loop episode: settle, scan, recognise, move, ..., grasp; score it");
   struct Args {
     std::string scene;
+    long long seed = -1;
+    int objects = 5;
+    std::string visible;
     std::string policy = "greedy";
     std::string params;
     std::string out;
@@ -29,7 +35,15 @@ void AddEpisodeCommand(CLI::App& app, Action& action) {
     std::vector<std::string> ablations;
   };
   auto args = std::make_shared<Args>();
-  cmd->add_option("--scene", args->scene, "scene YAML file (see assets/scenes/)")->required();
+  CLI::Option* scene_opt =
+      cmd->add_option("--scene", args->scene, "scene YAML file (see assets/scenes/)");
+  CLI::Option* seed_opt =
+      cmd->add_option("--seed", args->seed, "a random clutter scene from this seed instead");
+  scene_opt->excludes(seed_opt);
+  cmd->add_option("--objects", args->objects, "with --seed: objects on the table")
+      ->capture_default_str();
+  cmd->add_option("--visible", args->visible,
+                  "with --seed: the target's visible-fraction band from the start view, A..B");
   cmd->add_option("--policy", args->policy, "greedy | bfs | random")->capture_default_str();
   cmd->add_option("--params", args->params, "YAML with perception: and decision: parameters");
   cmd->add_option("--out", args->out, "output directory (default runs/<scene>-<policy>-<seed>)");
@@ -47,13 +61,31 @@ void AddEpisodeCommand(CLI::App& app, Action& action) {
                   "oracle-segmentation | no-priors | no-symmetry (repeatable)");
   cmd->callback([&action, args] {
     action = [args] {
-      const std::filesystem::path scene_path = args->scene;
-      const sim::Scene scene = sim::LoadScene(scene_path);
+      if (args->scene.empty() && args->seed < 0) {
+        throw std::runtime_error("give --scene FILE or --seed N");
+      }
       const planner::ObjectDatabase database = planner::ObjectDatabase::Load(
           args->db.empty() ? planner::DefaultObjectDatabaseDir() : std::filesystem::path(args->db));
       const sim::Pr2Model pr2 = sim::Pr2Model::LoadDefault();
       sim::EpisodeOptions options;
-      options.scene_name = scene_path.stem().string();
+      sim::Scene scene;
+      if (!args->scene.empty()) {
+        scene = sim::LoadScene(args->scene);
+        options.scene_name = std::filesystem::path(args->scene).stem().string();
+      } else {
+        sim::RandomSceneSpec spec;
+        spec.seed = static_cast<std::uint64_t>(args->seed);
+        spec.objects = args->objects;
+        if (!args->visible.empty()) {
+          const sim::RealRange band = sim::ParseRealRange(args->visible, "--visible");
+          spec.visible = std::make_pair(band.lo, band.hi);
+        }
+        const sim::GeneratedScene generated =
+            sim::GenerateScene(spec, sim::ObjectCatalog::FromDatabase(database), pr2,
+                               sim::LaserPreset(args->preset), args->threads);
+        scene = generated.scene;
+        options.scene_name = "seed-" + std::to_string(args->seed);
+      }
       options.policy = args->policy;
       if (!args->params.empty()) options.params_file = args->params;
       options.out_dir =
