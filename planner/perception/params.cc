@@ -70,6 +70,7 @@ const std::map<std::string, Field>& Fields() {
       {"fitness_cap_m", MakeField(&P::fitness_cap_m, false)},
       {"fitness_threshold_m", MakeField(&P::fitness_threshold_m, false)},
       {"correspondence_distance_m", MakeField(&P::correspondence_distance_m, false)},
+      {"label_min_share", MakeField(&P::label_min_share, true)},
       {"symmetric_poses", MakeField(&P::symmetric_poses, false)},
       {"threads", MakeField(&P::threads, false)},
       {"seed", MakeField(&P::seed, true)},

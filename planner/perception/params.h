@@ -76,10 +76,10 @@ struct PerceptionParams {
   double height_tolerance_m = 0.012;
   double normal_z_tolerance = 0.35;
   int feature_neighbours = 5;  ///< SAC-IA draws each correspondence from this many best
-  int sac_iterations = 400;
+  int sac_iterations = 800;
   double sac_min_sample_distance_m = 0.02;  ///< the two sampled target points are this far apart
   int sac_eval_points = 120;                ///< target points used to score a SAC-IA sample
-  int icp_starts = 4;                       ///< distinct SAC-IA results refined by ICP
+  int icp_starts = 8;                       ///< distinct SAC-IA results refined by ICP
   int icp_iterations = 30;
   double icp_max_distance_m = 0.02;  ///< correspondence gate, halved for a second ICP pass
   double icp_tolerance_m = 1e-5;     ///< stop when the pose moves less than this
@@ -90,6 +90,9 @@ struct PerceptionParams {
   /// A template point "has a correspondence" when it is a target point's nearest model point
   /// within this distance (for symmetry labels).
   double correspondence_distance_m = 0.008;
+  /// ... and a label counts as corresponded when at least this share of the corresponded
+  /// target points (and at least 3) land on it.
+  double label_min_share = 0.02;
   /// j: poses spread about a body-of-revolution axis when the pose about it is undetermined.
   int symmetric_poses = 8;
   int threads = 2;         ///< worker threads for registration (results do not depend on it)

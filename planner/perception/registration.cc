@@ -196,9 +196,17 @@ PlanarRegistration EvaluatePlanarPose(const RegistrationTarget& target,
   const double count = static_cast<double>(std::max<std::size_t>(target.p_T.size(), 1));
   out.fitness_m = target.p_T.empty() ? cap : sum / count;
   out.inlier_fraction = inliers / count;
+  // A label counts when enough target points correspond to it: a few stray correspondences
+  // (noise at a handle's root) must not decide that a symmetry is broken.
   std::sort(labels.begin(), labels.end());
-  labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
-  out.corresponded_labels = std::move(labels);
+  const double min_count =
+      std::max(3.0, params.label_min_share * static_cast<double>(labels.size()));
+  for (std::size_t a = 0; a < labels.size();) {
+    std::size_t b = a;
+    while (b < labels.size() && labels[b] == labels[a]) ++b;
+    if (static_cast<double>(b - a) >= min_count) out.corresponded_labels.push_back(labels[a]);
+    a = b;
+  }
   return out;
 }
 
@@ -306,6 +314,28 @@ PlanarRegistration RegisterPlanar(const RegistrationTarget& target, const Regist
     PlanarRegistration r = EvaluatePlanarPose(
         target, model, pose_slot, PlanarPose{refined.x, refined.y, WrapAngle(refined.yaw)}, params);
     if (!best.ok || r.fitness_m < best.fitness_m) best = std::move(r);
+  }
+  // Restart from the best pose turned about each vertical axis of revolution.
+  if (best.ok && !pm.revolution_axes_xy.empty()) {
+    const int j = std::max(2, params.symmetric_poses);
+    const Planar base = Planar::Make(best.X_TP.yaw_rad, best.X_TP.x_m, best.X_TP.y_m);
+    for (const Eigen::Vector2d& a : pm.revolution_axes_xy) {
+      for (int k = 1; k < j; ++k) {
+        const double theta = 2.0 * std::numbers::pi * k / j;
+        // t = R (Rθ (q − a) + a) + tr
+        const double yaw = base.yaw + theta;
+        const Eigen::Vector2d Ra(base.c * a.x() - base.s * a.y(), base.s * a.x() + base.c * a.y());
+        const double c = std::cos(yaw), s = std::sin(yaw);
+        const Eigen::Vector2d RRa(c * a.x() - s * a.y(), s * a.x() + c * a.y());
+        const Planar start =
+            Planar::Make(yaw, Ra.x() - RRa.x() + base.x, Ra.y() - RRa.y() + base.y);
+        const Planar refined = Icp(target.p_T, pm.template_P, start, params, &iterations);
+        PlanarRegistration r =
+            EvaluatePlanarPose(target, model, pose_slot,
+                               PlanarPose{refined.x, refined.y, WrapAngle(refined.yaw)}, params);
+        if (r.fitness_m < best.fitness_m) best = std::move(r);
+      }
+    }
   }
   best.icp_iterations = iterations;
   return best;

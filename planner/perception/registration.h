@@ -38,6 +38,10 @@ struct RegistrationModel {
     std::vector<double> feature_nz;            ///< their normals' vertical component
     std::vector<int> feature_by_height;        ///< feature indices sorted by p.z
     std::vector<double> sorted_height;         ///< p.z in that order
+    /// Points (xy in P) of the class's body-of-revolution axes that are vertical in this pose:
+    /// rotating about them is a planar motion, so ICP is also restarted from the best pose
+    /// turned about them (a handle that SAC-IA missed is found that way).
+    std::vector<Eigen::Vector2d> revolution_axes_xy;
   };
   int class_index = -1;
   std::string class_name;
@@ -73,7 +77,8 @@ struct PlanarRegistration {
   double fitness_m = 0.0;
   double inlier_fraction = 0.0;  ///< share of target points within correspondence_distance_m
   /// Sorted distinct symmetry labels of the template points that are some target point's
-  /// nearest neighbour within correspondence_distance_m.
+  /// nearest neighbour within correspondence_distance_m (labels with fewer than
+  /// label_min_share of those correspondences, or fewer than 3, are left out).
   std::vector<int> corresponded_labels;
   int icp_iterations = 0;  ///< total over all starts
 };

@@ -1,0 +1,120 @@
+// PointGrid and the cloud operations, cross-checked against brute force on seeded random data.
+#include "planner/perception/point_grid.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "planner/perception/cloud_ops.h"
+
+namespace vantage::planner::perception {
+namespace {
+
+std::vector<Eigen::Vector3d> RandomPoints(int n, double scale, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-scale, scale);
+  std::vector<Eigen::Vector3d> out;
+  for (int i = 0; i < n; ++i) out.emplace_back(u(rng), u(rng), 0.3 * u(rng));
+  return out;
+}
+
+TEST(PointGrid, NearestAndRadiusSearchEqualBruteForce) {
+  const auto points = RandomPoints(3000, 0.2, 1);
+  const auto queries = RandomPoints(500, 0.25, 2);
+  for (const double cell : {0.004, 0.01, 0.05}) {
+    const PointGrid grid(points, cell);
+    for (const auto& q : queries) {
+      for (const double r : {0.003, 0.012, 0.04}) {
+        int brute = -1;
+        double brute_d = r;
+        std::vector<int> within;
+        for (int i = 0; i < static_cast<int>(points.size()); ++i) {
+          const double d = (points[i] - q).norm();
+          if (d <= brute_d) {
+            brute_d = d;
+            brute = i;
+          }
+          if (d <= r) within.push_back(i);
+        }
+        double d = -1;
+        const int got = grid.Nearest(q, r, &d);
+        ASSERT_EQ(got, brute) << "cell " << cell << " r " << r;
+        if (got >= 0) {
+          EXPECT_DOUBLE_EQ(d, brute_d);
+        }
+        std::vector<int> found;
+        grid.ForEachWithin(q, r, [&](int i, double) { found.push_back(i); });
+        std::sort(found.begin(), found.end());
+        EXPECT_EQ(found, within);
+      }
+    }
+  }
+}
+
+TEST(PointGrid, SparseFallbackForHugeExtents) {
+  // Two points 10 km apart with 1 mm cells: far more cells than the dense limit.
+  const PointGrid grid({{0, 0, 0}, {10000, 0, 0}, {0.0005, 0, 0}}, 0.001);
+  double d = 0;
+  EXPECT_EQ(grid.Nearest({10000.0002, 0, 0}, 0.01, &d), 1);
+  EXPECT_NEAR(d, 0.0002, 1e-9);
+  EXPECT_EQ(grid.Nearest({0.0004, 0, 0}, 0.01), 2);
+  EXPECT_EQ(grid.Nearest({5000, 0, 0}, 0.01), -1);
+}
+
+TEST(CloudOps, VoxelCentroidsAverageEachVoxel) {
+  const std::vector<Eigen::Vector3d> pts = {
+      {0.001, 0.001, 0.001}, {0.003, 0.003, 0.003}, {0.011, 0, 0}};
+  const auto out = VoxelCentroids(pts, 0.01);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_TRUE(out[0].isApprox(Eigen::Vector3d(0.002, 0.002, 0.002)));
+  EXPECT_TRUE(out[1].isApprox(Eigen::Vector3d(0.011, 0, 0)));
+  const auto reps = VoxelRepresentatives(pts, 0.01);
+  ASSERT_EQ(reps.size(), 2u);
+  EXPECT_EQ(reps[1], 2);
+}
+
+TEST(CloudOps, NormalsOfAPlaneFaceTheViewpoint) {
+  std::vector<Eigen::Vector3d> pts;
+  for (int i = 0; i < 20; ++i) {
+    for (int j = 0; j < 20; ++j) pts.emplace_back(0.005 * i, 0.005 * j, 0.3);
+  }
+  const auto n = EstimateNormals(pts, 0.012, {Eigen::Vector3d(0, 0, 2)});
+  for (const auto& v : n) EXPECT_NEAR(v.z(), 1.0, 1e-9);
+  const auto down = EstimateNormals(pts, 0.012, {Eigen::Vector3d(0, 0, -2)});
+  for (const auto& v : down) EXPECT_NEAR(v.z(), -1.0, 1e-9);
+  const Eigen::Vector4d plane = FitPlane(pts);
+  EXPECT_NEAR(std::abs(plane.z()), 1.0, 1e-12);
+  EXPECT_NEAR(plane(3) / plane.z(), -0.3, 1e-12);
+}
+
+TEST(CloudOps, HullDistanceAndMinimumAreaRectangle) {
+  // A 0.2 × 0.1 rectangle rotated by 30°, filled with points.
+  const double angle = std::numbers::pi / 6;
+  const Eigen::Rotation2D<double> R(angle);
+  std::vector<Eigen::Vector2d> pts;
+  for (int i = 0; i <= 40; ++i) {
+    for (int j = 0; j <= 20; ++j)
+      pts.push_back(R * Eigen::Vector2d(-0.1 + 0.005 * i, -0.05 + 0.005 * j) +
+                    Eigen::Vector2d(1, 2));
+  }
+  const auto hull = ConvexHull(pts);
+  EXPECT_EQ(hull.size(), 4u);
+  EXPECT_NEAR(SignedDistanceToConvexPolygon(hull, Eigen::Vector2d(1, 2)), -0.05, 1e-12);
+  EXPECT_NEAR(
+      SignedDistanceToConvexPolygon(hull, R * Eigen::Vector2d(0.13, 0) + Eigen::Vector2d(1, 2)),
+      0.03, 1e-12);
+  const Rectangle2d rect = MinAreaRectangle(pts);
+  EXPECT_TRUE(rect.center.isApprox(Eigen::Vector2d(1, 2), 1e-12));
+  const Eigen::Vector2d sorted(std::max(rect.half_extents.x(), rect.half_extents.y()),
+                               std::min(rect.half_extents.x(), rect.half_extents.y()));
+  EXPECT_NEAR(sorted.x(), 0.1, 1e-12);
+  EXPECT_NEAR(sorted.y(), 0.05, 1e-12);
+  // The first axis is along a side: 30° modulo 90°.
+  EXPECT_NEAR(std::remainder(rect.angle_rad - angle, std::numbers::pi / 2), 0.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace vantage::planner::perception

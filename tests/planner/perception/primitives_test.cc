@@ -1,0 +1,110 @@
+// Obstacle primitives on synthetic partial views with known answers.
+#include "planner/perception/primitives.h"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "tests/planner/perception/synthetic.h"
+
+namespace vantage::planner {
+namespace {
+
+using testing::MakeBox;
+using testing::MakeCup;
+
+// The front of a template at X_WO from a sensor, with the matching normals.
+void View(const ObjectClass& c, const Eigen::Isometry3d& X_WO, const Eigen::Vector3d& sensor,
+          double sigma, std::vector<Eigen::Vector3d>* p, std::vector<Eigen::Vector3d>* n) {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> noise(0.0, sigma);
+  for (std::size_t i = 0; i < c.cloud.p_O.size(); ++i) {
+    const Eigen::Vector3d q = X_WO * c.cloud.p_O[i];
+    const Eigen::Vector3d m = X_WO.linear() * c.cloud.n_O[i];
+    if (m.dot(sensor - q) <= 0) continue;
+    p->push_back(q + Eigen::Vector3d(noise(rng), noise(rng), noise(rng)));
+    n->push_back(m);
+  }
+}
+
+TEST(FitObstaclePrimitive, UprightCylinderFromItsVisibleHalf) {
+  const ObjectClass can = MakeCup("can", 0.035, 0.12, false);
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  X_WO.translation() = Eigen::Vector3d(0.1, -0.05, 0.7);
+  std::vector<Eigen::Vector3d> p, n;
+  View(can, X_WO, Eigen::Vector3d(-1, 0, 1.4), 0.001, &p, &n);
+  const PrimitiveFit fit = FitObstaclePrimitive(p, n, 0.7, PerceptionParams{}, 3);
+  ASSERT_EQ(fit.primitive.kind, ObstaclePrimitive::Kind::kCylinder)
+      << "sphere " << fit.sphere_inlier_fraction << " cylinder " << fit.cylinder_inlier_fraction;
+  EXPECT_NEAR(fit.primitive.radius_m, 0.035, 0.002);
+  EXPECT_GT(std::abs(fit.primitive.axis_W.z()), std::cos(2.0 * std::numbers::pi / 180));
+  EXPECT_NEAR(fit.primitive.center_W.x(), 0.1, 0.002);
+  EXPECT_NEAR(fit.primitive.center_W.y(), -0.05, 0.002);
+  EXPECT_NEAR(fit.primitive.z_min_m, 0.7, 1e-12);
+  EXPECT_NEAR(fit.primitive.z_max_m, 0.82, 0.004);
+  EXPECT_GT(fit.cylinder_inlier_fraction, 0.9);
+}
+
+TEST(FitObstaclePrimitive, SphereFromItsVisibleHalf) {
+  ObjectClass ball;
+  // A sphere of radius 5 cm centred 5 cm above the table.
+  const double r = 0.05;
+  for (int i = 0; i < 60; ++i) {
+    for (int j = 0; j < 120; ++j) {
+      const double th = std::numbers::pi * (i + 0.5) / 60, ph = 2 * std::numbers::pi * j / 120;
+      const Eigen::Vector3d d(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph),
+                              std::cos(th));
+      testing::AddPoint(&ball, r * d + Eigen::Vector3d(0, 0, r), d, 0);
+    }
+  }
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  X_WO.translation() = Eigen::Vector3d(0.2, 0.1, 0.7);
+  std::vector<Eigen::Vector3d> p, n;
+  View(ball, X_WO, Eigen::Vector3d(-1, 0, 1.4), 0.001, &p, &n);
+  const PrimitiveFit fit = FitObstaclePrimitive(p, n, 0.7, PerceptionParams{}, 3);
+  ASSERT_EQ(fit.primitive.kind, ObstaclePrimitive::Kind::kSphere);
+  EXPECT_NEAR(fit.primitive.radius_m, r, 0.002);
+  EXPECT_LT((fit.primitive.center_W - Eigen::Vector3d(0.2, 0.1, 0.75)).norm(), 0.003);
+}
+
+TEST(FitObstaclePrimitive, BoxFallsBackToTheOrientedBoundingBox) {
+  const ObjectClass box = MakeBox("box", 0.16, 0.08, 0.1);
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  X_WO.linear() = Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  X_WO.translation() = Eigen::Vector3d(0.0, 0.2, 0.7);
+  std::vector<Eigen::Vector3d> p, n;
+  View(box, X_WO, Eigen::Vector3d(-1, -0.3, 1.5), 0.0005, &p, &n);
+  const PrimitiveFit fit = FitObstaclePrimitive(p, n, 0.7, PerceptionParams{}, 3);
+  ASSERT_EQ(fit.primitive.kind, ObstaclePrimitive::Kind::kBox);
+  EXPECT_LT(fit.cylinder_inlier_fraction, 0.8);
+  // Seen from one side the footprint is the visible two faces: the box covers them and lies
+  // within the true box grown by the noise.
+  const Eigen::Isometry3d X_BW = fit.primitive.X_WB.inverse();
+  for (const auto& q : p) {
+    const Eigen::Vector3d b = X_BW * q;
+    EXPECT_LE(std::abs(b.x()), fit.primitive.half_extents_m.x() + 1e-9);
+    EXPECT_LE(std::abs(b.y()), fit.primitive.half_extents_m.y() + 1e-9);
+  }
+  EXPECT_NEAR(fit.primitive.X_WB.translation().z(), 0.75, 0.003);
+  EXPECT_NEAR(fit.primitive.half_extents_m.z(), 0.05, 0.003);
+  EXPECT_LE(fit.primitive.half_extents_m.head<2>().maxCoeff(), 0.08 + 0.003);
+}
+
+TEST(FitObstaclePrimitive, DeterministicAndSafeOnTinyInput) {
+  const ObjectClass can = MakeCup("can", 0.035, 0.12, false);
+  std::vector<Eigen::Vector3d> p, n;
+  View(can, Eigen::Isometry3d::Identity(), Eigen::Vector3d(-1, 0, 1.4), 0.001, &p, &n);
+  const PrimitiveFit a = FitObstaclePrimitive(p, n, 0.0, PerceptionParams{}, 11);
+  const PrimitiveFit b = FitObstaclePrimitive(p, n, 0.0, PerceptionParams{}, 11);
+  EXPECT_EQ(a.primitive.radius_m, b.primitive.radius_m);
+  EXPECT_EQ(a.primitive.center_W, b.primitive.center_W);
+  const PrimitiveFit empty = FitObstaclePrimitive({}, {}, 0.0, PerceptionParams{}, 1);
+  EXPECT_EQ(empty.primitive.kind, ObstaclePrimitive::Kind::kBox);
+  const PrimitiveFit one =
+      FitObstaclePrimitive({{1, 2, 3}}, {{0, 0, 1}}, 2.5, PerceptionParams{}, 1);
+  EXPECT_EQ(one.primitive.kind, ObstaclePrimitive::Kind::kBox);
+  EXPECT_NEAR(one.primitive.half_extents_m.z(), 0.25, 1e-12);
+}
+
+}  // namespace
+}  // namespace vantage::planner

@@ -1,0 +1,187 @@
+// Segment / SegmentWithLabels on synthetic table scenes with known answers, including touching
+// objects and every bad-input status.
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <numbers>
+
+#include "planner/perception/perception.h"
+#include "tests/planner/perception/synthetic.h"
+
+namespace vantage::planner {
+namespace {
+
+using testing::MakeBox;
+using testing::MakeCup;
+using testing::MakeScan;
+using testing::PartialView;
+
+const Eigen::Vector3d kSensor(-0.9, 0.1, 1.5);
+
+Eigen::Isometry3d At(double x, double y, double yaw, double z = 0.7) {
+  return ToIsometry(PlanarPose{x, y, yaw}, z);
+}
+
+Eigen::Vector3d Centroid(const std::vector<Eigen::Vector3d>& p) {
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const auto& q : p) c += q;
+  return c / static_cast<double>(p.size());
+}
+
+TEST(Segment, TableTargetAndObstacleWithPrimitive) {
+  const ObjectClass cup = MakeCup("cup", 0.04, 0.1, true);
+  const ObjectClass box = MakeBox("box", 0.12, 0.08, 0.15);
+  // The handle turned sideways so the view links it to the body (a handle seen only behind
+  // the body is a separate cluster in any Euclidean segmentation).
+  auto pts = PartialView(cup, At(0.05, 0.0, std::numbers::pi * 0.75), kSensor, 0.001, 1);
+  const auto box_pts = PartialView(box, At(0.05, 0.2, 0.0), kSensor, 0.001, 2);
+  pts.insert(pts.end(), box_pts.begin(), box_pts.end());
+  const Scan scan = MakeScan(pts, kSensor);
+  const Segmentation seg = Segment(scan, Eigen::Vector3d(0.05, 0.0, 0.75), PerceptionParams{});
+  ASSERT_EQ(seg.status, PerceptionStatus::kOk) << seg.message;
+  EXPECT_EQ(seg.dropped_nonfinite, 0);
+  const Observation& obs = seg.observation;
+  // Object points just above the table (inside the RANSAC band) pull the fit by well under 0.1 mm.
+  EXPECT_NEAR(obs.table_plane_W.z(), 1.0, 1e-6);
+  EXPECT_NEAR(obs.table_plane_W(3), -0.7, 1e-4);
+  EXPECT_GT(obs.table_W.size(), 10000u);
+  ASSERT_EQ(obs.obstacle_clusters.size(), 1u);
+  ASSERT_EQ(obs.primitives.size(), 1u);
+  EXPECT_EQ(obs.primitives[0].kind, ObstaclePrimitive::Kind::kBox);
+  // The target is the cup: its centroid is near the cup, and every target point is a cup point.
+  const Eigen::Vector3d c = Centroid(obs.target_W);
+  EXPECT_LT((c.head<2>() - Eigen::Vector2d(0.05, 0.0)).norm(), 0.03);
+  for (const auto& p : obs.target_W) EXPECT_LT(p.y(), 0.12);
+  for (const auto& p : obs.obstacle_W) EXPECT_GT(p.y(), 0.1);
+  EXPECT_NEAR(obs.sensor_origin_W.x(), kSensor.x(), 1e-12);
+}
+
+// Touching objects: two upright cans side by side in contact. Their tops are coplanar and
+// adjacent, so Euclidean clustering alone joins them; the footprint split parts them.
+// (Known limit, see README: boxes touching face to face with coplanar visible faces stay one.)
+TEST(Segment, TouchingObjectsAreKeptApart) {
+  const ObjectClass can = MakeCup("can", 0.035, 0.12, false);
+  struct Case {
+    const char* name;
+    std::vector<Eigen::Vector3d> a, b;
+  };
+  std::vector<Case> cases;
+  {
+    // Axes 7.0 cm apart: the mantles touch along a vertical line facing the sensor's side.
+    Case k{"can-can", PartialView(can, At(0.0, -0.035, 0), kSensor, 0.0007, 3),
+           PartialView(can, At(0.0, 0.035, 0), kSensor, 0.0007, 4)};
+    cases.push_back(k);
+  }
+  for (const Case& k : cases) {
+    std::vector<Eigen::Vector3d> pts = k.a;
+    pts.insert(pts.end(), k.b.begin(), k.b.end());
+    const Segmentation seg = Segment(MakeScan(pts, kSensor), Centroid(k.a), PerceptionParams{});
+    ASSERT_EQ(seg.status, PerceptionStatus::kOk) << k.name << ": " << seg.message;
+    EXPECT_EQ(seg.observation.obstacle_clusters.size(), 1u) << k.name;
+    // The target holds (nearly) only the first object's points: y < 0 (the contact is y = 0).
+    int wrong = 0;
+    for (const auto& p : seg.observation.target_W) wrong += p.y() > 0.004 ? 1 : 0;
+    EXPECT_LT(wrong, 3) << k.name << ": " << wrong << " of " << seg.observation.target_W.size();
+    EXPECT_GT(seg.observation.target_W.size(), 100u) << k.name;
+  }
+}
+
+TEST(Segment, AMugKeepsItsHandle) {
+  const ObjectClass mug = MakeCup("mug", 0.04, 0.1, true);
+  // The handle (+x in O) turned towards the sensor's side so it is in view.
+  const auto pts = PartialView(mug, At(0.0, 0.0, std::numbers::pi * 0.75), kSensor, 0.0007, 8);
+  const Segmentation seg = Segment(MakeScan(pts, kSensor), Centroid(pts), PerceptionParams{});
+  ASSERT_EQ(seg.status, PerceptionStatus::kOk) << seg.message;
+  EXPECT_TRUE(seg.observation.obstacle_clusters.empty());
+  int handle = 0;
+  for (const auto& p : seg.observation.target_W) handle += p.head<2>().norm() > 0.045 ? 1 : 0;
+  EXPECT_GT(handle, 10);
+}
+
+TEST(Segment, BadInputGivesAStatus) {
+  const PerceptionParams params;
+  Scan empty;
+  EXPECT_EQ(Segment(empty, Eigen::Vector3d::Zero(), params).status, PerceptionStatus::kEmptyCloud);
+
+  Scan nan;
+  nan.p_W.assign(5, Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()));
+  nan.origin_W.assign(5, Eigen::Vector3d::Zero());
+  const Segmentation s_nan = Segment(nan, Eigen::Vector3d::Zero(), params);
+  EXPECT_EQ(s_nan.status, PerceptionStatus::kEmptyCloud);
+  EXPECT_EQ(s_nan.dropped_nonfinite, 5);
+
+  // Only a vertical wall: no table.
+  Scan wall;
+  for (int i = 0; i < 100; ++i) {
+    for (int j = 0; j < 100; ++j) wall.p_W.emplace_back(0.5, 0.005 * i, 0.005 * j);
+  }
+  wall.origin_W.assign(wall.p_W.size(), Eigen::Vector3d::Zero());
+  EXPECT_EQ(Segment(wall, Eigen::Vector3d(0.4, 0.2, 0.2), params).status,
+            PerceptionStatus::kNoTablePlane);
+
+  const ObjectClass can = MakeCup("can", 0.035, 0.12, false);
+  auto pts = PartialView(can, At(0.0, 0.0, 0), kSensor, 0.0007, 9);
+  Scan scan = MakeScan(pts, kSensor);
+  // NaN and inf points are dropped and counted, never propagated.
+  scan.p_W.push_back(Eigen::Vector3d(0, 0, std::numeric_limits<double>::infinity()));
+  scan.origin_W.push_back(kSensor);
+  scan.p_W.push_back(Eigen::Vector3d(0, 0, 0.75));
+  scan.origin_W.push_back(Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()));
+  const Segmentation ok = Segment(scan, Eigen::Vector3d(0, 0, 0.75), params);
+  EXPECT_EQ(ok.status, PerceptionStatus::kOk) << ok.message;
+  EXPECT_EQ(ok.dropped_nonfinite, 2);
+  for (const auto& p : ok.observation.target_W) EXPECT_TRUE(p.allFinite());
+
+  const Segmentation far = Segment(scan, Eigen::Vector3d(0.3, 0.3, 0.75), params);
+  EXPECT_EQ(far.status, PerceptionStatus::kNoTargetCluster);
+  EXPECT_NE(far.message.find("hint"), std::string::npos);
+
+  PerceptionParams strict = params;
+  strict.min_target_points = 100000;
+  EXPECT_EQ(Segment(scan, Eigen::Vector3d(0, 0, 0.75), strict).status,
+            PerceptionStatus::kTargetTooSmall);
+}
+
+TEST(Segment, ChoosesTheTableNotTheFloorBelowIt) {
+  const ObjectClass can = MakeCup("can", 0.035, 0.12, false);
+  const auto pts = PartialView(can, At(0.0, 0.0, 0), kSensor, 0.0007, 10);
+  Scan scan = MakeScan(pts, kSensor, 0.7, 0.3);
+  // A larger floor at z = 0.
+  for (double x = -1.0; x <= 1.0; x += 0.01) {
+    for (double y = -1.0; y <= 1.0; y += 0.01) {
+      if (std::abs(x) > 0.35 || std::abs(y) > 0.35) scan.p_W.emplace_back(x, y, 0.0);
+    }
+  }
+  scan.origin_W.assign(scan.p_W.size(), kSensor);
+  const Segmentation seg = Segment(scan, Eigen::Vector3d(0, 0, 0.76), PerceptionParams{});
+  ASSERT_EQ(seg.status, PerceptionStatus::kOk) << seg.message;
+  EXPECT_NEAR(seg.observation.table_plane_W(3), -0.7, 1e-4);
+}
+
+TEST(SegmentWithLabels, OracleLabelsDefineTargetAndObstacles) {
+  const ObjectClass can = MakeCup("can", 0.035, 0.12, false);
+  const auto a = PartialView(can, At(0.0, -0.035, 0), kSensor, 0.0007, 3);
+  const auto b = PartialView(can, At(0.0, 0.035, 0), kSensor, 0.0007, 4);
+  std::vector<Eigen::Vector3d> pts = a;
+  pts.insert(pts.end(), b.begin(), b.end());
+  const Scan scan = MakeScan(pts, kSensor);
+  std::vector<int> labels(scan.p_W.size(), 0);
+  const std::size_t first = scan.p_W.size() - pts.size();
+  for (std::size_t i = 0; i < a.size(); ++i) labels[first + i] = 1;
+  for (std::size_t i = 0; i < b.size(); ++i) labels[first + a.size() + i] = 2;
+  const Segmentation seg = SegmentWithLabels(scan, labels, PerceptionParams{});
+  ASSERT_EQ(seg.status, PerceptionStatus::kOk) << seg.message;
+  ASSERT_EQ(seg.observation.obstacle_clusters.size(), 1u);
+  // Labels are exact; the contact is at y = 0 and the noise σ = 0.7 mm.
+  for (const auto& p : seg.observation.target_W) EXPECT_LT(p.y(), 0.004);
+  for (const auto& p : seg.observation.obstacle_W) EXPECT_GT(p.y(), -0.004);
+  EXPECT_EQ(seg.observation.primitives[0].kind, ObstaclePrimitive::Kind::kCylinder);
+
+  std::vector<int> none(scan.p_W.size(), 0);
+  EXPECT_EQ(SegmentWithLabels(scan, none, PerceptionParams{}).status,
+            PerceptionStatus::kNoTargetCluster);
+  EXPECT_THROW(SegmentWithLabels(scan, {1, 2}, PerceptionParams{}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace vantage::planner
