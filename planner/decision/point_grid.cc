@@ -76,10 +76,14 @@ void PointGrid::Search(const Eigen::Vector3d& q, double radius_m, Visit&& visit)
   const int cx = static_cast<int>(std::floor(r.x()));
   const int cy = static_cast<int>(std::floor(r.y()));
   const int cz = static_cast<int>(std::floor(r.z()));
+  // q's least distance to its own cell's faces, in cells: a cell `ring` shells away is at least
+  // (ring − 1 + margin) cells from q.
+  const Eigen::Vector3d f = r - Eigen::Vector3d(cx, cy, cz);
+  const double margin = std::clamp(f.cwiseMin(Eigen::Vector3d::Ones() - f).minCoeff(), 0.0, 0.5);
   for (int ring = 0; ring <= max_ring; ++ring) {
     // Any point in a cell `ring` shells away is at least (ring − 1)·cell from q.
     if (ring >= 1) {
-      const double gap = (ring - 1) * cell_m_;
+      const double gap = (ring - 1 + margin) * cell_m_;
       if (gap * gap > bound2) break;
     }
     const int x0 = std::max(cx - ring, 0), x1 = std::min(cx + ring, nx_ - 1);

@@ -157,11 +157,16 @@ ActionGain ExpectedUtilityModel::Evaluate(const std::vector<double>& p_all,
     }
     return *visible_grid[y];
   };
+  std::vector<std::vector<int>> visible_index(static_cast<size_t>(h));
   for (int x = 0; x < h; ++x) {
     const int i = slots_[live[x]];
     masks[x] = PredictVisible(belief[i], geometries_[i], sensor_W, primitives, params_, &counts[x]);
     coarse[x].Build(geometries_[i].box_W, c, belief[i].cloud_W, masks[x]);
     if (counts[x] > 0) ++out.hypotheses_seen;
+    visible_index[x].reserve(static_cast<size_t>(counts[x]));
+    for (size_t j = 0; j < masks[x].size(); ++j) {
+      if (masks[x][j]) visible_index[x].push_back(static_cast<int>(j));
+    }
   }
 
   // Directed sums D[x][y] = Σ_{i ∈ V_x} min(d(i, V_y), c) and U[x][y] = #{i ∈ V_x: d > r_vis}.
@@ -170,7 +175,6 @@ ActionGain ExpectedUtilityModel::Evaluate(const std::vector<double>& p_all,
   // S[x][y] = #{i ∈ V_x: no template point of y within r_vis} (the shape prior).
   std::vector<int> unshaped(static_cast<size_t>(h) * h, 0);
   for (int x = 0; x < h; ++x) {
-    const auto& mx = masks[x];
     const auto& cloud_x = belief[slots_[live[x]]].cloud_W;
     for (int y = 0; y < h; ++y) {
       if (x == y || counts[x] == 0) continue;
@@ -180,8 +184,7 @@ ActionGain ExpectedUtilityModel::Evaluate(const std::vector<double>& p_all,
       double s = 0.0;
       int u = 0;
       int shape = 0;
-      for (size_t i = 0; i < mx.size(); ++i) {
-        if (!mx[i]) continue;
+      for (const int i : visible_index[x]) {
         double d = c;
         const int k = counts_[base + i];
         const Neighbour* list = &neighbours_[(base + i) * kNeighbours];
