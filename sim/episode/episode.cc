@@ -24,6 +24,7 @@
 #include "sim/core/version.h"
 #include "sim/episode/grasp_check.h"
 #include "sim/laser/laser.h"
+#include "sim/laser/pcd_io.h"
 #include "sim/laser/ray_scene.h"
 #include "sim/render/image.h"
 #include "sim/render/snapshot.h"
@@ -403,6 +404,10 @@ EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
     head.update(step);
     head["decision"] = std::string(planner::ToString(decision.kind));
 
+    if (options.clouds) {
+      WriteLabeledPcd(options.out_dir / ("step_" + std::to_string(k) + ".pcd"), current.scan,
+                      current.hit_body_id);
+    }
     if (options.snapshots) {
       const auto tr = Clock::now();
       if (!renderer) {
