@@ -59,23 +59,32 @@ void WriteLabeledPcd(const std::filesystem::path& path, const planner::Scan& sca
   cloud.width = static_cast<std::uint32_t>(cloud.size());
   cloud.height = 1;
   cloud.is_dense = true;
+  const std::filesystem::path parent =
+      path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
+  if (!std::filesystem::is_directory(parent)) {
+    throw std::runtime_error("cannot write " + path.string() + ": directory " + parent.string() +
+                             " does not exist");
+  }
   const std::filesystem::path tmp = path.string() + ".tmp";
   pcl::PCDWriter writer;
-  if (cloud.empty()) {
+  int status = -1;
+  try {
     // PCL refuses to write an empty cloud in binary; the ASCII form of no points is valid PCD.
-    if (writer.writeASCII(tmp.string(), cloud) != 0) {
-      throw std::runtime_error(path.string() + ": cannot write PCD");
-    }
-  } else if (writer.writeBinary(tmp.string(), cloud) != 0) {
+    status = cloud.empty() ? writer.writeASCII(tmp.string(), cloud)
+                           : writer.writeBinary(tmp.string(), cloud);
+  } catch (const std::exception&) {  // PCL throws pcl::IOException when it cannot open
+    status = -1;
+  }
+  if (status != 0) {
     std::error_code ec;
     std::filesystem::remove(tmp, ec);
-    throw std::runtime_error(path.string() + ": cannot write PCD");
+    throw std::runtime_error("cannot write " + path.string() + " (PCD writer failed)");
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) {
     std::filesystem::remove(tmp, ec);
-    throw std::runtime_error(path.string() + ": cannot write PCD (rename failed)");
+    throw std::runtime_error("cannot write " + path.string() + " (rename failed)");
   }
 }
 

@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   AddInfoCommand(app, action);
   AddEpisodeCommand(app, action);
   AddReportCommand(app, action);
+  AddScanCommand(app, action);
+  AddRenderCommand(app, action);
   AddSceneCommand(app, action);
   AddCampaignCommand(app, action);
 
