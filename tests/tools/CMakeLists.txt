@@ -21,3 +21,7 @@ add_test(NAME tools.cli COMMAND bash "${tools_dir}/cli_test.sh" "$<TARGET_FILE:v
 
 add_test(NAME tools.scene_cli COMMAND bash "${tools_dir}/scene_cli_test.sh" "$<TARGET_FILE:vantage>"
                                       "${PROJECT_SOURCE_DIR}")
+
+add_test(NAME tools.laser_cli COMMAND bash "${tools_dir}/laser_cli_test.sh" "$<TARGET_FILE:vantage>"
+                                      "${PROJECT_SOURCE_DIR}")
+set_tests_properties(tools.laser_cli PROPERTIES TIMEOUT 300)
