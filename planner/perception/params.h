@@ -61,7 +61,7 @@ struct PerceptionParams {
   double primitive_distance_m = 0.006;  ///< RANSAC inlier distance to the surface
   double primitive_normal_deg = 30.0;   ///< inlier normal must agree within this angle
   /// A sphere or cylinder wins when at least this share of the cluster are inliers; else box.
-  double primitive_min_inlier_fraction = 0.8;
+  double primitive_min_inlier_fraction = 0.7;
   int primitive_iterations = 400;
   double primitive_min_radius_m = 0.01;
   double primitive_max_radius_m = 0.25;

@@ -102,7 +102,9 @@ HypothesisSet GenerateHypotheses(const Observation& observation, const ObjectDat
 /// For clouds in a sensor frame C (z forward, y down, say): the frame W with z along the
 /// dominant plane's normal (towards the sensor), origin on that plane below the sensor, x along
 /// the sensor's view direction projected onto the plane. With `up_C` given, only planes whose
-/// normal is within table_max_tilt_deg of it are considered. Non-finite points are skipped.
+/// normal is within table_max_tilt_deg of it are considered; of those, the one with the most
+/// inliers (counted on the sensor's own sampling, so the near table outweighs a far wall).
+/// Non-finite points are skipped.
 struct UpFrame {
   PerceptionStatus status = PerceptionStatus::kOk;
   std::string message;

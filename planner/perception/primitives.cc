@@ -31,7 +31,8 @@ struct Context {
 bool SphereInlier(const Context& c, const Model& m, std::size_t i) {
   const Eigen::Vector3d d = c.p[i] - m.center;
   const double len = d.norm();
-  if (len > 1e-12 && std::abs(len - m.radius) < c.dist && c.n[i].dot(d) / len > c.cos_normal) {
+  if (len > 1e-12 && std::abs(len - m.radius) < c.dist &&
+      std::abs(c.n[i].dot(d)) / len > c.cos_normal) {
     return true;
   }
   // Flat top: the plane z = z_max cuts the sphere in a disc.
@@ -48,7 +49,8 @@ bool CylinderInlier(const Context& c, const Model& m, std::size_t i) {
   const Eigen::Vector3d d = c.p[i] - m.center;
   const Eigen::Vector3d radial = d - d.dot(m.axis) * m.axis;
   const double rho = radial.norm();
-  if (rho > 1e-12 && std::abs(rho - m.radius) < c.dist && c.n[i].dot(radial) / rho > c.cos_normal) {
+  if (rho > 1e-12 && std::abs(rho - m.radius) < c.dist &&
+      std::abs(c.n[i].dot(radial)) / rho > c.cos_normal) {
     return true;
   }
   // Flat top of an upright cylinder.
@@ -122,7 +124,7 @@ bool RefineCylinder(const Context& ctx, const std::vector<int>& inliers, Model* 
     // Flat-top points are not on the mantle.
     const Eigen::Vector3d d = ctx.p[i] - m->center;
     const Eigen::Vector3d radial = d - d.dot(m->axis) * m->axis;
-    if (radial.norm() > 1e-12 && ctx.n[i].dot(radial.normalized()) > ctx.cos_normal) {
+    if (radial.norm() > 1e-12 && std::abs(ctx.n[i].dot(radial.normalized())) > ctx.cos_normal) {
       q.emplace_back(ctx.p[i].dot(u), ctx.p[i].dot(v));
     }
   }
@@ -145,7 +147,7 @@ bool RefineSphere(const Context& ctx, const std::vector<int>& inliers, Model* m)
     for (const int i : inliers) {
       const Eigen::Vector3d d = ctx.p[i] - c;
       const double len = std::max(d.norm(), 1e-12);
-      if (ctx.n[i].dot(d) / len <= ctx.cos_normal) continue;  // flat-top points
+      if (std::abs(ctx.n[i].dot(d)) / len <= ctx.cos_normal) continue;  // flat-top points
       Eigen::Vector4d J;
       J << -d / len, -1.0;
       JtJ += J * J.transpose();

@@ -24,8 +24,9 @@ struct PrimitiveFit {
 /// Fits a primitive to one obstacle cluster in W (z up). `normals_W` are unit normals pointing
 /// out of the object (towards the sensor); `table_z_m` is the table's height under the cluster.
 /// Points of a flat top (normal up, at the cluster's top) count as inliers of the bounded
-/// sphere/cylinder when they lie within its radius. Deterministic for a given `seed`.
-/// An empty cluster yields a zero-size box at the origin.
+/// sphere/cylinder when they lie within its radius. A normal may point either way along the
+/// radius (a mug's or bowl's inside wall is part of the same cylinder or sphere). Deterministic for
+/// a given `seed`. An empty cluster yields a zero-size box at the origin.
 PrimitiveFit FitObstaclePrimitive(const std::vector<Eigen::Vector3d>& points_W,
                                   const std::vector<Eigen::Vector3d>& normals_W, double table_z_m,
                                   const PerceptionParams& params, std::uint64_t seed);

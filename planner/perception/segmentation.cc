@@ -684,7 +684,11 @@ UpFrame EstimateUpFrame(const std::vector<Eigen::Vector3d>& p_C,
   for (const auto& p : p_C) {
     if (p.allFinite()) finite.push_back(p);
   }
-  const std::vector<Eigen::Vector3d> points = perception::VoxelCentroids(finite, params.voxel_m);
+  // The sensor's own sampling, not a voxel grid: a voxel filter would give a far wall as much
+  // weight per area as the near table. Every k-th point, at most 60000.
+  std::vector<Eigen::Vector3d> points;
+  const std::size_t stride = std::max<std::size_t>(1, finite.size() / 60000 + 1);
+  for (std::size_t i = 0; i < finite.size(); i += stride) points.push_back(finite[i]);
   if (points.empty()) {
     out.status = PerceptionStatus::kEmptyCloud;
     out.message = "the cloud has no finite point";

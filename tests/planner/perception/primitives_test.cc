@@ -76,7 +76,7 @@ TEST(FitObstaclePrimitive, BoxFallsBackToTheOrientedBoundingBox) {
   View(box, X_WO, Eigen::Vector3d(-1, -0.3, 1.5), 0.0005, &p, &n);
   const PrimitiveFit fit = FitObstaclePrimitive(p, n, 0.7, PerceptionParams{}, 3);
   ASSERT_EQ(fit.primitive.kind, ObstaclePrimitive::Kind::kBox);
-  EXPECT_LT(fit.cylinder_inlier_fraction, 0.8);
+  EXPECT_LT(fit.cylinder_inlier_fraction, PerceptionParams{}.primitive_min_inlier_fraction);
   // Seen from one side the footprint is the visible two faces: the box covers them and lies
   // within the true box grown by the noise.
   const Eigen::Isometry3d X_BW = fit.primitive.X_WB.inverse();
