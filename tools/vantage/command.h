@@ -30,5 +30,6 @@ int RunPythonTool(const std::string& script, const std::vector<std::string>& arg
 void AddScanCommand(CLI::App& app, Action& action);
 void AddRenderCommand(CLI::App& app, Action& action);
 void AddSceneCommand(CLI::App& app, Action& action);
+void AddPerceiveCommand(CLI::App& app, Action& action);
 
 }  // namespace vantage::tools

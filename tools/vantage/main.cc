@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   AddScanCommand(app, action);
   AddRenderCommand(app, action);
   AddSceneCommand(app, action);
+  AddPerceiveCommand(app, action);
   AddCampaignCommand(app, action);
 
   // Hidden: the subcommand names, one a line, for tools/run.sh to tell a typo from a command.
