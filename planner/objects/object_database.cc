@@ -3,12 +3,16 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <exception>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 namespace vantage::planner {
 namespace {
@@ -285,7 +289,31 @@ ObjectDatabase ObjectDatabase::Load(const fs::path& dir) {
   }
   ObjectDatabase db;
   db.dir_ = fs::absolute(dir).lexically_normal();
-  for (const fs::path& class_dir : class_dirs) db.classes_.push_back(LoadObjectClass(class_dir));
+  // Classes load independently (yaml-cpp parsing dominates); a few threads share them out. The
+  // result and the error reported (the first failing class in name order) do not depend on the
+  // thread count.
+  std::vector<std::optional<ObjectClass>> loaded(class_dirs.size());
+  std::vector<std::exception_ptr> errors(class_dirs.size());
+  std::atomic<std::size_t> next{0};
+  const auto work = [&] {
+    for (std::size_t i = next++; i < class_dirs.size(); i = next++) {
+      try {
+        loaded[i] = LoadObjectClass(class_dirs[i]);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }
+  };
+  const std::size_t threads = std::min<std::size_t>(
+      class_dirs.size(), std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 4));
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  for (std::size_t i = 0; i < class_dirs.size(); ++i) {
+    if (errors[i]) std::rethrow_exception(errors[i]);
+    db.classes_.push_back(std::move(*loaded[i]));
+  }
   return db;
 }
 

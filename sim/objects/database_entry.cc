@@ -166,27 +166,74 @@ DatabaseEntry BuildDatabaseEntry(ObjectModel model, const EntryOptions& options)
   for (const ObjectPart& part : model.parts) {
     pieces.insert(pieces.end(), part.convex_pieces.begin(), part.convex_pieces.end());
   }
-  double kept = 0.0;
-  for (const planner::StablePose& pose :
-       ComputeStablePoses(entry.mesh, entry.com_O, pose_options)) {
+  // A pose that fails hands its probability to the pose the object rolled into (if it is one
+  // of the others), else the probability is lost and the rest renormalised.
+  std::vector<planner::StablePose> candidates =
+      ComputeStablePoses(entry.mesh, entry.com_O, pose_options);
+  std::vector<std::optional<Eigen::Vector3d>> rolled_to(candidates.size());
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    planner::StablePose& pose = candidates[i];
+    // Check the pose as object.yaml will hold it (rounded), and robustly (WorstDrop).
+    const Eigen::Vector4d q = Wxyz(pose.R_PO);
+    pose.R_PO = Eigen::Quaterniond(std::stod(Num(q[0], 6)), std::stod(Num(q[1], 6)),
+                                   std::stod(Num(q[2], 6)), std::stod(Num(q[3], 6)))
+                    .normalized()
+                    .toRotationMatrix();
+    pose.z_m = std::stod(Num(pose.z_m, 5));
     const DropResult drop =
-        DropOnPlane(pieces, entry.com_O, model.mass_kg, pose, 0.01, whole.revolution_axis_O);
+        WorstDrop(pieces, entry.com_O, model.mass_kg, pose, whole.revolution_axis_O);
     if (drop.tilt_error_rad > kStablePoseTolerance_rad) {
-      char note[160];
+      rolled_to[i] = drop.final_down_O;
+      char note[200];
       std::snprintf(note, sizeof(note),
                     "dropped a stable pose (probability %.3f, z %.4f m): in Bullet it ended "
                     "%.1f deg away",
                     pose.probability, pose.z_m, drop.tilt_error_rad * 180.0 / 3.14159265358979);
       entry.notes.push_back(note);
-      continue;
     }
-    entry.stable_poses.push_back(pose);
-    kept += pose.probability;
+  }
+  const auto down_of = [](const planner::StablePose& p) {
+    return Eigen::Vector3d(p.R_PO.transpose() * -Eigen::Vector3d::UnitZ());
+  };
+  std::vector<double> probability(candidates.size());
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    probability[i] = rolled_to[i] ? 0.0 : candidates[i].probability;
+  }
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    if (!rolled_to[i]) continue;
+    std::optional<std::size_t> into;
+    double best = 3.0 * 3.14159265358979 / 180.0;
+    for (std::size_t j = 0; j < candidates.size(); ++j) {
+      if (rolled_to[j]) continue;
+      const Eigen::Vector3d d = down_of(candidates[j]);
+      const double apart =
+          whole.revolution_axis_O
+              ? std::abs(
+                    std::acos(std::clamp(d.dot(*whole.revolution_axis_O), -1.0, 1.0)) -
+                    std::acos(std::clamp(rolled_to[i]->dot(*whole.revolution_axis_O), -1.0, 1.0)))
+              : std::acos(std::clamp(d.dot(*rolled_to[i]), -1.0, 1.0));
+      if (apart < best) {
+        best = apart;
+        into = j;
+      }
+    }
+    if (into) probability[*into] += candidates[i].probability;
+  }
+  double kept = 0.0;
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    if (rolled_to[i]) continue;
+    candidates[i].probability = probability[i];
+    entry.stable_poses.push_back(candidates[i]);
+    kept += probability[i];
   }
   if (entry.stable_poses.empty()) {
     throw std::runtime_error(model.name + ": no stable pose survived the Bullet drop check");
   }
   for (planner::StablePose& pose : entry.stable_poses) pose.probability /= kept;
+  std::stable_sort(entry.stable_poses.begin(), entry.stable_poses.end(),
+                   [](const planner::StablePose& a, const planner::StablePose& b) {
+                     return a.probability > b.probability;
+                   });
 
   // Grasps.
   std::vector<Eigen::Vector3d> dense_points;

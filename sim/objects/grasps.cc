@@ -10,7 +10,8 @@ namespace vantage::sim {
 namespace {
 
 constexpr double kRayStart_m = 1e-4;           // rays start this far off the surface
-constexpr double kSweepTolerance_m = 0.0015;   // a pad may graze this close past its contact
+constexpr double kSweepTolerance_m = 0.0025;   // a pad may graze this close past its contact
+constexpr double kPatchDepth_m = 0.001;        // hits this close behind the first contact touch too
 constexpr double kMaxContactOffset_m = 0.015;  // contacts this far apart on the pads still oppose
 
 // The first hit along the ray that lies on the object's real surface.
@@ -25,8 +26,9 @@ std::optional<MeshRaycaster::Hit> FirstSurfaceHit(const GraspTarget& target,
 }
 
 // Where a pad is cast from: a grid over its face (x along the approach, z across).
-constexpr double kPadRayX_m[] = {-0.034, -0.024, -0.014, -0.004, 0.006, 0.015};
-constexpr double kPadRayZ_m[] = {-0.008, 0.0, 0.008};
+constexpr double kPadRayX_m[] = {-0.034, -0.029, -0.024, -0.019, -0.014, -0.009,
+                                 -0.004, 0.001,  0.006,  0.011,  0.015};
+constexpr double kPadRayZ_m[] = {-0.008, -0.004, 0.0, 0.004, 0.008};
 
 }  // namespace
 
@@ -51,7 +53,8 @@ std::string CheckGrasp(const GraspTarget& target, const planner::Grasp& grasp,
     return "opening " + std::to_string(o) + " m is outside (0, 0.09] m";
   }
   for (const GripperBox& box : GripperBoxes(o)) {
-    if (target.dense->AnyInBox(grasp.X_OG, box.lo, box.hi)) {
+    if (target.rays->BoxTouches(grasp.X_OG, box.lo, box.hi) ||
+        target.dense->AnyInBox(grasp.X_OG, box.lo, box.hi)) {
       return "the open gripper's " + box.name + " cuts the object";
     }
   }
@@ -72,23 +75,33 @@ std::string CheckGrasp(const GraspTarget& target, const planner::Grasp& grasp,
   for (int side = 0; side < 2; ++side) {
     const double sign = side == 0 ? 1.0 : -1.0;
     const Eigen::Vector3d dir = -sign * y;
-    // The pad closes until its first contact anywhere on its face.
-    std::optional<MeshRaycaster::Hit> first;
+    // The pad closes until its first contact anywhere on its face; the contact patch is every
+    // ray hit within 1 mm of that, and it must hold a face inside the friction cone.
+    std::vector<std::pair<MeshRaycaster::Hit, Eigen::Vector2d>> hits;
     for (const double px : kPadRayX_m) {
       for (const double pz : kPadRayZ_m) {
         const Eigen::Vector3d start = grasp.X_OG * Eigen::Vector3d(px, sign * half, pz);
         const auto hit = FirstSurfaceHit(target, start, dir, o, near);
         if (!hit) continue;
         if (hit->n_M.dot(dir) >= 0.0) return "a pad starts inside the object";
-        if (!first || hit->t < first->t) {
-          first = hit;
-          contact_xz[side] = Eigen::Vector2d(px, pz);
-        }
+        hits.emplace_back(*hit, Eigen::Vector2d(px, pz));
       }
     }
-    if (!first) return "a pad closes on nothing";
-    if (-first->n_M.dot(dir) < std::cos(options.friction_cone_rad)) {
-      return "a contact normal lies outside the friction cone";
+    if (hits.empty()) return "a pad closes on nothing";
+    const MeshRaycaster::Hit* first = &hits.front().first;
+    for (const auto& [h, xz] : hits) {
+      if (h.t < first->t) first = &h;
+    }
+    double best_alignment = -1.0;
+    for (const auto& [h, xz] : hits) {
+      if (h.t > first->t + kPatchDepth_m) continue;
+      if (-h.n_M.dot(dir) > best_alignment) {
+        best_alignment = -h.n_M.dot(dir);
+        contact_xz[side] = xz;
+      }
+    }
+    if (best_alignment < std::cos(options.friction_cone_rad)) {
+      return "no contact normal lies inside the friction cone";
     }
     if (first->t < options.clearance_m - 1e-9) return "a pad starts too close to the object";
     travel[side] = first->t;
@@ -100,8 +113,14 @@ std::string CheckGrasp(const GraspTarget& target, const planner::Grasp& grasp,
     if (side == 1) {  // mirror the box to the −y side: rotate π about x
       X_OS.linear() = grasp.X_OG.linear() * Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
     }
-    if (target.dense->AnyInBox(X_OS, box_lo, box_hi)) {
+    if (target.rays->BoxTouches(X_OS, box_lo, box_hi)) {
       return "something stands between a pad and its contact";
+    }
+    // And the pad, closed 1 mm past its first contact, does touch the object.
+    const double inner = half - first->t - 0.001;
+    if (!target.rays->BoxTouches(X_OS, Eigen::Vector3d(kPadXMin_m, inner, -kPadHalfHeight_m),
+                                 Eigen::Vector3d(kPadXMax_m, inner + 0.015, kPadHalfHeight_m))) {
+      return "a pad closed past its contact touches nothing";
     }
   }
   if (travel[0] + travel[1] >= o) return "the pads meet without closing on the object";

@@ -69,6 +69,115 @@ TriangleMesh WeldVertices(const TriangleMesh& mesh, double tol_m) {
   return out;
 }
 
+TriangleMesh WeldOpenSeams(const TriangleMesh& mesh, double tol_m) {
+  std::unordered_map<std::uint64_t, int> directed;
+  auto code = [](std::uint32_t a, std::uint32_t b) {
+    return (static_cast<std::uint64_t>(a) << 32) | b;
+  };
+  for (const auto& t : mesh.triangles) {
+    for (int e = 0; e < 3; ++e) ++directed[code(t[e], t[(e + 1) % 3])];
+  }
+  std::vector<bool> open(mesh.vertices_M.size(), false);
+  for (const auto& t : mesh.triangles) {
+    for (int e = 0; e < 3; ++e) {
+      if (directed.count(code(t[(e + 1) % 3], t[e])) == 0) {
+        open[t[e]] = true;
+        open[t[(e + 1) % 3]] = true;
+      }
+    }
+  }
+  // Weld the open vertices among themselves, keep the rest as they are.
+  std::vector<std::uint32_t> open_index;
+  for (std::size_t i = 0; i < mesh.vertices_M.size(); ++i) {
+    if (open[i]) open_index.push_back(static_cast<std::uint32_t>(i));
+  }
+  std::vector<std::uint32_t> remap(mesh.vertices_M.size());
+  TriangleMesh out;
+  for (std::size_t i = 0; i < mesh.vertices_M.size(); ++i) {
+    if (!open[i]) {
+      remap[i] = static_cast<std::uint32_t>(out.vertices_M.size());
+      out.vertices_M.push_back(mesh.vertices_M[i]);
+    }
+  }
+  // Greedy merge of the open vertices within tol (exact for 0).
+  std::vector<std::uint32_t> kept;
+  for (std::size_t k = 0; k < open_index.size(); ++k) {
+    const Eigen::Vector3d& v = mesh.vertices_M[open_index[k]];
+    std::uint32_t found = UINT32_MAX;
+    for (const std::uint32_t j : kept) {
+      if ((out.vertices_M[j] - v).norm() <= tol_m) {
+        found = j;
+        break;
+      }
+    }
+    if (found == UINT32_MAX) {
+      found = static_cast<std::uint32_t>(out.vertices_M.size());
+      out.vertices_M.push_back(v);
+      kept.push_back(found);
+    }
+    remap[open_index[k]] = found;
+  }
+  for (const auto& t : mesh.triangles) {
+    const std::array<std::uint32_t, 3> r{remap[t[0]], remap[t[1]], remap[t[2]]};
+    if (r[0] == r[1] || r[1] == r[2] || r[0] == r[2]) continue;
+    out.triangles.push_back(r);
+  }
+  return out;
+}
+
+int RemoveFoldedDuplicates(TriangleMesh& mesh) {
+  std::map<std::array<std::uint32_t, 3>, std::vector<std::size_t>> groups;
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+    auto key = mesh.triangles[i];
+    std::sort(key.begin(), key.end());
+    groups[key].push_back(i);
+  }
+  std::vector<bool> remove(mesh.triangles.size(), false);
+  bool any = false;
+  for (const auto& [key, members] : groups) {
+    if (members.size() < 2) continue;
+    any = true;
+    for (const std::size_t i : members) remove[i] = true;
+  }
+  if (!any) return 0;
+  std::unordered_map<std::uint64_t, int> directed;
+  auto code = [](std::uint32_t a, std::uint32_t b) {
+    return (static_cast<std::uint64_t>(a) << 32) | b;
+  };
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+    if (remove[i]) continue;
+    const auto& t = mesh.triangles[i];
+    for (int e = 0; e < 3; ++e) ++directed[code(t[e], t[(e + 1) % 3])];
+  }
+  for (const auto& [key, members] : groups) {
+    if (members.size() < 2) continue;
+    for (const std::size_t i : members) {
+      const auto& t = mesh.triangles[i];
+      bool fits = true;
+      for (int e = 0; e < 3; ++e) {
+        fits = fits && directed.count(code(t[(e + 1) % 3], t[e])) == 1 &&
+               directed.count(code(t[e], t[(e + 1) % 3])) == 0;
+      }
+      if (fits) {
+        remove[i] = false;
+        for (int e = 0; e < 3; ++e) ++directed[code(t[e], t[(e + 1) % 3])];
+        break;
+      }
+    }
+  }
+  std::vector<std::array<std::uint32_t, 3>> kept;
+  int removed = 0;
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+    if (remove[i]) {
+      ++removed;
+    } else {
+      kept.push_back(mesh.triangles[i]);
+    }
+  }
+  mesh.triangles = std::move(kept);
+  return removed;
+}
+
 void CheckClosedManifold(const TriangleMesh& mesh, const std::string& what) {
   if (mesh.empty()) throw std::runtime_error(what + ": the mesh holds no triangles");
   // Directed edge -> number of uses; a closed, consistently oriented mesh uses each directed
@@ -290,6 +399,58 @@ std::vector<std::uint32_t> MeshRaycaster::TrianglesInBox(const Eigen::Vector3d& 
   return out;
 }
 
+namespace {
+
+// Separating-axis overlap of a triangle (v0, v1, v2, in box coordinates centred on the box) and
+// the box of half extents h.
+bool TriangleOverlapsBox(const Eigen::Vector3d& v0, const Eigen::Vector3d& v1,
+                         const Eigen::Vector3d& v2, const Eigen::Vector3d& h) {
+  const Eigen::Vector3d e[3] = {v1 - v0, v2 - v1, v0 - v2};
+  const auto separated = [&](const Eigen::Vector3d& axis) {
+    const double p0 = v0.dot(axis), p1 = v1.dot(axis), p2 = v2.dot(axis);
+    const double r =
+        h.x() * std::abs(axis.x()) + h.y() * std::abs(axis.y()) + h.z() * std::abs(axis.z());
+    return std::min({p0, p1, p2}) > r || std::max({p0, p1, p2}) < -r;
+  };
+  for (int k = 0; k < 3; ++k) {
+    if (separated(Eigen::Vector3d::Unit(k))) return false;
+  }
+  if (separated(e[0].cross(e[1]))) return false;
+  for (int i = 0; i < 3; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d axis = Eigen::Vector3d::Unit(k).cross(e[i]);
+      if (axis.squaredNorm() > 1e-24 && separated(axis)) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+bool MeshRaycaster::BoxTouches(const Eigen::Isometry3d& X, const Eigen::Vector3d& lo,
+                               const Eigen::Vector3d& hi) const {
+  Eigen::Vector3d wlo = Eigen::Vector3d::Constant(1e18);
+  Eigen::Vector3d whi = Eigen::Vector3d::Constant(-1e18);
+  for (int c = 0; c < 8; ++c) {
+    const Eigen::Vector3d corner =
+        X * Eigen::Vector3d((c & 1) ? hi.x() : lo.x(), (c & 2) ? hi.y() : lo.y(),
+                            (c & 4) ? hi.z() : lo.z());
+    wlo = wlo.cwiseMin(corner);
+    whi = whi.cwiseMax(corner);
+  }
+  const Eigen::Isometry3d X_inv = X.inverse();
+  const Eigen::Vector3d centre = 0.5 * (lo + hi);
+  const Eigen::Vector3d half = 0.5 * (hi - lo);
+  for (const Tri& tri : tris_) {
+    if ((tri.hi.array() < wlo.array()).any() || (tri.lo.array() > whi.array()).any()) continue;
+    const Eigen::Vector3d a = X_inv * tri.a - centre;
+    const Eigen::Vector3d b = X_inv * (tri.a + tri.e1) - centre;
+    const Eigen::Vector3d c = X_inv * (tri.a + tri.e2) - centre;
+    if (TriangleOverlapsBox(a, b, c, half)) return true;
+  }
+  return false;
+}
+
 bool MeshRaycaster::Intersect(const Tri& tri, const Eigen::Vector3d& origin,
                               const Eigen::Vector3d& dir, double t_min, double t_max,
                               double& t) const {
@@ -384,6 +545,17 @@ std::optional<double> PointGrid::NearestDistance(const Eigen::Vector3d& q, doubl
             });
   if (!found) return std::nullopt;
   return std::sqrt(best);
+}
+
+int PointGrid::CountInBall(const Eigen::Vector3d& q, double radius_m) const {
+  int count = 0;
+  const double r2 = radius_m * radius_m;
+  ForEachIn(q - Eigen::Vector3d::Constant(radius_m), q + Eigen::Vector3d::Constant(radius_m),
+            [&](const Eigen::Vector3d& p) {
+              if ((p - q).squaredNorm() <= r2) ++count;
+              return false;
+            });
+  return count;
 }
 
 bool PointGrid::AnyInBox(const Eigen::Isometry3d& X, const Eigen::Vector3d& lo,

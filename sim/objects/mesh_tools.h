@@ -19,6 +19,16 @@ namespace vantage::sim {
 /// degenerate; returns the welded mesh. Scanned meshes split vertices along texture seams.
 TriangleMesh WeldVertices(const TriangleMesh& mesh, double tol_m);
 
+/// Like WeldVertices, but only vertices on open edges (an edge without its reverse) are merged,
+/// with each other: it closes seams (texture seams split scans) without touching vertices that
+/// are already closed up, such as two distinct vertices that happen to coincide.
+TriangleMesh WeldOpenSeams(const TriangleMesh& mesh, double tol_m);
+
+/// Resolves triangles that share all three vertices (welding coincident vertices of a scan can
+/// fold a triangle onto an inverted copy of itself): of each such group, keeps the one copy
+/// whose edges pair up with the rest of the mesh, or none. Returns the number removed.
+int RemoveFoldedDuplicates(TriangleMesh& mesh);
+
 /// Checks that `mesh` is non-empty, closed and consistently oriented: every edge is used by
 /// exactly two triangles, once in each direction, and the enclosed volume is positive.
 /// @throws std::runtime_error "<what>: ..." naming the first offending edge.
@@ -73,6 +83,11 @@ class MeshRaycaster {
   std::vector<Hit> AllHits(const Eigen::Vector3d& origin_M, const Eigen::Vector3d& dir_M,
                            double t_min, double t_max,
                            const std::vector<std::uint32_t>& subset) const;
+  /// Whether any triangle of the mesh overlaps the box {X·b : lo ≤ b ≤ hi} (exact separating-
+  /// axis test; X maps box coordinates into M). A box wholly inside the closed mesh is not
+  /// detected (it overlaps no triangle).
+  bool BoxTouches(const Eigen::Isometry3d& X, const Eigen::Vector3d& lo,
+                  const Eigen::Vector3d& hi) const;
   /// Triangles whose bounding boxes overlap the box [lo, hi] (in M).
   std::vector<std::uint32_t> TrianglesInBox(const Eigen::Vector3d& lo,
                                             const Eigen::Vector3d& hi) const;
@@ -99,6 +114,8 @@ class PointGrid {
 
   /// Distance from `q` to the nearest point, or nullopt when none lies within `max_m`.
   std::optional<double> NearestDistance(const Eigen::Vector3d& q, double max_m) const;
+  /// Number of points within `radius_m` of `q`.
+  int CountInBall(const Eigen::Vector3d& q, double radius_m) const;
   /// Whether any point lies inside the box {X·[x, y, z] : lo ≤ (x, y, z) ≤ hi} (X maps box
   /// coordinates into the grid's frame).
   bool AnyInBox(const Eigen::Isometry3d& X, const Eigen::Vector3d& lo,

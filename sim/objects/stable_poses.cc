@@ -263,7 +263,8 @@ std::vector<planner::StablePose> ComputeStablePoses(const TriangleMesh& mesh_O,
 DropResult DropOnPlane(const std::vector<TriangleMesh>& convex_pieces_O,
                        const Eigen::Vector3d& com_O, double mass_kg,
                        const planner::StablePose& pose, double drop_height_m,
-                       const std::optional<Eigen::Vector3d>& revolution_axis_O) {
+                       const std::optional<Eigen::Vector3d>& revolution_axis_O,
+                       const Eigen::Matrix3d& start_tilt_P) {
   // A private world; members are destroyed in reverse order, bodies removed first.
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher(&config);
@@ -293,6 +294,7 @@ DropResult DropOnPlane(const std::vector<TriangleMesh>& convex_pieces_O,
   compound.calculateLocalInertia(static_cast<btScalar>(mass_kg), inertia);
 
   Eigen::Isometry3d X_WO = pose.X_PO();
+  X_WO.linear() = start_tilt_P * pose.R_PO;
   X_WO.translation().z() += drop_height_m;
   Eigen::Isometry3d X_OB = Eigen::Isometry3d::Identity();
   X_OB.translation() = com_O;
@@ -318,12 +320,36 @@ DropResult DropOnPlane(const std::vector<TriangleMesh>& convex_pieces_O,
   } else {
     result.tilt_error_rad = std::acos(std::clamp(down_pose.dot(down_end), -1.0, 1.0));
   }
+  result.final_down_O = down_end;
   result.final_speed_m_s = ToEigen(body.getLinearVelocity()).norm();
   result.final_height_error_m = X_WO_end.translation().z() - pose.z_m;
 
   world.removeRigidBody(&body);
   world.removeRigidBody(&ground);
   return result;
+}
+
+}  // namespace vantage::sim
+
+namespace vantage::sim {
+
+DropResult WorstDrop(const std::vector<TriangleMesh>& convex_pieces_O, const Eigen::Vector3d& com_O,
+                     double mass_kg, const planner::StablePose& pose,
+                     const std::optional<Eigen::Vector3d>& revolution_axis_O) {
+  const double tilt = 0.5 * std::numbers::pi / 180.0;
+  DropResult worst;
+  for (int variant = 0; variant < 6; ++variant) {
+    Eigen::Matrix3d start = Eigen::Matrix3d::Identity();
+    if (variant >= 2) {
+      const Eigen::Vector3d axis =
+          variant < 4 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+      start = Eigen::AngleAxisd(variant % 2 == 0 ? tilt : -tilt, axis).toRotationMatrix();
+    }
+    const DropResult r = DropOnPlane(convex_pieces_O, com_O, mass_kg, pose,
+                                     variant == 1 ? 0.02 : 0.01, revolution_axis_O, start);
+    if (variant == 0 || r.tilt_error_rad > worst.tilt_error_rad) worst = r;
+  }
+  return worst;
 }
 
 }  // namespace vantage::sim

@@ -20,7 +20,7 @@ struct StablePoseOptions {
   /// Poses rarer than this are dropped (and the rest renormalised).
   double min_probability = 0.01;
   /// The projected centre of mass must lie this far inside the face, m.
-  double inside_margin_m = 0.0005;
+  double inside_margin_m = 0.001;
   /// When the whole object is a body of revolution about this axis (unit, in O, through
   /// `axis_point_O`), faces with the same tilt to the axis are one pose.
   std::optional<Eigen::Vector3d> revolution_axis_O;
@@ -46,16 +46,28 @@ struct DropResult {
   double tilt_error_rad = 0.0;  ///< angle between the pose's and the final "down" direction in O
   double final_speed_m_s = 0.0;
   double final_height_error_m = 0.0;  ///< final height of O's origin minus the pose's z_m
+  Eigen::Vector3d final_down_O = -Eigen::Vector3d::UnitZ();  ///< where "down" ended, in O
 };
 
 /// Drops the object (convex pieces in O, centre of mass, mass) from `drop_height_m` above the
 /// plane in `pose`, lets it settle in Bullet (2 s at 240 Hz) and reports where it ended. For a
 /// body of revolution (`revolution_axis_O`), the tilt error compares tilts to the axis, since
 /// rolling about the axis leaves the pose the same.
+/// `start_tilt_P` rotates the starting orientation (R = start_tilt_P · R_PO, in the plane frame)
+/// to test that the pose also catches an object dropped slightly off it; the error is always
+/// measured against `pose`.
 DropResult DropOnPlane(const std::vector<TriangleMesh>& convex_pieces_O,
                        const Eigen::Vector3d& com_O, double mass_kg,
                        const planner::StablePose& pose, double drop_height_m = 0.01,
-                       const std::optional<Eigen::Vector3d>& revolution_axis_O = std::nullopt);
+                       const std::optional<Eigen::Vector3d>& revolution_axis_O = std::nullopt,
+                       const Eigen::Matrix3d& start_tilt_P = Eigen::Matrix3d::Identity());
+
+/// Checks a pose the way the generator does: dropped from 1 cm and 2 cm, and from 1 cm tilted
+/// by 0.5° about the plane's x and y axes both ways; returns the drop with the largest tilt
+/// error.
+DropResult WorstDrop(const std::vector<TriangleMesh>& convex_pieces_O, const Eigen::Vector3d& com_O,
+                     double mass_kg, const planner::StablePose& pose,
+                     const std::optional<Eigen::Vector3d>& revolution_axis_O = std::nullopt);
 
 /// The tilt tolerance a drop must meet (issue: "ends within 2° of it").
 inline constexpr double kStablePoseTolerance_rad = 2.0 * 3.14159265358979323846 / 180.0;

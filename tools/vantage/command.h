@@ -27,6 +27,7 @@ void AddReportCommand(CLI::App& app, Action& action);
 
 /// Runs tools/SCRIPT with /usr/bin/python3 and ARGS; @throws std::runtime_error when it fails.
 int RunPythonTool(const std::string& script, const std::vector<std::string>& args);
+void AddObjectsCommand(CLI::App& app, Action& action);
 void AddScanCommand(CLI::App& app, Action& action);
 void AddRenderCommand(CLI::App& app, Action& action);
 void AddSceneCommand(CLI::App& app, Action& action);

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   AddRenderCommand(app, action);
   AddSceneCommand(app, action);
   AddPerceiveCommand(app, action);
+  AddObjectsCommand(app, action);
   AddCampaignCommand(app, action);
 
   // Hidden: the subcommand names, one a line, for tools/run.sh to tell a typo from a command.

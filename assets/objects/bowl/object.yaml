@@ -60,94 +60,94 @@ grasps:
     quaternion_OG_wxyz: [0.321603, -0.685511, 0.173422, 0.629739]
     opening_m: 0.0250
   - name: g01
-    position_OG_m: [0.04432, 0.11117, 0.07572]
-    quaternion_OG_wxyz: [0.354751, 0.100031, 0.911893, -0.180544]
+    position_OG_m: [0.07487, 0.09236, 0.06727]
+    quaternion_OG_wxyz: [0.333878, 0.225504, 0.890976, -0.209368]
     opening_m: 0.0250
   - name: g02
-    position_OG_m: [0.11011, -0.04214, 0.06917]
-    quaternion_OG_wxyz: [0.176227, 0.735817, 0.556277, -0.343618]
+    position_OG_m: [-0.09255, 0.07395, 0.07094]
+    quaternion_OG_wxyz: [0.455490, 0.363702, 0.129826, -0.802119]
     opening_m: 0.0250
   - name: g03
-    position_OG_m: [-0.07487, 0.09129, 0.07481]
-    quaternion_OG_wxyz: [0.126312, 0.885881, 0.261835, -0.361528]
+    position_OG_m: [0.10266, -0.05728, 0.07207]
+    quaternion_OG_wxyz: [0.188660, 0.780996, 0.493348, -0.333257]
     opening_m: 0.0250
   - name: g04
+    position_OG_m: [-0.00423, 0.11855, 0.07080]
+    quaternion_OG_wxyz: [0.044424, 0.920857, -0.053749, -0.383615]
+    opening_m: 0.0250
+  - name: g05
     position_OG_m: [0.04201, -0.10982, 0.07476]
     quaternion_OG_wxyz: [0.374922, -0.143964, 0.912479, 0.078042]
     opening_m: 0.0250
-  - name: g05
-    position_OG_m: [0.10990, 0.04165, 0.07361]
-    quaternion_OG_wxyz: [0.747058, 0.210052, 0.320205, -0.543371]
-    opening_m: 0.0250
   - name: g06
-    position_OG_m: [-0.11452, 0.02652, 0.07467]
-    quaternion_OG_wxyz: [0.305781, -0.591068, 0.709920, 0.230544]
+    position_OG_m: [0.11736, 0.01144, 0.06952]
+    quaternion_OG_wxyz: [0.656914, 0.219571, 0.317676, -0.647561]
     opening_m: 0.0250
   - name: g07
-    position_OG_m: [-0.11734, -0.00988, 0.06853]
-    quaternion_OG_wxyz: [0.647561, -0.317676, 0.219571, 0.656914]
+    position_OG_m: [-0.11783, 0.00987, 0.07467]
+    quaternion_OG_wxyz: [0.718209, -0.254928, 0.285769, 0.580967]
     opening_m: 0.0250
   - name: g08
-    position_OG_m: [0.00516, 0.11826, 0.06707]
-    quaternion_OG_wxyz: [0.916178, -0.090935, 0.383458, -0.072859]
+    position_OG_m: [-0.11321, -0.03282, 0.06868]
+    quaternion_OG_wxyz: [0.763285, 0.268774, 0.277298, -0.517941]
     opening_m: 0.0250
   - name: g09
-    position_OG_m: [0.00907, -0.11794, 0.07304]
-    quaternion_OG_wxyz: [0.918648, -0.021654, 0.382345, 0.097108]
+    position_OG_m: [0.00621, -0.11758, 0.06145]
+    quaternion_OG_wxyz: [0.138926, -0.908857, -0.092481, 0.382263]
     opening_m: 0.0250
   - name: g10
-    position_OG_m: [-0.04851, 0.10705, 0.07402]
-    quaternion_OG_wxyz: [0.376214, -0.216123, 0.898130, 0.071526]
+    position_OG_m: [-0.07487, 0.09129, 0.07481]
+    quaternion_OG_wxyz: [0.126312, 0.885881, 0.261835, -0.361528]
     opening_m: 0.0250
   - name: g11
-    position_OG_m: [-0.10603, -0.05049, 0.07269]
-    quaternion_OG_wxyz: [0.215447, -0.787896, 0.482252, 0.316600]
+    position_OG_m: [0.11270, 0.03338, 0.07349]
+    quaternion_OG_wxyz: [0.301831, 0.532750, 0.754668, -0.235692]
     opening_m: 0.0250
   - name: g12
-    position_OG_m: [0.11415, -0.02932, 0.07531]
-    quaternion_OG_wxyz: [0.301740, -0.532697, 0.754703, 0.235817]
+    position_OG_m: [-0.02324, 0.11678, 0.07107]
+    quaternion_OG_wxyz: [0.173485, 0.386131, 0.006028, -0.905963]
     opening_m: 0.0250
   - name: g13
-    position_OG_m: [0.10373, 0.05630, 0.07541]
-    quaternion_OG_wxyz: [0.429631, -0.329939, 0.194415, 0.817778]
+    position_OG_m: [0.06363, 0.09882, 0.06080]
+    quaternion_OG_wxyz: [0.035229, 0.853960, -0.324551, -0.405188]
     opening_m: 0.0250
   - name: g14
     position_OG_m: [-0.02438, -0.11581, 0.07492]
     quaternion_OG_wxyz: [0.380110, 0.156982, 0.910329, -0.046614]
     opening_m: 0.0250
   - name: g15
-    position_OG_m: [0.06973, 0.09510, 0.07398]
-    quaternion_OG_wxyz: [0.119874, -0.862212, 0.331562, 0.363713]
+    position_OG_m: [0.10041, -0.06179, 0.06473]
+    quaternion_OG_wxyz: [0.286614, -0.394989, 0.829863, 0.270486]
     opening_m: 0.0250
   - name: g16
-    position_OG_m: [0.08731, -0.07964, 0.07189]
-    quaternion_OG_wxyz: [0.624864, -0.251569, 0.660843, 0.330977]
-    opening_m: 0.0250
-  - name: g17
-    position_OG_m: [-0.10600, 0.05052, 0.07233]
-    quaternion_OG_wxyz: [0.787896, -0.215447, 0.316600, 0.482252]
-    opening_m: 0.0250
-  - name: g18
-    position_OG_m: [0.11835, 0.00300, 0.07300]
-    quaternion_OG_wxyz: [0.485340, 0.450668, 0.544884, -0.514242]
-    opening_m: 0.0250
-  - name: g19
-    position_OG_m: [-0.04045, -0.11036, 0.07492]
-    quaternion_OG_wxyz: [0.912479, 0.078042, 0.374922, -0.143964]
-    opening_m: 0.0250
-  - name: g20
-    position_OG_m: [-0.02031, 0.11588, 0.07815]
-    quaternion_OG_wxyz: [0.704783, -0.081312, 0.702416, 0.057285]
-    opening_m: 0.0250
-  - name: g21
     position_OG_m: [-0.10237, -0.05791, 0.07270]
     quaternion_OG_wxyz: [0.493348, -0.333257, 0.188660, 0.780996]
     opening_m: 0.0250
+  - name: g17
+    position_OG_m: [-0.10730, 0.04264, 0.05436]
+    quaternion_OG_wxyz: [0.634481, -0.500473, 0.499526, 0.312145]
+    opening_m: 0.0250
+  - name: g18
+    position_OG_m: [0.03116, 0.11420, 0.07193]
+    quaternion_OG_wxyz: [0.071959, -0.689235, 0.157972, 0.703436]
+    opening_m: 0.0250
+  - name: g19
+    position_OG_m: [0.07600, -0.09047, 0.07165]
+    quaternion_OG_wxyz: [0.645173, -0.207809, 0.675881, 0.289400]
+    opening_m: 0.0250
+  - name: g20
+    position_OG_m: [0.11525, -0.02587, 0.07137]
+    quaternion_OG_wxyz: [0.517909, -0.414036, 0.573214, 0.481425]
+    opening_m: 0.0250
+  - name: g21
+    position_OG_m: [0.10406, 0.04363, 0.04782]
+    quaternion_OG_wxyz: [0.235885, -0.506390, 0.493528, 0.666602]
+    opening_m: 0.0250
   - name: g22
-    position_OG_m: [-0.09307, 0.07337, 0.07349]
-    quaternion_OG_wxyz: [0.660830, -0.330944, 0.624881, 0.251603]
+    position_OG_m: [-0.04045, -0.11036, 0.07492]
+    quaternion_OG_wxyz: [0.912479, 0.078042, 0.374922, -0.143964]
     opening_m: 0.0250
   - name: g23
-    position_OG_m: [0.09193, 0.07444, 0.07222]
-    quaternion_OG_wxyz: [0.624881, 0.251603, 0.660830, -0.330944]
+    position_OG_m: [-0.05356, 0.10611, 0.06928]
+    quaternion_OG_wxyz: [0.236657, 0.702283, 0.082458, -0.666328]
     opening_m: 0.0250

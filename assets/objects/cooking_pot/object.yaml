@@ -71,31 +71,19 @@ symmetry:
 stable_poses:
   - quaternion_PO_wxyz: [1.000000, 0.000000, 0.000000, 0.000000]
     z_m: 0.00000
-    probability: 0.2954
+    probability: 0.4403
   - quaternion_PO_wxyz: [0.000000, 1.000000, 0.000000, 0.000000]
     z_m: 0.13000
-    probability: 0.1995
-  - quaternion_PO_wxyz: [0.707107, -0.546660, -0.448512, 0.000000]
-    z_m: 0.09995
-    probability: 0.1255
-  - quaternion_PO_wxyz: [0.707107, -0.546660, 0.448512, 0.000000]
-    z_m: 0.09995
-    probability: 0.1243
+    probability: 0.2973
   - quaternion_PO_wxyz: [0.707107, -0.669581, -0.227292, 0.000000]
     z_m: 0.09979
-    probability: 0.0662
-  - quaternion_PO_wxyz: [0.707107, -0.634185, 0.312745, 0.000000]
-    z_m: 0.09979
-    probability: 0.0439
+    probability: 0.0986
   - quaternion_PO_wxyz: [0.707107, 0.705593, -0.046247, 0.000000]
     z_m: 0.09979
-    probability: 0.0659
-  - quaternion_PO_wxyz: [0.788293, -0.120039, -0.603478, 0.000000]
-    z_m: 0.09680
-    probability: 0.0388
-  - quaternion_PO_wxyz: [0.788293, 0.120039, -0.603478, 0.000000]
-    z_m: 0.09680
-    probability: 0.0405
+    probability: 0.0983
+  - quaternion_PO_wxyz: [0.707107, -0.634185, 0.312745, 0.000000]
+    z_m: 0.09979
+    probability: 0.0655
 grasps:
   - name: g00
     position_OG_m: [0.01784, 0.09616, 0.10063]
@@ -106,90 +94,90 @@ grasps:
     quaternion_OG_wxyz: [0.365800, 0.040176, 0.916483, -0.156956]
     opening_m: 0.0240
   - name: g02
-    position_OG_m: [-0.09856, 0.00579, 0.13511]
-    quaternion_OG_wxyz: [0.242772, 0.714169, 0.586103, -0.295818]
+    position_OG_m: [-0.09853, 0.00813, 0.13539]
+    quaternion_OG_wxyz: [0.261599, -0.674306, 0.631557, 0.279307]
     opening_m: 0.0240
   - name: g03
     position_OG_m: [0.09495, -0.01211, 0.13611]
     quaternion_OG_wxyz: [0.702637, -0.347206, 0.194660, 0.589793]
     opening_m: 0.0240
   - name: g04
-    position_OG_m: [-0.07684, -0.06070, 0.13639]
-    quaternion_OG_wxyz: [0.841528, 0.157936, 0.348572, -0.381292]
-    opening_m: 0.0240
-  - name: g05
-    position_OG_m: [-0.06731, 0.07156, 0.13393]
-    quaternion_OG_wxyz: [0.348572, -0.381292, 0.841528, 0.157936]
-    opening_m: 0.0240
-  - name: g06
     position_OG_m: [0.08560, 0.04751, 0.13568]
     quaternion_OG_wxyz: [0.784561, 0.202083, 0.324976, -0.487871]
+    opening_m: 0.0240
+  - name: g05
+    position_OG_m: [-0.08580, -0.04711, 0.13542]
+    quaternion_OG_wxyz: [0.324976, 0.487871, 0.784561, -0.202083]
+    opening_m: 0.0240
+  - name: g06
+    position_OG_m: [-0.07815, 0.05921, 0.12584]
+    quaternion_OG_wxyz: [0.841528, -0.157936, 0.348572, 0.381292]
     opening_m: 0.0240
   - name: g07
     position_OG_m: [0.07902, -0.05821, 0.13069]
     quaternion_OG_wxyz: [0.381292, 0.348572, 0.157936, -0.841528]
     opening_m: 0.0240
   - name: g08
-    position_OG_m: [0.04115, -0.08746, 0.13580]
-    quaternion_OG_wxyz: [0.891035, -0.225304, 0.328151, 0.218201]
-    opening_m: 0.0241
+    position_OG_m: [0.03948, -0.08957, 0.12689]
+    quaternion_OG_wxyz: [0.899745, -0.086898, 0.372687, 0.209791]
+    opening_m: 0.0240
   - name: g09
+    position_OG_m: [-0.05870, -0.07839, 0.12467]
+    quaternion_OG_wxyz: [0.884098, 0.111087, 0.366205, -0.268188]
+    opening_m: 0.0240
+  - name: g10
+    position_OG_m: [-0.05028, 0.08401, 0.12978]
+    quaternion_OG_wxyz: [0.268188, 0.366205, 0.111087, -0.884098]
+    opening_m: 0.0240
+  - name: g11
     position_OG_m: [0.06552, 0.06957, 0.13638]
     quaternion_OG_wxyz: [0.369317, -0.397496, 0.021020, 0.839738]
     opening_m: 0.0239
-  - name: g10
-    position_OG_m: [-0.03713, 0.09067, 0.13584]
-    quaternion_OG_wxyz: [0.062337, 0.911540, 0.150496, -0.377572]
-    opening_m: 0.0240
-  - name: g11
-    position_OG_m: [-0.04889, -0.08492, 0.09878]
-    quaternion_OG_wxyz: [0.676659, 0.205262, 0.676659, -0.205262]
-    opening_m: 0.0240
   - name: g12
-    position_OG_m: [-0.08453, 0.04951, 0.09584]
-    quaternion_OG_wxyz: [0.623613, -0.333328, 0.623613, 0.333328]
+    position_OG_m: [-0.01840, 0.09679, 0.13141]
+    quaternion_OG_wxyz: [0.012521, 0.923385, 0.030228, -0.382479]
     opening_m: 0.0240
   - name: g13
-    position_OG_m: [-0.07134, -0.06696, 0.13454]
-    quaternion_OG_wxyz: [0.348572, 0.381292, 0.841528, -0.157936]
+    position_OG_m: [0.00574, -0.09762, 0.09387]
+    quaternion_OG_wxyz: [0.706728, -0.023136, 0.706728, 0.023136]
     opening_m: 0.0240
   - name: g14
     position_OG_m: [0.11109, 0.00807, 0.10825]
     quaternion_OG_wxyz: [0.424531, -0.493219, 0.506690, 0.565485]
     opening_m: 0.0516
   - name: g15
-    position_OG_m: [0.03275, -0.09215, 0.09259]
-    quaternion_OG_wxyz: [0.697662, -0.115184, 0.697662, 0.115184]
+    position_OG_m: [-0.07880, -0.05808, 0.09260]
+    quaternion_OG_wxyz: [0.623613, 0.333328, 0.623613, -0.333328]
     opening_m: 0.0240
   - name: g16
-    position_OG_m: [-0.09853, 0.00813, 0.13539]
-    quaternion_OG_wxyz: [0.261599, -0.674306, 0.631557, 0.279307]
+    position_OG_m: [-0.06260, 0.07517, 0.09355]
+    quaternion_OG_wxyz: [0.661785, -0.249078, 0.661785, 0.249078]
     opening_m: 0.0240
   - name: g17
-    position_OG_m: [0.00546, 0.09836, 0.13574]
-    quaternion_OG_wxyz: [0.382479, -0.030228, 0.923385, 0.012521]
+    position_OG_m: [0.04463, 0.08779, 0.13100]
+    quaternion_OG_wxyz: [0.111087, -0.884098, 0.268188, 0.366205]
     opening_m: 0.0240
   - name: g18
-    position_OG_m: [0.03766, 0.09046, 0.12778]
-    quaternion_OG_wxyz: [0.899745, 0.086898, 0.372687, -0.209791]
+    position_OG_m: [0.07719, -0.06029, 0.09501]
+    quaternion_OG_wxyz: [0.291828, 0.644078, 0.291828, -0.644078]
     opening_m: 0.0240
   - name: g19
-    position_OG_m: [-0.02810, -0.09183, 0.13606]
-    quaternion_OG_wxyz: [0.906711, -0.082576, 0.389392, -0.139393]
+    position_OG_m: [-0.00147, 0.09790, 0.13141]
+    quaternion_OG_wxyz: [0.030228, 0.382479, 0.012521, -0.923385]
     opening_m: 0.0240
   - name: g20
-    position_OG_m: [0.08454, -0.04950, 0.10271]
-    quaternion_OG_wxyz: [0.333328, 0.623613, 0.333328, -0.623613]
+    position_OG_m: [0.07669, 0.06086, 0.10212]
+    quaternion_OG_wxyz: [0.644078, 0.291828, 0.644078, -0.291828]
     opening_m: 0.0240
   - name: g21
-    position_OG_m: [-0.10996, -0.01575, 0.12058]
-    quaternion_OG_wxyz: [0.448584, -0.546601, 0.448584, 0.546601]
-    opening_m: 0.0503
+    position_OG_m: [-0.00929, -0.09739, 0.12908]
+    quaternion_OG_wxyz: [0.012521, -0.923385, 0.030228, 0.382479]
+    opening_m: 0.0240
   - name: g22
-    position_OG_m: [0.08058, 0.05543, 0.10797]
-    quaternion_OG_wxyz: [0.333328, -0.623613, 0.333328, 0.623613]
+    position_OG_m: [-0.05104, -0.08350, 0.12379]
+    quaternion_OG_wxyz: [0.366205, 0.268188, 0.884098, -0.111087]
     opening_m: 0.0240
   - name: g23
-    position_OG_m: [-0.07291, 0.06518, 0.12545]
-    quaternion_OG_wxyz: [0.841528, -0.157936, 0.348572, 0.381292]
+    position_OG_m: [-0.09117, 0.03566, 0.13595]
+    quaternion_OG_wxyz: [0.411874, 0.574769, 0.411874, -0.574769]
     opening_m: 0.0240

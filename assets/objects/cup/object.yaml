@@ -48,15 +48,15 @@ symmetry:
     axis_O: [0.000000, 0.000000, 1.000000]
     point_O: [0.00000, 0.00000, 0.00000]
 stable_poses:
+  - quaternion_PO_wxyz: [0.707107, 0.046247, -0.705593, 0.000000]
+    z_m: 0.04091
+    probability: 0.7451
   - quaternion_PO_wxyz: [1.000000, 0.000000, 0.000000, 0.000000]
     z_m: 0.00000
     probability: 0.1670
   - quaternion_PO_wxyz: [0.000000, 1.000000, 0.000000, 0.000000]
     z_m: 0.09500
     probability: 0.0879
-  - quaternion_PO_wxyz: [0.707107, 0.046247, -0.705593, 0.000000]
-    z_m: 0.04091
-    probability: 0.7451
 grasps:
   - name: g00
     position_OG_m: [0.00735, 0.01099, 0.01755]
@@ -87,70 +87,70 @@ grasps:
     quaternion_OG_wxyz: [0.032719, 0.000000, 0.000000, 0.999465]
     opening_m: 0.0900
   - name: g07
-    position_OG_m: [-0.00810, 0.00711, 0.07227]
-    quaternion_OG_wxyz: [0.935906, 0.000000, 0.000000, -0.352250]
+    position_OG_m: [-0.00651, 0.00974, 0.06046]
+    quaternion_OG_wxyz: [0.881921, 0.000000, 0.000000, -0.471397]
     opening_m: 0.0900
   - name: g08
-    position_OG_m: [0.00123, -0.00008, 0.03626]
-    quaternion_OG_wxyz: [0.706728, -0.023136, -0.706728, -0.023136]
+    position_OG_m: [0.00155, -0.00031, 0.03787]
+    quaternion_OG_wxyz: [0.069309, 0.703702, -0.069309, 0.703702]
     opening_m: 0.0900
   - name: g09
     position_OG_m: [-0.02993, -0.02232, 0.10072]
     quaternion_OG_wxyz: [0.258656, 0.441383, 0.804199, -0.302559]
     opening_m: 0.0241
   - name: g10
-    position_OG_m: [0.01061, 0.03559, 0.10152]
-    quaternion_OG_wxyz: [0.203359, -0.903398, 0.159457, 0.342184]
-    opening_m: 0.0239
-  - name: g11
-    position_OG_m: [0.01729, -0.03487, 0.09693]
-    quaternion_OG_wxyz: [0.688635, -0.160567, 0.688635, 0.160567]
+    position_OG_m: [0.00184, 0.03930, 0.09750]
+    quaternion_OG_wxyz: [0.037510, -0.919431, 0.090556, 0.380841]
     opening_m: 0.0240
-  - name: g12
-    position_OG_m: [0.03724, 0.00092, 0.10084]
-    quaternion_OG_wxyz: [0.619643, -0.369644, 0.147675, 0.676460]
+  - name: g11
+    position_OG_m: [0.04160, -0.00605, 0.10074]
+    quaternion_OG_wxyz: [0.194660, 0.589793, 0.702637, -0.347206]
     opening_m: 0.0241
+  - name: g12
+    position_OG_m: [-0.03452, -0.01966, 0.10018]
+    quaternion_OG_wxyz: [0.157936, -0.841528, 0.381292, 0.348572]
+    opening_m: 0.0240
   - name: g13
-    position_OG_m: [0.00267, 0.01340, 0.09137]
-    quaternion_OG_wxyz: [0.634393, 0.000000, 0.000000, -0.773010]
-    opening_m: 0.0900
+    position_OG_m: [0.01591, -0.03554, 0.08951]
+    quaternion_OG_wxyz: [0.160567, 0.688635, 0.160567, -0.688635]
+    opening_m: 0.0240
   - name: g14
     position_OG_m: [-0.00247, 0.00016, 0.00251]
     quaternion_OG_wxyz: [0.382479, -0.030228, -0.923385, -0.012521]
     opening_m: 0.0900
   - name: g15
+    position_OG_m: [0.00267, 0.01340, 0.09137]
+    quaternion_OG_wxyz: [0.634393, 0.000000, 0.000000, -0.773010]
+    opening_m: 0.0900
+  - name: g16
     position_OG_m: [0.00041, -0.00062, 0.00081]
     quaternion_OG_wxyz: [0.814789, -0.180396, -0.337497, -0.435514]
     opening_m: 0.0900
-  - name: g16
+  - name: g17
     position_OG_m: [-0.00680, -0.00776, 0.00855]
     quaternion_OG_wxyz: [0.841528, 0.157936, -0.348572, 0.381292]
     opening_m: 0.0900
-  - name: g17
-    position_OG_m: [0.03422, 0.01859, 0.05803]
-    quaternion_OG_wxyz: [0.373400, -0.600477, 0.373400, 0.600477]
-    opening_m: 0.0240
   - name: g18
+    position_OG_m: [-0.00920, 0.00183, 0.08901]
+    quaternion_OG_wxyz: [0.000000, -0.995185, 0.098017, 0.000000]
+    opening_m: 0.0900
+  - name: g19
     position_OG_m: [0.00088, -0.01346, 0.05412]
     quaternion_OG_wxyz: [0.683592, 0.000000, 0.000000, 0.729864]
     opening_m: 0.0900
-  - name: g19
+  - name: g20
     position_OG_m: [-0.01257, -0.00427, 0.04866]
     quaternion_OG_wxyz: [0.000000, 0.986643, 0.162895, 0.000000]
     opening_m: 0.0900
-  - name: g20
-    position_OG_m: [-0.00409, 0.01205, 0.03443]
-    quaternion_OG_wxyz: [0.000000, -0.812847, 0.582478, 0.000000]
-    opening_m: 0.0900
   - name: g21
+    position_OG_m: [0.02729, 0.02783, 0.07902]
+    quaternion_OG_wxyz: [0.249078, -0.661785, 0.249078, 0.661785]
+    opening_m: 0.0240
+  - name: g22
     position_OG_m: [0.00526, 0.00787, 0.07190]
     quaternion_OG_wxyz: [0.435514, 0.337497, 0.180396, -0.814789]
     opening_m: 0.0900
-  - name: g22
-    position_OG_m: [-0.00791, -0.00268, 0.07602]
-    quaternion_OG_wxyz: [0.911540, -0.062337, 0.377572, 0.150496]
-    opening_m: 0.0900
   - name: g23
-    position_OG_m: [0.01231, -0.00607, 0.03183]
-    quaternion_OG_wxyz: [0.227076, 0.000000, 0.000000, 0.973877]
+    position_OG_m: [0.01387, -0.00276, 0.01393]
+    quaternion_OG_wxyz: [0.000000, 0.098017, 0.995185, 0.000000]
     opening_m: 0.0900

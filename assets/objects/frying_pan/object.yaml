@@ -50,98 +50,98 @@ stable_poses:
     probability: 1.0000
 grasps:
   - name: g00
-    position_OG_m: [0.25531, 0.01110, 0.06413]
+    position_OG_m: [0.26110, 0.00059, 0.06413]
     quaternion_OG_wxyz: [0.687473, -0.518300, 0.306221, -0.406171]
     opening_m: 0.0319
   - name: g01
-    position_OG_m: [-0.11905, -0.01309, 0.04834]
-    quaternion_OG_wxyz: [0.371700, 0.666562, 0.626930, -0.156500]
+    position_OG_m: [-0.10631, -0.05458, 0.04601]
+    quaternion_OG_wxyz: [0.539143, -0.408841, 0.054956, 0.734271]
     opening_m: 0.0240
   - name: g02
-    position_OG_m: [0.08246, -0.08561, 0.04406]
-    quaternion_OG_wxyz: [0.254327, 0.292486, 0.290900, -0.874727]
+    position_OG_m: [0.03679, 0.11382, 0.04816]
+    quaternion_OG_wxyz: [0.076381, 0.891596, -0.205922, -0.396004]
     opening_m: 0.0240
   - name: g03
-    position_OG_m: [0.05021, 0.10818, 0.05078]
-    quaternion_OG_wxyz: [0.001570, -0.887523, 0.244038, 0.390827]
-    opening_m: 0.0239
+    position_OG_m: [0.14200, -0.01112, 0.03307]
+    quaternion_OG_wxyz: [0.415230, 0.325858, 0.627548, 0.572350]
+    opening_m: 0.0319
   - name: g04
-    position_OG_m: [0.19349, -0.00165, 0.04503]
-    quaternion_OG_wxyz: [0.314427, -0.434566, -0.683761, 0.494731]
-    opening_m: 0.0317
+    position_OG_m: [0.04153, -0.11158, 0.04478]
+    quaternion_OG_wxyz: [0.343630, -0.078812, 0.907542, 0.228200]
+    opening_m: 0.0240
   - name: g05
-    position_OG_m: [-0.01909, -0.11847, 0.04773]
-    quaternion_OG_wxyz: [0.914637, 0.152170, 0.373494, 0.028024]
+    position_OG_m: [-0.10691, 0.05396, 0.04864]
+    quaternion_OG_wxyz: [0.531446, 0.395090, 0.080978, -0.744924]
     opening_m: 0.0240
   - name: g06
-    position_OG_m: [-0.07757, 0.09029, 0.04981]
-    quaternion_OG_wxyz: [0.357795, 0.387279, 0.052569, -0.848077]
-    opening_m: 0.0240
+    position_OG_m: [0.29932, -0.00438, 0.07310]
+    quaternion_OG_wxyz: [0.523686, 0.342872, 0.540502, 0.562183]
+    opening_m: 0.0309
   - name: g07
-    position_OG_m: [0.13669, -0.00051, 0.03129]
-    quaternion_OG_wxyz: [0.420877, 0.404081, -0.623775, -0.520082]
-    opening_m: 0.0319
-  - name: g08
-    position_OG_m: [0.30128, -0.00230, 0.07313]
-    quaternion_OG_wxyz: [0.155076, 0.011891, 0.639971, 0.752494]
-    opening_m: 0.0319
-  - name: g09
-    position_OG_m: [0.10850, 0.04613, 0.04278]
-    quaternion_OG_wxyz: [0.455013, -0.277467, 0.275247, 0.800134]
-    opening_m: 0.0239
-  - name: g10
-    position_OG_m: [0.26926, -0.00210, 0.06620]
-    quaternion_OG_wxyz: [0.687473, 0.518299, 0.306221, 0.406172]
-    opening_m: 0.0315
-  - name: g11
-    position_OG_m: [-0.09724, -0.07024, 0.05019]
-    quaternion_OG_wxyz: [0.251432, -0.853941, 0.339739, 0.303553]
-    opening_m: 0.0239
-  - name: g12
-    position_OG_m: [-0.04083, 0.11291, 0.05157]
-    quaternion_OG_wxyz: [0.911893, -0.180544, 0.354751, 0.100031]
-    opening_m: 0.0239
-  - name: g13
-    position_OG_m: [0.11058, -0.04056, 0.04293]
-    quaternion_OG_wxyz: [0.123183, 0.715538, 0.574073, -0.378511]
-    opening_m: 0.0239
-  - name: g14
-    position_OG_m: [-0.07521, -0.08997, 0.04060]
-    quaternion_OG_wxyz: [0.403296, 0.375907, 0.834290, -0.002343]
-    opening_m: 0.0240
-  - name: g15
-    position_OG_m: [-0.11907, 0.01252, 0.04825]
-    quaternion_OG_wxyz: [0.666562, 0.371700, 0.156500, -0.626930]
-    opening_m: 0.0240
-  - name: g16
-    position_OG_m: [0.06026, -0.10399, 0.05111]
-    quaternion_OG_wxyz: [0.005023, -0.862095, -0.313605, 0.398019]
-    opening_m: 0.0239
-  - name: g17
-    position_OG_m: [-0.10077, 0.06273, 0.04280]
-    quaternion_OG_wxyz: [0.344791, 0.834480, 0.356418, -0.240270]
-    opening_m: 0.0240
-  - name: g18
-    position_OG_m: [0.03021, 0.11396, 0.04255]
-    quaternion_OG_wxyz: [0.365800, 0.040176, 0.916483, -0.156956]
-    opening_m: 0.0239
-  - name: g19
-    position_OG_m: [-0.00216, -0.11958, 0.04773]
-    quaternion_OG_wxyz: [0.382646, 0.087784, 0.910846, 0.127416]
-    opening_m: 0.0240
-  - name: g20
-    position_OG_m: [0.20913, 0.00106, 0.04991]
-    quaternion_OG_wxyz: [0.296662, 0.512284, -0.587876, -0.551324]
-    opening_m: 0.0318
-  - name: g21
     position_OG_m: [0.11499, 0.03424, 0.05035]
     quaternion_OG_wxyz: [0.682391, 0.161043, 0.359761, -0.615613]
     opening_m: 0.0239
+  - name: g08
+    position_OG_m: [-0.04152, -0.11175, 0.04679]
+    quaternion_OG_wxyz: [0.910470, 0.199619, 0.350436, -0.091600]
+    opening_m: 0.0240
+  - name: g09
+    position_OG_m: [-0.06767, 0.09916, 0.05159]
+    quaternion_OG_wxyz: [0.891035, -0.225304, 0.328151, 0.218201]
+    opening_m: 0.0239
+  - name: g10
+    position_OG_m: [-0.02216, 0.11478, 0.03955]
+    quaternion_OG_wxyz: [0.390167, -0.147240, 0.903120, -0.102297]
+    opening_m: 0.0240
+  - name: g11
+    position_OG_m: [0.08474, 0.08440, 0.04730]
+    quaternion_OG_wxyz: [0.267464, -0.304759, 0.264150, 0.875106]
+    opening_m: 0.0240
+  - name: g12
+    position_OG_m: [0.08626, -0.08283, 0.05040]
+    quaternion_OG_wxyz: [0.062442, 0.818472, 0.418021, -0.389183]
+    opening_m: 0.0239
+  - name: g13
+    position_OG_m: [0.21503, -0.00333, 0.05140]
+    quaternion_OG_wxyz: [0.551323, -0.587875, -0.512285, 0.296664]
+    opening_m: 0.0312
+  - name: g14
+    position_OG_m: [0.10461, -0.05092, 0.03788]
+    quaternion_OG_wxyz: [0.230144, -0.420114, 0.808299, 0.342331]
+    opening_m: 0.0240
+  - name: g15
+    position_OG_m: [0.19654, -0.00442, 0.04615]
+    quaternion_OG_wxyz: [0.314428, 0.434567, -0.683761, -0.494730]
+    opening_m: 0.0309
+  - name: g16
+    position_OG_m: [-0.11523, -0.03072, 0.04474]
+    quaternion_OG_wxyz: [0.356689, -0.779096, 0.472057, 0.207229]
+    opening_m: 0.0240
+  - name: g17
+    position_OG_m: [-0.11589, 0.03000, 0.05002]
+    quaternion_OG_wxyz: [0.771253, -0.305821, 0.248668, 0.499807]
+    opening_m: 0.0240
+  - name: g18
+    position_OG_m: [0.28986, 0.00068, 0.07096]
+    quaternion_OG_wxyz: [0.101635, 0.276981, -0.650601, -0.699765]
+    opening_m: 0.0319
+  - name: g19
+    position_OG_m: [-0.02545, -0.11721, 0.04679]
+    quaternion_OG_wxyz: [0.396004, 0.205922, 0.891596, 0.076381]
+    opening_m: 0.0240
+  - name: g20
+    position_OG_m: [0.02019, -0.11409, 0.03656]
+    quaternion_OG_wxyz: [0.897016, 0.131486, 0.390983, 0.158763]
+    opening_m: 0.0240
+  - name: g21
+    position_OG_m: [0.14138, -0.00128, 0.03160]
+    quaternion_OG_wxyz: [0.542117, -0.388978, 0.521952, -0.531386]
+    opening_m: 0.0317
   - name: g22
-    position_OG_m: [0.08707, 0.08396, 0.05440]
-    quaternion_OG_wxyz: [0.600577, 0.205443, 0.676604, -0.373240]
+    position_OG_m: [0.08474, 0.08192, 0.04281]
+    quaternion_OG_wxyz: [0.813786, 0.046972, 0.395270, -0.423448]
     opening_m: 0.0239
   - name: g23
-    position_OG_m: [0.11538, -0.03323, 0.05113]
-    quaternion_OG_wxyz: [0.493035, 0.238314, 0.318828, -0.773610]
-    opening_m: 0.0239
+    position_OG_m: [-0.07521, -0.08997, 0.04060]
+    quaternion_OG_wxyz: [0.691866, 0.346396, 0.616449, -0.146019]
+    opening_m: 0.0240

@@ -58,122 +58,116 @@ symmetry:
 stable_poses:
   - quaternion_PO_wxyz: [0.707107, -0.613098, 0.352294, 0.000000]
     z_m: 0.04100
-    probability: 0.3125
+    probability: 0.3416
   - quaternion_PO_wxyz: [0.707107, 0.613098, 0.352294, 0.000000]
     z_m: 0.04100
-    probability: 0.3122
+    probability: 0.3413
   - quaternion_PO_wxyz: [1.000000, 0.000000, 0.000000, 0.000000]
     z_m: 0.00000
-    probability: 0.1779
+    probability: 0.1704
   - quaternion_PO_wxyz: [0.000000, 1.000000, 0.000000, 0.000000]
     z_m: 0.09500
-    probability: 0.0943
+    probability: 0.0903
   - quaternion_PO_wxyz: [0.707107, 0.046247, -0.705593, 0.000000]
     z_m: 0.04091
-    probability: 0.0442
-  - quaternion_PO_wxyz: [0.707107, 0.392847, -0.587938, 0.000000]
-    z_m: 0.04091
-    probability: 0.0297
+    probability: 0.0423
   - quaternion_PO_wxyz: [0.707107, -0.137950, -0.693520, 0.000000]
     z_m: 0.04091
-    probability: 0.0147
-  - quaternion_PO_wxyz: [0.707107, 0.227292, -0.669581, 0.000000]
-    z_m: 0.04091
-    probability: 0.0145
+    probability: 0.0141
 grasps:
   - name: g00
-    position_OG_m: [0.01850, 0.03427, 0.07724]
-    quaternion_OG_wxyz: [0.160567, -0.688635, 0.160567, 0.688635]
-    opening_m: 0.0240
+    position_OG_m: [0.00890, -0.00439, 0.07372]
+    quaternion_OG_wxyz: [0.209791, -0.372687, 0.086898, 0.899745]
+    opening_m: 0.0900
   - name: g01
-    position_OG_m: [0.00034, 0.00172, -0.01071]
-    quaternion_OG_wxyz: [0.448584, -0.546601, -0.448584, -0.546601]
+    position_OG_m: [0.00145, -0.00071, 0.00584]
+    quaternion_OG_wxyz: [0.086898, 0.899745, -0.209791, 0.372687]
     opening_m: 0.0900
   - name: g02
-    position_OG_m: [0.08211, 0.00408, 0.04304]
-    quaternion_OG_wxyz: [0.005391, 0.168105, -0.985248, -0.031595]
+    position_OG_m: [0.06828, -0.00011, 0.03550]
+    quaternion_OG_wxyz: [0.170873, 0.387607, 0.008229, 0.905812]
     opening_m: 0.0313
   - name: g03
-    position_OG_m: [-0.00606, -0.01229, 0.04772]
-    quaternion_OG_wxyz: [0.000000, 0.849202, 0.528068, 0.000000]
-    opening_m: 0.0900
-  - name: g04
-    position_OG_m: [-0.00647, 0.00968, 0.04026]
-    quaternion_OG_wxyz: [0.881921, 0.000000, 0.000000, -0.471397]
-    opening_m: 0.0900
-  - name: g05
-    position_OG_m: [-0.01286, -0.03482, 0.10101]
-    quaternion_OG_wxyz: [0.906711, -0.082576, 0.389392, -0.139393]
-    opening_m: 0.0241
-  - name: g06
-    position_OG_m: [0.00564, -0.00844, 0.09270]
-    quaternion_OG_wxyz: [0.471397, 0.000000, 0.000000, 0.881921]
-    opening_m: 0.0900
-  - name: g07
-    position_OG_m: [0.03495, -0.01362, 0.10142]
-    quaternion_OG_wxyz: [0.391351, -0.475766, 0.784348, 0.072724]
-    opening_m: 0.0239
-  - name: g08
-    position_OG_m: [0.00546, 0.00818, 0.00475]
-    quaternion_OG_wxyz: [0.000000, -0.471397, 0.881921, 0.000000]
-    opening_m: 0.0900
-  - name: g09
-    position_OG_m: [0.00585, -0.01187, 0.00010]
-    quaternion_OG_wxyz: [0.528068, 0.000000, 0.000000, 0.849202]
-    opening_m: 0.0900
-  - name: g10
-    position_OG_m: [-0.00924, -0.00184, 0.00402]
-    quaternion_OG_wxyz: [0.000000, 0.995185, 0.098017, 0.000000]
-    opening_m: 0.0900
-  - name: g11
     position_OG_m: [-0.01383, -0.00469, 0.09193]
     quaternion_OG_wxyz: [0.000000, 0.986643, 0.162895, 0.000000]
     opening_m: 0.0900
-  - name: g12
-    position_OG_m: [0.00251, 0.01262, 0.09212]
-    quaternion_OG_wxyz: [0.000000, -0.634393, 0.773010, 0.000000]
-    opening_m: 0.0900
-  - name: g13
-    position_OG_m: [0.02552, -0.02773, 0.10142]
-    quaternion_OG_wxyz: [0.831345, -0.284994, 0.277891, 0.387841]
-    opening_m: 0.0239
-  - name: g14
-    position_OG_m: [-0.02633, -0.02867, 0.05988]
-    quaternion_OG_wxyz: [0.661785, 0.249078, 0.661785, -0.249078]
+  - name: g04
+    position_OG_m: [-0.03688, 0.01943, 0.10114]
+    quaternion_OG_wxyz: [0.378511, -0.574073, 0.715538, 0.123183]
     opening_m: 0.0240
-  - name: g15
-    position_OG_m: [0.00096, 0.00019, 0.08096]
-    quaternion_OG_wxyz: [0.380841, -0.090556, 0.919431, 0.037510]
+  - name: g05
+    position_OG_m: [0.00585, -0.01187, 0.00010]
+    quaternion_OG_wxyz: [0.528068, 0.000000, 0.000000, 0.849202]
     opening_m: 0.0900
-  - name: g16
-    position_OG_m: [0.01010, -0.00066, 0.02294]
-    quaternion_OG_wxyz: [0.030228, 0.382479, -0.012521, 0.923385]
+  - name: g06
+    position_OG_m: [-0.00084, 0.01281, 0.04716]
+    quaternion_OG_wxyz: [0.729864, 0.000000, 0.000000, -0.683592]
     opening_m: 0.0900
-  - name: g17
-    position_OG_m: [0.03604, 0.01611, 0.10118]
-    quaternion_OG_wxyz: [0.435514, -0.337497, 0.180396, 0.814789]
-    opening_m: 0.0240
-  - name: g18
-    position_OG_m: [-0.00315, 0.00638, 0.07390]
-    quaternion_OG_wxyz: [0.784561, 0.202083, 0.324976, -0.487871]
-    opening_m: 0.0900
-  - name: g19
-    position_OG_m: [-0.00547, -0.00819, 0.01908]
-    quaternion_OG_wxyz: [0.180396, -0.814789, -0.435514, -0.337497]
-    opening_m: 0.0900
-  - name: g20
+  - name: g07
     position_OG_m: [0.01449, 0.03433, 0.10166]
     quaternion_OG_wxyz: [0.225304, -0.891035, 0.218201, 0.328151]
     opening_m: 0.0239
+  - name: g08
+    position_OG_m: [0.07079, 0.00010, 0.04304]
+    quaternion_OG_wxyz: [0.372057, -0.143218, 0.912313, 0.093522]
+    opening_m: 0.0313
+  - name: g09
+    position_OG_m: [0.03891, -0.00644, 0.10107]
+    quaternion_OG_wxyz: [0.538139, 0.311063, 0.222905, -0.750972]
+    opening_m: 0.0240
+  - name: g10
+    position_OG_m: [-0.03776, -0.00963, 0.05830]
+    quaternion_OG_wxyz: [0.448584, -0.546601, 0.448584, 0.546601]
+    opening_m: 0.0240
+  - name: g11
+    position_OG_m: [0.02552, -0.02773, 0.10142]
+    quaternion_OG_wxyz: [0.831345, -0.284994, 0.277891, 0.387841]
+    opening_m: 0.0239
+  - name: g12
+    position_OG_m: [-0.00557, -0.01129, 0.04510]
+    quaternion_OG_wxyz: [0.849202, 0.000000, 0.000000, 0.528068]
+    opening_m: 0.0900
+  - name: g13
+    position_OG_m: [0.00859, 0.00423, 0.02080]
+    quaternion_OG_wxyz: [0.372687, 0.209791, -0.899745, 0.086898]
+    opening_m: 0.0900
+  - name: g14
+    position_OG_m: [-0.01286, -0.03482, 0.10101]
+    quaternion_OG_wxyz: [0.906711, -0.082576, 0.389392, -0.139393]
+    opening_m: 0.0241
+  - name: g15
+    position_OG_m: [0.03330, 0.02021, 0.05748]
+    quaternion_OG_wxyz: [0.623613, 0.333328, 0.623613, -0.333328]
+    opening_m: 0.0240
+  - name: g16
+    position_OG_m: [-0.00693, 0.03873, 0.10041]
+    quaternion_OG_wxyz: [0.150496, 0.377572, 0.062337, -0.911540]
+    opening_m: 0.0240
+  - name: g17
+    position_OG_m: [-0.01390, 0.00277, 0.04253]
+    quaternion_OG_wxyz: [0.000000, -0.995185, 0.098017, 0.000000]
+    opening_m: 0.0900
+  - name: g18
+    position_OG_m: [-0.00770, 0.01152, 0.09270]
+    quaternion_OG_wxyz: [0.000000, -0.881921, 0.471397, 0.000000]
+    opening_m: 0.0900
+  - name: g19
+    position_OG_m: [-0.02771, -0.02857, 0.10141]
+    quaternion_OG_wxyz: [0.435514, -0.337497, 0.180396, 0.814789]
+    opening_m: 0.0240
+  - name: g20
+    position_OG_m: [0.00564, -0.00844, 0.09270]
+    quaternion_OG_wxyz: [0.471397, 0.000000, 0.000000, 0.881921]
+    opening_m: 0.0900
   - name: g21
-    position_OG_m: [-0.00715, 0.00627, 0.01700]
-    quaternion_OG_wxyz: [0.134800, 0.864664, -0.325437, 0.358156]
+    position_OG_m: [-0.00547, -0.00819, 0.01908]
+    quaternion_OG_wxyz: [0.180396, -0.814789, -0.435514, -0.337497]
     opening_m: 0.0900
   - name: g22
-    position_OG_m: [-0.00792, 0.00694, 0.09154]
-    quaternion_OG_wxyz: [0.935906, 0.000000, 0.000000, -0.352250]
+    position_OG_m: [-0.01362, -0.00462, 0.00477]
+    quaternion_OG_wxyz: [0.986643, 0.000000, 0.000000, 0.162895]
     opening_m: 0.0900
   - name: g23
-    position_OG_m: [0.03223, -0.02181, 0.08176]
-    quaternion_OG_wxyz: [0.623613, -0.333328, 0.623613, 0.333328]
-    opening_m: 0.0240
+    position_OG_m: [0.00546, 0.00818, 0.00475]
+    quaternion_OG_wxyz: [0.000000, -0.471397, 0.881921, 0.000000]
+    opening_m: 0.0900

@@ -64,118 +64,112 @@ symmetry:
   - label: 1
     type: none
 stable_poses:
-  - quaternion_PO_wxyz: [0.694530, 0.231264, -0.681282, 0.000000]
-    z_m: 0.05485
-    probability: 0.4074
-  - quaternion_PO_wxyz: [0.694530, -0.231264, -0.681282, 0.000000]
-    z_m: 0.05485
-    probability: 0.4021
   - quaternion_PO_wxyz: [0.694513, 0.637093, 0.334312, 0.000000]
     z_m: 0.05492
-    probability: 0.1030
+    probability: 0.5404
   - quaternion_PO_wxyz: [0.694513, -0.637093, 0.334312, 0.000000]
     z_m: 0.05492
-    probability: 0.0423
+    probability: 0.2221
   - quaternion_PO_wxyz: [1.000000, 0.000000, 0.000000, 0.000000]
     z_m: 0.00000
-    probability: 0.0240
+    probability: 0.1258
   - quaternion_PO_wxyz: [0.000000, 1.000000, 0.000000, 0.000000]
     z_m: 0.19993
-    probability: 0.0213
+    probability: 0.1117
 grasps:
   - name: g00
-    position_OG_m: [0.04406, -0.01350, 0.19338]
-    quaternion_OG_wxyz: [0.581942, -0.421943, 0.567418, 0.401676]
+    position_OG_m: [0.01270, 0.04518, 0.17079]
+    quaternion_OG_wxyz: [0.699585, 0.127467, 0.695523, -0.102866]
     opening_m: 0.0240
   - name: g01
-    position_OG_m: [0.09593, -0.01031, 0.10729]
-    quaternion_OG_wxyz: [0.269255, -0.585250, -0.714154, -0.273804]
-    opening_m: 0.0294
+    position_OG_m: [0.09406, -0.00005, 0.10601]
+    quaternion_OG_wxyz: [0.293947, -0.597861, -0.704350, -0.245048]
+    opening_m: 0.0299
   - name: g02
-    position_OG_m: [0.09079, 0.01429, 0.13886]
-    quaternion_OG_wxyz: [0.633089, 0.108343, -0.129287, -0.755477]
-    opening_m: 0.0293
+    position_OG_m: [0.08968, 0.00753, 0.08505]
+    quaternion_OG_wxyz: [0.651352, 0.110697, 0.397746, -0.636620]
+    opening_m: 0.0297
   - name: g03
-    position_OG_m: [-0.04038, 0.02635, 0.20620]
-    quaternion_OG_wxyz: [0.377913, -0.521403, 0.756771, 0.112330]
+    position_OG_m: [-0.00745, -0.04574, 0.20342]
+    quaternion_OG_wxyz: [0.143816, -0.374860, 0.078399, 0.912497]
     opening_m: 0.0240
   - name: g04
-    position_OG_m: [-0.03636, -0.02411, 0.20653]
-    quaternion_OG_wxyz: [0.249338, 0.434511, 0.805806, -0.315766]
+    position_OG_m: [-0.04418, 0.00027, 0.20649]
+    quaternion_OG_wxyz: [0.670469, 0.134606, 0.379156, -0.623373]
     opening_m: 0.0239
   - name: g05
+    position_OG_m: [0.04055, -0.02176, 0.19543]
+    quaternion_OG_wxyz: [0.788001, -0.215884, 0.316324, 0.482066]
+    opening_m: 0.0240
+  - name: g06
+    position_OG_m: [0.09296, 0.01034, 0.13086]
+    quaternion_OG_wxyz: [0.535421, -0.189013, -0.361719, -0.739431]
+    opening_m: 0.0293
+  - name: g07
     position_OG_m: [0.09268, -0.00918, 0.08505]
     quaternion_OG_wxyz: [0.179326, 0.528433, 0.741824, -0.371884]
     opening_m: 0.0297
-  - name: g06
-    position_OG_m: [-0.00023, -0.04429, 0.20579]
-    quaternion_OG_wxyz: [0.914884, -0.172922, 0.363285, 0.033302]
-    opening_m: 0.0241
-  - name: g07
-    position_OG_m: [0.02906, 0.03652, 0.20639]
-    quaternion_OG_wxyz: [0.376327, 0.216329, 0.898073, -0.071022]
-    opening_m: 0.0240
   - name: g08
-    position_OG_m: [-0.01468, 0.04461, 0.16782]
-    quaternion_OG_wxyz: [0.695523, -0.102866, 0.699585, 0.127467]
+    position_OG_m: [0.04469, 0.01066, 0.19769]
+    quaternion_OG_wxyz: [0.718338, 0.255325, 0.285439, -0.580796]
     opening_m: 0.0240
   - name: g09
+    position_OG_m: [-0.03593, 0.02880, 0.19505]
+    quaternion_OG_wxyz: [0.143075, 0.838613, 0.387378, -0.355241]
+    opening_m: 0.0240
+  - name: g10
+    position_OG_m: [-0.01558, -0.04330, 0.19494]
+    quaternion_OG_wxyz: [0.046257, -0.910299, 0.157129, 0.380167]
+    opening_m: 0.0240
+  - name: g11
     position_OG_m: [0.08184, -0.01185, 0.14792]
     quaternion_OG_wxyz: [0.210685, 0.743278, 0.610874, 0.173155]
     opening_m: 0.0298
-  - name: g10
-    position_OG_m: [0.09153, 0.00920, 0.09324]
-    quaternion_OG_wxyz: [0.149150, -0.667480, 0.628700, 0.370083]
-    opening_m: 0.0299
-  - name: g11
-    position_OG_m: [0.01641, -0.04098, 0.20579]
-    quaternion_OG_wxyz: [0.390040, -0.145823, 0.903802, -0.098726]
-    opening_m: 0.0241
   - name: g12
-    position_OG_m: [-0.03454, -0.03207, 0.16367]
-    quaternion_OG_wxyz: [0.638833, 0.280427, 0.649123, -0.303138]
+    position_OG_m: [-0.04596, -0.01016, 0.16522]
+    quaternion_OG_wxyz: [0.438877, -0.538607, 0.458151, 0.554425]
     opening_m: 0.0240
   - name: g13
-    position_OG_m: [0.09576, 0.01000, 0.11444]
-    quaternion_OG_wxyz: [0.571029, -0.243947, -0.302354, -0.723186]
-    opening_m: 0.0295
-  - name: g14
-    position_OG_m: [0.04605, 0.00228, 0.20617]
-    quaternion_OG_wxyz: [0.306106, 0.591227, 0.709777, -0.230143]
-    opening_m: 0.0240
-  - name: g15
-    position_OG_m: [-0.04233, -0.01760, 0.19841]
-    quaternion_OG_wxyz: [0.746099, 0.083965, 0.393482, -0.530526]
-    opening_m: 0.0239
-  - name: g16
-    position_OG_m: [-0.04657, -0.00034, 0.20625]
-    quaternion_OG_wxyz: [0.230143, 0.709777, 0.591227, -0.306106]
-    opening_m: 0.0240
-  - name: g17
     position_OG_m: [-0.00791, 0.04315, 0.20576]
     quaternion_OG_wxyz: [0.093067, 0.351197, 0.196312, -0.910747]
     opening_m: 0.0241
+  - name: g14
+    position_OG_m: [0.04163, 0.02000, 0.20309]
+    quaternion_OG_wxyz: [0.345123, 0.441396, 0.811482, -0.166002]
+    opening_m: 0.0240
+  - name: g15
+    position_OG_m: [0.01384, 0.04402, 0.20639]
+    quaternion_OG_wxyz: [0.901137, 0.102748, 0.368930, -0.203188]
+    opening_m: 0.0240
+  - name: g16
+    position_OG_m: [0.03368, -0.03241, 0.20474]
+    quaternion_OG_wxyz: [0.370877, -0.274603, 0.882002, 0.095483]
+    opening_m: 0.0240
+  - name: g17
+    position_OG_m: [0.03480, -0.03179, 0.16338]
+    quaternion_OG_wxyz: [0.649123, -0.303138, 0.638833, 0.280427]
+    opening_m: 0.0240
   - name: g18
-    position_OG_m: [0.09466, -0.01053, 0.12421]
-    quaternion_OG_wxyz: [0.314591, 0.607443, 0.695375, -0.220225]
-    opening_m: 0.0294
+    position_OG_m: [-0.04087, -0.01637, 0.20649]
+    quaternion_OG_wxyz: [0.205990, 0.535972, 0.742197, -0.345610]
+    opening_m: 0.0239
   - name: g19
-    position_OG_m: [0.03638, 0.02991, 0.16468]
-    quaternion_OG_wxyz: [0.303138, -0.649123, 0.280427, 0.638833]
-    opening_m: 0.0240
+    position_OG_m: [0.08740, 0.01133, 0.14686]
+    quaternion_OG_wxyz: [0.634374, 0.389204, 0.122826, -0.656509]
+    opening_m: 0.0293
   - name: g20
-    position_OG_m: [-0.04397, 0.01269, 0.20318]
-    quaternion_OG_wxyz: [0.401676, 0.567418, 0.421943, -0.581942]
-    opening_m: 0.0240
+    position_OG_m: [0.09389, -0.00205, 0.11575]
+    quaternion_OG_wxyz: [0.762832, 0.028997, -0.024536, -0.645480]
+    opening_m: 0.0294
   - name: g21
-    position_OG_m: [0.09391, 0.00089, 0.10590]
-    quaternion_OG_wxyz: [0.646128, 0.002033, 0.002401, 0.763223]
-    opening_m: 0.0298
+    position_OG_m: [0.00857, -0.04507, 0.19768]
+    quaternion_OG_wxyz: [0.706220, -0.172504, 0.685742, -0.035407]
+    opening_m: 0.0241
   - name: g22
-    position_OG_m: [0.08417, -0.00008, 0.14792]
-    quaternion_OG_wxyz: [0.039124, -0.620436, -0.645000, -0.444414]
-    opening_m: 0.0298
+    position_OG_m: [0.04576, -0.00108, 0.20275]
+    quaternion_OG_wxyz: [0.524534, -0.492397, 0.507489, 0.474199]
+    opening_m: 0.0240
   - name: g23
-    position_OG_m: [0.09193, 0.01272, 0.10590]
-    quaternion_OG_wxyz: [0.002401, 0.763223, -0.646128, -0.002033]
+    position_OG_m: [0.08417, -0.00008, 0.14792]
+    quaternion_OG_wxyz: [0.610874, 0.173155, -0.210685, -0.743278]
     opening_m: 0.0298

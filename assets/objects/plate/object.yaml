@@ -48,98 +48,98 @@ stable_poses:
     probability: 0.4502
 grasps:
   - name: g00
-    position_OG_m: [0.07133, -0.08826, 0.01188]
+    position_OG_m: [0.07866, -0.09662, 0.01639]
     quaternion_OG_wxyz: [0.163031, -0.409814, -0.576240, 0.688056]
     opening_m: 0.0250
   - name: g01
-    position_OG_m: [-0.09442, 0.09782, 0.02369]
-    quaternion_OG_wxyz: [0.698377, -0.543754, 0.452031, -0.110771]
+    position_OG_m: [-0.06586, 0.10711, 0.01686]
+    quaternion_OG_wxyz: [0.675920, -0.548203, 0.446625, -0.207683]
     opening_m: 0.0250
   - name: g02
-    position_OG_m: [0.11349, 0.06009, 0.01870]
-    quaternion_OG_wxyz: [0.555632, -0.247822, 0.535200, -0.586019]
+    position_OG_m: [-0.12414, -0.04413, 0.02129]
+    quaternion_OG_wxyz: [0.536447, 0.621559, 0.542560, 0.177534]
     opening_m: 0.0250
   - name: g03
-    position_OG_m: [-0.08006, -0.10866, 0.02392]
-    quaternion_OG_wxyz: [0.834604, 0.508874, 0.199820, -0.067499]
+    position_OG_m: [0.12045, 0.05208, 0.02030]
+    quaternion_OG_wxyz: [0.527837, -0.197113, 0.544350, -0.621464]
     opening_m: 0.0250
   - name: g04
-    position_OG_m: [-0.13551, 0.01409, 0.02562]
-    quaternion_OG_wxyz: [0.520578, 0.750045, 0.407371, -0.021932]
+    position_OG_m: [-0.00924, -0.13565, 0.02586]
+    quaternion_OG_wxyz: [0.400629, -0.842599, -0.133832, 0.334086]
     opening_m: 0.0250
   - name: g05
-    position_OG_m: [-0.01096, 0.13521, 0.02487]
-    quaternion_OG_wxyz: [0.242307, 0.383612, -0.352596, -0.818416]
+    position_OG_m: [0.02189, 0.12802, 0.02071]
+    quaternion_OG_wxyz: [0.077986, 0.307453, -0.420660, -0.849962]
     opening_m: 0.0250
   - name: g06
-    position_OG_m: [0.12782, -0.04100, 0.02349]
-    quaternion_OG_wxyz: [0.332023, 0.025444, 0.546278, -0.768566]
+    position_OG_m: [-0.13169, 0.02984, 0.02251]
+    quaternion_OG_wxyz: [0.666457, 0.699750, 0.101736, -0.236295]
     opening_m: 0.0250
   - name: g07
-    position_OG_m: [0.01620, -0.13395, 0.02371]
-    quaternion_OG_wxyz: [0.393937, -0.796756, -0.257123, 0.379316]
+    position_OG_m: [0.13634, -0.02092, 0.02597]
+    quaternion_OG_wxyz: [0.275835, -0.143514, 0.692390, 0.651088]
     opening_m: 0.0250
   - name: g08
-    position_OG_m: [0.13070, 0.02040, 0.02154]
-    quaternion_OG_wxyz: [0.363201, 0.032642, 0.564117, 0.740805]
+    position_OG_m: [-0.06580, -0.10979, 0.01845]
+    quaternion_OG_wxyz: [0.452821, 0.422239, 0.688387, 0.377876]
     opening_m: 0.0250
   - name: g09
-    position_OG_m: [0.05871, 0.11998, 0.02306]
-    quaternion_OG_wxyz: [0.340787, 0.756538, -0.358846, -0.427486]
+    position_OG_m: [-0.08921, -0.09499, 0.02000]
+    quaternion_OG_wxyz: [0.562121, -0.809979, 0.093613, 0.138531]
     opening_m: 0.0250
   - name: g10
-    position_OG_m: [-0.03975, -0.12216, 0.01952]
-    quaternion_OG_wxyz: [0.404282, 0.308597, 0.778387, 0.368017]
+    position_OG_m: [0.06782, 0.11020, 0.01915]
+    quaternion_OG_wxyz: [0.688372, -0.377897, 0.452822, -0.422243]
     opening_m: 0.0250
   - name: g11
-    position_OG_m: [-0.11854, -0.06736, 0.02600]
-    quaternion_OG_wxyz: [0.500000, 0.579295, 0.626846, 0.146566]
+    position_OG_m: [0.09070, 0.09192, 0.01991]
+    quaternion_OG_wxyz: [0.187578, 0.144115, 0.840901, -0.486756]
     opening_m: 0.0250
   - name: g12
-    position_OG_m: [-0.11932, -0.02564, 0.01568]
-    quaternion_OG_wxyz: [0.733526, 0.586444, -0.062619, -0.337790]
+    position_OG_m: [-0.00035, -0.12973, 0.02039]
+    quaternion_OG_wxyz: [0.188654, -0.359573, -0.377921, 0.832042]
     opening_m: 0.0250
   - name: g13
-    position_OG_m: [0.09188, 0.09887, 0.02397]
-    quaternion_OG_wxyz: [0.165965, 0.121790, 0.828311, -0.521079]
+    position_OG_m: [0.00806, 0.13213, 0.02166]
+    quaternion_OG_wxyz: [0.796386, -0.445744, 0.347387, -0.215415]
     opening_m: 0.0250
   - name: g14
-    position_OG_m: [-0.02761, 0.13190, 0.02487]
-    quaternion_OG_wxyz: [0.420660, 0.849962, -0.077986, -0.307453]
+    position_OG_m: [0.04680, -0.11278, 0.01559]
+    quaternion_OG_wxyz: [0.714529, 0.406683, 0.427137, 0.376312]
     opening_m: 0.0250
   - name: g15
-    position_OG_m: [-0.10610, 0.04103, 0.01199]
-    quaternion_OG_wxyz: [0.662671, 0.706806, 0.020612, -0.246714]
+    position_OG_m: [-0.03621, 0.12320, 0.01867]
+    quaternion_OG_wxyz: [0.399623, -0.328780, 0.737597, -0.433770]
     opening_m: 0.0250
   - name: g16
-    position_OG_m: [0.13235, -0.03485, 0.02744]
-    quaternion_OG_wxyz: [0.048605, -0.567167, -0.654667, 0.497363]
-    opening_m: 0.0248
+    position_OG_m: [-0.12407, -0.04007, 0.02007]
+    quaternion_OG_wxyz: [0.758161, 0.578794, -0.011644, -0.300090]
+    opening_m: 0.0250
   - name: g17
-    position_OG_m: [-0.06655, 0.11718, 0.02362]
-    quaternion_OG_wxyz: [0.448881, -0.407621, 0.731285, -0.312367]
+    position_OG_m: [-0.11480, 0.06436, 0.02063]
+    quaternion_OG_wxyz: [0.530293, -0.585611, 0.567352, -0.232293]
     opening_m: 0.0250
   - name: g18
-    position_OG_m: [0.02340, -0.13261, 0.02324]
-    quaternion_OG_wxyz: [0.324718, 0.150812, 0.823635, 0.439817]
+    position_OG_m: [0.12956, 0.04041, 0.02563]
+    quaternion_OG_wxyz: [0.357443, -0.055932, 0.518029, 0.775082]
     opening_m: 0.0250
   - name: g19
-    position_OG_m: [0.04539, 0.12713, 0.02402]
-    quaternion_OG_wxyz: [0.042016, 0.264532, -0.478438, -0.836274]
+    position_OG_m: [-0.09567, 0.09578, 0.02410]
+    quaternion_OG_wxyz: [0.520853, 0.828402, 0.121941, -0.166111]
     opening_m: 0.0250
   - name: g20
-    position_OG_m: [0.06934, -0.11672, 0.02555]
-    quaternion_OG_wxyz: [0.755419, 0.270982, 0.445029, 0.397316]
+    position_OG_m: [0.12028, -0.04857, 0.01924]
+    quaternion_OG_wxyz: [0.212287, -0.516115, -0.621105, 0.550262]
     opening_m: 0.0250
   - name: g21
-    position_OG_m: [0.10161, -0.08461, 0.02155]
-    quaternion_OG_wxyz: [0.114474, -0.159091, 0.809566, 0.553344]
+    position_OG_m: [0.10350, -0.07893, 0.01980]
+    quaternion_OG_wxyz: [0.146388, 0.101470, 0.569978, -0.802122]
     opening_m: 0.0250
   - name: g22
-    position_OG_m: [-0.03415, -0.12544, 0.01972]
-    quaternion_OG_wxyz: [0.507113, -0.806608, -0.119215, 0.279298]
+    position_OG_m: [0.12172, -0.00125, 0.01545]
+    quaternion_OG_wxyz: [0.100840, 0.385042, -0.709863, -0.581093]
     opening_m: 0.0250
   - name: g23
-    position_OG_m: [-0.13146, 0.03838, 0.02725]
-    quaternion_OG_wxyz: [0.497363, -0.654667, 0.567167, -0.048605]
-    opening_m: 0.0248
+    position_OG_m: [-0.12885, 0.00370, 0.01891]
+    quaternion_OG_wxyz: [0.709859, -0.581104, -0.100858, 0.385027]
+    opening_m: 0.0250

@@ -55,16 +55,16 @@ symmetry:
 stable_poses:
   - quaternion_PO_wxyz: [1.000000, 0.000000, 0.000000, 0.000000]
     z_m: 0.00000
-    probability: 0.5159
+    probability: 0.5230
   - quaternion_PO_wxyz: [0.707107, -0.679723, 0.194877, 0.000000]
     z_m: 0.07999
-    probability: 0.2288
+    probability: 0.2254
   - quaternion_PO_wxyz: [0.707107, 0.679723, 0.194877, 0.000000]
     z_m: 0.07999
-    probability: 0.2288
+    probability: 0.2254
   - quaternion_PO_wxyz: [0.707107, 0.046247, -0.705593, 0.000000]
     z_m: 0.07983
-    probability: 0.0265
+    probability: 0.0261
 grasps:
   - name: g00
     position_OG_m: [0.03752, 0.06854, 0.08910]
@@ -83,9 +83,9 @@ grasps:
     quaternion_OG_wxyz: [0.692475, -0.499018, 0.304608, -0.422697]
     opening_m: 0.0314
   - name: g04
-    position_OG_m: [0.11907, -0.00860, 0.07392]
-    quaternion_OG_wxyz: [0.576208, 0.544602, 0.309321, 0.525084]
-    opening_m: 0.0313
+    position_OG_m: [0.09674, 0.00116, 0.06993]
+    quaternion_OG_wxyz: [0.371137, -0.544177, -0.538497, 0.525499]
+    opening_m: 0.0318
   - name: g05
     position_OG_m: [-0.07722, 0.01188, 0.09111]
     quaternion_OG_wxyz: [0.279307, -0.631557, 0.674306, 0.261599]
@@ -95,70 +95,70 @@ grasps:
     quaternion_OG_wxyz: [0.395270, -0.423448, 0.813786, 0.046972]
     opening_m: 0.0239
   - name: g07
-    position_OG_m: [-0.05285, 0.05718, 0.07763]
-    quaternion_OG_wxyz: [0.134800, 0.864664, 0.325437, -0.358156]
+    position_OG_m: [-0.05057, 0.05982, 0.08595]
+    quaternion_OG_wxyz: [0.111087, 0.884098, 0.268188, -0.366205]
     opening_m: 0.0240
   - name: g08
-    position_OG_m: [0.06947, 0.03214, 0.09083]
-    quaternion_OG_wxyz: [0.475766, -0.391351, 0.072724, 0.784348]
-    opening_m: 0.0241
-  - name: g09
-    position_OG_m: [0.11899, 0.01071, 0.07369]
-    quaternion_OG_wxyz: [0.295073, 0.393478, -0.696585, -0.522376]
-    opening_m: 0.0319
-  - name: g10
     position_OG_m: [-0.00514, 0.07766, 0.08170]
     quaternion_OG_wxyz: [0.030228, 0.382479, 0.012521, -0.923385]
     opening_m: 0.0240
-  - name: g11
+  - name: g09
     position_OG_m: [0.02162, -0.07486, 0.09117]
     quaternion_OG_wxyz: [0.911540, -0.062337, 0.377572, 0.150496]
     opening_m: 0.0240
+  - name: g10
+    position_OG_m: [0.11816, 0.00364, 0.07513]
+    quaternion_OG_wxyz: [0.413992, -0.302211, 0.506266, -0.693523]
+    opening_m: 0.0311
+  - name: g11
+    position_OG_m: [0.18335, -0.00214, 0.09517]
+    quaternion_OG_wxyz: [0.692003, 0.495194, 0.305681, 0.427170]
+    opening_m: 0.0315
   - name: g12
-    position_OG_m: [-0.05874, -0.05508, 0.09152]
-    quaternion_OG_wxyz: [0.246284, -0.874856, 0.276010, 0.312712]
-    opening_m: 0.0239
+    position_OG_m: [0.21772, 0.00545, 0.10594]
+    quaternion_OG_wxyz: [0.275912, -0.061801, 0.704401, -0.651055]
+    opening_m: 0.0319
   - name: g13
-    position_OG_m: [-0.07693, -0.01640, 0.08978]
-    quaternion_OG_wxyz: [0.631557, -0.279307, 0.261599, 0.674306]
+    position_OG_m: [0.07252, 0.02850, 0.04835]
+    quaternion_OG_wxyz: [0.574769, 0.411874, 0.574769, -0.411874]
     opening_m: 0.0240
   - name: g14
-    position_OG_m: [0.24405, 0.00012, 0.11243]
-    quaternion_OG_wxyz: [0.300793, 0.409427, -0.694141, -0.509963]
-    opening_m: 0.0319
+    position_OG_m: [-0.05412, -0.05607, 0.08282]
+    quaternion_OG_wxyz: [0.864664, 0.134800, 0.358156, -0.325437]
+    opening_m: 0.0240
   - name: g15
-    position_OG_m: [0.20529, -0.00418, 0.10168]
-    quaternion_OG_wxyz: [0.693186, 0.504065, 0.302988, 0.416666]
-    opening_m: 0.0309
+    position_OG_m: [-0.07748, -0.00793, 0.08129]
+    quaternion_OG_wxyz: [0.631557, -0.279307, 0.261599, 0.674306]
+    opening_m: 0.0240
   - name: g16
+    position_OG_m: [0.05684, 0.05368, 0.09144]
+    quaternion_OG_wxyz: [0.325437, -0.358156, 0.134800, 0.864664]
+    opening_m: 0.0240
+  - name: g17
     position_OG_m: [-0.00305, -0.07780, 0.04744]
     quaternion_OG_wxyz: [0.023136, -0.706728, 0.023136, 0.706728]
     opening_m: 0.0240
-  - name: g17
-    position_OG_m: [0.07708, 0.02291, 0.09101]
-    quaternion_OG_wxyz: [0.676460, 0.147675, 0.369644, -0.619643]
-    opening_m: 0.0240
   - name: g18
-    position_OG_m: [0.16658, -0.00694, 0.08840]
-    quaternion_OG_wxyz: [0.429569, 0.306210, 0.493114, 0.691769]
-    opening_m: 0.0310
-  - name: g19
-    position_OG_m: [0.05082, 0.05896, 0.04721]
-    quaternion_OG_wxyz: [0.249078, -0.661785, 0.249078, 0.661785]
+    position_OG_m: [-0.06782, 0.03845, 0.04756]
+    quaternion_OG_wxyz: [0.600477, -0.373400, 0.600477, 0.373400]
     opening_m: 0.0240
+  - name: g19
+    position_OG_m: [0.07403, 0.03128, 0.09168]
+    quaternion_OG_wxyz: [0.715538, 0.123183, 0.378511, -0.574073]
+    opening_m: 0.0239
   - name: g20
-    position_OG_m: [0.07025, -0.03352, 0.05219]
-    quaternion_OG_wxyz: [0.373400, 0.600477, 0.373400, -0.600477]
+    position_OG_m: [0.07126, -0.03221, 0.09064]
+    quaternion_OG_wxyz: [0.222905, 0.750972, 0.538139, -0.311063]
     opening_m: 0.0240
   - name: g21
-    position_OG_m: [-0.07739, -0.00933, 0.04736]
-    quaternion_OG_wxyz: [0.483373, -0.516092, 0.483373, 0.516092]
+    position_OG_m: [-0.06945, -0.03514, 0.05733]
+    quaternion_OG_wxyz: [0.373400, -0.600477, 0.373400, 0.600477]
     opening_m: 0.0240
   - name: g22
-    position_OG_m: [-0.02838, 0.07256, 0.05140]
-    quaternion_OG_wxyz: [0.115184, 0.697662, 0.115184, -0.697662]
+    position_OG_m: [0.01701, 0.07597, 0.05735]
+    quaternion_OG_wxyz: [0.069309, -0.703702, 0.069309, 0.703702]
     opening_m: 0.0240
   - name: g23
-    position_OG_m: [0.01849, -0.07679, 0.09004]
-    quaternion_OG_wxyz: [0.030228, 0.382479, 0.012521, -0.923385]
+    position_OG_m: [0.06109, -0.04839, 0.05588]
+    quaternion_OG_wxyz: [0.644078, -0.291828, 0.644078, 0.291828]
     opening_m: 0.0240

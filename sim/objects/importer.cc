@@ -1,0 +1,278 @@
+#include "sim/objects/importer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+
+#include "sim/core/mesh_io.h"
+#include "sim/objects/generator.h"
+#include "sim/objects/mesh_tools.h"
+#include "sim/objects/stable_poses.h"
+
+namespace vantage::sim {
+namespace {
+
+constexpr double kCeramicDensity_kg_m3 = 2400.0;
+
+// Area centroid of the 2D convex hull of points (Andrew's monotone chain).
+Eigen::Vector2d HullCentroid(std::vector<Eigen::Vector2d> pts) {
+  std::sort(pts.begin(), pts.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  if (pts.size() < 3) {
+    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+    for (const auto& p : pts) mean += p;
+    return pts.empty() ? mean : Eigen::Vector2d(mean / static_cast<double>(pts.size()));
+  }
+  const auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a,
+                        const Eigen::Vector2d& b) {
+    return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+  };
+  std::vector<Eigen::Vector2d> hull(2 * pts.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
+    hull[k++] = pts[i];
+  }
+  for (std::size_t i = pts.size() - 1, t = k + 1; i > 0; --i) {
+    while (k >= t && cross(hull[k - 2], hull[k - 1], pts[i - 1]) <= 0) --k;
+    hull[k++] = pts[i - 1];
+  }
+  hull.resize(k - 1);
+  double area = 0.0;
+  Eigen::Vector2d c = Eigen::Vector2d::Zero();
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const Eigen::Vector2d& a = hull[i];
+    const Eigen::Vector2d& b = hull[(i + 1) % hull.size()];
+    const double w = a.x() * b.y() - b.x() * a.y();
+    area += w;
+    c += w * (a + b);
+  }
+  if (std::abs(area) < 1e-16) return hull.front();
+  return c / (3.0 * area);
+}
+
+// Moves the mesh into O: the stable resting face most nearly facing −z down, origin at its
+// centre.
+TriangleMesh ToObjectFrame(const TriangleMesh& mesh, const std::string& what) {
+  const Eigen::Vector3d com = ComputeMassProperties(mesh).com_M;
+  StablePoseOptions options;
+  options.min_probability = 0.0;
+  options.directions = 1024;
+  const std::vector<planner::StablePose> poses = ComputeStablePoses(mesh, com, options);
+  if (poses.empty()) throw std::runtime_error(what + ": the mesh has no stable resting face");
+  const planner::StablePose* best = &poses.front();
+  double best_down = -2.0;
+  for (const planner::StablePose& p : poses) {
+    // The face's outward normal in the input frame is R_POᵀ·(−z); prefer the one facing −z.
+    const double down =
+        (p.R_PO.transpose() * -Eigen::Vector3d::UnitZ()).dot(-Eigen::Vector3d::UnitZ());
+    if (down > best_down + 1e-12) {
+      best_down = down;
+      best = &p;
+    }
+  }
+  TriangleMesh out = mesh;
+  for (auto& v : out.vertices_M) v = best->R_PO * v;
+  double z_min = 1e9;
+  for (const auto& v : out.vertices_M) z_min = std::min(z_min, v.z());
+  std::vector<Eigen::Vector2d> base;
+  for (const auto& v : out.vertices_M) {
+    if (v.z() < z_min + 2e-4) base.emplace_back(v.x(), v.y());
+  }
+  const Eigen::Vector2d centre = HullCentroid(base);
+  for (auto& v : out.vertices_M) v -= Eigen::Vector3d(centre.x(), centre.y(), z_min);
+  return out;
+}
+
+std::vector<TriangleMesh> SectorPieces(const TriangleMesh& mesh, const Axis& axis) {
+  constexpr int kSectors = 8;
+  constexpr int kBands = 3;
+  const Eigen::Vector3d a = axis.axis_O.normalized();
+  Eigen::Vector3d u =
+      a.cross(std::abs(a.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY());
+  u.normalize();
+  const Eigen::Vector3d v = a.cross(u);
+  double h_min = 1e9;
+  double h_max = -1e9;
+  for (const auto& p : mesh.vertices_M) {
+    h_min = std::min(h_min, (p - axis.point_O).dot(a));
+    h_max = std::max(h_max, (p - axis.point_O).dot(a));
+  }
+  std::vector<std::vector<Eigen::Vector3d>> cells(kSectors * kBands);
+  for (const auto& t : mesh.triangles) {
+    const Eigen::Vector3d c =
+        (mesh.vertices_M[t[0]] + mesh.vertices_M[t[1]] + mesh.vertices_M[t[2]]) / 3.0 -
+        axis.point_O;
+    const double angle = std::atan2(c.dot(v), c.dot(u)) + std::numbers::pi;
+    const int sector =
+        std::min(kSectors - 1, static_cast<int>(angle / (2 * std::numbers::pi) * kSectors));
+    const double h = (c.dot(a) - h_min) / std::max(1e-9, h_max - h_min);
+    const int band = std::clamp(static_cast<int>(h * kBands), 0, kBands - 1);
+    for (const auto i : t) cells[sector * kBands + band].push_back(mesh.vertices_M[i]);
+  }
+  // Cells whose hull is flat (a planar face of a box, say) pool their points into one more
+  // piece, so every triangle stays covered.
+  std::vector<TriangleMesh> pieces;
+  std::vector<Eigen::Vector3d> flat;
+  const auto solid = [](const TriangleMesh& hull) {
+    return hull.triangles.size() >= 4 && ComputeMassProperties(hull).volume_m3 > 1e-10;
+  };
+  for (const auto& cell : cells) {
+    TriangleMesh hull = ConvexHullMesh(cell);
+    if (solid(hull)) {
+      pieces.push_back(std::move(hull));
+    } else {
+      flat.insert(flat.end(), cell.begin(), cell.end());
+    }
+  }
+  if (!flat.empty()) {
+    TriangleMesh hull = ConvexHullMesh(flat);
+    if (solid(hull)) pieces.push_back(std::move(hull));
+  }
+  return pieces;
+}
+
+}  // namespace
+
+SymmetryChoice ParseSymmetryChoice(const std::string& text) {
+  SymmetryChoice c;
+  if (text == "auto") return c;
+  if (text == "none") {
+    c.kind = SymmetryChoice::Kind::kNone;
+    return c;
+  }
+  if (text == "revolution-z") {
+    c.kind = SymmetryChoice::Kind::kRevolutionZ;
+    return c;
+  }
+  if (text.rfind("n-fold:", 0) == 0) {
+    const std::string n = text.substr(7);
+    if (!n.empty() && n.size() < 4 && std::all_of(n.begin(), n.end(), ::isdigit)) {
+      c.kind = SymmetryChoice::Kind::kNFold;
+      c.order = std::stoi(n);
+      if (c.order >= 2) return c;
+    }
+  }
+  throw std::runtime_error("--symmetry: unknown symmetry '" + text +
+                           "' (expected auto, none, revolution-z or n-fold:N with N >= 2)");
+}
+
+DatabaseEntry ImportMesh(const std::filesystem::path& mesh_file, const ImportOptions& options) {
+  if (options.name.empty() || !std::all_of(options.name.begin(), options.name.end(), [](char ch) {
+        return (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '_' || ch == '-';
+      })) {
+    throw std::runtime_error("--name: '" + options.name +
+                             "' is not a class name (lower-case letters, digits, '_', '-')");
+  }
+  const std::string what = mesh_file.string();
+  TriangleMesh loaded = LoadMesh(mesh_file);  // throws for missing, unreadable, empty
+  // Scans split vertices along texture seams: close open seams by welding their vertices
+  // (exact duplicates first, then within 1 µm); closed-up vertices are left alone.
+  TriangleMesh mesh = WeldOpenSeams(loaded, 0.0);
+  const int folded = RemoveFoldedDuplicates(mesh);
+  try {
+    CheckClosedManifold(mesh, what);
+  } catch (const std::runtime_error&) {
+    mesh = WeldOpenSeams(mesh, 1e-6);
+    CheckClosedManifold(mesh, what);
+  }
+  mesh = ToObjectFrame(mesh, what);
+
+  ObjectModel model;
+  model.name = options.name;
+  model.description = "imported from " + mesh_file.filename().string();
+  model.source = "imported mesh " + mesh_file.string() + " (vantage objects import)";
+  ObjectPart part;
+  part.name = "mesh";
+  part.label = 0;
+  part.mesh = mesh;
+
+  // An even surface sample for symmetry tests.
+  std::mt19937_64 rng(SeedFromString(options.name));
+  const double area = SurfaceArea(mesh);
+  const double spacing = 0.0025;
+  std::vector<Eigen::Vector3d> dense;
+  for (const SurfacePoint& sp :
+       SampleSurface(mesh, static_cast<std::size_t>(2.0 * area / (spacing * spacing)), rng)) {
+    dense.push_back(sp.p_M);
+  }
+  auto surface = std::make_shared<PointGrid>(dense, 0.005);
+  const auto box = BoundingBox(mesh);
+  const double radius = 0.5 * std::max(box[1].x() - box[0].x(), box[1].y() - box[0].y());
+  const double tol = 0.004 + 0.02 * 2.0 * radius;
+
+  planner::SymmetryDef body;
+  body.label = kLabelRevolution;
+  Axis axis;
+  axis.axis_O = Eigen::Vector3d::UnitZ();
+  axis.point_O = FitRevolutionAxis(dense, Eigen::Vector3d::UnitZ()).point_O;
+  int order = 0;
+  switch (options.symmetry.kind) {
+    case SymmetryChoice::Kind::kAuto: {
+      const DetectedSymmetry found = DetectSymmetry(dense, *surface, tol);
+      body.type = found.type;
+      axis = found.axis;
+      order = found.order;
+      break;
+    }
+    case SymmetryChoice::Kind::kNone:
+      body.type = planner::SymmetryType::kNone;
+      break;
+    case SymmetryChoice::Kind::kRevolutionZ:
+      body.type = planner::SymmetryType::kRevolution;
+      break;
+    case SymmetryChoice::Kind::kNFold:
+      body.type = planner::SymmetryType::kNFold;
+      order = options.symmetry.order;
+      break;
+  }
+  if (body.type != planner::SymmetryType::kNone) {
+    body.axis_O = axis.axis_O;
+    body.point_O = axis.point_O;
+    body.order = order;
+  }
+  model.symmetries.push_back(body);
+  if (body.type != planner::SymmetryType::kNone) {
+    planner::SymmetryDef rest;
+    rest.label = kLabelAsymmetric;
+    rest.type = planner::SymmetryType::kNone;
+    model.symmetries.push_back(rest);
+    // Label by neighbourhood: a point is invariant when most points within 8 mm are.
+    const std::vector<bool> flags =
+        SmoothFlags(dense, InvariantPoints(dense, *surface, axis, order, tol), 0.008);
+    auto invariant = std::make_shared<PointGrid>(
+        [&] {
+          std::vector<Eigen::Vector3d> yes;
+          for (std::size_t i = 0; i < dense.size(); ++i) {
+            if (flags[i]) yes.push_back(dense[i]);
+          }
+          return yes;
+        }(),
+        0.005);
+    // A template point takes the label of the nearest dense sample, by comparing its distance
+    // to the invariant ones with its distance to all.
+    model.labeler = [surface, invariant](const Eigen::Vector3d& p, const Eigen::Vector3d&) {
+      const auto all = surface->NearestDistance(p, 0.02);
+      const auto yes = invariant->NearestDistance(p, 0.02);
+      return (yes && all && *yes <= *all + 1e-12) ? kLabelRevolution : kLabelAsymmetric;
+    };
+  }
+  part.convex_pieces = SectorPieces(mesh, axis);
+  model.mass_kg = options.mass_kg > 0.0
+                      ? options.mass_kg
+                      : ComputeMassProperties(mesh).volume_m3 * kCeramicDensity_kg_m3;
+  model.parts.push_back(std::move(part));
+  if (folded > 0) {
+    model.description +=
+        " (" + std::to_string(folded) + " folded duplicate triangles removed on import)";
+  }
+  EntryOptions entry_options = options.entry;
+  entry_options.verbose = options.verbose;
+  return BuildDatabaseEntry(std::move(model), entry_options);
+}
+
+}  // namespace vantage::sim
