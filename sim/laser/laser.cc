@@ -96,8 +96,8 @@ struct LineResult {
 
 void SweepLine(const RayScene& scene, const WorldGeometry& geometry, const LaserParams& params,
                const std::vector<Eigen::Vector3d>& beams_L, const Eigen::Isometry3d& X_WL,
-               std::uint64_t seed, int line, std::vector<Ray>& rays, std::vector<RayHit>& hits,
-               LineResult& out) {
+               const std::vector<bool>& transparent, std::uint64_t seed, int line,
+               std::vector<Ray>& rays, std::vector<RayHit>& hits, LineResult& out) {
   const Eigen::Vector3d origin_W = X_WL.translation();
   for (int i = 0; i < params.beams; ++i) {
     rays[i].origin_W = origin_W;
@@ -106,6 +106,17 @@ void SweepLine(const RayScene& scene, const WorldGeometry& geometry, const Laser
     rays[i].t_max = params.range_max_m;
   }
   scene.CastBatch(rays, hits, 1);
+  // Beams leave through the sensor's own housing: continue them past it.
+  if (!transparent.empty()) {
+    for (int i = 0; i < params.beams; ++i) {
+      for (int pass = 0; pass < 8 && hits[i].hit() && transparent[hits[i].body_index]; ++pass) {
+        Ray onward = rays[i];
+        onward.t_min = hits[i].distance_m + 1e-5;
+        hits[i] = scene.Cast(onward);
+      }
+      if (hits[i].hit() && transparent[hits[i].body_index]) hits[i] = RayHit{};
+    }
+  }
   std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32U),
                     static_cast<std::uint32_t>(line)};
   std::mt19937_64 rng(seq);
@@ -142,6 +153,14 @@ SweepResult Sweep(const RayScene& scene, const WorldGeometry& geometry, const La
   std::vector<Eigen::Vector3d> beams_L(params.beams);
   for (int i = 0; i < params.beams; ++i) beams_L[i] = BeamDirection_L(params, i);
 
+  std::vector<bool> transparent;  // per body index; empty when no body is transparent
+  for (std::size_t b = 0; b < geometry.bodies.size(); ++b) {
+    for (const std::string& name : params.transparent_bodies) {
+      if (geometry.bodies[b].name != name) continue;
+      transparent.resize(geometry.bodies.size(), false);
+      transparent[b] = true;
+    }
+  }
   std::vector<LineResult> lines(params.lines);
   const int workers = std::min(threads, params.lines);
   auto block = [&](int w) {
@@ -150,7 +169,8 @@ SweepResult Sweep(const RayScene& scene, const WorldGeometry& geometry, const La
     const int begin = params.lines * w / workers;
     const int end = params.lines * (w + 1) / workers;
     for (int j = begin; j < end; ++j) {
-      SweepLine(scene, geometry, params, beams_L, X_WL_per_line[j], seed, j, rays, hits, lines[j]);
+      SweepLine(scene, geometry, params, beams_L, X_WL_per_line[j], transparent, seed, j, rays,
+                hits, lines[j]);
     }
   };
   {

@@ -47,6 +47,9 @@ struct LaserParams {
   double tilt_max_rad = 1.15;
   int lines = 400;
   double line_rate_hz = 40.0;  ///< scan lines per second (the Hokuyo's 40 Hz)
+  /// Bodies (by BodyGeometry::name) the beams pass through: the sensor's own housing, whose
+  /// collision box encloses the laser origin (the real one has a window in the scan plane).
+  std::vector<std::string> transparent_bodies{"laser_tilt_mount_link", "laser_tilt_link"};
 
   /// Simulated duration of one sweep: lines / line_rate_hz, s.
   double SweepDuration_s() const { return lines / line_rate_hz; }
@@ -85,7 +88,8 @@ struct SweepResult {
 
 /// Sweeps the laser once: for line j, beam i, casts from X_WL_per_line[j]'s origin along its
 /// rotation times BeamDirection_L(i) over [range_min_m, range_max_m]; a hit on a kRobot body
-/// counts as a self-hit and is dropped; any other hit becomes the point origin + (r + n)·d with
+/// counts as a self-hit and is dropped (a ray that meets a `transparent_bodies` body first is
+/// continued past it); any other hit becomes the point origin + (r + n)·d with
 /// n ~ N(0, σ²). `scan.view` is left default: the caller knows the view.
 /// @throws std::invalid_argument if the params are invalid, X_WL_per_line.size() != lines, or
 /// threads < 1.

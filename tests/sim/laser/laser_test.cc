@@ -154,6 +154,26 @@ TEST(Sweep, FiltersAndCountsSelfHits) {
             with_robot.rays);
 }
 
+TEST(Sweep, BeamsPassThroughTheSensorsOwnHousing) {
+  WorldGeometry geometry = testing::BareTable();
+  const Eigen::Isometry3d X_WBase = BasePose(0.0, 1.1);
+  LaserParams params = Exact(LaserParams{});
+  params.lines = 60;
+  const auto poses = LaserPoses(X_WBase, 0.0, TiltAngles(params));
+  const SweepResult open = Sweep(geometry, params, poses, 1, 1);
+  // A closed box around the laser origin, larger than range_min, as the PR2's housing is.
+  geometry.bodies.push_back(testing::Body(50, BodyKind::kRobot, "laser_tilt_mount_link", "",
+                                          MakeBoxMesh({0.12, 0.2, 0.12}), poses.front()));
+  const SweepResult housed = Sweep(geometry, params, poses, 1, 1);
+  EXPECT_EQ(housed.self_hits, 0);
+  EXPECT_EQ(housed.hit_body_id, open.hit_body_id);
+  EXPECT_EQ(housed.scan.p_W, open.scan.p_W);
+  // Without the exemption the housing blinds the laser.
+  params.transparent_bodies.clear();
+  const SweepResult blind = Sweep(geometry, params, poses, 1, 1);
+  EXPECT_GT(blind.self_hits, params.rays_per_sweep() / 2);
+}
+
 TEST(Sweep, OneThreadEqualsTwoBitForBitWithNoise) {
   WorldGeometry geometry = testing::ClutteredTable(10);
   testing::AddRobot(geometry, BasePose(2.0, 1.1), 100);
