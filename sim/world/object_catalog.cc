@@ -13,9 +13,9 @@ std::shared_ptr<const TriangleMesh> Raised(TriangleMesh mesh, double dz) {
   return std::make_shared<const TriangleMesh>(std::move(mesh));
 }
 
-ObjectModel Shape(const char* name, std::shared_ptr<const TriangleMesh> mesh, double mass_kg,
-                  std::array<float, 4> rgba) {
-  ObjectModel model;
+CatalogObject Shape(const char* name, std::shared_ptr<const TriangleMesh> mesh, double mass_kg,
+                    std::array<float, 4> rgba) {
+  CatalogObject model;
   model.class_name = name;
   model.mesh = std::move(mesh);
   model.mass_kg = mass_kg;
@@ -41,7 +41,7 @@ ObjectCatalog ObjectCatalog::TestShapes() {
 ObjectCatalog ObjectCatalog::FromDatabase(const planner::ObjectDatabase& database) {
   ObjectCatalog catalog;
   for (const planner::ObjectClass& object_class : database.classes()) {
-    ObjectModel model;
+    CatalogObject model;
     model.class_name = object_class.name;
     model.mass_kg = object_class.mass_kg;
     try {
@@ -68,7 +68,7 @@ ObjectCatalog ObjectCatalog::FromDatabase(const planner::ObjectDatabase& databas
   return catalog;
 }
 
-void ObjectCatalog::Add(ObjectModel model) {
+void ObjectCatalog::Add(CatalogObject model) {
   if (Contains(model.class_name)) {
     throw std::invalid_argument("object class '" + model.class_name +
                                 "' is already in the catalog");
@@ -80,18 +80,19 @@ void ObjectCatalog::Add(ObjectModel model) {
   models_.push_back(std::move(model));
 }
 
-const ObjectModel& ObjectCatalog::Find(std::string_view class_name) const {
-  for (const ObjectModel& model : models_) {
+const CatalogObject& ObjectCatalog::Find(std::string_view class_name) const {
+  for (const CatalogObject& model : models_) {
     if (model.class_name == class_name) return model;
   }
   std::string known;
-  for (const ObjectModel& model : models_) known += (known.empty() ? "" : ", ") + model.class_name;
+  for (const CatalogObject& model : models_)
+    known += (known.empty() ? "" : ", ") + model.class_name;
   throw std::runtime_error("unknown object class '" + std::string(class_name) +
                            "' (known: " + (known.empty() ? "none" : known) + ")");
 }
 
 bool ObjectCatalog::Contains(std::string_view class_name) const {
-  for (const ObjectModel& model : models_) {
+  for (const CatalogObject& model : models_) {
     if (model.class_name == class_name) return true;
   }
   return false;
@@ -99,7 +100,7 @@ bool ObjectCatalog::Contains(std::string_view class_name) const {
 
 std::vector<std::string> ObjectCatalog::names() const {
   std::vector<std::string> out;
-  for (const ObjectModel& model : models_) out.push_back(model.class_name);
+  for (const CatalogObject& model : models_) out.push_back(model.class_name);
   return out;
 }
 

@@ -16,7 +16,7 @@
 
 namespace vantage::sim {
 
-struct ObjectModel {
+struct CatalogObject {
   std::string class_name;
   std::shared_ptr<const TriangleMesh> mesh;  ///< surface in O
   /// Convex pieces in O for the dynamics; when empty, the convex hull of `mesh` is used.
@@ -39,17 +39,17 @@ class ObjectCatalog {
 
   /// Adds a model. @throws std::invalid_argument when the class name is taken or the model has
   /// no mesh or a non-positive mass.
-  void Add(ObjectModel model);
+  void Add(CatalogObject model);
 
   /// @throws std::runtime_error "unknown object class 'x' (known: ...)".
-  const ObjectModel& Find(std::string_view class_name) const;
+  const CatalogObject& Find(std::string_view class_name) const;
   bool Contains(std::string_view class_name) const;
   /// Class names in the order they were added.
   std::vector<std::string> names() const;
   bool empty() const { return models_.empty(); }
 
  private:
-  std::vector<ObjectModel> models_;
+  std::vector<CatalogObject> models_;
 };
 
 }  // namespace vantage::sim

@@ -399,7 +399,7 @@ World World::Build(const Scene& scene, const ObjectCatalog& catalog, const Pr2Mo
   w.object_bodies.assign(scene.objects.size(), -1);
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const SceneObject& object = scene.objects[i];
-    const ObjectModel& model = catalog.Find(object.class_name);
+    const CatalogObject& model = catalog.Find(object.class_name);
     world.AddObject(static_cast<int>(i), model,
                     object.X_WO.value_or(Eigen::Isometry3d::Identity()));
     if (!object.X_WO) to_drop.push_back(static_cast<int>(i));
@@ -416,7 +416,7 @@ World World::Build(const Scene& scene, const ObjectCatalog& catalog, const Pr2Mo
   return world;
 }
 
-void World::AddObject(int object, const ObjectModel& model, const Eigen::Isometry3d& X_WO) {
+void World::AddObject(int object, const CatalogObject& model, const Eigen::Isometry3d& X_WO) {
   Impl& w = *impl_;
   const SceneObject& spec = scene_.objects[static_cast<std::size_t>(object)];
   std::vector<std::vector<Eigen::Vector3d>> pieces;

@@ -169,7 +169,7 @@ class World {
 
  private:
   explicit World(std::unique_ptr<Impl> impl);
-  void AddObject(int object, const ObjectModel& model, const Eigen::Isometry3d& X_WO);
+  void AddObject(int object, const CatalogObject& model, const Eigen::Isometry3d& X_WO);
   void Spawn(const std::vector<int>& objects, std::mt19937_64& rng);
   void DropAndSettle(const std::vector<int>& objects, std::mt19937_64& rng);
   bool OnTable(int object) const;

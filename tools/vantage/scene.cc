@@ -45,8 +45,8 @@ int RunScene(const SceneArgs& args) {
         args.db.empty() ? planner::DefaultObjectDatabaseDir() : std::filesystem::path(args.db));
     catalog = sim::ObjectCatalog::FromDatabase(database);
     drop_classes = catalog.names();
-    for (sim::ObjectModel& shape : [] {
-           std::vector<sim::ObjectModel> models;
+    for (sim::CatalogObject& shape : [] {
+           std::vector<sim::CatalogObject> models;
            const sim::ObjectCatalog shapes = sim::ObjectCatalog::TestShapes();
            for (const std::string& name : shapes.names()) models.push_back(shapes.Find(name));
            return models;
@@ -100,8 +100,9 @@ int RunScene(const SceneArgs& args) {
 
 void AddSceneCommand(CLI::App& app, Action& action) {
   CLI::App* cmd = app.add_subcommand(
-      "scene", "drop K objects (or a scene file's objects) on the table, settle them, write the "
-               "settled scene");
+      "scene",
+      "drop K objects (or a scene file's objects) on the table, settle them, write the "
+      "settled scene");
   auto args = std::make_shared<SceneArgs>();
   cmd->add_option("--out", args->out, "settled scene YAML to write")->required();
   cmd->add_option("--in", args->in, "start from this scene file (its objects, table, view)");
