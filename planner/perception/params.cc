@@ -65,6 +65,7 @@ const std::map<std::string, Field>& Fields() {
       {"sac_eval_points", MakeField(&P::sac_eval_points, false)},
       {"icp_starts", MakeField(&P::icp_starts, false)},
       {"icp_iterations", MakeField(&P::icp_iterations, false)},
+      {"icp_max_points", MakeField(&P::icp_max_points, false)},
       {"icp_max_distance_m", MakeField(&P::icp_max_distance_m, false)},
       {"icp_tolerance_m", MakeField(&P::icp_tolerance_m, false)},
       {"fitness_cap_m", MakeField(&P::fitness_cap_m, false)},

@@ -81,8 +81,9 @@ struct PerceptionParams {
   int sac_eval_points = 120;                ///< target points used to score a SAC-IA sample
   int icp_starts = 8;                       ///< distinct SAC-IA results refined by ICP
   int icp_iterations = 30;
+  int icp_max_points = 300;          ///< ICP uses an evenly strided subset of the target this large
   double icp_max_distance_m = 0.02;  ///< correspondence gate, halved for a second ICP pass
-  double icp_tolerance_m = 1e-5;     ///< stop when the pose moves less than this
+  double icp_tolerance_m = 1e-4;     ///< stop when the pose moves less than this (0.1 mm)
   /// Fitness e = mean over target points of min(distance to the nearest model point, cap).
   double fitness_cap_m = 0.02;
   /// e_T: a class is a candidate when its fitness is below this (paper eq. 13).
