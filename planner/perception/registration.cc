@@ -307,18 +307,26 @@ PlanarRegistration RegisterPlanar(const RegistrationTarget& target, const Regist
     }
     if (distinct) starts.push_back(r.pose);
   }
+  // ICP runs on an evenly strided subset of at most icp_max_points target points; the fitness
+  // of each result is then measured on all of them.
+  std::vector<Eigen::Vector3d> icp_points;
+  const std::size_t max_points = static_cast<std::size_t>(std::max(1, params.icp_max_points));
+  const std::size_t icp_stride = std::max<std::size_t>(1, (nt + max_points - 1) / max_points);
+  for (std::size_t i = 0; i < nt; i += icp_stride) icp_points.push_back(target.p_T[i]);
   PlanarRegistration best = failed;
   int iterations = 0;
   for (const Planar& start : starts) {
-    const Planar refined = Icp(target.p_T, pm.template_P, start, params, &iterations);
+    const Planar refined = Icp(icp_points, pm.template_P, start, params, &iterations);
     PlanarRegistration r = EvaluatePlanarPose(
         target, model, pose_slot, PlanarPose{refined.x, refined.y, WrapAngle(refined.yaw)}, params);
     if (!best.ok || r.fitness_m < best.fitness_m) best = std::move(r);
   }
-  // Restart from the best pose turned about each vertical axis of revolution.
+  // Restart from the best pose turned about each vertical axis of revolution: every turned
+  // start is scored like a SAC-IA sample, the two most promising are refined.
   if (best.ok && !pm.revolution_axes_xy.empty()) {
     const int j = std::max(2, params.symmetric_poses);
     const Planar base = Planar::Make(best.X_TP.yaw_rad, best.X_TP.x_m, best.X_TP.y_m);
+    std::vector<Scored> turned;
     for (const Eigen::Vector2d& a : pm.revolution_axes_xy) {
       for (int k = 1; k < j; ++k) {
         const double theta = 2.0 * std::numbers::pi * k / j;
@@ -329,12 +337,19 @@ PlanarRegistration RegisterPlanar(const RegistrationTarget& target, const Regist
         const Eigen::Vector2d RRa(c * a.x() - s * a.y(), s * a.x() + c * a.y());
         const Planar start =
             Planar::Make(yaw, Ra.x() - RRa.x() + base.x, Ra.y() - RRa.y() + base.y);
-        const Planar refined = Icp(target.p_T, pm.template_P, start, params, &iterations);
-        PlanarRegistration r =
-            EvaluatePlanarPose(target, model, pose_slot,
-                               PlanarPose{refined.x, refined.y, WrapAngle(refined.yaw)}, params);
-        if (r.fitness_m < best.fitness_m) best = std::move(r);
+        turned.push_back(
+            {TruncatedMean(target.p_T, eval_subset, pm.template_P, start, params.fitness_cap_m),
+             start});
       }
+    }
+    std::stable_sort(turned.begin(), turned.end(),
+                     [](const Scored& l, const Scored& r) { return l.score < r.score; });
+    for (std::size_t k = 0; k < std::min<std::size_t>(2, turned.size()); ++k) {
+      const Planar refined = Icp(icp_points, pm.template_P, turned[k].pose, params, &iterations);
+      PlanarRegistration r =
+          EvaluatePlanarPose(target, model, pose_slot,
+                             PlanarPose{refined.x, refined.y, WrapAngle(refined.yaw)}, params);
+      if (r.fitness_m < best.fitness_m) best = std::move(r);
     }
   }
   best.icp_iterations = iterations;
