@@ -149,9 +149,12 @@ DetectedSymmetry DetectSymmetry(const std::vector<Eigen::Vector3d>& points_O,
   };
   std::vector<Axis> axes;
   for (const Eigen::Vector3d& d : directions) axes.push_back(FitRevolutionAxis(points_O, d));
-  for (const Axis& axis : axes) {
+  // The z axis (first candidate) wins unless another is clearly better (by 1% of the points):
+  // meshes come z up, and near-ties between nearly equal axes should not pick a tilted one.
+  for (std::size_t k = 0; k < axes.size(); ++k) {
+    const Axis& axis = axes[k];
     const double f = fraction(InvariantPoints(points_O, surface, axis, 0, tol_m));
-    if (f > best.invariant_fraction) {
+    if (k == 0 || f > best.invariant_fraction + 0.01) {
       best.invariant_fraction = f;
       best.axis = axis;
     }
