@@ -37,7 +37,8 @@ Axis FitRevolutionAxis(const std::vector<Eigen::Vector3d>& points_O,
     std::map<long, std::pair<Eigen::Vector3d, int>> sums;  // (q̄x, q̄y, mean|q|²), count
     for (std::size_t i = 0; i < q.size(); ++i) {
       if (!use[i]) continue;
-      auto& s = sums[slice[i]];
+      auto [it, inserted] = sums.try_emplace(slice[i], Eigen::Vector3d::Zero(), 0);
+      auto& s = it->second;
       s.first += Eigen::Vector3d(q[i].x(), q[i].y(), q[i].squaredNorm());
       ++s.second;
     }
