@@ -82,13 +82,12 @@ case "$cmd" in
     ;;
   episode)
     build
-    # The closed-loop episode arrives with the episodes issue; until then this proves the
-    # build and every dependency by printing their versions.
-    if "$(vantage_bin)" commands | grep -qxF episode; then
-      exec "$(vantage_bin)" episode "$@"
+    # Without arguments: the paper's scene 1 with the adaptive greedy policy, snapshots and plots.
+    if [ $# -eq 0 ]; then
+      set -- --scene "$root/assets/scenes/paper_scene_1.yaml" --policy greedy --snapshots --plots \
+        --out "$root/runs/paper_scene_1-greedy"
     fi
-    echo "tools/run.sh: 'vantage episode' is not built yet; running 'vantage info' instead" >&2
-    exec "$(vantage_bin)" info
+    exec "$(vantage_bin)" episode "$@"
     ;;
   *)
     # Reject a typo before paying for a build when the program already exists.
