@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "planner/core/atomic_file.h"
+#include "planner/core/random.h"
 #include "sim/campaign/summary.h"
 
 namespace vantage::sim {
@@ -60,14 +61,6 @@ double ParseReal(const std::string& text, const std::string& what, const std::st
     throw std::runtime_error(what + ": '" + all + "' is not a range A..B of numbers");
   }
   return v;
-}
-
-// splitmix64: a fixed, portable mix so the object count of a seed never depends on a library.
-std::uint64_t Mix(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31);
 }
 
 std::string ItemKey(long long seed, const std::string& policy) {
@@ -298,7 +291,8 @@ std::vector<WorkItem> PlanItems(const CampaignSpec& spec) {
     if (mod != spec.shard_index) continue;
     const auto span = static_cast<std::uint64_t>(spec.objects.size());
     const int objects = static_cast<int>(
-        spec.objects.first + static_cast<long long>(Mix(static_cast<std::uint64_t>(seed)) % span));
+        spec.objects.first +
+        static_cast<long long>(SplitMix64(static_cast<std::uint64_t>(seed)) % span));
     for (const std::string& policy : spec.policies) items.push_back({seed, policy, objects});
   }
   return items;

@@ -8,6 +8,7 @@
 #include <random>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 namespace vantage::sim {
 namespace {
@@ -76,10 +77,12 @@ PolicyStats StatsOf(const std::vector<ResultLine>& results, const std::string& p
 struct Paired {
   std::vector<double> greedy_cost, bfs_cost;
   int wins = 0, ties = 0, losses = 0;
+  double greedy_sum = 0.0, bfs_sum = 0.0;
+  double ratio_lo = kNan, ratio_hi = kNan;  // bootstrap interval of greedy_sum / bfs_sum
 };
 
 // Seeds on which both policies finished; a win is a strictly lower greedy cost.
-Paired PairGreedyBfs(const std::vector<ResultLine>& results) {
+Paired PairGreedyBfs(const std::vector<ResultLine>& results, const SummaryOptions& options) {
   std::map<long long, const ResultLine*> greedy, bfs;
   for (const ResultLine& r : results) {
     if (!Finished(r)) continue;
@@ -100,7 +103,11 @@ Paired PairGreedyBfs(const std::vector<ResultLine>& results) {
     } else {
       ++p.losses;
     }
+    p.greedy_sum += g->cost;
+    p.bfs_sum += it->second->cost;
   }
+  std::tie(p.ratio_lo, p.ratio_hi) = BootstrapRatioInterval(
+      p.greedy_cost, p.bfs_cost, options.bootstrap_resamples, options.bootstrap_seed);
   return p;
 }
 
@@ -204,13 +211,10 @@ std::string SummaryJson(std::vector<ResultLine> results, const SummaryOptions& o
     policies[policy] = p;
   }
   j["policies"] = policies;
-  const Paired paired = PairGreedyBfs(results);
+  const Paired paired = PairGreedyBfs(results, options);
   if (!paired.greedy_cost.empty()) {
-    double sg = 0.0, sb = 0.0;
-    for (double c : paired.greedy_cost) sg += c;
-    for (double c : paired.bfs_cost) sb += c;
-    const auto [lo, hi] = BootstrapRatioInterval(
-        paired.greedy_cost, paired.bfs_cost, options.bootstrap_resamples, options.bootstrap_seed);
+    const double sg = paired.greedy_sum, sb = paired.bfs_sum;
+    const double lo = paired.ratio_lo, hi = paired.ratio_hi;
     j["greedy_vs_bfs"] = {{"paired_seeds", paired.greedy_cost.size()},
                           {"cost_ratio", Num(sb > 0 ? sg / sb : kNan)},
                           {"cost_ratio_bootstrap95", {Num(lo), Num(hi)}},
@@ -252,13 +256,10 @@ std::string SummaryMarkdown(std::vector<ResultLine> results, const SummaryOption
       md << "- " << policy << ": " << count << " × " << reason << "\n";
     }
   }
-  const Paired paired = PairGreedyBfs(results);
+  const Paired paired = PairGreedyBfs(results, options);
   if (!paired.greedy_cost.empty()) {
-    double sg = 0.0, sb = 0.0;
-    for (double c : paired.greedy_cost) sg += c;
-    for (double c : paired.bfs_cost) sb += c;
-    const auto [lo, hi] = BootstrapRatioInterval(
-        paired.greedy_cost, paired.bfs_cost, options.bootstrap_resamples, options.bootstrap_seed);
+    const double sg = paired.greedy_sum, sb = paired.bfs_sum;
+    const double lo = paired.ratio_lo, hi = paired.ratio_hi;
     md << "\n## Greedy vs BFS on the same seeds\n\n"
        << paired.greedy_cost.size() << " paired seeds; cost ratio greedy/BFS " << sg / sb
        << " (95 % bootstrap [" << lo << ", " << hi << "]); greedy cheaper on " << paired.wins

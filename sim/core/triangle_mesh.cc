@@ -17,6 +17,21 @@ std::array<Eigen::Vector3d, 2> BoundingBox(const TriangleMesh& mesh) {
   return {lo, hi};
 }
 
+TriangleMesh Transformed(const TriangleMesh& mesh_B, const Eigen::Isometry3d& X_AB) {
+  TriangleMesh out;
+  out.vertices_M.reserve(mesh_B.vertices_M.size());
+  for (const Eigen::Vector3d& p_B : mesh_B.vertices_M) out.vertices_M.push_back(X_AB * p_B);
+  out.triangles = mesh_B.triangles;
+  return out;
+}
+
+void Append(TriangleMesh& to, const TriangleMesh& from) {
+  const auto base = static_cast<std::uint32_t>(to.vertices_M.size());
+  to.vertices_M.insert(to.vertices_M.end(), from.vertices_M.begin(), from.vertices_M.end());
+  for (const auto& t : from.triangles)
+    to.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+}
+
 TriangleMesh MakeBoxMesh(const Eigen::Vector3d& size_m) {
   const Eigen::Vector3d h = 0.5 * size_m;
   TriangleMesh mesh;

@@ -3,7 +3,7 @@
 /// Triangle meshes as the sim passes them around: to the laser (exact ray casts), the renderer
 /// and the world's dynamics shapes. Vertices are in the mesh's own frame, in metres.
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -20,6 +20,11 @@ struct TriangleMesh {
 
 /// Axis-aligned box of a mesh's vertices: (min, max) in M. Both zero for an empty mesh.
 std::array<Eigen::Vector3d, 2> BoundingBox(const TriangleMesh& mesh);
+
+/// The mesh with every vertex mapped by X_AB (vertices in B → in A); triangles unchanged.
+TriangleMesh Transformed(const TriangleMesh& mesh_B, const Eigen::Isometry3d& X_AB);
+/// Appends `from`'s vertices and triangles to `to` (both in the same frame).
+void Append(TriangleMesh& to, const TriangleMesh& from);
 
 /// A box of the given full extents (m), centred at the origin of M.
 TriangleMesh MakeBoxMesh(const Eigen::Vector3d& size_m);

@@ -16,6 +16,7 @@
 
 #include "planner/core/atomic_file.h"
 #include "planner/core/pose.h"
+#include "planner/core/random.h"
 #include "planner/decision/actions.h"
 #include "planner/decision/policy.h"
 #include "planner/decision/recognizer.h"
@@ -44,11 +45,7 @@ double Since(Clock::time_point t0) {
 
 // splitmix64 of (seed, index): each sweep's noise seed.
 std::uint64_t SweepSeed(std::uint64_t seed, int index) {
-  std::uint64_t x = seed * 0x100000001B3ULL + static_cast<std::uint64_t>(index) + 1;
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31);
+  return SplitMix64(seed * 0x100000001B3ULL + static_cast<std::uint64_t>(index) + 1);
 }
 
 Json PoseJson(const Eigen::Isometry3d& X) {

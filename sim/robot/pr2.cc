@@ -17,21 +17,6 @@ void CheckRange(const char* what, double value, double lower, double upper) {
   }
 }
 
-TriangleMesh Transformed(const TriangleMesh& mesh, const Eigen::Isometry3d& X_AB) {
-  TriangleMesh out;
-  out.vertices_M.reserve(mesh.vertices_M.size());
-  for (const Eigen::Vector3d& p_B : mesh.vertices_M) out.vertices_M.push_back(X_AB * p_B);
-  out.triangles = mesh.triangles;
-  return out;
-}
-
-void Append(TriangleMesh& to, const TriangleMesh& from) {
-  const auto base = static_cast<std::uint32_t>(to.vertices_M.size());
-  to.vertices_M.insert(to.vertices_M.end(), from.vertices_M.begin(), from.vertices_M.end());
-  for (const auto& t : from.triangles)
-    to.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
-}
-
 }  // namespace
 
 std::filesystem::path DefaultPr2UrdfPath() {

@@ -5,17 +5,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "planner/core/random.h"
 #include "sim/laser/ray_scene.h"
 
 namespace vantage::sim {
 namespace {
-
-std::uint64_t Mix(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31);
-}
 
 // An index in [0, n) from 53 random bits: the same on every platform, unlike the standard
 // distributions.
@@ -60,8 +54,8 @@ GeneratedScene GenerateScene(const RandomSceneSpec& spec, const ObjectCatalog& c
   SceneRejections rejections;
   for (int draw = 0; draw < spec.max_draws; ++draw) {
     ++rejections.draws;
-    const std::uint64_t seed = draw == 0 ? spec.seed : Mix(spec.seed * 1000003ULL + draw);
-    std::mt19937_64 rng(Mix(seed ^ 0x5CE11E5ULL));
+    const std::uint64_t seed = draw == 0 ? spec.seed : SplitMix64(spec.seed * 1000003ULL + draw);
+    std::mt19937_64 rng(SplitMix64(seed ^ 0x5CE11E5ULL));
     Scene scene;
     scene.seed = seed;
     scene.table = spec.table;

@@ -38,20 +38,6 @@ Eigen::Quaterniond RandomRotation(std::mt19937_64& rng) {
       .normalized();
 }
 
-TriangleMesh Moved(const TriangleMesh& mesh, const Eigen::Isometry3d& X_AB) {
-  TriangleMesh out;
-  for (const Eigen::Vector3d& p : mesh.vertices_M) out.vertices_M.push_back(X_AB * p);
-  out.triangles = mesh.triangles;
-  return out;
-}
-
-void Append(TriangleMesh& to, const TriangleMesh& from) {
-  const auto base = static_cast<std::uint32_t>(to.vertices_M.size());
-  to.vertices_M.insert(to.vertices_M.end(), from.vertices_M.begin(), from.vertices_M.end());
-  for (const auto& t : from.triangles)
-    to.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
-}
-
 Eigen::Isometry3d Translation(const Eigen::Vector3d& p) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translation() = p;
@@ -312,12 +298,12 @@ World World::Build(const Scene& scene, const ObjectCatalog& catalog, const Pr2Mo
     if (table.shape == TableSpec::Shape::kRound) {
       body->children.push_back(std::make_unique<btCylinderShapeZ>(btVector3(
           btScalar(table.radius_m), btScalar(table.radius_m), btScalar(0.5 * table.thickness_m))));
-      Append(mesh, Moved(MakeCylinderMesh(table.radius_m, table.thickness_m, 64),
-                         Translation(Eigen::Vector3d(0, 0, top_z))));
+      Append(mesh, Transformed(MakeCylinderMesh(table.radius_m, table.thickness_m, 64),
+                               Translation(Eigen::Vector3d(0, 0, top_z))));
     } else {
       const Eigen::Vector3d size(table.size_m.x(), table.size_m.y(), table.thickness_m);
       body->children.push_back(std::make_unique<btBoxShape>(ToBullet(Eigen::Vector3d(0.5 * size))));
-      Append(mesh, Moved(MakeBoxMesh(size), Translation(Eigen::Vector3d(0, 0, top_z))));
+      Append(mesh, Transformed(MakeBoxMesh(size), Translation(Eigen::Vector3d(0, 0, top_z))));
     }
     body->shape->addChildShape(ToBullet(Translation(Eigen::Vector3d(0, 0, top_z))),
                                body->children.back().get());
@@ -325,8 +311,8 @@ World World::Build(const Scene& scene, const ObjectCatalog& catalog, const Pr2Mo
         btVector3(btScalar(kLegRadius_m), btScalar(kLegRadius_m), btScalar(0.5 * leg_length))));
     body->shape->addChildShape(ToBullet(Translation(Eigen::Vector3d(0, 0, 0.5 * leg_length))),
                                body->children.back().get());
-    Append(mesh, Moved(MakeCylinderMesh(kLegRadius_m, leg_length, 24),
-                       Translation(Eigen::Vector3d(0, 0, 0.5 * leg_length))));
+    Append(mesh, Transformed(MakeCylinderMesh(kLegRadius_m, leg_length, 24),
+                             Translation(Eigen::Vector3d(0, 0, 0.5 * leg_length))));
     body->geometry.kind = BodyKind::kTable;
     body->geometry.name = "table";
     body->geometry.mesh = std::make_shared<const TriangleMesh>(std::move(mesh));
