@@ -102,6 +102,7 @@ void AddEpisodeCommand(CLI::App& app, Action& action) {
       const sim::EpisodeSummary summary =
           sim::RunEpisode(scene, options, database, pr2, &std::cout);
       std::cout << "wrote " << summary.episode_json.string() << "\n";
+      std::cout.flush();  // our lines before the plot script's
       if (args->plots) RunPythonTool("plot_episode.py", {summary.episode_json.string()});
       return kExitOk;
     };
