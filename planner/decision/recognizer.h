@@ -139,6 +139,11 @@ class Recognizer {
 
   const std::vector<StepRecord>& records() const { return records_; }
   const std::vector<Hypothesis>& belief() const { return belief_; }
+  /// The latest successfully segmented observation (primitives, target and obstacle points), or
+  /// null before the first one. For display and records; the belief already accounts for it.
+  const Observation* last_observation() const {
+    return have_observation_ ? &last_observation_ : nullptr;
+  }
   const std::vector<ViewPose>& visited() const { return visited_; }
   const std::vector<ViewPose>& action_grid() const { return grid_; }
   const DecisionParams& params() const { return params_; }

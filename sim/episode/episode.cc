@@ -416,6 +416,9 @@ EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
       overlays.points_W = current.scan.p_W;
       for (int id : current.hit_body_id) overlays.point_is_target.push_back(id == target_body);
       overlays.sensor_origins_W.push_back(current.scan.origin_W.front());
+      if (const planner::Observation* observation = recognizer.last_observation()) {
+        overlays.obstacles = observation->primitives;
+      }
       for (const planner::Hypothesis& h : recognizer.belief()) {
         if (h.p <= 0.0) continue;
         overlays.hypotheses.push_back({h, catalog.Find(h.class_name).mesh});
