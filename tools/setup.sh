@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
   libpng-dev python3 python3-matplotlib clang-format
   slurmctld slurmd slurm-client munge
+  libembree-dev  # benchmark only: bench_laser_bench compares against Embree 3; the project builds without it
 )
 
 missing=()
