@@ -119,25 +119,37 @@ pid_t Spawn(const std::vector<std::string>& argv, const std::filesystem::path& l
 
 class Progress {
  public:
-  Progress(std::ostream* out, bool tty, int total, int done)
-      : out_(out), tty_(tty), total_(total), done_(done), start_(Clock::now()) {}
+  /// `done`: the results already there (a resumed campaign's), counted from the start.
+  Progress(std::ostream* out, bool tty, double every_s, int total,
+           const std::vector<ResultLine>& done)
+      : out_(out), tty_(tty), every_s_(every_s), total_(total), start_(Clock::now()) {
+    for (const ResultLine& r : done) Count(r);
+  }
 
   void Record(const ResultLine& r) {
-    ++done_;
+    Count(r);
     ++ran_;
-    auto& [succ, n] = per_policy_[r.policy];
-    ++n;
-    if (r.result == "success") ++succ;
     Print(false);
   }
 
-  void Finish() { Print(true); }
+  void Finish() {
+    if (!tty_ && printed_done_ == done_) return;  // the last line already says it
+    Print(true);
+  }
+
+  /// Not a TTY: a line when the interval has passed even though nothing finished, so that a log
+  /// shows the campaign is alive.
+  void Tick() {
+    if (tty_ || out_ == nullptr) return;
+    const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+    if (elapsed - last_print_s_ >= every_s_) Print(false);
+  }
 
  private:
   void Print(bool final_line) {
     if (out_ == nullptr) return;
     const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
-    if (!tty_ && !final_line && elapsed - last_print_s_ < 10.0 && done_ != total_) return;
+    if (!tty_ && !final_line && elapsed - last_print_s_ < every_s_ && done_ != total_) return;
     last_print_s_ = elapsed;
     std::ostringstream line;
     line.setf(std::ios::fixed);
@@ -145,6 +157,7 @@ class Progress {
     const int width = 24;
     const int filled = total_ > 0 ? width * done_ / total_ : width;
     if (tty_) line << "\r[" << std::string(filled, '#') << std::string(width - filled, '.') << "] ";
+    printed_done_ = done_;
     line << done_ << "/" << total_;
     for (const auto& [policy, sn] : per_policy_) {
       line << "  " << policy << " " << 100.0 * sn.first / std::max(1, sn.second) << "%";
@@ -157,12 +170,21 @@ class Progress {
 
   std::ostream* out_;
   bool tty_;
+  double every_s_;
   int total_;
-  int done_;
+  int done_ = 0;
   int ran_ = 0;
   Clock::time_point start_;
   double last_print_s_ = -1e9;
   std::map<std::string, std::pair<int, int>> per_policy_;
+  int printed_done_ = -1;
+
+  void Count(const ResultLine& r) {
+    ++done_;
+    auto& [succ, n] = per_policy_[r.policy];
+    ++n;
+    if (r.result == "success") ++succ;
+  }
 };
 
 }  // namespace
@@ -343,11 +365,13 @@ ResultLine ReadEpisodeResult(const std::filesystem::path& episode_dir, const Wor
   return r;
 }
 
-void WriteSummary(const std::filesystem::path& dir, double wall_hours, int jobs) {
+void WriteSummary(const std::filesystem::path& dir, double wall_hours, int jobs,
+                  int timed_episodes) {
   const std::vector<ResultLine> results = ReadResults(dir / "results.jsonl");
   SummaryOptions options;
   options.wall_hours = wall_hours;
   options.jobs = jobs;
+  options.timed_episodes = timed_episodes;
   WriteFileAtomically(dir / "summary.json", SummaryJson(results, options));
   WriteFileAtomically(dir / "summary.md", SummaryMarkdown(results, options));
 }
@@ -397,13 +421,20 @@ CampaignReport RunCampaign(const CampaignSpec& spec, const RunnerOptions& option
 
   const std::vector<WorkItem> items = PlanItems(spec);
   std::vector<WorkItem> todo;
+  std::set<std::string> planned;
   for (const WorkItem& item : items) {
+    planned.insert(ItemKey(item.seed, item.policy));
     if (done.count(ItemKey(item.seed, item.policy)) == 0) todo.push_back(item);
+  }
+  std::vector<ResultLine> done_results;
+  for (const ResultLine& r : existing) {
+    if (planned.erase(ItemKey(r.seed, r.policy)) != 0) done_results.push_back(r);
   }
   CampaignReport report;
   report.planned = static_cast<int>(items.size());
   report.skipped = report.planned - static_cast<int>(todo.size());
-  Progress progress(options.progress, options.progress_is_tty, report.planned, report.skipped);
+  Progress progress(options.progress, options.progress_is_tty, options.progress_every_s,
+                    report.planned, done_results);
 
   std::vector<Running> running;
   std::size_t next = 0;
@@ -463,22 +494,43 @@ CampaignReport RunCampaign(const CampaignSpec& spec, const RunnerOptions& option
       it = running.erase(it);
       reaped = true;
     }
-    if (!reaped) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (!reaped) {
+      progress.Tick();
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
   }
   progress.Finish();
   report.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
-  WriteSummary(out, report.ran > 0 ? report.wall_s / 3600.0 : 0.0, options.jobs);
+  WriteSummary(out, report.ran > 0 ? report.wall_s / 3600.0 : 0.0, options.jobs, report.ran);
   return report;
 }
 
+CampaignSpec ReadCampaignSpec(const std::filesystem::path& dir) {
+  const std::filesystem::path spec_path = dir / "campaign.json";
+  if (!std::filesystem::is_regular_file(spec_path)) {
+    throw std::runtime_error(dir.string() + " is not a campaign directory (no campaign.json)");
+  }
+  return CampaignSpec::FromJson(ReadText(spec_path), spec_path.string());
+}
+
+std::vector<WorkItem> MissingItems(const CampaignSpec& spec,
+                                   const std::vector<ResultLine>& results) {
+  std::set<std::string> done;
+  for (const ResultLine& r : results) done.insert(ItemKey(r.seed, r.policy));
+  std::vector<WorkItem> missing;
+  for (const WorkItem& item : PlanItems(spec)) {
+    if (done.count(ItemKey(item.seed, item.policy)) == 0) missing.push_back(item);
+  }
+  return missing;
+}
+
 int MergeCampaigns(const std::vector<std::filesystem::path>& dirs,
-                   const std::filesystem::path& out_dir) {
+                   const std::filesystem::path& out_dir, bool require_complete) {
   if (dirs.empty()) throw std::runtime_error("campaign merge: no directories given");
   std::optional<CampaignSpec> merged_spec;
   std::map<std::string, ResultLine> merged;
   for (const std::filesystem::path& dir : dirs) {
-    const std::filesystem::path spec_path = dir / "campaign.json";
-    CampaignSpec spec = CampaignSpec::FromJson(ReadText(spec_path), spec_path.string());
+    CampaignSpec spec = ReadCampaignSpec(dir);
     spec.shard_index = 0;
     spec.shard_count = 1;
     if (!merged_spec) {
@@ -496,10 +548,45 @@ int MergeCampaigns(const std::vector<std::filesystem::path>& dirs,
       }
     }
   }
-  std::filesystem::create_directories(out_dir);
+  std::vector<ResultLine> all;
+  for (const auto& [key, r] : merged) all.push_back(r);
+  const std::vector<std::string>& order = merged_spec->policies;
+  auto rank = [&order](const std::string& policy) {
+    return std::find(order.begin(), order.end(), policy) - order.begin();
+  };
+  std::sort(all.begin(), all.end(), [&rank](const ResultLine& a, const ResultLine& b) {
+    return a.seed != b.seed ? a.seed < b.seed : rank(a.policy) < rank(b.policy);
+  });
+  if (require_complete) {
+    const std::vector<WorkItem> missing = MissingItems(*merged_spec, all);
+    if (!missing.empty()) {
+      std::string names;
+      for (std::size_t i = 0; i < missing.size() && i < 5; ++i) {
+        names += (i == 0 ? "" : ", ") + ItemKey(missing[i].seed, missing[i].policy);
+      }
+      throw std::runtime_error("campaign merge: " + std::to_string(missing.size()) + " of " +
+                               std::to_string(PlanItems(*merged_spec).size()) +
+                               " (seed/policy) results are missing (" + names +
+                               (missing.size() > 5 ? ", ..." : "") +
+                               "): is a shard directory missing or unfinished?");
+    }
+  }
+  if (std::filesystem::exists(out_dir / "campaign.json")) {
+    const std::string diff = merged_spec->FirstDifference(ReadCampaignSpec(out_dir));
+    if (!diff.empty()) {
+      throw std::runtime_error("campaign merge: " + out_dir.string() +
+                               " holds another campaign: " + diff);
+    }
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) {
+    throw std::runtime_error("campaign merge: cannot create " + out_dir.string() + ": " +
+                             ec.message());
+  }
   WriteFileAtomically(out_dir / "campaign.json", merged_spec->ToJson());
   std::string text;
-  for (const auto& [key, r] : merged) text += r.ToJsonLine() + "\n";
+  for (const ResultLine& r : all) text += r.ToJsonLine() + "\n";
   WriteFileAtomically(out_dir / "results.jsonl", text);
   WriteSummary(out_dir, 0.0, 1);
   return static_cast<int>(merged.size());

@@ -72,6 +72,7 @@ struct RunnerOptions {
   bool resume = false;
   std::ostream* progress = nullptr;  ///< where progress goes (a bar on a TTY), or nowhere
   bool progress_is_tty = false;
+  double progress_every_s = 10.0;  ///< not a TTY: a plain line at most this often (and at the end)
 };
 
 struct CampaignReport {
@@ -95,12 +96,23 @@ ResultLine ReadEpisodeResult(const std::filesystem::path& episode_dir, const Wor
 CampaignReport RunCampaign(const CampaignSpec& spec, const RunnerOptions& options);
 
 /// Merges the results of several campaign directories (e.g. shards) into `out_dir`: their specs
-/// must agree but for the shard; a (seed, policy) present twice must have the same result.
+/// must agree but for the shard; a (seed, policy) present twice must have the same result. With
+/// `require_complete`, every (seed, policy) of the unsharded campaign must be present (else the
+/// message counts and names the missing ones and nothing is written).
 /// @throws std::runtime_error naming the directory and the conflict.
 int MergeCampaigns(const std::vector<std::filesystem::path>& dirs,
-                   const std::filesystem::path& out_dir);
+                   const std::filesystem::path& out_dir, bool require_complete = false);
 
-/// Writes summary.json and summary.md of the results in `dir`.
-void WriteSummary(const std::filesystem::path& dir, double wall_hours, int jobs);
+/// The campaign spec stored in `dir`/campaign.json. @throws std::runtime_error naming the file.
+CampaignSpec ReadCampaignSpec(const std::filesystem::path& dir);
+
+/// The items of `spec` (this shard) that `results` lacks, in plan order.
+std::vector<WorkItem> MissingItems(const CampaignSpec& spec,
+                                   const std::vector<ResultLine>& results);
+
+/// Writes summary.json and summary.md of the results in `dir`; throughput is `timed_episodes`
+/// (-1: all results) over `wall_hours` (0: not reported).
+void WriteSummary(const std::filesystem::path& dir, double wall_hours, int jobs,
+                  int timed_episodes = -1);
 
 }  // namespace vantage::sim

@@ -138,6 +138,11 @@ nlohmann::ordered_json Breakdown(const std::vector<ResultLine>& results, KeyFn k
   return out;
 }
 
+double TimedEpisodes(const std::vector<ResultLine>& results, const SummaryOptions& options) {
+  return static_cast<double>(options.timed_episodes >= 0 ? options.timed_episodes
+                                                         : static_cast<int>(results.size()));
+}
+
 }  // namespace
 
 std::pair<double, double> WilsonInterval(int successes, int trials, double z) {
@@ -223,7 +228,7 @@ std::string SummaryJson(std::vector<ResultLine> results, const SummaryOptions& o
                           {"losses", paired.losses}};
   }
   if (options.wall_hours > 0.0) {
-    j["throughput"] = {{"episodes_per_hour", results.size() / options.wall_hours},
+    j["throughput"] = {{"episodes_per_hour", TimedEpisodes(results, options) / options.wall_hours},
                        {"jobs", options.jobs}};
   }
   j["by_occlusion"] =
@@ -266,8 +271,8 @@ std::string SummaryMarkdown(std::vector<ResultLine> results, const SummaryOption
        << ", tied on " << paired.ties << ", dearer on " << paired.losses << ".\n";
   }
   if (options.wall_hours > 0.0) {
-    md << "\nThroughput: " << results.size() / options.wall_hours << " episodes/hour with "
-       << options.jobs << " jobs.\n";
+    md << "\nThroughput: " << TimedEpisodes(results, options) / options.wall_hours
+       << " episodes/hour with " << options.jobs << " jobs.\n";
   }
   return md.str();
 }

@@ -28,6 +28,8 @@ double Median(std::vector<double> values);
 
 struct SummaryOptions {
   double wall_hours = 0.0;  ///< campaign wall time, for throughput (0: not reported)
+  int timed_episodes = -1;  ///< episodes run in that wall time (-1: all results; a resumed run
+                            ///< ran fewer than it holds)
   int jobs = 1;
   std::uint64_t bootstrap_seed = 1;
   int bootstrap_resamples = 2000;

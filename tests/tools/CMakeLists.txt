@@ -25,3 +25,13 @@ add_test(NAME tools.scene_cli COMMAND bash "${tools_dir}/scene_cli_test.sh" "$<T
 add_test(NAME tools.laser_cli COMMAND bash "${tools_dir}/laser_cli_test.sh" "$<TARGET_FILE:vantage>"
                                       "${PROJECT_SOURCE_DIR}")
 set_tests_properties(tools.laser_cli PROPERTIES TIMEOUT 300)
+
+# `vantage campaign` end to end with the stand-in worker, and on a localhost Slurm it starts.
+add_test(NAME tools.campaign_cli
+         COMMAND bash "${tools_dir}/campaign_cli_test.sh" "$<TARGET_FILE:vantage>"
+                 "$<TARGET_FILE:sim_campaign_fake_episode>")
+set_tests_properties(tools.campaign_cli PROPERTIES TIMEOUT 120)
+add_test(NAME tools.slurm_campaign
+         COMMAND bash "${tools_dir}/slurm_campaign_test.sh" "$<TARGET_FILE:vantage>"
+                 "$<TARGET_FILE:sim_campaign_fake_episode>")
+set_tests_properties(tools.slurm_campaign PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)

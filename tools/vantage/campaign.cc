@@ -1,13 +1,21 @@
 // `vantage campaign`: many randomized episodes in worker processes (sim/campaign/campaign.h),
-// and `vantage campaign merge` to join shard directories.
+// locally or as a Slurm job array (sim/campaign/slurm.h), and `vantage campaign merge` to join
+// shard directories.
+//
+// Test-only: VANTAGE_CAMPAIGN_WORKER=PROGRAM replaces `vantage episode` as the worker (the tests
+// use a stand-in that is fast and can crash or hang on request).
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
 #include "planner/decision/policy.h"
 #include "sim/campaign/campaign.h"
+#include "sim/campaign/slurm.h"
 #include "tools/vantage/command.h"
 
 namespace vantage::tools {
@@ -40,26 +48,101 @@ std::string SelfExe() {
   return path.string();
 }
 
+// The worker program substituted for `vantage episode` (test-only), or empty.
+std::string WorkerOverride() {
+  const char* worker = std::getenv("VANTAGE_CAMPAIGN_WORKER");
+  if (worker == nullptr || *worker == '\0') return "";
+  const std::filesystem::path path = std::filesystem::absolute(worker);
+  if (!std::filesystem::is_regular_file(path) || ::access(path.c_str(), X_OK) != 0) {
+    throw std::runtime_error("VANTAGE_CAMPAIGN_WORKER: " + path.string() +
+                             " is not an executable file");
+  }
+  return path.string();
+}
+
+// Seeds in one campaign at most (the plan is held in memory).
+constexpr long long kMaxSeeds = 10'000'000;
+
+struct CampaignArgs {
+  std::string seeds;
+  std::string policies = "greedy,bfs";
+  std::string objects = "4..10";
+  std::string visible;
+  int jobs = 0;
+  double timeout_s = 600.0;
+  std::string out;
+  bool resume = false;
+  std::string shard = "0/1";
+  std::vector<std::string> episode_args;
+  double progress_every_s = 10.0;
+  bool slurm = false;
+  int array_tasks = 0;
+  std::string partition;
+  std::vector<std::string> slurm_args;
+  bool no_submit = false;
+  bool wait = false;
+  std::vector<std::string> merge_dirs;
+  std::string merge_out;
+  bool merge_partial = false;
+};
+
+// --slurm: writes the array script and submits it; with --wait also waits and merges.
+int RunOnSlurm(const CampaignArgs& args, const sim::CampaignSpec& spec,
+               const std::filesystem::path& out_dir, const std::string& worker) {
+  sim::SlurmOptions o;
+  o.out_dir = out_dir;
+  o.campaign_command = {SelfExe(), "campaign"};
+  o.worker = worker;
+  if (args.array_tasks < 0) throw std::runtime_error("--array-tasks must be at least 1");
+  o.array_tasks = args.array_tasks;
+  o.partition = args.partition;
+  o.jobs_per_task = args.jobs;
+  o.episode_timeout_s = args.timeout_s;
+  o.progress_every_s = args.progress_every_s;
+  o.sbatch_args = args.slurm_args;
+  o.resume = args.resume;
+  if (!args.no_submit) {
+    for (const char* program : {"sbatch", "squeue"}) {
+      if (sim::FindOnPath(program).empty()) {
+        throw std::runtime_error(std::string("--slurm: ") + program +
+                                 " is not on PATH (install Slurm's client, e.g. Debian's "
+                                 "slurm-client, or use --no-submit to write the script only)");
+      }
+    }
+  }
+  const sim::SlurmPlan plan = sim::PrepareSlurmCampaign(spec, o);
+  if (plan.indices.empty()) {
+    std::cout << "every shard of " << o.out_dir.string() << " is complete; nothing to submit\n";
+  } else if (args.no_submit) {
+    std::cout << "wrote " << plan.script.string() << " (" << plan.indices.size() << " of "
+              << plan.array_tasks << " array tasks); submit it with: sbatch "
+              << plan.script.string() << "\n";
+    return kExitOk;
+  } else {
+    const std::string job = sim::SubmitSlurmArray(plan, o);
+    std::cout << "submitted Slurm job " << job << ": " << plan.indices.size() << " of "
+              << plan.array_tasks << " array tasks (" << plan.script.string() << ")\n"
+              << std::flush;
+    if (!args.wait) {
+      std::cout << "when it is done: vantage campaign merge --out " << o.out_dir.string() << " "
+                << (o.out_dir / "shards").string() << "/shard-*\n";
+      return kExitOk;
+    }
+    sim::WaitForSlurmJob(job, spec, o, &std::cerr);
+  }
+  const int n = sim::MergeSlurmShards(spec, o);
+  std::cout << "merged " << n << " results of " << plan.array_tasks << " shards into "
+            << (o.out_dir / "results.jsonl").string() << "\n"
+            << "summary: " << (o.out_dir / "summary.md").string() << "\n";
+  return kExitOk;
+}
+
 }  // namespace
 
 void AddCampaignCommand(CLI::App& app, Action& action) {
   CLI::App* cmd = app.add_subcommand(
       "campaign", "run many randomized episodes (seeds × policies) in worker processes");
-  struct Args {
-    std::string seeds;
-    std::string policies = "greedy,bfs";
-    std::string objects = "4..10";
-    std::string visible;
-    int jobs = 0;
-    double timeout_s = 600.0;
-    std::string out;
-    bool resume = false;
-    std::string shard = "0/1";
-    std::vector<std::string> episode_args;
-    std::vector<std::string> merge_dirs;
-    std::string merge_out;
-  };
-  auto args = std::make_shared<Args>();
+  auto args = std::make_shared<CampaignArgs>();
   cmd->add_option("--seeds", args->seeds, "seed range A..B (inclusive)");
   cmd->add_option("--policies", args->policies, "comma-separated policies")->capture_default_str();
   cmd->add_option("--objects", args->objects, "object count range per scene")
@@ -74,15 +157,43 @@ void AddCampaignCommand(CLI::App& app, Action& action) {
   cmd->add_option("--episode-arg", args->episode_args,
                   "an argument passed to every episode (repeatable), e.g. --episode-arg=--ablate "
                   "--episode-arg=no-priors");
+  cmd->add_option("--progress-every", args->progress_every_s,
+                  "seconds between progress lines when stderr is not a terminal")
+      ->capture_default_str();
+  CLI::Option* slurm = cmd->add_flag(
+      "--slurm", args->slurm,
+      "write DIR/slurm/campaign.sbatch (array task i runs shard i/T) and submit it with sbatch");
+  cmd->add_option("--array-tasks", args->array_tasks,
+                  "Slurm array tasks T (default: one per 25 seeds; when resuming: as stored)")
+      ->needs(slurm);
+  cmd->add_option("--partition", args->partition, "Slurm partition (default: the cluster's)")
+      ->needs(slurm);
+  cmd->add_option("--slurm-arg", args->slurm_args,
+                  "an extra #SBATCH option (repeatable), e.g. --slurm-arg=--time=04:00:00")
+      ->needs(slurm);
+  CLI::Option* no_submit =
+      cmd->add_flag("--no-submit", args->no_submit, "write the sbatch script only")->needs(slurm);
+  cmd->add_flag("--wait", args->wait,
+                "wait for the array, check every shard is complete and merge them into DIR")
+      ->needs(slurm)
+      ->excludes(no_submit);
 
   CLI::App* merge = cmd->add_subcommand("merge", "merge campaign directories (e.g. shards)");
   merge->add_option("dirs", args->merge_dirs, "campaign directories")->required();
   merge->add_option("--out", args->merge_out, "merged campaign directory")->required();
+  merge->add_flag("--partial", args->merge_partial,
+                  "merge even when (seed, policy) results of the campaign are missing");
   merge->callback([&action, args] {
     action = [args] {
       std::vector<std::filesystem::path> dirs(args->merge_dirs.begin(), args->merge_dirs.end());
-      const int n = sim::MergeCampaigns(dirs, args->merge_out);
-      std::cout << "merged " << n << " results into " << args->merge_out << "/results.jsonl\n";
+      const int n = sim::MergeCampaigns(dirs, args->merge_out, !args->merge_partial);
+      const std::size_t missing =
+          sim::MissingItems(
+              sim::ReadCampaignSpec(args->merge_out),
+              sim::ReadResults(std::filesystem::path(args->merge_out) / "results.jsonl"))
+              .size();
+      std::cout << "merged " << n << " results into " << args->merge_out << "/results.jsonl"
+                << (missing > 0 ? " (" + std::to_string(missing) + " missing)" : "") << "\n";
       return kExitOk;
     };
   });
@@ -94,6 +205,10 @@ void AddCampaignCommand(CLI::App& app, Action& action) {
       sim::CampaignSpec spec;
       spec.seeds = sim::ParseIntRange(args->seeds, "--seeds");
       if (spec.seeds.first < 0) throw std::runtime_error("--seeds: seeds must be ≥ 0");
+      if (spec.seeds.size() > kMaxSeeds) {
+        throw std::runtime_error("--seeds: '" + args->seeds + "' holds more than " +
+                                 std::to_string(kMaxSeeds) + " seeds");
+      }
       spec.policies = SplitPolicies(args->policies);
       spec.objects = sim::ParseIntRange(args->objects, "--objects");
       if (spec.objects.first < 1) throw std::runtime_error("--objects: at least 1 object");
@@ -110,12 +225,20 @@ void AddCampaignCommand(CLI::App& app, Action& action) {
                                                 ("seeds-" + std::to_string(spec.seeds.first) + "-" +
                                                  std::to_string(spec.seeds.last))
                                           : std::filesystem::path(args->out);
-      options.episode_command = {SelfExe(), "episode"};
+      const std::string worker = WorkerOverride();
+      options.episode_command = worker.empty() ? std::vector<std::string>{SelfExe(), "episode"}
+                                               : std::vector<std::string>{worker};
+      if (args->jobs < 0) throw std::runtime_error("--jobs must be at least 1");
       options.jobs = args->jobs > 0
                          ? args->jobs
                          : std::max(1, static_cast<int>(::sysconf(_SC_NPROCESSORS_ONLN)));
       if (!(args->timeout_s > 0.0)) throw std::runtime_error("--episode-timeout must be > 0");
       options.episode_timeout_s = args->timeout_s;
+      if (!(args->progress_every_s >= 0.0)) {
+        throw std::runtime_error("--progress-every must be ≥ 0");
+      }
+      options.progress_every_s = args->progress_every_s;
+      if (args->slurm) return RunOnSlurm(*args, spec, options.out_dir, worker);
       options.resume = args->resume;
       options.progress = &std::cerr;
       options.progress_is_tty = ::isatty(STDERR_FILENO) != 0;

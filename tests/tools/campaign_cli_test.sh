@@ -1,0 +1,233 @@
+#!/usr/bin/env bash
+# `vantage campaign` as a user calls it, with the stand-in worker (tests/sim/campaign/
+# fake_episode.cc) in place of `vantage episode` (VANTAGE_CAMPAIGN_WORKER): plain progress lines
+# when stderr is not a terminal, kill -9 then --resume, a crashing and a hanging worker, shards
+# merged, the Slurm array script run task by task without Slurm, and every bad input giving a
+# clear message and a non-zero exit.
+set -uo pipefail
+vantage=$1
+fake=$2
+tmp=$(mktemp -d)
+bg_pid=
+cleanup() {
+  [ -n "$bg_pid" ] && kill -9 "$bg_pid" 2>/dev/null
+  rm -rf "$tmp"
+}
+trap cleanup EXIT
+export VANTAGE_CAMPAIGN_WORKER=$fake
+failures=0
+fail() { echo "FAIL $1"; failures=$((failures + 1)); }
+check() {  # check NAME EXPECTED_STATUS PATTERN COMMAND...
+  local name=$1 expected=$2 pattern=$3
+  shift 3
+  local out status
+  out=$("$@" 2>&1)
+  status=$?
+  if [ "$status" != "$expected" ]; then
+    fail "$name: exit $status (expected $expected)"; printf '%s\n' "$out" | sed 's/^/     /'
+  elif [ -n "$pattern" ] && ! grep -qE -- "$pattern" <<<"$out"; then
+    fail "$name: output lacks /$pattern/"; printf '%s\n' "$out" | sed 's/^/     /'
+  else
+    echo "ok   $name"
+  fi
+}
+# same_results NAME DIR_A DIR_B: the same (seed, policy) set, each once, with the same results
+# (the worker's wall time aside).
+same_results() {
+  local out
+  if out=$(python3 - "$2/results.jsonl" "$3/results.jsonl" 2>&1 <<'PY'
+import json, sys
+def load(path):
+    rows = {}
+    for line in open(path):
+        r = json.loads(line)
+        key = (r["seed"], r["policy"])
+        if key in rows:
+            sys.exit(f"{path}: {key} appears twice")
+        r.pop("wall_s")
+        rows[key] = r
+    return rows
+a, b = load(sys.argv[1]), load(sys.argv[2])
+if a != b:
+    sys.exit(f"{len(a)} vs {len(b)} results; differing: "
+             f"{sorted(k for k in a.keys() | b.keys() if a.get(k) != b.get(k))[:5]}")
+print(len(a))
+PY
+  ); then
+    echo "ok   $1 ($out results)"
+  else
+    fail "$1: $out"
+  fi
+}
+lines() { if [ -f "$1" ]; then grep -c '' "$1"; else echo 0; fi; }
+# workers_left DIR: worker processes still running for the campaign in DIR.
+workers_left() { pgrep -f -- "--out $1/" | wc -l; }
+
+# --- a whole campaign; progress on a pipe is plain lines ------------------------------------------
+check "campaign of 12 seeds x 2 policies" 0 '24 ran, 0 already done, of 24' \
+  "$vantage" campaign --seeds 0..11 --policies greedy,bfs --jobs 2 --out "$tmp/ref"
+"$vantage" campaign --seeds 0..11 --policies greedy,bfs --jobs 2 --out "$tmp/progress" \
+  --progress-every 0.05 --episode-arg=--sleep-ms --episode-arg=40 >/dev/null 2>"$tmp/progress.err"
+check "results.jsonl has 24 lines" 0 '' test "$(lines "$tmp/ref/results.jsonl")" = 24
+check "summary.json and summary.md written" 0 '' test -s "$tmp/ref/summary.json" -a -s "$tmp/ref/summary.md"
+check "summary counts both policies" 0 '"greedy"' cat "$tmp/ref/summary.json"
+check "progress: no carriage return when not a TTY" 1 '' grep -q $'\r' "$tmp/progress.err"
+check "progress: no bar when not a TTY" 1 '' grep -qF '[#' "$tmp/progress.err"
+check "progress: periodic plain lines" 0 '' test "$(grep -cE '^[0-9]+/24  ' "$tmp/progress.err")" -ge 3
+check "progress: success so far per policy" 0 '^[0-9]+/24  bfs [0-9]+%  greedy [0-9]+%' cat "$tmp/progress.err"
+check "progress: the last line is 24/24" 0 '^24/24 ' tail -n 1 "$tmp/progress.err"
+check "progress: an ETA while running" 0 'ETA [0-9]+ s' cat "$tmp/progress.err"
+
+# --- kill -9 in the middle, then --resume -------------------------------------------------------
+"$vantage" campaign --seeds 0..11 --policies greedy,bfs --jobs 2 --out "$tmp/killed" \
+  --episode-arg=--sleep-ms --episode-arg=150 >/dev/null 2>&1 &
+bg_pid=$!
+for _ in $(seq 300); do
+  [ "$(lines "$tmp/killed/results.jsonl")" -ge 6 ] && break
+  sleep 0.02
+done
+kill -9 "$bg_pid"
+wait "$bg_pid" 2>/dev/null
+bg_pid=
+before=$(lines "$tmp/killed/results.jsonl")
+check "killed mid-way ($before of 24 written)" 0 '' test "$before" -ge 6 -a "$before" -lt 24
+sleep 0.2
+check "no worker outlives the killed campaign" 0 '' test "$(workers_left "$tmp/killed")" = 0
+printf '{"seed":11,"policy":"gr' >>"$tmp/killed/results.jsonl"  # a torn last line
+"$vantage" campaign --seeds 0..11 --policies greedy,bfs --jobs 2 --out "$tmp/killed" --resume \
+  --episode-arg=--sleep-ms --episode-arg=150 >"$tmp/resume.out" 2>"$tmp/resume.err"
+check "--resume exits 0" 0 '' test $? = 0
+check "--resume runs only what is missing" 0 "$((24 - before)) ran, $before already done, of 24" \
+  cat "$tmp/resume.out"
+check "resumed progress counts the earlier results too" 0 '' \
+  test "$(tail -n 1 "$tmp/resume.err")" = "$(tail -n 1 "$tmp/progress.err")"
+check "progress: the final line once" 0 '' test "$(grep -c '^24/24' "$tmp/resume.err")" = 1
+check "exactly 24 lines after the resume (torn line dropped)" 0 '' \
+  test "$(lines "$tmp/killed/results.jsonl")" = 24
+same_results "killed + resumed equals the uninterrupted run" "$tmp/killed" "$tmp/ref"
+check "a second --resume has nothing to do" 0 '0 ran, 24 already done' \
+  "$vantage" campaign --seeds 0..11 --policies greedy,bfs --out "$tmp/killed" --resume \
+  --episode-arg=--sleep-ms --episode-arg=150
+
+# --- a crashing and a hanging worker ------------------------------------------------------------
+check "crash and hang: the campaign finishes" 0 '12 ran' \
+  "$vantage" campaign --seeds 0..5 --policies greedy,bfs --jobs 2 --out "$tmp/faults" \
+  --episode-timeout 1 --episode-arg=--crash-seed --episode-arg=2 \
+  --episode-arg=--hang-seed --episode-arg=4
+check "every item recorded once" 0 '' test "$(lines "$tmp/faults/results.jsonl")" = 12
+check "the crash is an error with its signal" 0 \
+  '"seed":2,"policy":"greedy","result":"error","reason":"worker killed by signal 6' \
+  cat "$tmp/faults/results.jsonl"
+check "the hang is a timeout" 0 '"seed":4,"policy":"bfs","result":"timeout","reason":"worker exceeded the episode timeout of 1 s' \
+  cat "$tmp/faults/results.jsonl"
+check "the others finish" 0 '"seed":5,"policy":"bfs","result":"success"' cat "$tmp/faults/results.jsonl"
+check "no hung worker is left" 0 '' test "$(workers_left "$tmp/faults")" = 0
+check "the summary counts the failures" 0 '"timeout"' cat "$tmp/faults/summary.json"
+
+# --- shards 0/2 and 1/2, merged ------------------------------------------------------------------
+check "shard 0/2" 0 '12 ran, 0 already done, of 12' \
+  "$vantage" campaign --seeds 0..11 --policies greedy,bfs --jobs 2 --shard 0/2 --out "$tmp/s0"
+check "shard 1/2" 0 '12 ran' \
+  "$vantage" campaign --seeds 0..11 --policies greedy,bfs --jobs 1 --shard 1/2 --out "$tmp/s1"
+check "merge" 0 'merged 24 results' \
+  "$vantage" campaign merge --out "$tmp/merged" "$tmp/s0" "$tmp/s1"
+same_results "merged shards equal the unsharded run" "$tmp/merged" "$tmp/ref"
+check "merged summary equals the unsharded one (throughput aside)" 0 '' python3 -c '
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:])
+for j in (a, b): j.pop("throughput", None)
+sys.exit(a != b)' "$tmp/merged/summary.json" "$tmp/ref/summary.json"
+check "merge of one shard is refused as incomplete" 1 '12 of 24 \(seed/policy\) results are missing \(1/greedy, 1/bfs' \
+  "$vantage" campaign merge --out "$tmp/half" "$tmp/s0"
+check "nothing written by the refused merge" 1 '' test -e "$tmp/half/results.jsonl"
+check "merge --partial takes it" 0 'merged 12 results .*\(12 missing\)' \
+  "$vantage" campaign merge --partial --out "$tmp/half" "$tmp/s0"
+check "merging campaigns with other options is refused" 1 'was made with other options: --seeds: 0..5 vs 0..11' \
+  "$vantage" campaign merge --out "$tmp/m2" "$tmp/s0" "$tmp/faults"
+check "merging a directory that is no campaign" 1 'is not a campaign directory' \
+  "$vantage" campaign merge --out "$tmp/m3" "$tmp/s0" "$tmp"
+
+# --- the Slurm array script, run task by task without Slurm -------------------------------------
+check "--slurm --no-submit writes the script" 0 'wrote .*campaign.sbatch \(4 of 4 array tasks\)' \
+  "$vantage" campaign --seeds 0..11 --policies greedy,bfs --out "$tmp/sl" --slurm --no-submit \
+  --array-tasks 4 --partition short --slurm-arg=--time=00:10:00 --jobs 2
+script=$tmp/sl/slurm/campaign.sbatch
+check "script: array of 4 tasks" 0 '^#SBATCH --array=0-3$' cat "$script"
+check "script: partition" 0 '^#SBATCH --partition=short$' cat "$script"
+check "script: extra sbatch option" 0 '^#SBATCH --time=00:10:00$' cat "$script"
+check "script: cpus per task" 0 '^#SBATCH --cpus-per-task=2$' cat "$script"
+check "script: task i runs shard i/4 and resumes" 0 '--shard "\$shard/4" --resume --out' cat "$script"
+check "script: bash syntax" 0 '' bash -n "$script"
+for i in 0 1 2; do
+  SLURM_ARRAY_TASK_ID=$i bash "$script" >"$tmp/sl-task-$i.log" 2>&1 || fail "script task $i"
+done
+check "--resume --no-submit: only the unfinished task is left" 0 '\(1 of 4 array tasks\)' \
+  "$vantage" campaign --seeds 0..11 --policies greedy,bfs --out "$tmp/sl" --slurm --no-submit --resume
+check "script: only task 3" 0 '^#SBATCH --array=3$' cat "$script"
+check "merging 3 of 4 shards is refused" 1 '6 of 24 \(seed/policy\) results are missing' \
+  "$vantage" campaign merge --out "$tmp/sl" "$tmp"/sl/shards/shard-*
+SLURM_ARRAY_TASK_ID=3 bash "$script" >"$tmp/sl-task-3.log" 2>&1 || fail "script task 3"
+check "--resume after the last task merges the shards" 0 'every shard .* is complete; nothing to submit' \
+  "$vantage" campaign --seeds 0..11 --policies greedy,bfs --out "$tmp/sl" --slurm --resume
+same_results "the script's 4 shards merged equal the unsharded run" "$tmp/sl" "$tmp/ref"
+
+# --- bad input ------------------------------------------------------------------------------------
+c=("$vantage" campaign --policies greedy,bfs)
+check "reversed seed range" 1 "vantage: error: --seeds: '5..2' is empty \(B < A\)" "${c[@]}" --seeds 5..2 --out "$tmp/x1"
+check "letters as seeds" 1 "--seeds: 'a..b' is not an integer or a range A..B" "${c[@]}" --seeds a..b --out "$tmp/x1"
+check "open seed range" 1 "--seeds: '1..' is not an integer" "${c[@]}" --seeds 1.. --out "$tmp/x1"
+check "three-part seed range" 1 "--seeds: '1..2..3' is not an integer" "${c[@]}" --seeds 1..2..3 --out "$tmp/x1"
+check "negative seeds" 1 'seeds must be ≥ 0' "${c[@]}" --seeds -3..2 --out "$tmp/x1"
+check "no seeds" 1 '--seeds A..B is required' "${c[@]}" --out "$tmp/x1"
+check "unknown policy" 1 "--policies: unknown policy 'bogus' \(known: " \
+  "$vantage" campaign --seeds 0..1 --policies greedy,bogus --out "$tmp/x1"
+check "policy listed twice" 1 "'greedy' is listed twice" \
+  "$vantage" campaign --seeds 0..1 --policies greedy,greedy --out "$tmp/x1"
+check "malformed object range" 1 "--objects: '4-10' is not an integer" "${c[@]}" --seeds 0..1 --objects 4-10 --out "$tmp/x1"
+check "visible band outside 0..1" 1 '--visible: the band must lie within 0..1' "${c[@]}" --seeds 0..1 --visible 0.2..1.5 --out "$tmp/x1"
+check "malformed shard" 1 "--shard: '2/2' needs 0 ≤ i < n" "${c[@]}" --seeds 0..1 --shard 2/2 --out "$tmp/x1"
+check "zero episode timeout" 1 '--episode-timeout must be > 0' "${c[@]}" --seeds 0..1 --episode-timeout 0 --out "$tmp/x1"
+check "nothing written after bad input" 1 '' test -e "$tmp/x1"
+cp "$tmp/ref/results.jsonl" "$tmp/ref-results.before"
+check "--resume with other policies names the option" 1 \
+  "--resume: .*ref was made with other options; --policies: greedy,random vs greedy,bfs" \
+  "$vantage" campaign --seeds 0..11 --policies greedy,random --out "$tmp/ref" --resume
+check "--resume with other seeds names the option" 1 '--seeds: 0..12 vs 0..11' \
+  "${c[@]}" --seeds 0..12 --out "$tmp/ref" --resume
+check "--resume with other object counts names the option" 1 '--objects: 3..5 vs 4..10' \
+  "${c[@]}" --seeds 0..11 --objects 3..5 --out "$tmp/ref" --resume
+check "--resume with other episode options names them" 1 "episode options: '--sleep-ms,5' vs ''" \
+  "${c[@]}" --seeds 0..11 --out "$tmp/ref" --resume --episode-arg=--sleep-ms --episode-arg=5
+check "refused resumes leave results.jsonl as it was" 0 '' cmp "$tmp/ref/results.jsonl" "$tmp/ref-results.before"
+check "a campaign directory is not reused without --resume" 1 'already holds a campaign; pass --resume' \
+  "${c[@]}" --seeds 0..11 --out "$tmp/ref"
+check "unwritable directory (/proc)" 1 'vantage: error: cannot write to campaign directory /proc/vantage-campaign-test' \
+  "${c[@]}" --seeds 0..1 --out /proc/vantage-campaign-test
+touch "$tmp/afile"
+check "directory under a file" 1 "cannot write to campaign directory $tmp/afile/sub: Not a directory" \
+  "${c[@]}" --seeds 0..1 --out "$tmp/afile/sub"
+if [ "$(id -u)" != 0 ]; then
+  mkdir -m 555 "$tmp/readonly"
+  check "read-only directory" 1 'cannot write to campaign directory' "${c[@]}" --seeds 0..1 --out "$tmp/readonly/c"
+fi
+check "a worker that is not executable" 1 'VANTAGE_CAMPAIGN_WORKER: .*afile is not an executable file' \
+  env VANTAGE_CAMPAIGN_WORKER="$tmp/afile" "${c[@]}" --seeds 0..1 --out "$tmp/x2"
+check "--slurm with --shard" 1 '--shard cannot be combined with --slurm' \
+  "${c[@]}" --seeds 0..11 --shard 0/2 --slurm --no-submit --out "$tmp/x3"
+check "more array tasks than seeds" 1 '--array-tasks 13 exceeds the 12 seeds' \
+  "${c[@]}" --seeds 0..11 --slurm --no-submit --array-tasks 13 --out "$tmp/x3"
+check "--resume --slurm with another task count" 1 '--array-tasks: 3 vs 4 \(this run vs the stored slurm/array.json\)' \
+  "${c[@]}" --seeds 0..11 --slurm --no-submit --resume --array-tasks 3 --out "$tmp/sl"
+check "--resume --slurm on a local campaign" 1 'holds a local campaign, not a Slurm one' \
+  "${c[@]}" --seeds 0..11 --slurm --resume --out "$tmp/ref"
+check "--slurm without sbatch on PATH" 1 "--slurm: sbatch is not on PATH" \
+  env PATH=/nonexistent "$vantage" campaign --seeds 0..3 --slurm --out "$tmp/x4"
+check "nothing written without sbatch" 1 '' test -e "$tmp/x4"
+check "--partition without --slurm is a usage error" 2 '' "${c[@]}" --seeds 0..1 --partition p --out "$tmp/x5"
+check "--wait with --no-submit is a usage error" 2 '' "${c[@]}" --seeds 0..1 --slurm --wait --no-submit --out "$tmp/x5"
+
+if [ "$failures" -ne 0 ]; then
+  echo "$failures check(s) failed"
+  exit 1
+fi
+echo "all campaign CLI checks passed"

@@ -1,0 +1,177 @@
+#!/usr/bin/env bash
+# `vantage campaign --slurm` against a real Slurm: starts munged, slurmctld and slurmd on this
+# machine (one node, everything in a private directory, ports of its own), submits a small
+# campaign array with the stand-in worker, checks the merged result files (never exit codes
+# alone: a drained node "completes" a job having run nothing) and stops every daemon it started
+# by its PID. Exits 77 (skipped) only when the Slurm or munge binaries are absent.
+set -uo pipefail
+vantage=$1
+fake=$2
+
+for program in munged slurmctld slurmd sbatch squeue sinfo scancel; do
+  if ! command -v "$program" >/dev/null 2>&1 && [ ! -x "/usr/sbin/$program" ]; then
+    echo "SKIP: $program not found (tools/setup.sh installs slurmctld slurmd slurm-client munge)"
+    exit 77
+  fi
+done
+PATH=$PATH:/usr/sbin
+
+tmp=$(mktemp -d /tmp/vantage-slurm-test.XXXXXX)
+chmod 755 "$tmp"
+pids=()
+job=
+keep_logs=${VANTAGE_TEST_VERBOSE:-0}  # 1: print the daemons' and tasks' logs at the end
+cleanup() {
+  [ -n "$job" ] && scancel "$job" >/dev/null 2>&1
+  local pid
+  for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null; done
+  for pid in "${pids[@]}"; do
+    for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+    kill -9 "$pid" 2>/dev/null
+  done
+  if [ "${keep_logs:-0}" = 1 ]; then
+    for f in "$tmp"/log/* "$tmp"/campaign/slurm/*.log "$tmp/wait.err"; do
+      [ -f "$f" ] && { echo "== $f"; tail -n 20 "$f"; }
+    done
+  fi
+  rm -rf "$tmp"
+}
+trap cleanup EXIT
+failures=0
+fail() { echo "FAIL $1"; failures=$((failures + 1)); keep_logs=1; }
+ok() { echo "ok   $1"; }
+lines() { if [ -f "$1" ]; then grep -c '' "$1"; else echo 0; fi; }
+
+# Two free TCP ports for slurmctld and slurmd, so the test never meets another Slurm.
+read -r ctld_port slurmd_port < <(python3 -c '
+import socket
+s = [socket.socket() for _ in range(2)]
+for x in s: x.bind(("127.0.0.1", 0))
+print(*[x.getsockname()[1] for x in s])')
+
+mkdir -m 755 "$tmp/munge" "$tmp/state" "$tmp/spool" "$tmp/log"
+dd if=/dev/urandom of="$tmp/munge/munge.key" bs=1024 count=1 status=none
+chmod 400 "$tmp/munge/munge.key"
+munged --foreground --key-file="$tmp/munge/munge.key" --socket="$tmp/munge/munge.socket" \
+  --pid-file="$tmp/munge/munged.pid" --seed-file="$tmp/munge/munged.seed" \
+  --log-file="$tmp/log/munged.log" >"$tmp/log/munged.out" 2>&1 &
+pids+=($!)
+
+host=$(hostname -s)
+cat >"$tmp/slurm.conf" <<EOF
+ClusterName=vantagetest
+SlurmctldHost=$host(127.0.0.1)
+SlurmctldPort=$ctld_port
+SlurmdPort=$slurmd_port
+SlurmUser=$(id -un)
+SlurmdUser=$(id -un)
+AuthType=auth/munge
+AuthInfo=socket=$tmp/munge/munge.socket
+CredType=cred/munge
+ProctrackType=proctrack/linuxproc
+TaskPlugin=task/none
+JobAcctGatherType=jobacct_gather/none
+AccountingStorageType=accounting_storage/none
+SchedulerType=sched/builtin
+SelectType=select/cons_tres
+SelectTypeParameters=CR_CPU
+MpiDefault=none
+ReturnToService=2
+StateSaveLocation=$tmp/state
+SlurmdSpoolDir=$tmp/spool
+SlurmctldPidFile=$tmp/slurmctld.pid
+SlurmdPidFile=$tmp/slurmd.pid
+SlurmctldLogFile=$tmp/log/slurmctld.log
+SlurmdLogFile=$tmp/log/slurmd.log
+NodeName=$host NodeAddr=127.0.0.1 CPUs=$(nproc) State=UNKNOWN
+PartitionName=test Nodes=ALL Default=YES MaxTime=INFINITE State=UP
+EOF
+export SLURM_CONF=$tmp/slurm.conf  # without it the clients look the controller up in DNS
+
+for _ in $(seq 50); do [ -S "$tmp/munge/munge.socket" ] && break; sleep 0.1; done
+[ -S "$tmp/munge/munge.socket" ] || fail "munged did not create its socket"
+slurmctld -D -f "$SLURM_CONF" >"$tmp/log/slurmctld.out" 2>&1 &
+pids+=($!)
+slurmd -D -f "$SLURM_CONF" -N "$host" >"$tmp/log/slurmd.out" 2>&1 &
+pids+=($!)
+state=
+for _ in $(seq 100); do
+  state=$(sinfo --noheader --format %T 2>/dev/null)
+  [ "$state" = idle ] && break
+  sleep 0.2
+done
+if [ "$state" = idle ]; then ok "single-node Slurm up (node $host idle)"; else
+  fail "the node is '$state', not idle, after 20 s"
+  exit 1
+fi
+
+# The campaign: 12 seeds x 2 policies in 3 array tasks (8 episodes each), merged when done.
+export VANTAGE_CAMPAIGN_WORKER=$fake
+out=$("$vantage" campaign --seeds 0..11 --policies greedy,bfs --slurm --array-tasks 3 --jobs 1 \
+  --wait --progress-every 1 --out "$tmp/campaign" 2>"$tmp/wait.err")
+status=$?
+job=$(sed -n 's/^submitted Slurm job \([0-9]*\):.*/\1/p' <<<"$out")
+if [ "$status" = 0 ] && [ -n "$job" ]; then ok "submitted job $job, waited, merged"; else
+  fail "campaign --slurm --wait: exit $status"; printf '%s\n' "$out" | sed 's/^/     /'
+  sed 's/^/     /' "$tmp/wait.err"
+fi
+for i in 0 1 2; do
+  n=$(lines "$tmp/campaign/shards/shard-$i/results.jsonl")
+  if [ "$n" = 8 ]; then ok "array task $i wrote its 8 results"; else fail "shard $i has $n results, not 8"; fi
+  if grep -q "array task $i on " "$tmp/campaign/slurm/task-$i.log" 2>/dev/null; then
+    ok "array task $i ran under Slurm (its log)"
+  else
+    fail "no log of array task $i"
+  fi
+done
+n=$(lines "$tmp/campaign/results.jsonl")
+if [ "$n" = 24 ]; then ok "merged results.jsonl holds 24 lines"; else fail "merged results hold $n lines"; fi
+
+# The same campaign run locally, unsharded: the merged Slurm results must equal it.
+"$vantage" campaign --seeds 0..11 --policies greedy,bfs --jobs 2 --out "$tmp/local" >/dev/null 2>&1 ||
+  fail "the local reference campaign"
+"$vantage" campaign merge --out "$tmp/merged" "$tmp"/campaign/shards/shard-* >/dev/null 2>&1 ||
+  fail "vantage campaign merge of the shards"
+for dir in campaign merged; do
+  if python3 - "$tmp/$dir/results.jsonl" "$tmp/local/results.jsonl" <<'PY'; then
+import json, sys
+def load(path):
+    rows = {}
+    for line in open(path):
+        r = json.loads(line)
+        r.pop("wall_s")
+        key = (r["seed"], r["policy"])
+        assert key not in rows, f"{key} twice in {path}"
+        rows[key] = r
+    return rows
+sys.exit(load(sys.argv[1]) != load(sys.argv[2]))
+PY
+    ok "$dir/results.jsonl equals the local unsharded run"
+  else
+    fail "$dir/results.jsonl differs from the local unsharded run"
+  fi
+done
+if [ -s "$tmp/campaign/summary.json" ] && grep -q '"bfs"' "$tmp/campaign/summary.json"; then
+  ok "summary.json of the merged campaign"
+else
+  fail "no summary.json in the Slurm campaign directory"
+fi
+if grep -qE "^slurm job $job: [0-9]+/24 episodes done" "$tmp/wait.err"; then
+  ok "--wait reports progress"
+else
+  fail "no progress lines while waiting"
+fi
+out=$("$vantage" campaign --seeds 0..11 --policies greedy,bfs --slurm --resume \
+  --out "$tmp/campaign" 2>&1)
+if grep -q 'every shard .* is complete; nothing to submit' <<<"$out"; then
+  ok "--resume of a finished array submits nothing"
+else
+  fail "--resume of a finished array: $out"
+fi
+job=
+
+if [ "$failures" -ne 0 ]; then
+  echo "$failures check(s) failed"
+  exit 1
+fi
+echo "Slurm campaign test passed"
