@@ -86,6 +86,15 @@ Eigen::Vector3d BeamDirection_L(const LaserParams& params, int beam) {
 
 namespace {
 
+// A body that tilts with the laser, posed at tilt 0 as X_WB0, at `tilt_rad`: the joint turns
+// about the y axis of its frame J (X_WJ at tilt 0).
+Eigen::Isometry3d TiltedPose(const Eigen::Isometry3d& X_WJ, const Eigen::Isometry3d& X_WB0,
+                             double tilt_rad) {
+  Eigen::Isometry3d R = Eigen::Isometry3d::Identity();
+  R.linear() = Eigen::AngleAxisd(tilt_rad, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  return X_WJ * R * X_WJ.inverse() * X_WB0;
+}
+
 // One line's share of the result, assembled by whichever thread swept the line.
 struct LineResult {
   std::vector<Eigen::Vector3d> p_W;
@@ -94,9 +103,49 @@ struct LineResult {
   int misses = 0;
 };
 
+// The links that tilt with the laser (LaserParams::tilting_bodies), found in the geometry.
+struct TiltingLinks {
+  std::vector<bool> stale;  // per body index: its copy in the scene is at tilt 0
+  Eigen::Isometry3d X_WJ;   // the tilt joint's frame at tilt 0
+  std::vector<int> cast;    // bodies that can meet the scan plane
+};
+
+TiltingLinks FindTiltingLinks(const WorldGeometry& geometry, const LaserParams& params,
+                              const std::vector<Eigen::Isometry3d>& X_WL_per_line,
+                              const std::vector<double>& tilts) {
+  TiltingLinks links;
+  int joint = -1;
+  for (std::size_t b = 0; b < geometry.bodies.size(); ++b) {
+    if (geometry.bodies[b].name == params.tilt_joint_body) joint = static_cast<int>(b);
+  }
+  if (joint < 0) return links;  // no tilt joint link in this world: nothing tilts
+  links.X_WJ = geometry.bodies[joint].X_WB;
+  for (std::size_t b = 0; b < geometry.bodies.size(); ++b) {
+    const BodyGeometry& body = geometry.bodies[b];
+    if (std::find(params.tilting_bodies.begin(), params.tilting_bodies.end(), body.name) ==
+        params.tilting_bodies.end()) {
+      continue;
+    }
+    links.stale.resize(geometry.bodies.size(), false);
+    links.stale[b] = true;
+    if (!body.mesh || body.mesh->empty() || X_WL_per_line.empty()) continue;
+    // In L the body does not move. Which side of the scan plane (z_L = 0) is each vertex on?
+    const Eigen::Isometry3d X_WB = TiltedPose(links.X_WJ, body.X_WB, tilts.front());
+    const Eigen::Isometry3d X_LB = X_WL_per_line.front().inverse() * X_WB;
+    bool below = false, above = false;
+    for (const Eigen::Vector3d& v_B : body.mesh->vertices_M) {
+      const double z_L = (X_LB * v_B).z();
+      below = below || z_L <= 0.0;
+      above = above || z_L >= 0.0;
+    }
+    if (below && above) links.cast.push_back(static_cast<int>(b));
+  }
+  return links;
+}
+
 void SweepLine(const RayScene& scene, const WorldGeometry& geometry, const LaserParams& params,
                const std::vector<Eigen::Vector3d>& beams_L, const Eigen::Isometry3d& X_WL,
-               const std::vector<bool>& transparent, std::uint64_t seed, int line,
+               const TiltingLinks& tilting, double tilt_rad, std::uint64_t seed, int line,
                std::vector<Ray>& rays, std::vector<RayHit>& hits, LineResult& out) {
   const Eigen::Vector3d origin_W = X_WL.translation();
   for (int i = 0; i < params.beams; ++i) {
@@ -106,15 +155,32 @@ void SweepLine(const RayScene& scene, const WorldGeometry& geometry, const Laser
     rays[i].t_max = params.range_max_m;
   }
   scene.CastBatch(rays, hits, 1);
-  // Beams leave through the sensor's own housing: continue them past it.
-  if (!transparent.empty()) {
+  if (!tilting.stale.empty()) {
+    // The scene's copies of the tilting links are at tilt 0: pass through them...
     for (int i = 0; i < params.beams; ++i) {
-      for (int pass = 0; pass < 8 && hits[i].hit() && transparent[hits[i].body_index]; ++pass) {
+      for (int pass = 0; pass < 8 && hits[i].hit() && tilting.stale[hits[i].body_index]; ++pass) {
         Ray onward = rays[i];
         onward.t_min = hits[i].distance_m + 1e-5;
         hits[i] = scene.Cast(onward);
       }
-      if (hits[i].hit() && transparent[hits[i].body_index]) hits[i] = RayHit{};
+      if (hits[i].hit() && tilting.stale[hits[i].body_index]) hits[i] = RayHit{};
+    }
+    // ... and meet them where they are at this line's tilt.
+    if (!tilting.cast.empty()) {
+      WorldGeometry tilted;
+      for (int b : tilting.cast) {
+        BodyGeometry body = geometry.bodies[b];
+        body.X_WB = TiltedPose(tilting.X_WJ, body.X_WB, tilt_rad);
+        tilted.bodies.push_back(std::move(body));
+      }
+      const RayScene links(tilted, RayBackend::kBvh);
+      for (int i = 0; i < params.beams; ++i) {
+        const RayHit own = links.Cast(rays[i]);
+        if (own.hit() && (!hits[i].hit() || own.distance_m < hits[i].distance_m)) {
+          hits[i].distance_m = own.distance_m;
+          hits[i].body_index = tilting.cast[own.body_index];
+        }
+      }
     }
   }
   std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32U),
@@ -153,14 +219,8 @@ SweepResult Sweep(const RayScene& scene, const WorldGeometry& geometry, const La
   std::vector<Eigen::Vector3d> beams_L(params.beams);
   for (int i = 0; i < params.beams; ++i) beams_L[i] = BeamDirection_L(params, i);
 
-  std::vector<bool> transparent;  // per body index; empty when no body is transparent
-  for (std::size_t b = 0; b < geometry.bodies.size(); ++b) {
-    for (const std::string& name : params.transparent_bodies) {
-      if (geometry.bodies[b].name != name) continue;
-      transparent.resize(geometry.bodies.size(), false);
-      transparent[b] = true;
-    }
-  }
+  const std::vector<double> tilts = TiltAngles(params);
+  const TiltingLinks tilting = FindTiltingLinks(geometry, params, X_WL_per_line, tilts);
   std::vector<LineResult> lines(params.lines);
   const int workers = std::min(threads, params.lines);
   auto block = [&](int w) {
@@ -169,8 +229,8 @@ SweepResult Sweep(const RayScene& scene, const WorldGeometry& geometry, const La
     const int begin = params.lines * w / workers;
     const int end = params.lines * (w + 1) / workers;
     for (int j = begin; j < end; ++j) {
-      SweepLine(scene, geometry, params, beams_L, X_WL_per_line[j], transparent, seed, j, rays,
-                hits, lines[j]);
+      SweepLine(scene, geometry, params, beams_L, X_WL_per_line[j], tilting, tilts[j], seed, j,
+                rays, hits, lines[j]);
     }
   };
   {

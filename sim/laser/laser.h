@@ -47,9 +47,16 @@ struct LaserParams {
   double tilt_max_rad = 1.15;
   int lines = 400;
   double line_rate_hz = 40.0;  ///< scan lines per second (the Hokuyo's 40 Hz)
-  /// Bodies (by BodyGeometry::name) the beams pass through: the sensor's own housing, whose
-  /// collision box encloses the laser origin (the real one has a window in the scan plane).
-  std::vector<std::string> transparent_bodies{"laser_tilt_mount_link", "laser_tilt_link"};
+  /// The links that tilt with the laser (by BodyGeometry::name), and the one whose frame is the
+  /// tilt joint's (the PR2's laser_tilt_mount_joint turns laser_tilt_mount_link about its own
+  /// y axis). A WorldGeometry holds one pose per body, and the world poses these at tilt 0; as
+  /// the laser tilts, that copy is stale, so the sweep passes through it and casts each line
+  /// against these bodies at the line's tilt instead:
+  /// X_WB(tilt) = X_WJ · R_y(tilt) · X_WJ⁻¹ · X_WB(0), J = `tilt_joint_body` at tilt 0. A body
+  /// that lies wholly on one side of the scan plane (the xy plane of L, which moves with it) is
+  /// never hit and is skipped; the PR2's laser_tilt_mount_link box lies 2 cm below it.
+  std::vector<std::string> tilting_bodies{"laser_tilt_mount_link", "laser_tilt_link"};
+  std::string tilt_joint_body = "laser_tilt_mount_link";
 
   /// Simulated duration of one sweep: lines / line_rate_hz, s.
   double SweepDuration_s() const { return lines / line_rate_hz; }
@@ -88,9 +95,10 @@ struct SweepResult {
 
 /// Sweeps the laser once: for line j, beam i, casts from X_WL_per_line[j]'s origin along its
 /// rotation times BeamDirection_L(i) over [range_min_m, range_max_m]; a hit on a kRobot body
-/// counts as a self-hit and is dropped (a ray that meets a `transparent_bodies` body first is
-/// continued past it); any other hit becomes the point origin + (r + n)·d with
-/// n ~ N(0, σ²). `scan.view` is left default: the caller knows the view.
+/// counts as a self-hit and is dropped (the `tilting_bodies` are hit at the line's tilt, see
+/// LaserParams); any other hit becomes the point origin + (r + n)·d with n ~ N(0, σ²).
+/// X_WL_per_line[j] is the laser pose at TiltAngles(params)[j]. `scan.view` is left default:
+/// the caller knows the view.
 /// @throws std::invalid_argument if the params are invalid, X_WL_per_line.size() != lines, or
 /// threads < 1.
 SweepResult Sweep(const RayScene& scene, const WorldGeometry& geometry, const LaserParams& params,

@@ -7,6 +7,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "sim/robot/pr2.h"
 #include "tests/sim/laser/test_scenes.h"
 
 namespace vantage::sim {
@@ -154,24 +155,85 @@ TEST(Sweep, FiltersAndCountsSelfHits) {
             with_robot.rays);
 }
 
-TEST(Sweep, BeamsPassThroughTheSensorsOwnHousing) {
+// The PR2's laser housing (laser_tilt_mount_link, the tilt joint's child) as the project's URDF
+// has it: a box whose top lies 2 cm below the scan plane. The test laser frame L is the joint's
+// frame (LaserPose turns about L's own origin), so the link frame is J and the box sits in it.
+BodyGeometry Housing(const Eigen::Isometry3d& X_WJ) {
+  return testing::Body(
+      50, BodyKind::kRobot, "laser_tilt_mount_link", "",
+      Transformed(MakeBoxMesh({0.122, 0.162, 0.068}), testing::Translation(-0.003, 0.0, -0.054)),
+      X_WJ);
+}
+
+TEST(Sweep, TheHousingTiltsWithTheLaserAndStaysOutOfTheScanPlane) {
   WorldGeometry geometry = testing::BareTable();
   const Eigen::Isometry3d X_WBase = BasePose(0.0, 1.1);
   LaserParams params = Exact(LaserParams{});
   params.lines = 60;
   const auto poses = LaserPoses(X_WBase, 0.0, TiltAngles(params));
   const SweepResult open = Sweep(geometry, params, poses, 1, 1);
-  // A closed box around the laser origin, larger than range_min, as the PR2's housing is.
-  geometry.bodies.push_back(testing::Body(50, BodyKind::kRobot, "laser_tilt_mount_link", "",
-                                          MakeBoxMesh({0.12, 0.2, 0.12}), poses.front()));
+  // The world poses the housing at tilt 0.
+  geometry.bodies.push_back(Housing(testing::LaserPose(X_WBase, 0.0, 0.0)));
   const SweepResult housed = Sweep(geometry, params, poses, 1, 1);
   EXPECT_EQ(housed.self_hits, 0);
   EXPECT_EQ(housed.hit_body_id, open.hit_body_id);
   EXPECT_EQ(housed.scan.p_W, open.scan.p_W);
-  // Without the exemption the housing blinds the laser.
-  params.transparent_bodies.clear();
-  const SweepResult blind = Sweep(geometry, params, poses, 1, 1);
-  EXPECT_GT(blind.self_hits, params.rays_per_sweep() / 2);
+  // Left where the world put it (at tilt 0) while the beams tilt, the box blinds the laser:
+  // this was the cause of the 22 % self-hits, not the URDF.
+  params.tilting_bodies.clear();
+  const SweepResult stale = Sweep(geometry, params, poses, 1, 1);
+  EXPECT_GT(stale.self_hits, params.rays_per_sweep() / 10);
+}
+
+TEST(Sweep, ThePr2UrdfsHousingLiesBelowTheScanPlaneAndTiltsAboutY) {
+  // What LaserParams' defaults assume of robots/pr2/pr2.urdf: laser_tilt_mount_link is the
+  // child of the revolute tilt joint (axis y of its frame), laser_tilt_link hangs rigidly off
+  // it, and the link's collision geometry stays clear of L's scan plane (z_L = 0).
+  const Pr2Model pr2 = Pr2Model::LoadDefault();
+  const RobotModel& robot = pr2.robot();
+  const LaserParams params;
+  const int mount = robot.LinkIndex(params.tilt_joint_body);
+  const RobotJoint& joint = robot.joints()[robot.links()[mount].parent_joint];
+  EXPECT_EQ(joint.name, "laser_tilt_mount_joint");
+  EXPECT_EQ(joint.axis_J, Eigen::Vector3d::UnitY());
+  EXPECT_EQ(robot.joints()[robot.links()[pr2.laser_link()].parent_joint].type, JointType::kFixed);
+  const Eigen::Isometry3d X_LM =
+      robot.RelativePose(mount, pr2.laser_link(), pr2.Configuration(0.0, 0.0)).inverse();
+  ASSERT_FALSE(robot.links()[mount].collisions.empty());
+  double top_m = -1.0;
+  for (const LinkShape& shape : robot.links()[mount].collisions) {
+    for (const Eigen::Vector3d& v_S : shape.mesh->vertices_M) {
+      top_m = std::max(top_m, (X_LM * shape.X_LS * v_S).z());
+    }
+  }
+  EXPECT_NEAR(top_m, -0.020, 1e-9);  // box top at z 0.010 in the link, L at z 0.030
+}
+
+TEST(Sweep, ALinkInTheScanPlaneIsSeenAtTheSameBeamsOnEveryLine) {
+  // A 2 cm thick plate 0.49 m ahead of the laser, 10 cm wide and tall, carried by the tilt joint:
+  // every line's beams with |0.49 tan α| < 0.05 hit it, whatever the tilt.
+  WorldGeometry geometry = testing::BareTable();
+  const Eigen::Isometry3d X_WBase = BasePose(0.0, 1.1);
+  LaserParams params = Exact(LaserParams{});
+  params.lines = 40;
+  params.tilting_bodies = {"laser_tilt_mount_link", "sensor_flag"};
+  const Eigen::Isometry3d X_WJ = testing::LaserPose(X_WBase, 0.0, 0.0);
+  geometry.bodies.push_back(Housing(X_WJ));
+  geometry.bodies.push_back(testing::Body(51, BodyKind::kRobot, "sensor_flag", "",
+                                          MakeBoxMesh({0.02, 0.1, 0.1}),
+                                          X_WJ * testing::Translation(0.5, 0.0, 0.0)));
+  int per_line = 0;
+  for (int i = 0; i < params.beams; ++i) {
+    const Eigen::Vector3d d = BeamDirection_L(params, i);
+    per_line += d.x() > 0.0 && std::abs(0.49 * d.y() / d.x()) < 0.05 ? 1 : 0;
+  }
+  ASSERT_GT(per_line, 10);
+  const auto poses = LaserPoses(X_WBase, 0.0, TiltAngles(params));
+  const SweepResult sweep = Sweep(geometry, params, poses, 1, 2);
+  EXPECT_EQ(sweep.self_hits, per_line * params.lines);
+  // Posed at tilt 0 only, it would be missed by every line but the few near tilt 0.
+  params.tilting_bodies = {"laser_tilt_mount_link"};
+  EXPECT_LT(Sweep(geometry, params, poses, 1, 2).self_hits, per_line * params.lines / 4);
 }
 
 TEST(Sweep, OneThreadEqualsTwoBitForBitWithNoise) {
