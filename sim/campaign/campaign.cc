@@ -7,7 +7,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <map>
@@ -117,6 +119,20 @@ pid_t Spawn(const std::vector<std::string>& argv, const std::filesystem::path& l
   return pid;
 }
 
+// "42 s", "3 min 05 s", "2 h 07 min".
+std::string Duration(double seconds) {
+  const long long s = std::llround(std::max(0.0, seconds));
+  char text[64];
+  if (s < 60) {
+    std::snprintf(text, sizeof text, "%lld s", s);
+  } else if (s < 3600) {
+    std::snprintf(text, sizeof text, "%lld min %02lld s", s / 60, s % 60);
+  } else {
+    std::snprintf(text, sizeof text, "%lld h %02lld min", s / 3600, (s % 3600) / 60);
+  }
+  return text;
+}
+
 class Progress {
  public:
   /// `done`: the results already there (a resumed campaign's), counted from the start.
@@ -162,10 +178,10 @@ class Progress {
     for (const auto& [policy, sn] : per_policy_) {
       line << "  " << policy << " " << 100.0 * sn.first / std::max(1, sn.second) << "%";
     }
-    if (ran_ > 0 && done_ < total_) {
-      line << "  ETA " << elapsed / ran_ * (total_ - done_) << " s";
-    }
-    *out_ << line.str() << (tty_ && !final_line ? "" : "\n") << std::flush;
+    if (ran_ > 0 && done_ < total_) line << "  ETA " << Duration(elapsed / ran_ * (total_ - done_));
+    // On a TTY the line is redrawn in place; ESC[K clears what a longer previous line left.
+    *out_ << line.str() << (tty_ ? "\x1b[K" : "") << (tty_ && !final_line ? "" : "\n")
+          << std::flush;
   }
 
   std::ostream* out_;

@@ -77,6 +77,15 @@ check "progress: periodic plain lines" 0 '' test "$(grep -cE '^[0-9]+/24  ' "$tm
 check "progress: success so far per policy" 0 '^[0-9]+/24  bfs [0-9]+%  greedy [0-9]+%' cat "$tmp/progress.err"
 check "progress: the last line is 24/24" 0 '^24/24 ' tail -n 1 "$tmp/progress.err"
 check "progress: an ETA while running" 0 'ETA [0-9]+ s' cat "$tmp/progress.err"
+# On a terminal (script(1) from util-linux gives the campaign a pseudo-terminal): a bar redrawn
+# in place.
+if command -v script >/dev/null 2>&1; then
+  script -qec "$(printf '%q ' "$vantage" campaign --seeds 0..3 --policies greedy,bfs --jobs 1 \
+    --out "$tmp/tty" --episode-arg=--sleep-ms --episode-arg=30)" /dev/null </dev/null >"$tmp/tty.out"
+  check "TTY: a bar redrawn with carriage returns" 0 $'\r\\[#+\\.+\\] [0-9]/8  ' cat "$tmp/tty.out"
+  check "TTY: the full bar at the end" 0 '\[#{24}\] 8/8  bfs 75%  greedy 75%' cat "$tmp/tty.out"
+  check "TTY: the campaign ran" 0 '8 ran, 0 already done, of 8' cat "$tmp/tty.out"
+fi
 
 # --- kill -9 in the middle, then --resume -------------------------------------------------------
 "$vantage" campaign --seeds 0..11 --policies greedy,bfs --jobs 2 --out "$tmp/killed" \

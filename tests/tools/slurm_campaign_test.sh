@@ -30,7 +30,7 @@ cleanup() {
     kill -9 "$pid" 2>/dev/null
   done
   if [ "${keep_logs:-0}" = 1 ]; then
-    for f in "$tmp"/log/* "$tmp"/campaign/slurm/*.log "$tmp/wait.err"; do
+    for f in "$tmp"/log/* "$tmp"/campaign/slurm/*.log "$tmp"/*.err "$tmp"/*.out; do
       [ -f "$f" ] && { echo "== $f"; tail -n 20 "$f"; }
     done
   fi
@@ -167,6 +167,39 @@ if grep -q 'every shard .* is complete; nothing to submit' <<<"$out"; then
   ok "--resume of a finished array submits nothing"
 else
   fail "--resume of a finished array: $out"
+fi
+job=
+
+# A task cancelled mid-way: the job leaves the queue "done", --wait must not merge.
+"$vantage" campaign --seeds 0..3 --policies greedy,bfs --slurm --array-tasks 2 --jobs 1 --wait \
+  --episode-timeout 60 --episode-arg=--hang-seed --episode-arg=0 --out "$tmp/cancel" \
+  >"$tmp/cancel.out" 2>"$tmp/cancel.err" &
+waiter=$!
+for _ in $(seq 150); do
+  job=$(sed -n 's/^submitted Slurm job \([0-9]*\):.*/\1/p' "$tmp/cancel.out")
+  [ -n "$job" ] && [ "$(lines "$tmp/cancel/shards/shard-1/results.jsonl")" = 4 ] &&
+    pgrep -f -- "--out $tmp/cancel/shards/shard-0/" >/dev/null && break
+  sleep 0.1
+done
+if [ -n "$job" ]; then scancel "$job"; else fail "the second array was not submitted"; fi
+wait "$waiter"
+status=$?
+if [ "$status" = 1 ] && grep -q 'array task 0: 0 of 4 episodes' "$tmp/cancel.err"; then
+  ok "a cancelled task is reported, not merged (exit 1)"
+else
+  fail "cancelled task: exit $status"; sed 's/^/     /' "$tmp/cancel.out" "$tmp/cancel.err"
+fi
+if [ -e "$tmp/cancel/results.jsonl" ]; then fail "merged despite the cancelled task"; else
+  ok "nothing merged"
+fi
+for _ in $(seq 50); do pgrep -f -- "--out $tmp/cancel/" >/dev/null || break; sleep 0.1; done
+if pgrep -f -- "--out $tmp/cancel/" >/dev/null; then fail "a worker outlived scancel"; else
+  ok "scancel leaves no worker behind"
+fi
+out=$("$vantage" campaign --seeds 0..3 --policies greedy,bfs --slurm --resume --no-submit \
+  --episode-arg=--hang-seed --episode-arg=0 --out "$tmp/cancel" 2>&1)
+if grep -q '(1 of 2 array tasks)' <<<"$out"; then ok "--resume would resubmit task 0 only"; else
+  fail "--resume after the cancel: $out"
 fi
 job=
 
