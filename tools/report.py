@@ -8,6 +8,7 @@ cost against the target's visible fraction, and the histogram of observations; t
 tables and up to six failures with their last snapshot, where the episodes wrote snapshots.
 """
 import argparse
+import glob
 import html
 import json
 import os
@@ -120,7 +121,11 @@ def main():
     failures = [r for r in results if r["result"] != "success"][:6]
     failure_html = ""
     for r in failures:
-        ep = os.path.join(d, "episodes", f"seed-{r['seed']}-{r['policy']}")
+        # A local campaign keeps its episodes in DIR/episodes, a Slurm one in its shards.
+        name = f"seed-{r['seed']}-{r['policy']}"
+        ep = next((c for c in [os.path.join(d, "episodes", name)] +
+                   sorted(glob.glob(os.path.join(d, "shards", "*", "episodes", name)))
+                   if os.path.isdir(c)), os.path.join(d, "episodes", name))
         shots = sorted(f for f in os.listdir(ep) if f.startswith("step_") and f.endswith(".png")) \
             if os.path.isdir(ep) else []
         img = (f'<br><img src="{html.escape(os.path.relpath(os.path.join(ep, shots[-1]), d))}" '

@@ -179,6 +179,12 @@ SLURM_ARRAY_TASK_ID=3 bash "$script" >"$tmp/sl-task-3.log" 2>&1 || fail "script 
 check "--resume after the last task merges the shards" 0 'every shard .* is complete; nothing to submit' \
   "$vantage" campaign --seeds 0..11 --policies greedy,bfs --out "$tmp/sl" --slurm --resume
 same_results "the script's 4 shards merged equal the unsharded run" "$tmp/sl" "$tmp/ref"
+# vantage report on the merged Slurm directory finds a failure's snapshot in its shard.
+: >"$tmp/sl/shards/shard-3/episodes/seed-3-greedy/step_0.png"
+check "report of a Slurm campaign" 0 'report.html' "$vantage" report "$tmp/sl"
+check "report: plots written" 0 '' test -s "$tmp/sl/report/success.png" -a -s "$tmp/sl/report/cost.png"
+check "report: the failure's snapshot from its shard" 0 \
+  '<img src="shards/shard-3/episodes/seed-3-greedy/step_0.png"' cat "$tmp/sl/report.html"
 
 # --- bad input ------------------------------------------------------------------------------------
 c=("$vantage" campaign --policies greedy,bfs)
