@@ -69,6 +69,7 @@ WeightRecord WeighHypothesis(const Hypothesis& hypothesis, const HypothesisGeome
   WeightRecord r;
   const Eigen::Vector3d& sensor = observation.sensor_origin_W;
   const double c = params.max_correspondence_m;
+  const double tol = params.fitness_tolerance_m;
   int visible_count = 0;
   const std::vector<std::uint8_t> visible =
       PredictVisible(hypothesis, geometry, sensor, primitives, params, &visible_count);
@@ -81,7 +82,7 @@ WeightRecord WeighHypothesis(const Hypothesis& hypothesis, const HypothesisGeome
   for (const auto& o : observation.target_W) {
     if (!o.allFinite()) continue;
     const decision::PointGrid::Hit hit = geometry.grid.Nearest(o, c, visible.data());
-    sum_obs += hit.index >= 0 ? hit.distance_m : c;
+    sum_obs += std::max((hit.index >= 0 ? hit.distance_m : c) - tol, 0.0);
     ++n_obs;
     if (geometry.grid.Nearest(o, params.visibility_radius_m).index < 0) ++unexplained_target;
   }
@@ -91,7 +92,7 @@ WeightRecord WeighHypothesis(const Hypothesis& hypothesis, const HypothesisGeome
   for (size_t i = 0; i < visible.size(); ++i) {
     if (!visible[i]) continue;
     const decision::PointGrid::Hit hit = target_grid.Nearest(hypothesis.cloud_W[i], c);
-    sum_pred += hit.index >= 0 ? hit.distance_m : c;
+    sum_pred += std::max((hit.index >= 0 ? hit.distance_m : c) - tol, 0.0);
     if (explained_grid.Nearest(hypothesis.cloud_W[i], params.visibility_radius_m).index < 0) {
       ++unexplained;
     }

@@ -24,6 +24,9 @@ std::optional<std::string> Validate(const DecisionParams& p) {
   if (!positive(b.fitness_threshold_m)) {
     return Describe("belief.fitness_threshold_m", b.fitness_threshold_m, "must be > 0");
   }
+  if (!(std::isfinite(b.fitness_tolerance_m) && b.fitness_tolerance_m >= 0.0)) {
+    return Describe("belief.fitness_tolerance_m", b.fitness_tolerance_m, "must be >= 0");
+  }
   if (!positive(b.max_correspondence_m)) {
     return Describe("belief.max_correspondence_m", b.max_correspondence_m, "must be > 0");
   }

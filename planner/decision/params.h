@@ -29,7 +29,12 @@ struct SensorRigParams {
 /// What the belief update weighs (paper eq. 13–14) and how a hypothesis' observation is
 /// predicted (self-occlusion by its own surface, virtual occlusion by the primitives).
 struct BeliefParams {
-  double fitness_threshold_m = 0.015;       ///< e_T of eq. 13
+  double fitness_threshold_m = 0.015;  ///< e_T of eq. 13
+  /// Per-point dead band of the fitness error e: a correspondence distance d counts as
+  /// max(d − tolerance, 0). A correct hypothesis still shows the sensor's range noise (σ = 5 mm
+  /// for the simulated laser: |d| up to ~2σ) and the template's sampling spacing, so without it
+  /// the true state's weight is ~0.5 per observation and f reaches Q by attrition, not evidence.
+  double fitness_tolerance_m = 0.008;
   double max_correspondence_m = 0.03;       ///< per-point distances are clamped at this
   double prior_penalty = 0.05;              ///< ε_p of eq. 14, in (0, 1]
   bool use_priors = true;                   ///< false: eq. 14 off (the no-priors ablation)

@@ -145,6 +145,15 @@ Decision Recognizer::Step(const Scan& scan, const ViewPose& view) {
                     GiveUp(GiveUpReason::kPerceptionFailed, "first scan: " + segmentation.message));
     }
     HypothesisSet set = perception_.hypothesize(segmentation.observation);
+    for (size_t c = 0; c < set.class_fitness_m.size() && c < classes_->size(); ++c) {
+      const double e = set.class_fitness_m[c];
+      record.class_fitness_m.emplace_back((*classes_)[c].name, std::isfinite(e) ? e : -1.0);
+    }
+    for (const int c : set.candidate_classes) {
+      if (c >= 0 && c < static_cast<int>(classes_->size())) {
+        record.candidate_classes.push_back((*classes_)[c].name);
+      }
+    }
     if (set.status != PerceptionStatus::kOk || set.hypotheses.empty()) {
       record.timings.total_s = record.timings.perception_s = Seconds(t0, Clock::now());
       const std::string why = set.status != PerceptionStatus::kOk

@@ -110,6 +110,10 @@ struct StepRecord {
   int target_points = 0;
   int obstacle_points = 0;
   int primitives = 0;
+  /// First step only (hypotheses are generated once): every database class's best
+  /// registration fitness (m, by class name) and the candidates (fitness < e_T).
+  std::vector<std::pair<std::string, double>> class_fitness_m;
+  std::vector<std::string> candidate_classes;
   bool belief_updated = false;
   std::vector<HypothesisRecord> hypotheses;
   double mass = 0.0;

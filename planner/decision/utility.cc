@@ -139,6 +139,7 @@ ActionGain ExpectedUtilityModel::Evaluate(const std::vector<double>& p_all,
   if (h == 0 || !(mass > 0.0)) return out;
   const double c = params_.max_correspondence_m;
   const double r_vis = params_.visibility_radius_m;
+  const double tol = params_.fitness_tolerance_m;
 
   std::vector<std::vector<std::uint8_t>> masks(static_cast<size_t>(h));
   std::vector<int> counts(static_cast<size_t>(h), 0);
@@ -201,7 +202,7 @@ ActionGain ExpectedUtilityModel::Evaluate(const std::vector<double>& p_all,
           const decision::PointGrid::Hit hit = visible_grid_of(y).Nearest(cloud_x[i], c);
           if (hit.index >= 0) d = hit.distance_m;
         }
-        s += d;
+        s += std::max(d - tol, 0.0);
         if (d > r_vis) ++u;
       }
       sum[static_cast<size_t>(x) * h + y] = s;

@@ -18,6 +18,7 @@
 #include "planner/core/pose.h"
 #include "planner/core/random.h"
 #include "planner/decision/actions.h"
+#include "planner/decision/params_yaml.h"
 #include "planner/decision/policy.h"
 #include "planner/decision/recognizer.h"
 #include "planner/perception/params.h"
@@ -98,49 +99,7 @@ LoadedParams LoadParams(const std::optional<std::filesystem::path>& file) {
       params.perception =
           planner::PerceptionParamsFromYaml(out.c_str(), file->string() + ": perception");
     } else if (key == "decision") {
-      const YAML::Node& d = entry.second;
-      for (const auto& field : d) {
-        const std::string name = field.first.as<std::string>();
-        const std::string where = file->string() + ": decision." + name;
-        try {
-          if (name == "utility_threshold") {
-            params.decision.utility_threshold = field.second.as<double>();
-          } else if (name == "max_observations") {
-            params.decision.max_observations = field.second.as<int>();
-          } else if (name == "c_theta_per_rad") {
-            params.decision.cost.c_theta_per_rad = field.second.as<double>();
-          } else if (name == "c_h_per_m") {
-            params.decision.cost.c_h_per_m = field.second.as<double>();
-          } else if (name == "c_0") {
-            params.decision.cost.c_0 = field.second.as<double>();
-          } else if (name == "fitness_threshold_m") {
-            params.decision.belief.fitness_threshold_m = field.second.as<double>();
-          } else if (name == "prior_penalty") {
-            params.decision.belief.prior_penalty = field.second.as<double>();
-          } else if (name == "base_step_rad") {
-            params.decision.grid.base_step_rad = field.second.as<double>();
-          } else if (name == "base_steps_each_side") {
-            params.decision.grid.base_steps_each_side = field.second.as<int>();
-          } else if (name == "torso_levels_m") {
-            params.decision.grid.torso_levels_m = field.second.as<std::vector<double>>();
-          } else if (name == "termination") {
-            const std::string rule = field.second.as<std::string>();
-            if (rule == "utility") {
-              params.decision.termination = planner::TerminationRule::kUtility;
-            } else if (rule == "grasp-share") {
-              params.decision.termination = planner::TerminationRule::kGraspShare;
-            } else {
-              throw std::runtime_error("'" + rule + "' is not utility or grasp-share");
-            }
-          } else {
-            throw std::runtime_error("unknown field");
-          }
-        } catch (const YAML::Exception& e) {
-          throw std::runtime_error(where + ": " + e.what());
-        } catch (const std::runtime_error& e) {
-          throw std::runtime_error(where + ": " + e.what());
-        }
-      }
+      planner::ApplyDecisionYaml(entry.second, file->string() + ": decision", params.decision);
     } else {
       throw std::runtime_error(file->string() + ": unknown key '" + key +
                                "' (known: perception, decision)");
@@ -178,6 +137,8 @@ Json StepJson(const planner::StepRecord& r) {
                            {"cost", a.cost},
                            {"delta_f_per_cost", a.gain_per_cost}});
   }
+  Json fitness = Json::object();  // -1: the class was not registered (no stable pose fits)
+  for (const auto& [name, e] : r.class_fitness_m) fitness[name] = e;
   Json grasps = Json::array();
   for (const planner::GraspCandidate& g : r.grasps) {
     grasps.push_back(Json{{"name", g.name}, {"feasible", g.feasible}, {"reason", g.reason}});
@@ -188,6 +149,8 @@ Json StepJson(const planner::StepRecord& r) {
                 {"target_points", r.target_points},
                 {"obstacle_points", r.obstacle_points},
                 {"primitives", r.primitives}}},
+              {"class_fitness_m", fitness},
+              {"candidate_classes", r.candidate_classes},
               {"belief_updated", r.belief_updated},
               {"mass", r.mass},
               {"f", r.utility},
@@ -281,7 +244,9 @@ EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
   Json timings;
   auto t0 = Clock::now();
   const ObjectCatalog catalog = ObjectCatalog::FromDatabase(database);
-  World world = World::Build(scene, catalog, pr2);
+  WorldOptions world_options;
+  if (options.settle_timeout_s > 0.0) world_options.settle_timeout_s = options.settle_timeout_s;
+  World world = World::Build(scene, catalog, pr2, world_options);
   timings["settle_s"] = Since(t0);
   const std::vector<ObjectState> objects = world.Objects();
   const auto truth_it = std::find_if(objects.begin(), objects.end(),
@@ -379,6 +344,7 @@ EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
 
   std::unique_ptr<SnapshotRenderer> renderer;
   Json steps = Json::array();
+  Json step_timings = Json::array();  // wall times per step: kept out of `steps` (determinism)
   double cost_theta = 0.0, cost_h = 0.0, cost_0 = 0.0, motion_s = 0.0, sweep_s = 0.0;
   double perception_s = prepare_s, decision_s = 0.0;
   planner::Decision decision;
@@ -390,6 +356,10 @@ EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
     const planner::StepRecord& record = recognizer.records().back();
     perception_s += record.timings.perception_s;
     decision_s += record.timings.update_s + record.timings.selection_s;
+    step_timings.push_back({{"index", k},
+                            {"perception_s", record.timings.perception_s},
+                            {"update_s", record.timings.update_s},
+                            {"selection_s", record.timings.selection_s}});
     Json step = StepJson(record);
     Json head{{"index", k},
               {"view", ViewJson(view)},
@@ -533,6 +503,7 @@ EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
                    {"c_h_per_m", dp.cost.c_h_per_m},
                    {"c_0", dp.cost.c_0}}},
                  {"perception_params", params.perception_yaml},
+                 {"decision_params", planner::ToYaml(dp)},
                  {"versions", {{"vantage", VANTAGE_VERSION_STRING}, {"bullet", BulletVersion()}}}};
   j["truth"] = {{"target", truth.name},
                 {"class", truth.class_name},
@@ -569,6 +540,7 @@ EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
   timings["render_s"] = render_s;
   timings["total_s"] = Since(t_start);
   timings["threads"] = options.threads;
+  timings["steps"] = step_timings;
   j["timings"] = timings;
 
   EpisodeSummary summary;

@@ -36,6 +36,9 @@ struct EpisodeOptions {
   std::string laser_preset = "pr2";
   int snapshot_width_px = 640;
   int snapshot_height_px = 480;
+  /// Simulated seconds the world may take to settle before "did not settle" (0: the world's
+  /// default, WorldOptions::settle_timeout_s).
+  double settle_timeout_s = 0.0;
 };
 
 /// What the caller prints and a campaign reads (the full story is in episode.json).

@@ -35,3 +35,8 @@ add_test(NAME tools.slurm_campaign
          COMMAND bash "${tools_dir}/slurm_campaign_test.sh" "$<TARGET_FILE:vantage>"
                  "$<TARGET_FILE:sim_campaign_fake_episode>")
 set_tests_properties(tools.slurm_campaign PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+
+# `vantage episode`: bad input, exit codes, no partial episode.json, 1 vs 2 threads.
+add_test(NAME tools.episode_cli COMMAND bash "${tools_dir}/episode_cli_test.sh"
+                                        "$<TARGET_FILE:vantage>" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(tools.episode_cli PROPERTIES TIMEOUT 300)

@@ -32,6 +32,7 @@ void AddEpisodeCommand(CLI::App& app, Action& action) {
     bool plots = false;
     int max_observations = 0;
     int threads = 2;
+    double settle_timeout_s = 0.0;
     std::vector<std::string> ablations;
   };
   auto args = std::make_shared<Args>();
@@ -57,6 +58,9 @@ void AddEpisodeCommand(CLI::App& app, Action& action) {
                   "observation budget (default: the decision parameters' 10)");
   cmd->add_option("--threads", args->threads, "worker threads (results do not depend on it)")
       ->capture_default_str();
+  cmd->add_option("--settle-timeout", args->settle_timeout_s,
+                  "simulated seconds the clutter may take to settle (default 10)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--ablate", args->ablations,
                   "oracle-segmentation | no-priors | no-symmetry (repeatable)");
   cmd->callback([&action, args] {
@@ -97,6 +101,7 @@ void AddEpisodeCommand(CLI::App& app, Action& action) {
       options.clouds = args->clouds;
       options.max_observations = args->max_observations;
       options.threads = args->threads;
+      options.settle_timeout_s = args->settle_timeout_s;
       options.ablations = args->ablations;
       options.laser_preset = args->preset;
       const sim::EpisodeSummary summary =

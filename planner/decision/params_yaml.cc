@@ -1,0 +1,166 @@
+// YAML for DecisionParams: every field by its dotted name (see params_yaml.h).
+
+#include "planner/decision/params_yaml.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <functional>
+#include <map>
+#include <stdexcept>
+
+namespace vantage::planner {
+namespace {
+
+struct Field {
+  std::function<void(DecisionParams&, const YAML::Node&)> read;
+  std::function<void(const DecisionParams&, YAML::Emitter&)> write;
+};
+
+template <typename Section, typename T>
+Field MakeField(Section DecisionParams::*section, T Section::*member) {
+  return Field{[section, member](DecisionParams& p, const YAML::Node& node) {
+                 (p.*section).*member = node.as<T>();
+               },
+               [section, member](const DecisionParams& p, YAML::Emitter& out) {
+                 out << (p.*section).*member;
+               }};
+}
+
+template <typename T>
+Field MakeTop(T DecisionParams::*member) {
+  return Field{[member](DecisionParams& p, const YAML::Node& node) { p.*member = node.as<T>(); },
+               [member](const DecisionParams& p, YAML::Emitter& out) { out << p.*member; }};
+}
+
+Field TerminationField() {
+  return Field{[](DecisionParams& p, const YAML::Node& node) {
+                 const std::string rule = node.as<std::string>();
+                 if (rule == "utility") {
+                   p.termination = TerminationRule::kUtility;
+                 } else if (rule == "grasp-share") {
+                   p.termination = TerminationRule::kGraspShare;
+                 } else {
+                   throw std::runtime_error("'" + rule + "' is not utility or grasp-share");
+                 }
+               },
+               [](const DecisionParams& p, YAML::Emitter& out) {
+                 out << (p.termination == TerminationRule::kUtility ? "utility" : "grasp-share");
+               }};
+}
+
+// Section name → field name → accessor. The top level has section "".
+const std::map<std::string, std::map<std::string, Field>>& Fields() {
+  using D = DecisionParams;
+  using B = BeliefParams;
+  using G = ActionGridParams;
+  using C = CostParams;
+  using R = GraspParams;
+  static const std::map<std::string, std::map<std::string, Field>> fields = {
+      {"",
+       {{"termination", TerminationField()},
+        {"utility_threshold", MakeTop(&D::utility_threshold)},
+        {"max_observations", MakeTop(&D::max_observations)},
+        {"min_gain", MakeTop(&D::min_gain)},
+        {"seed", MakeTop(&D::seed)}}},
+      {"belief",
+       {{"fitness_threshold_m", MakeField(&D::belief, &B::fitness_threshold_m)},
+        {"fitness_tolerance_m", MakeField(&D::belief, &B::fitness_tolerance_m)},
+        {"max_correspondence_m", MakeField(&D::belief, &B::max_correspondence_m)},
+        {"prior_penalty", MakeField(&D::belief, &B::prior_penalty)},
+        {"use_priors", MakeField(&D::belief, &B::use_priors)},
+        {"max_incidence_rad", MakeField(&D::belief, &B::max_incidence_rad)},
+        {"min_splat_m", MakeField(&D::belief, &B::min_splat_m)},
+        {"splat_spacing_factor", MakeField(&D::belief, &B::splat_spacing_factor)},
+        {"depth_tolerance_m", MakeField(&D::belief, &B::depth_tolerance_m)},
+        {"occlusion_start_offset_m", MakeField(&D::belief, &B::occlusion_start_offset_m)},
+        {"collision_margin_m", MakeField(&D::belief, &B::collision_margin_m)},
+        {"collision_min_points", MakeField(&D::belief, &B::collision_min_points)},
+        {"visibility_radius_m", MakeField(&D::belief, &B::visibility_radius_m)},
+        {"visibility_max_fraction", MakeField(&D::belief, &B::visibility_max_fraction)},
+        {"visibility_min_points", MakeField(&D::belief, &B::visibility_min_points)},
+        {"free_space_margin_m", MakeField(&D::belief, &B::free_space_margin_m)},
+        {"free_space_min_points", MakeField(&D::belief, &B::free_space_min_points)}}},
+      {"grid",
+       {{"base_step_rad", MakeField(&D::grid, &G::base_step_rad)},
+        {"base_steps_each_side", MakeField(&D::grid, &G::base_steps_each_side)},
+        {"torso_levels_m", MakeField(&D::grid, &G::torso_levels_m)},
+        {"torso_min_m", MakeField(&D::grid, &G::torso_min_m)},
+        {"torso_max_m", MakeField(&D::grid, &G::torso_max_m)}}},
+      {"cost",
+       {{"c_theta_per_rad", MakeField(&D::cost, &C::c_theta_per_rad)},
+        {"c_h_per_m", MakeField(&D::cost, &C::c_h_per_m)},
+        {"c_0", MakeField(&D::cost, &C::c_0)}}},
+      {"grasp",
+       {{"reach_z_min_m", MakeField(&D::grasp, &R::reach_z_min_m)},
+        {"reach_z_max_m", MakeField(&D::grasp, &R::reach_z_max_m)},
+        {"table_clearance_m", MakeField(&D::grasp, &R::table_clearance_m)},
+        {"max_approach_up", MakeField(&D::grasp, &R::max_approach_up)},
+        {"obstacle_max_points", MakeField(&D::grasp, &R::obstacle_max_points)},
+        {"share_position_m", MakeField(&D::grasp, &R::share_position_m)},
+        {"share_angle_rad", MakeField(&D::grasp, &R::share_angle_rad)}}},
+  };
+  return fields;
+}
+
+// The section of a flat (pre-sectioned) field name, for files written before the sections.
+const std::map<std::string, std::string>& LegacyFlat() {
+  static const std::map<std::string, std::string> flat = {
+      {"c_theta_per_rad", "cost"},       {"c_h_per_m", "cost"},       {"c_0", "cost"},
+      {"fitness_threshold_m", "belief"}, {"prior_penalty", "belief"}, {"base_step_rad", "grid"},
+      {"base_steps_each_side", "grid"},  {"torso_levels_m", "grid"}};
+  return flat;
+}
+
+void ReadField(DecisionParams& p, const std::string& section, const std::string& name,
+               const YAML::Node& value, const std::string& where) {
+  const auto& fields = Fields();
+  const auto s = fields.find(section);
+  const std::string dotted = section.empty() ? name : section + "." + name;
+  if (s == fields.end() || s->second.find(name) == s->second.end()) {
+    throw std::runtime_error(where + "." + dotted + ": unknown field");
+  }
+  try {
+    s->second.at(name).read(p, value);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error(where + "." + dotted + ": " + e.what());
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(where + "." + dotted + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+void ApplyDecisionYaml(const YAML::Node& node, const std::string& where, DecisionParams& params) {
+  if (!node.IsMap()) throw std::runtime_error(where + ": expected a map");
+  const auto& fields = Fields();
+  for (const auto& entry : node) {
+    const std::string key = entry.first.as<std::string>();
+    if (!key.empty() && fields.count(key) && entry.second.IsMap()) {
+      for (const auto& field : entry.second) {
+        ReadField(params, key, field.first.as<std::string>(), field.second, where);
+      }
+    } else if (const auto flat = LegacyFlat().find(key); flat != LegacyFlat().end()) {
+      ReadField(params, flat->second, key, entry.second, where);
+    } else {
+      ReadField(params, "", key, entry.second, where);
+    }
+  }
+  if (const auto error = Validate(params)) throw std::runtime_error(where + ": " + *error);
+}
+
+std::string ToYaml(const DecisionParams& params) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  for (const auto& [section, fields] : Fields()) {
+    if (!section.empty()) out << YAML::Key << section << YAML::Value << YAML::BeginMap;
+    for (const auto& [name, field] : fields) {
+      out << YAML::Key << name << YAML::Value;
+      field.write(params, out);
+    }
+    if (!section.empty()) out << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+  return out.c_str();
+}
+
+}  // namespace vantage::planner
