@@ -1,6 +1,8 @@
 #include "sim/render/snapshot.h"
 
+#define GL_GLEXT_PROTOTYPES 1  // glBlendFuncSeparate (OpenGL 1.4), exported by libOSMesa
 #include <GL/gl.h>
+#include <GL/glext.h>
 
 #include <algorithm>
 #include <cmath>
@@ -253,6 +255,43 @@ void DrawPrimitive(const planner::ObstaclePrimitive& primitive) {
   glEnd();
 }
 
+// The laser points, rasterised on the CPU into the read-back frame: llvmpipe spends about a
+// microsecond per GL point, a sweep has ~120k of them, and one pass over them here costs a few
+// milliseconds. Each point is a 2×2 px square (GL's non-smooth point of size 2: the pixels whose
+// centres lie within 1 px of the projected centre in x and y), unlit, depth-tested (≤) against
+// the world's depth buffer and against the points drawn before it, in input order, as
+// glDrawArrays(GL_POINTS) would. `rgb` and `depth` are in OpenGL's order (bottom row first).
+void SplatPoints(const SnapshotOverlays& overlays, const Camera& camera,
+                 const Eigen::Matrix4d& clip_from_W, int w, int h, std::vector<std::uint8_t>& rgb,
+                 std::vector<float>& depth) {
+  constexpr std::array<std::uint8_t, 3> kTarget{255, 219, 0};  // (1, 0.86, 0)
+  constexpr std::array<std::uint8_t, 3> kOther{89, 89, 97};    // (0.35, 0.35, 0.38)
+  for (std::size_t i = 0; i < overlays.points_W.size(); ++i) {
+    const Eigen::Vector3d& p_W = overlays.points_W[i];
+    // Nudged 1 cm towards the eye so that range noise does not bury points in their surface.
+    const Eigen::Vector3d q_W = p_W + 0.01 * (camera.eye_W - p_W).normalized();
+    const Eigen::Vector4d c = clip_from_W * q_W.homogeneous();
+    if (!(c.w() > 0.0) || c.z() < -c.w() || c.z() > c.w()) continue;  // near/far clipping
+    const double x = (c.x() / c.w() + 1.0) * 0.5 * w;
+    const double y = (c.y() / c.w() + 1.0) * 0.5 * h;
+    if (!(x > -2.0 && x < w + 2.0 && y > -2.0 && y < h + 2.0)) continue;
+    const auto z = static_cast<float>((c.z() / c.w() + 1.0) * 0.5);
+    const bool target = i < overlays.point_is_target.size() && overlays.point_is_target[i];
+    const std::array<std::uint8_t, 3>& colour = target ? kTarget : kOther;
+    const int x0 = static_cast<int>(std::floor(x - 0.5));
+    const int y0 = static_cast<int>(std::floor(y - 0.5));
+    for (int py = std::max(y0, 0); py <= std::min(y0 + 1, h - 1); ++py) {
+      for (int px = std::max(x0, 0); px <= std::min(x0 + 1, w - 1); ++px) {
+        const std::size_t k = static_cast<std::size_t>(py) * static_cast<std::size_t>(w) +
+                              static_cast<std::size_t>(px);
+        if (!(z <= depth[k])) continue;
+        depth[k] = z;
+        std::copy(colour.begin(), colour.end(), rgb.begin() + static_cast<std::ptrdiff_t>(3 * k));
+      }
+    }
+  }
+}
+
 }  // namespace
 
 SnapshotRenderer::SnapshotRenderer(int width_px, int height_px) : context_(width_px, height_px) {
@@ -316,35 +355,41 @@ Image SnapshotRenderer::Render(const WorldGeometry& geometry, const Camera& came
   }
   glDisable(GL_POLYGON_OFFSET_FILL);
 
-  // Points, unlit, nudged 1 cm towards the eye so that range noise does not bury them.
+  // Sensor origins (few) and obstacle primitives in GL, unlit.
   glDisable(GL_LIGHTING);
-  auto nudge = [&camera](const Eigen::Vector3d& p) -> Eigen::Vector3d {
-    return p + 0.01 * (camera.eye_W - p).normalized();
-  };
-  PointBatch points;
-  for (std::size_t i = 0; i < overlays.points_W.size(); ++i) {
-    const bool target = i < overlays.point_is_target.size() && overlays.point_is_target[i];
-    points.Add(nudge(overlays.points_W[i]), target ? std::array<float, 3>{1.0F, 0.86F, 0.0F}
-                                                   : std::array<float, 3>{0.35F, 0.35F, 0.38F});
-  }
-  points.Draw(2.0F);
   PointBatch origins;
   for (const Eigen::Vector3d& o : overlays.sensor_origins_W) origins.Add(o, {0.0F, 0.85F, 0.9F});
   origins.Draw(9.0F);
-
-  // Obstacle primitives, wireframe.
   if (!overlays.obstacles.empty()) {
     glLineWidth(1.5F);
     glColor3f(0.85F, 0.0F, 0.85F);
     for (const auto& primitive : overlays.obstacles) DrawPrimitive(primitive);
   }
 
-  // Hypotheses last, translucent, without writing depth.
+  // Read back through GL (which waits for the rasteriser), then draw the laser points into the
+  // frame on the CPU (SplatPoints).
+  const std::size_t pixels = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+  std::vector<std::uint8_t> rgb(pixels * 3U);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+  if (!overlays.points_W.empty()) {
+    std::vector<float> depth(pixels);
+    glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+    SplatPoints(overlays, camera, projection * view, w, h, rgb, depth);
+  }
+
+  // Hypotheses last, translucent, depth-tested against the world without writing depth. They
+  // are drawn over a cleared colour buffer (rgb 0, alpha 1) with the colour blended as usual and
+  // the alpha multiplied by (1 - α) per layer, which leaves A = their blended colour and
+  // B = Π(1 - α); the frame under them is then dst → A + B·dst, as if they had been blended
+  // onto it directly.
   if (!overlays.hypotheses.empty()) {
     double p_max = 0.0;
     for (const auto& o : overlays.hypotheses) p_max = std::max(p_max, o.hypothesis.p);
+    glClearColor(0.0F, 0.0F, 0.0F, 1.0F);
+    glClear(GL_COLOR_BUFFER_BIT);
     glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE_MINUS_SRC_ALPHA);
     glDepthMask(GL_FALSE);
     for (const auto& o : overlays.hypotheses) {
       const std::array<float, 4> c = ProbabilityColour(p_max > 0.0 ? o.hypothesis.p / p_max : 0.0);
@@ -364,11 +409,18 @@ Image SnapshotRenderer::Render(const WorldGeometry& geometry, const Camera& came
     }
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
+    std::vector<std::uint8_t> layer(pixels * 4U);
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, layer.data());
+    for (std::size_t k = 0; k < pixels; ++k) {
+      const unsigned b = layer[4 * k + 3];
+      for (std::size_t ch = 0; ch < 3; ++ch) {
+        const unsigned v = layer[4 * k + ch] + (b * rgb[3 * k + ch] + 127U) / 255U;
+        rgb[3 * k + ch] = static_cast<std::uint8_t>(std::min(v, 255U));
+      }
+    }
   }
-  // Read back through GL (which waits for the rasteriser), bottom row first, then flip.
-  std::vector<std::uint8_t> rgb(static_cast<std::size_t>(w) * h * 3U);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+
+  // Bottom row first in GL: flip.
   Image image;
   image.width_px = w;
   image.height_px = h;

@@ -6,6 +6,11 @@
 /// the planner's state: hypotheses drawn translucent and coloured by probability, and obstacle
 /// primitives in wireframe (Fig 4).
 ///
+/// The world, the sensor origins, the obstacles and the hypotheses are drawn with OpenGL; the
+/// laser points (often 10⁵ of them) are drawn into the read-back frame on the CPU as 2×2 px
+/// squares, depth-tested against the world, because llvmpipe spends about a microsecond per GL
+/// point. The translucent hypotheses go on last and tint the points behind them.
+///
 /// Same inputs on the same renderer give the same pixels (and so the same PNG bytes).
 
 #include <Eigen/Geometry>

@@ -1,11 +1,16 @@
 // Snapshot time at 640×480 on whatever OSMesa gives (llvmpipe here): the 10-object scene with a
-// robot, plain and with a full default sweep's points overlaid, plus PNG encoding.
+// robot, plain and with a full default sweep's points overlaid, plus PNG encoding. One renderer
+// (one GL context) per benchmark, reused across iterations as an episode does. "Time" is wall
+// time, "CPU" the main thread's (llvmpipe rasterises on its own threads); the load average at
+// the start is in the context.
 //
 //   build-*/bench/bench_render_bench
 
 #include <benchmark/benchmark.h>
 
+#include <fstream>
 #include <iostream>
+#include <string>
 
 #include "sim/laser/laser.h"
 #include "sim/render/snapshot.h"
@@ -64,4 +69,14 @@ BENCHMARK(BM_EncodePng)->Unit(benchmark::kMillisecond);
 }  // namespace
 }  // namespace vantage::sim
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  std::ifstream loadavg("/proc/loadavg");
+  std::string one, five, fifteen;
+  loadavg >> one >> five >> fifteen;
+  benchmark::AddCustomContext("load_average_at_start", one + " " + five + " " + fifteen);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -126,6 +126,40 @@ TEST(Snapshot, LaserPointsTargetYellowOthersGreyAndSameBytesTwice) {
   EXPECT_EQ(back.rgb, with_points.rgb);
 }
 
+TEST(Snapshot, LaserPointsAreTwoPixelSquaresDepthTestedAgainstTheWorld) {
+  const WorldGeometry geometry = Coloured(testing::BareTable());
+  SnapshotRenderer renderer(640, 480);
+  const Camera camera = OverviewCamera(geometry);
+  const Image plain = renderer.Render(geometry, camera);
+  // On the table top: a 2×2 px grey square. Inside the table slab (2 mm under its top, so 8 mm
+  // under it after the 1 cm nudge towards the eye): hidden.
+  SnapshotOverlays on_top;
+  on_top.points_W = {{0.05, 0.02, testing::kTableTop}};
+  SnapshotOverlays inside;
+  inside.points_W = {{0.05, 0.02, testing::kTableTop - 0.018}};
+  const Image seen = renderer.Render(geometry, camera, on_top);
+  EXPECT_EQ(CountDifferent(plain, seen), 4);
+  for (int y = 0; y < seen.height_px; ++y) {
+    for (int x = 0; x < seen.width_px; ++x) {
+      if (seen.At(x, y) != plain.At(x, y)) {
+        EXPECT_EQ(seen.At(x, y), (std::array<std::uint8_t, 3>{89, 89, 97}));
+      }
+    }
+  }
+  EXPECT_EQ(CountDifferent(plain, renderer.Render(geometry, camera, inside)), 0);
+  // A later point at the same place wins (as GL_POINTS with GL_LEQUAL): yellow.
+  on_top.points_W.push_back(on_top.points_W.front());
+  on_top.point_is_target = {false, true};
+  const Image both = renderer.Render(geometry, camera, on_top);
+  int yellow = 0;
+  for (int y = 0; y < both.height_px; ++y) {
+    for (int x = 0; x < both.width_px; ++x) {
+      yellow += both.At(x, y) == std::array<std::uint8_t, 3>{255, 219, 0} ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(yellow, 4);
+}
+
 TEST(Snapshot, OverlaysHypothesesAndObstaclePrimitives) {
   WorldGeometry geometry = Coloured(testing::ClutteredTable(4));
   SnapshotOverlays overlays;
