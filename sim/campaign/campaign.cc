@@ -1,6 +1,7 @@
 #include "sim/campaign/campaign.h"
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -205,6 +206,37 @@ class Progress {
 
 }  // namespace
 
+CampaignLock::CampaignLock(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || ::access(dir.c_str(), W_OK) != 0) {
+    throw std::runtime_error("cannot write to campaign directory " + dir.string() +
+                             (ec ? ": " + ec.message() : std::string(": not writable")));
+  }
+  const std::filesystem::path path = dir / ".lock";
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) {
+    throw std::runtime_error("cannot write to campaign directory " + dir.string() + ": " +
+                             std::strerror(errno));
+  }
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const std::string holder = ReadText(path);
+    ::close(fd_);
+    fd_ = -1;
+    throw std::runtime_error(dir.string() + " is in use by another vantage campaign" +
+                             (holder.empty() ? std::string() : " (pid " + holder + ")") +
+                             "; wait for it to finish or stop it first");
+  }
+  const std::string pid = std::to_string(::getpid());
+  if (::ftruncate(fd_, 0) != 0 || ::write(fd_, pid.data(), pid.size()) < 0) {
+    // The pid is only for the message of a refused second run; the lock itself holds.
+  }
+}
+
+CampaignLock::~CampaignLock() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
 IntRange ParseIntRange(const std::string& text, const std::string& what) {
   const std::size_t dots = text.find("..");
   IntRange r;
@@ -397,12 +429,8 @@ CampaignReport RunCampaign(const CampaignSpec& spec, const RunnerOptions& option
   if (options.episode_command.empty()) throw std::runtime_error("no episode command");
   if (options.jobs < 1) throw std::runtime_error("--jobs must be at least 1");
   const std::filesystem::path& out = options.out_dir;
-  std::error_code ec;
-  std::filesystem::create_directories(out / "episodes", ec);
-  if (ec || ::access(out.c_str(), W_OK) != 0) {
-    throw std::runtime_error("cannot write to campaign directory " + out.string() +
-                             (ec ? ": " + ec.message() : std::string(": not writable")));
-  }
+  const CampaignLock lock(out);
+  std::filesystem::create_directories(out / "episodes");
   const std::filesystem::path spec_path = out / "campaign.json";
   const std::filesystem::path results_path = out / "results.jsonl";
   if (std::filesystem::exists(spec_path)) {
@@ -594,12 +622,7 @@ int MergeCampaigns(const std::vector<std::filesystem::path>& dirs,
                                " holds another campaign: " + diff);
     }
   }
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir, ec);
-  if (ec) {
-    throw std::runtime_error("campaign merge: cannot create " + out_dir.string() + ": " +
-                             ec.message());
-  }
+  const CampaignLock lock(out_dir);
   WriteFileAtomically(out_dir / "campaign.json", merged_spec->ToJson());
   std::string text;
   for (const ResultLine& r : all) text += r.ToJsonLine() + "\n";

@@ -52,6 +52,22 @@ struct CampaignSpec {
   std::string FirstDifference(const CampaignSpec& other) const;
 };
 
+/// An exclusive lock on a campaign directory (flock on DIR/.lock, held while the object lives and
+/// released by the kernel even after kill -9), so that two runs never write one directory at once.
+class CampaignLock {
+ public:
+  /// Creates `dir` if needed and locks it.
+  /// @throws std::runtime_error when the directory cannot be written, or another process holds
+  ///         the lock (the message names its pid).
+  explicit CampaignLock(const std::filesystem::path& dir);
+  ~CampaignLock();
+  CampaignLock(const CampaignLock&) = delete;
+  CampaignLock& operator=(const CampaignLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
 /// One episode to run.
 struct WorkItem {
   long long seed = 0;

@@ -336,6 +336,24 @@ std::string SubmitSlurmArray(const SlurmPlan& plan, const SlurmOptions& o) {
   return id;
 }
 
+std::vector<std::string> ActiveSlurmJobs(const SlurmOptions& o) {
+  std::vector<std::string> active;
+  if (!std::filesystem::exists(ArrayJsonPath(o.out_dir))) return active;
+  std::vector<std::string> ids;
+  try {
+    ids = nlohmann::json::parse(ReadText(ArrayJsonPath(o.out_dir)))
+              .at("job_ids")
+              .get<std::vector<std::string>>();
+  } catch (const std::exception& e) {
+    throw std::runtime_error(ArrayJsonPath(o.out_dir).string() + ": field 'job_ids': " + e.what());
+  }
+  for (const std::string& id : ids) {
+    const Captured c = RunCapture({"squeue", "--noheader", "--jobs", id, "--format", "%T"});
+    if (c.status == 0 && !Trimmed(c.output).empty()) active.push_back(id);
+  }
+  return active;
+}
+
 void WaitForSlurmJob(const std::string& job_id, const CampaignSpec& spec, const SlurmOptions& o,
                      std::ostream* progress) {
   double interval_s = 0.5;

@@ -79,6 +79,9 @@ std::filesystem::path FindOnPath(const std::string& program);
 /// appended to slurm/array.json. @throws std::runtime_error with sbatch's message when it fails.
 std::string SubmitSlurmArray(const SlurmPlan& plan, const SlurmOptions& options);
 
+/// The job ids stored in slurm/array.json that `squeue` still lists (queued or running).
+std::vector<std::string> ActiveSlurmJobs(const SlurmOptions& options);
+
 /// Polls `squeue` until job `job_id` has left the queue, printing the episodes done across the
 /// shards to `progress` (when not null) as they change. @throws std::runtime_error when squeue
 /// keeps failing.

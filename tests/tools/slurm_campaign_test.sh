@@ -181,6 +181,13 @@ for _ in $(seq 150); do
     pgrep -f -- "--out $tmp/cancel/shards/shard-0/" >/dev/null && break
   sleep 0.1
 done
+out=$("$vantage" campaign --seeds 0..3 --policies greedy,bfs --slurm --resume \
+  --episode-arg=--hang-seed --episode-arg=0 --out "$tmp/cancel" 2>&1)
+if [ $? = 1 ] && grep -q 'cancel/slurm is in use by another vantage campaign' <<<"$out"; then
+  ok "a second submitter is refused while --wait holds the directory"
+else
+  fail "second submitter: $out"
+fi
 if [ -n "$job" ]; then scancel "$job"; else fail "the second array was not submitted"; fi
 wait "$waiter"
 status=$?
@@ -201,6 +208,21 @@ out=$("$vantage" campaign --seeds 0..3 --policies greedy,bfs --slurm --resume --
 if grep -q '(1 of 2 array tasks)' <<<"$out"; then ok "--resume would resubmit task 0 only"; else
   fail "--resume after the cancel: $out"
 fi
+job=
+
+# --resume while the campaign's job is still in the queue: refused, never a second array over
+# running shards.
+out=$("$vantage" campaign --seeds 0..1 --policies greedy --slurm --array-tasks 1 \
+  --episode-arg=--hang-seed --episode-arg=0 --out "$tmp/busy" 2>&1)
+job=$(sed -n 's/^submitted Slurm job \([0-9]*\):.*/\1/p' <<<"$out")
+out=$("$vantage" campaign --seeds 0..1 --policies greedy --slurm --resume \
+  --episode-arg=--hang-seed --episode-arg=0 --out "$tmp/busy" 2>&1)
+if [ $? = 1 ] && grep -q "Slurm job $job of .* is still queued or running" <<<"$out"; then
+  ok "--resume refused while job $job is queued or running"
+else
+  fail "--resume during a running job: $out"
+fi
+[ -n "$job" ] && scancel "$job"
 job=
 
 if [ "$failures" -ne 0 ]; then

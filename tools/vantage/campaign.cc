@@ -111,6 +111,17 @@ int RunOnSlurm(const CampaignArgs& args, const sim::CampaignSpec& spec,
     }
   }
   const sim::SlurmPlan plan = sim::PrepareSlurmCampaign(spec, o);
+  // One submitter at a time, and never a second array over shards that are still running.
+  const sim::CampaignLock lock(o.out_dir / "slurm");
+  if (args.resume && !args.no_submit && !plan.indices.empty()) {
+    const std::vector<std::string> active = sim::ActiveSlurmJobs(o);
+    if (!active.empty()) {
+      throw std::runtime_error("--resume: Slurm job " + active.front() + " of " +
+                               o.out_dir.string() +
+                               " is still queued or running; wait for it (or scancel " +
+                               active.front() + ") before resubmitting");
+    }
+  }
   if (plan.indices.empty()) {
     std::cout << "every shard of " << o.out_dir.string() << " is complete; nothing to submit\n";
   } else if (args.no_submit) {
