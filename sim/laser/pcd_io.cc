@@ -62,8 +62,9 @@ void WriteLabeledPcd(const std::filesystem::path& path, const planner::Scan& sca
   const std::filesystem::path parent =
       path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
   if (!std::filesystem::is_directory(parent)) {
-    throw std::runtime_error("cannot write " + path.string() + ": directory " + parent.string() +
-                             " does not exist");
+    throw std::runtime_error(
+        "cannot write " + path.string() + ": " + parent.string() +
+        (std::filesystem::exists(parent) ? " is not a directory" : " does not exist"));
   }
   const std::filesystem::path tmp = path.string() + ".tmp";
   pcl::PCDWriter writer;

@@ -40,22 +40,23 @@ void AddScanCommand(CLI::App& app, Action& action) {
                   "scene's start view");
   cmd->add_option("--preset", args->preset, "laser preset: pr2 | utm30lx")->capture_default_str();
   cmd->add_option("--tilt", args->tilt, "tilt range A,B in rad (default: the preset's sweep)");
-  cmd->add_option("--lines", args->lines, "scan lines of the sweep (default: the preset's)");
+  CLI::Option* lines =
+      cmd->add_option("--lines", args->lines, "scan lines of the sweep (default: the preset's)");
   cmd->add_option("--backend", args->backend, "ray backend: bvh | bullet")->capture_default_str();
   cmd->add_option("--db", args->db, "object database directory (default assets/objects)");
   cmd->add_option("--seed", args->seed, "range-noise seed (default: the scene's seed)");
   cmd->add_option("--threads", args->threads, "threads (the cloud does not depend on it)")
       ->capture_default_str();
   cmd->add_option("--out", args->out, "output PCD file")->required();
-  cmd->callback([&action, args] {
-    action = [args] {
+  cmd->callback([&action, args, lines] {
+    action = [args, lines] {
       sim::LaserParams laser = sim::LaserPreset(args->preset);
       if (!args->tilt.empty()) {
         const auto [a, b] = ParsePair(args->tilt, "--tilt");
         laser.tilt_min_rad = a;
         laser.tilt_max_rad = b;
       }
-      if (args->lines != 0) laser.lines = args->lines;
+      if (lines->count() > 0) laser.lines = args->lines;
       sim::Validate(laser);
       const sim::RayBackend backend = sim::ParseRayBackend(args->backend);
       if (args->threads < 1) throw std::invalid_argument("--threads must be at least 1");
