@@ -30,8 +30,11 @@ struct PerceptionParams {
   double table_hull_margin_m = 0.02;
 
   // --- clustering ------------------------------------------------------------------------
-  /// Euclidean clustering link distance: about 3 voxels, so a sparse laser row still links.
-  double cluster_tolerance_m = 0.012;
+  /// Euclidean clustering link distance: 4 voxels, so a sparse laser row still links and a
+  /// target whose visible surface an obstacle's shadow cuts into strips stays one cluster (a
+  /// mug behind a pitcher's handle came apart at 12 mm: a 13.8 mm gap, measured). Touching
+  /// objects are kept apart by the concave cuts and the footprint split, not by this.
+  double cluster_tolerance_m = 0.016;
   /// Radius for point normals (PCA of the neighbours), used by clustering, primitives, FPFH.
   double normal_radius_m = 0.015;
   /// Touching objects: a link between neighbours i, j is cut when it is concave,
@@ -52,7 +55,8 @@ struct PerceptionParams {
   double footprint_saddle_m = 0.006;
   /// Clusters with fewer points are dropped as noise.
   int min_cluster_points = 20;
-  /// The hint must lie within this distance of the target cluster's nearest point.
+  /// The hint must lie within this distance of the target cluster's nearest point, or of its
+  /// footprint on the table (a hint over a pan's centre is inside its footprint).
   double hint_max_distance_m = 0.05;
   /// A target with fewer (registration-voxel) points cannot be registered reliably.
   int min_target_points = 30;
@@ -75,6 +79,10 @@ struct PerceptionParams {
   /// component (also kept by a yaw) agrees within normal_z_tolerance.
   double height_tolerance_m = 0.012;
   double normal_z_tolerance = 0.35;
+  /// Stable poses whose template is lower than the target's top, or whose footprint is
+  /// narrower than the target's, by more than this are not registered (a planar motion keeps
+  /// both; occlusion only shrinks the view). 0 registers every pose.
+  double prune_tolerance_m = 0.02;
   int feature_neighbours = 5;  ///< SAC-IA draws each correspondence from this many best
   int sac_iterations = 800;
   double sac_min_sample_distance_m = 0.02;  ///< the two sampled target points are this far apart
