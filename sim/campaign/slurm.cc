@@ -356,6 +356,7 @@ std::vector<std::string> ActiveSlurmJobs(const SlurmOptions& o) {
 
 void WaitForSlurmJob(const std::string& job_id, const CampaignSpec& spec, const SlurmOptions& o,
                      std::ostream* progress) {
+  const auto start = Clock::now();
   double interval_s = 0.5;
   int failures = 0;
   int last_done = -1;
@@ -394,7 +395,11 @@ void WaitForSlurmJob(const std::string& job_id, const CampaignSpec& spec, const 
       }
     }
     std::this_thread::sleep_for(std::chrono::duration<double>(interval_s));
-    interval_s = std::min(interval_s * 1.5, 30.0);
+    // Every 0.5 s for the first 10 s (a short array is not kept waiting), then backing off to
+    // 30 s (a long one does not load the controller).
+    if (std::chrono::duration<double>(Clock::now() - start).count() > 10.0) {
+      interval_s = std::min(interval_s * 1.5, 30.0);
+    }
   }
 }
 

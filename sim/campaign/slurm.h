@@ -82,9 +82,9 @@ std::string SubmitSlurmArray(const SlurmPlan& plan, const SlurmOptions& options)
 /// The job ids stored in slurm/array.json that `squeue` still lists (queued or running).
 std::vector<std::string> ActiveSlurmJobs(const SlurmOptions& options);
 
-/// Polls `squeue` until job `job_id` has left the queue, printing the episodes done across the
-/// shards to `progress` (when not null) as they change. @throws std::runtime_error when squeue
-/// keeps failing.
+/// Polls `squeue` (every 0.5 s for 10 s, then backing off to 30 s) until job `job_id` has left the
+/// queue, printing the episodes done across the shards to `progress` (when not null) as they
+/// change. @throws std::runtime_error when squeue keeps failing.
 void WaitForSlurmJob(const std::string& job_id, const CampaignSpec& spec,
                      const SlurmOptions& options, std::ostream* progress);
 

@@ -22,7 +22,14 @@ pids=()
 job=
 keep_logs=${VANTAGE_TEST_VERBOSE:-0}  # 1: print the daemons' and tasks' logs at the end
 cleanup() {
-  [ -n "$job" ] && scancel "$job" >/dev/null 2>&1
+  # Cancel what is left and let slurmd's step daemons end before slurmd goes (a slurmstepd
+  # whose slurmd is gone would linger).
+  if [ -n "${SLURM_CONF:-}" ]; then
+    local jobs_left
+    jobs_left=$(squeue --noheader --format %F 2>/dev/null | sort -u)
+    [ -n "$jobs_left" ] && scancel $jobs_left >/dev/null 2>&1
+    drain_queue
+  fi
   local pid
   for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null; done
   for pid in "${pids[@]}"; do
@@ -35,6 +42,14 @@ cleanup() {
     done
   fi
   rm -rf "$tmp"
+}
+# drain_queue: wait (up to 15 s) until no job is queued, running or completing.
+drain_queue() {
+  for _ in $(seq 150); do
+    [ -z "$(squeue --noheader --states all --format '%T' 2>/dev/null | grep -vE 'COMPLETED|CANCELLED|FAILED|TIMEOUT|PREEMPTED|NODE_FAIL|OUT_OF_MEMORY|DEADLINE|BOOT_FAIL')" ] && return 0
+    sleep 0.1
+  done
+  return 1
 }
 trap cleanup EXIT
 failures=0
@@ -90,6 +105,8 @@ export SLURM_CONF=$tmp/slurm.conf  # without it the clients look the controller 
 
 for _ in $(seq 50); do [ -S "$tmp/munge/munge.socket" ] && break; sleep 0.1; done
 [ -S "$tmp/munge/munge.socket" ] || fail "munged did not create its socket"
+since() { python3 -c "import sys,time; print(f'{time.time() - float(sys.argv[1]):.1f}')" "$1"; }
+t_start=$(date +%s.%N)
 slurmctld -D -f "$SLURM_CONF" >"$tmp/log/slurmctld.out" 2>&1 &
 pids+=($!)
 slurmd -D -f "$SLURM_CONF" -N "$host" >"$tmp/log/slurmd.out" 2>&1 &
@@ -100,18 +117,20 @@ for _ in $(seq 100); do
   [ "$state" = idle ] && break
   sleep 0.2
 done
-if [ "$state" = idle ]; then ok "single-node Slurm up (node $host idle)"; else
+if [ "$state" = idle ]; then ok "single-node Slurm up in $(since "$t_start") s (node $host idle)"; else
   fail "the node is '$state', not idle, after 20 s"
   exit 1
 fi
 
 # The campaign: 12 seeds x 2 policies in 3 array tasks (8 episodes each), merged when done.
 export VANTAGE_CAMPAIGN_WORKER=$fake
+t_start=$(date +%s.%N)
 out=$("$vantage" campaign --seeds 0..11 --policies greedy,bfs --slurm --array-tasks 3 --jobs 1 \
   --wait --progress-every 1 --out "$tmp/campaign" 2>"$tmp/wait.err")
 status=$?
+t_array=$(since "$t_start")
 job=$(sed -n 's/^submitted Slurm job \([0-9]*\):.*/\1/p' <<<"$out")
-if [ "$status" = 0 ] && [ -n "$job" ]; then ok "submitted job $job, waited, merged"; else
+if [ "$status" = 0 ] && [ -n "$job" ]; then ok "submitted job $job, waited, merged in $t_array s"; else
   fail "campaign --slurm --wait: exit $status"; printf '%s\n' "$out" | sed 's/^/     /'
   sed 's/^/     /' "$tmp/wait.err"
 fi
@@ -224,6 +243,7 @@ else
 fi
 [ -n "$job" ] && scancel "$job"
 job=
+drain_queue || fail "jobs still in the queue 15 s after scancel"
 
 if [ "$failures" -ne 0 ]; then
   echo "$failures check(s) failed"
