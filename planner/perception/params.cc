@@ -56,6 +56,7 @@ const std::map<std::string, Field>& Fields() {
       {"primitive_min_radius_m", MakeField(&P::primitive_min_radius_m, false)},
       {"primitive_max_radius_m", MakeField(&P::primitive_max_radius_m, false)},
       {"registration_voxel_m", MakeField(&P::registration_voxel_m, false)},
+      {"prune_tolerance_m", MakeField(&P::prune_tolerance_m, true)},
       {"fpfh_radius_m", MakeField(&P::fpfh_radius_m, false)},
       {"height_tolerance_m", MakeField(&P::height_tolerance_m, false)},
       {"normal_z_tolerance", MakeField(&P::normal_z_tolerance, false)},

@@ -81,8 +81,10 @@ struct PerceptionParams {
   double normal_z_tolerance = 0.35;
   /// Stable poses whose template is lower than the target's top, or whose footprint is
   /// narrower than the target's, by more than this are not registered (a planar motion keeps
-  /// both; occlusion only shrinks the view). 0 registers every pose.
-  double prune_tolerance_m = 0.02;
+  /// both; occlusion only shrinks the view). 0 registers every pose. Range noise widens the
+  /// seen footprint (σ = 5 mm on both sides): paper scene 1's upright mug, seen from the
+  /// start view, spans 102 mm against the 82 mm body, and at 20 mm the cup was pruned.
+  double prune_tolerance_m = 0.03;
   int feature_neighbours = 5;  ///< SAC-IA draws each correspondence from this many best
   int sac_iterations = 800;
   double sac_min_sample_distance_m = 0.02;  ///< the two sampled target points are this far apart

@@ -16,8 +16,11 @@ namespace vantage::planner::perception {
 class PointGrid {
  public:
   PointGrid() = default;
-  /// Indexes `points` (copied) in cubic cells of `cell_m` (> 0).
-  PointGrid(std::vector<Eigen::Vector3d> points, double cell_m);
+  /// Indexes `points` (copied) in cubic cells of `cell_m` (> 0). With `reach_m` > 0 (and a
+  /// dense grid) it also marks the cells that have a point within reach_m of some place in
+  /// them, so that Nearest with a radius ≤ reach_m answers -1 at once elsewhere (exact; costs
+  /// one pass over the points' neighbourhoods, for grids that are queried many times).
+  PointGrid(std::vector<Eigen::Vector3d> points, double cell_m, double reach_m = 0.0);
 
   const std::vector<Eigen::Vector3d>& points() const { return points_; }
   int size() const { return static_cast<int>(points_.size()); }
@@ -50,7 +53,15 @@ class PointGrid {
     int best = -1;
     double best_d2 = radius_m * radius_m;
     if (points_.empty()) return -1;
+    // Exact shortcuts for queries far from every point (most of SAC-IA's and ICP's queries on
+    // a wrong pose): outside the bounding box grown by the radius, or in a cell whose reach
+    // mask says no point lies within reach_m of it.
+    if ((q - q.cwiseMax(lo_).cwiseMin(hi_)).squaredNorm() > best_d2) return -1;
     const Eigen::Array3i c = CellOf(q);
+    if (!reach_.empty() && radius_m <= reach_m_ && (c >= 0).all() && (c < dims_).all() &&
+        !reach_[(static_cast<std::size_t>(c.z()) * dims_.y() + c.y()) * dims_.x() + c.x()]) {
+      return -1;
+    }
     const int max_ring = static_cast<int>(std::ceil(radius_m / cell_m_)) + 1;
     for (int ring = 0; ring <= max_ring; ++ring) {
       // A point in a cell `ring` cells away (Chebyshev) from q's cell is at least
@@ -109,12 +120,43 @@ class PointGrid {
   std::vector<Eigen::Vector3d> points_;
   double cell_m_ = 1.0;
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d lo_ = Eigen::Vector3d::Zero(), hi_ = Eigen::Vector3d::Zero();  // bounding box
+  double reach_m_ = 0.0;
+  std::vector<char> reach_;  // dense grids: per cell, whether a point lies within reach_m_
   Eigen::Array3i dims_ = Eigen::Array3i::Zero();
   std::vector<std::uint32_t> order_;  // point indices sorted by cell
   bool dense_ = true;
   std::vector<std::uint32_t> cell_start_;  // dense: CSR offsets per cell (size cells + 1)
   std::vector<std::int64_t> keys_;         // sparse: occupied cell keys, sorted
   std::vector<std::uint32_t> key_start_;   // sparse: offsets per occupied cell (+1)
+};
+
+/// A dense lookup table over a point set: for every cubic cell (of `cell_m`) within `reach_m`
+/// of some point, the point nearest the cell's centre. Lookup(q) is then one array read: a
+/// point *near* q (within about a cell of the nearest), not always the nearest. Meant for
+/// point-to-plane ICP and for ranking SAC-IA samples, which do not need the exact neighbour;
+/// fitness is measured with PointGrid::Nearest.
+class NearTable {
+ public:
+  NearTable() = default;
+  NearTable(const PointGrid& grid, double cell_m, double reach_m);
+
+  /// The index of a point near q, or -1 when q lies farther than reach_m from every point
+  /// (up to a cell's half-diagonal either way).
+  int Lookup(const Eigen::Vector3d& q) const {
+    if (index_.empty()) return -1;
+    const Eigen::Array3d f = ((q - origin_) / cell_m_).array().floor();
+    if ((f < 0.0).any() || (f >= dims_.cast<double>()).any()) return -1;
+    const Eigen::Array3i c = f.cast<int>();
+    return index_[(static_cast<std::size_t>(c.z()) * dims_.y() + c.y()) * dims_.x() + c.x()];
+  }
+  std::size_t cells() const { return index_.size(); }
+
+ private:
+  double cell_m_ = 1.0;
+  Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
+  Eigen::Array3i dims_ = Eigen::Array3i::Zero();
+  std::vector<std::int32_t> index_;
 };
 
 }  // namespace vantage::planner::perception

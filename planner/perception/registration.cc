@@ -15,6 +15,10 @@ namespace {
 using perception::Fpfh;
 using perception::PointGrid;
 
+// Cell of the near-neighbour tables: 4 mm puts a looked-up point within ~3.5 mm of the nearest,
+// along the surface mostly, which point-to-plane ICP does not feel.
+constexpr double kNearCell_m = 0.004;
+
 // A planar transform t = R(yaw)·q + (x, y) acting on the xy part; z is unchanged.
 struct Planar {
   double yaw = 0.0, x = 0.0, y = 0.0;
@@ -59,38 +63,64 @@ std::uint64_t SplitMix(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
-// Truncated mean nearest-neighbour distance of the given target points under `pose`.
+// Truncated mean near-neighbour distance of the given target points under `pose` (through the
+// near table: a ranking score for SAC-IA samples, not the fitness).
 double TruncatedMean(const std::vector<Eigen::Vector3d>& p_T, const std::vector<int>& subset,
-                     const PointGrid& grid, const Planar& pose, double cap) {
+                     const RegistrationModel::PoseModel& pm, const Planar& pose, double cap) {
   double sum = 0.0;
   for (const int i : subset) {
-    double d = cap;
-    if (grid.Nearest(pose.ToModel(p_T[i]), cap, &d) < 0) d = cap;
-    sum += std::min(d, cap);
+    const Eigen::Vector3d q = pose.ToModel(p_T[i]);
+    const int j = pm.near_P.Lookup(q);
+    sum += j < 0 ? cap : std::min(cap, (pm.template_P.points()[j] - q).norm());
   }
   return sum / static_cast<double>(std::max<std::size_t>(subset.size(), 1));
 }
 
-// ICP from `start`: correspondences gated at `gate`, then the exact planar update.
-Planar Icp(const std::vector<Eigen::Vector3d>& p_T, const PointGrid& grid, Planar pose,
-           const PerceptionParams& params, int* iterations) {
-  std::vector<Eigen::Vector2d> q, t;
-  q.reserve(p_T.size());
-  t.reserve(p_T.size());
+// ICP from `start`, point-to-plane with a weak point-to-point term, in x, y, yaw. Each step
+// pairs every point with its nearest template point within the gate and solves the linearised
+// least-squares problem Σ (ν·e)² + w² |e_xy|² for a small motion (δθ, δx, δy) of the target
+// points in P, where e = m − q is the offset from the target point q to its template point m
+// with normal ν. Sliding along a surface costs nothing in the first term, so it converges in a
+// few steps where point-to-point ICP needs tens; the second term keeps the problem regular
+// when the seen surfaces constrain a direction poorly (a plate seen from above).
+Planar Icp(const std::vector<Eigen::Vector3d>& p_T, const RegistrationModel::PoseModel& pm,
+           Planar pose, const PerceptionParams& params, int* iterations) {
+  const PointGrid& grid = pm.template_P;
+  const std::vector<Eigen::Vector3d>& normal_P = pm.normal_P;
+  constexpr double kPointWeight2 = 0.2 * 0.2;
   for (const double gate : {params.icp_max_distance_m, 0.5 * params.icp_max_distance_m}) {
     for (int it = 0; it < params.icp_iterations; ++it) {
       ++*iterations;
-      q.clear();
-      t.clear();
+      Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+      Eigen::Vector3d b = Eigen::Vector3d::Zero();
+      int pairs = 0;
       for (const auto& p : p_T) {
-        const int j = grid.Nearest(pose.ToModel(p), gate);
+        const Eigen::Vector3d q = pose.ToModel(p);
+        const int j = pm.near_P.Lookup(q);
         if (j < 0) continue;
-        q.push_back(grid.points()[j].head<2>());
-        t.push_back(p.head<2>());
+        const Eigen::Vector3d e = grid.points()[j] - q;
+        if (e.squaredNorm() > gate * gate) continue;
+        ++pairs;
+        const Eigen::Vector3d& nu = normal_P[j];
+        // d(q')/d(δθ, δx, δy) for q' = Rz(δθ) q + (δx, δy, 0), at 0.
+        const Eigen::Vector3d dq_dtheta(-q.y(), q.x(), 0.0);
+        const Eigen::Vector3d plane(nu.dot(dq_dtheta), nu.x(), nu.y());
+        A += plane * plane.transpose();
+        b += plane * nu.dot(e);
+        // Point-to-point rows for x and y.
+        const Eigen::Vector3d row_x(dq_dtheta.x(), 1.0, 0.0), row_y(dq_dtheta.y(), 0.0, 1.0);
+        A += kPointWeight2 * (row_x * row_x.transpose() + row_y * row_y.transpose());
+        b += kPointWeight2 * (row_x * e.x() + row_y * e.y());
       }
-      if (q.size() < 3) break;
-      const Planar next = Procrustes2d(
-          q.size(), [&](std::size_t k) { return q[k]; }, [&](std::size_t k) { return t[k]; });
+      if (pairs < 3) break;
+      const Eigen::Vector3d delta = A.ldlt().solve(b);
+      if (!delta.allFinite()) break;
+      // q' = Rδ q + δt with q = Rᵀ(p − t) gives R' = R Rδᵀ and t' = t − R' δt.
+      const double yaw = pose.yaw - delta(0);
+      const Planar moved_to = Planar::Make(yaw, 0.0, 0.0);
+      const Eigen::Vector2d dt(moved_to.c * delta(1) - moved_to.s * delta(2),
+                               moved_to.s * delta(1) + moved_to.c * delta(2));
+      const Planar next = Planar::Make(WrapAngle(yaw), pose.x - dt.x(), pose.y - dt.y());
       // Own convergence check: how far the pose moved at the object's scale (0.1 m lever).
       const double moved = std::hypot(next.x - pose.x, next.y - pose.y) +
                            0.1 * std::abs(WrapAngle(next.yaw - pose.yaw));
@@ -99,6 +129,21 @@ Planar Icp(const std::vector<Eigen::Vector3d>& p_T, const PointGrid& grid, Plana
     }
   }
   return pose;
+}
+
+// Largest distance between two of the points' xy parts (over their convex hull).
+double FootprintDiameter(const std::vector<Eigen::Vector3d>& points) {
+  std::vector<Eigen::Vector2d> xy;
+  xy.reserve(points.size());
+  for (const auto& p : points) xy.push_back(p.head<2>());
+  const std::vector<Eigen::Vector2d> hull = perception::ConvexHull(std::move(xy));
+  double best = 0.0;
+  for (std::size_t a = 0; a < hull.size(); ++a) {
+    for (std::size_t b = a + 1; b < hull.size(); ++b) {
+      best = std::max(best, (hull[a] - hull[b]).squaredNorm());
+    }
+  }
+  return std::sqrt(best);
 }
 
 }  // namespace
@@ -127,7 +172,25 @@ RegistrationModel PrepareModel(const ObjectClass& object_class, int class_index,
     std::vector<Eigen::Vector3d> all_P;
     all_P.reserve(cloud.p_O.size());
     for (const auto& p : cloud.p_O) all_P.push_back(pose.X_PO * p);
-    pose.template_P = PointGrid(std::move(all_P), cell);
+    for (const auto& n : cloud.n_O) pose.normal_P.push_back(stable.R_PO * n);
+    pose.top_m = -std::numeric_limits<double>::infinity();
+    for (const auto& p : all_P) pose.top_m = std::max(pose.top_m, p.z());
+    pose.footprint_diameter_m = FootprintDiameter(all_P);
+    // Every query of this grid (ICP, SAC-IA scores, fitness) has a radius of at most the
+    // larger of the fitness cap and the ICP gate: the reach mask answers far queries at once.
+    const double reach = std::max(params.fitness_cap_m, params.icp_max_distance_m);
+    pose.template_P = PointGrid(std::move(all_P), cell, reach);
+    pose.near_P = perception::NearTable(pose.template_P, kNearCell_m, reach);
+    // Axes of revolution that stand vertical in this pose: turning about them is planar.
+    for (const SymmetryDef& sym : object_class.symmetries) {
+      if (sym.type != SymmetryType::kRevolution) continue;
+      const Eigen::Vector3d axis_P = stable.R_PO * sym.axis_O.normalized();
+      if (std::abs(axis_P.z()) < std::cos(1.0 * std::numbers::pi / 180.0)) continue;
+      const Eigen::Vector2d a = (pose.X_PO * sym.point_O).head<2>();
+      bool known = false;
+      for (const auto& b : pose.revolution_axes_xy) known |= (a - b).norm() < 1e-6;
+      if (!known) pose.revolution_axes_xy.push_back(a);
+    }
     for (std::size_t k = 0; k < fp.size(); ++k) {
       pose.feature_p_P.push_back(pose.X_PO * fp[k]);
       pose.feature_nz.push_back((stable.R_PO * fn[k]).z());
@@ -165,7 +228,17 @@ RegistrationTarget PrepareTarget(const Observation& observation, const Perceptio
   target.n_T = perception::EstimateNormals(target.p_T, params.normal_radius_m,
                                            {X_TW * observation.sensor_origin_W});
   target.features = perception::ComputeFpfh(target.p_T, target.n_T, params.fpfh_radius_m);
+  for (const auto& p : target.p_T) target.top_m = std::max(target.top_m, p.z());
+  target.footprint_diameter_m = FootprintDiameter(target.p_T);
   return target;
+}
+
+bool PoseCanMatch(const RegistrationTarget& target, const RegistrationModel& model, int pose_slot,
+                  const PerceptionParams& params) {
+  if (!(params.prune_tolerance_m > 0.0)) return true;
+  const RegistrationModel::PoseModel& pm = model.poses.at(pose_slot);
+  return target.top_m <= pm.top_m + params.prune_tolerance_m &&
+         target.footprint_diameter_m <= pm.footprint_diameter_m + params.prune_tolerance_m;
 }
 
 PlanarRegistration EvaluatePlanarPose(const RegistrationTarget& target,
@@ -220,6 +293,10 @@ PlanarRegistration RegisterPlanar(const RegistrationTarget& target, const Regist
   failed.fitness_m = params.fitness_cap_m;
   const std::size_t nt = target.p_T.size();
   if (nt < 3 || pm.feature_p_P.empty()) return failed;
+  if (!PoseCanMatch(target, model, pose_slot, params)) {
+    failed.pruned = true;
+    return failed;
+  }
 
   // 1. Correspondence candidates: per target point, the model feature points at the same
   //    height and with a similar vertical normal component, best `feature_neighbours` by FPFH.
@@ -276,7 +353,7 @@ PlanarRegistration RegisterPlanar(const RegistrationTarget& target, const Regist
     const Planar pose = Procrustes2d(
         2, [&](std::size_t k) { return q[k]; }, [&](std::size_t k) { return t[k]; });
     results.push_back(
-        {TruncatedMean(target.p_T, eval_subset, pm.template_P, pose, params.fitness_cap_m), pose});
+        {TruncatedMean(target.p_T, eval_subset, pm, pose, params.fitness_cap_m), pose});
   }
   // A start from the centred, unrotated pose too, so a target without consistent feature
   // pairs (tiny, featureless) still gets refined.
@@ -288,7 +365,7 @@ PlanarRegistration RegisterPlanar(const RegistrationTarget& target, const Regist
     q_mean /= static_cast<double>(pm.feature_p_P.size());
     const Planar pose = Planar::Make(0.0, t_mean.x() - q_mean.x(), t_mean.y() - q_mean.y());
     results.push_back(
-        {TruncatedMean(target.p_T, eval_subset, pm.template_P, pose, params.fitness_cap_m), pose});
+        {TruncatedMean(target.p_T, eval_subset, pm, pose, params.fitness_cap_m), pose});
   }
   std::stable_sort(results.begin(), results.end(),
                    [](const Scored& l, const Scored& r) { return l.score < r.score; });
@@ -316,7 +393,7 @@ PlanarRegistration RegisterPlanar(const RegistrationTarget& target, const Regist
   PlanarRegistration best = failed;
   int iterations = 0;
   for (const Planar& start : starts) {
-    const Planar refined = Icp(icp_points, pm.template_P, start, params, &iterations);
+    const Planar refined = Icp(icp_points, pm, start, params, &iterations);
     PlanarRegistration r = EvaluatePlanarPose(
         target, model, pose_slot, PlanarPose{refined.x, refined.y, WrapAngle(refined.yaw)}, params);
     if (!best.ok || r.fitness_m < best.fitness_m) best = std::move(r);
@@ -338,14 +415,13 @@ PlanarRegistration RegisterPlanar(const RegistrationTarget& target, const Regist
         const Planar start =
             Planar::Make(yaw, Ra.x() - RRa.x() + base.x, Ra.y() - RRa.y() + base.y);
         turned.push_back(
-            {TruncatedMean(target.p_T, eval_subset, pm.template_P, start, params.fitness_cap_m),
-             start});
+            {TruncatedMean(target.p_T, eval_subset, pm, start, params.fitness_cap_m), start});
       }
     }
     std::stable_sort(turned.begin(), turned.end(),
                      [](const Scored& l, const Scored& r) { return l.score < r.score; });
     for (std::size_t k = 0; k < std::min<std::size_t>(2, turned.size()); ++k) {
-      const Planar refined = Icp(icp_points, pm.template_P, turned[k].pose, params, &iterations);
+      const Planar refined = Icp(icp_points, pm, turned[k].pose, params, &iterations);
       PlanarRegistration r =
           EvaluatePlanarPose(target, model, pose_slot,
                              PlanarPose{refined.x, refined.y, WrapAngle(refined.yaw)}, params);

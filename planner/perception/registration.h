@@ -34,6 +34,8 @@ struct RegistrationModel {
     int stable_pose_index = -1;
     Eigen::Isometry3d X_PO = Eigen::Isometry3d::Identity();
     perception::PointGrid template_P;          ///< every template point, in P
+    std::vector<Eigen::Vector3d> normal_P;     ///< their outward unit normals, in P
+    perception::NearTable near_P;              ///< O(1) near-neighbour table for ICP, SAC-IA
     std::vector<Eigen::Vector3d> feature_p_P;  ///< feature points, in P
     std::vector<double> feature_nz;            ///< their normals' vertical component
     std::vector<int> feature_by_height;        ///< feature indices sorted by p.z
@@ -42,6 +44,10 @@ struct RegistrationModel {
     /// rotating about them is a planar motion, so ICP is also restarted from the best pose
     /// turned about them (a handle that SAC-IA missed is found that way).
     std::vector<Eigen::Vector2d> revolution_axes_xy;
+    /// What a planar motion cannot change, for pruning: the template's highest point above
+    /// the plane and the diameter of its footprint (largest xy distance of two points), m.
+    double top_m = 0.0;
+    double footprint_diameter_m = 0.0;
   };
   int class_index = -1;
   std::string class_name;
@@ -61,6 +67,8 @@ struct RegistrationTarget {
   std::vector<Eigen::Vector3d> p_T;
   std::vector<Eigen::Vector3d> n_T;
   std::vector<perception::Fpfh> features;
+  double top_m = 0.0;                 ///< highest point above the table
+  double footprint_diameter_m = 0.0;  ///< largest xy distance of two points
 };
 
 /// Voxel-filters the observation's target (registration_voxel_m) and computes its features.
@@ -69,6 +77,10 @@ RegistrationTarget PrepareTarget(const Observation& observation, const Perceptio
 /// The outcome of registering one (class, stable pose).
 struct PlanarRegistration {
   bool ok = false;  ///< false when no SAC-IA sample was consistent (no correspondences)
+  /// True when the pose was not registered because the target cannot be this stable pose of
+  /// the class: it stands taller, or its footprint is wider, than the template by more than
+  /// prune_tolerance_m (occlusion only ever makes a view smaller). Then ok is false.
+  bool pruned = false;
   int class_index = -1;
   int stable_pose_index = -1;
   PlanarPose X_TP;  ///< pose of the plane frame P in T
@@ -83,7 +95,13 @@ struct PlanarRegistration {
   int icp_iterations = 0;  ///< total over all starts
 };
 
+/// Whether the target could be the model's stable pose `pose_slot` (see PlanarRegistration::
+/// pruned); always true when params.prune_tolerance_m is 0.
+bool PoseCanMatch(const RegistrationTarget& target, const RegistrationModel& model, int pose_slot,
+                  const PerceptionParams& params);
+
 /// Registers the model's stable pose `pose_slot` to the target. Deterministic for a seed.
+/// A pose that cannot match (PoseCanMatch) is returned pruned, without registration.
 PlanarRegistration RegisterPlanar(const RegistrationTarget& target, const RegistrationModel& model,
                                   int pose_slot, const PerceptionParams& params,
                                   std::uint64_t seed);

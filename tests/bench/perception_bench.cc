@@ -3,6 +3,7 @@
 // hand-made classes; the view is a synthetic partial view of the first class's template.
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
 #include <iostream>
 
 #include "planner/perception/perception.h"
@@ -56,24 +57,45 @@ const Observation& View() {
   return obs;
 }
 
+// $VANTAGE_PERCEPTION_PARAMS (a YAML file) overrides the defaults, for tuning.
+PerceptionParams BenchParams() {
+  const char* file = std::getenv("VANTAGE_PERCEPTION_PARAMS");
+  return file != nullptr && *file != '\0' ? LoadPerceptionParams(file) : PerceptionParams{};
+}
+
 void BM_GenerateHypotheses(benchmark::State& state) {
-  PerceptionParams params;
+  PerceptionParams params = BenchParams();
   params.threads = static_cast<int>(state.range(0));
   const PreparedDatabase prepared = PrepareDatabase(Classes(), params);
   int poses = 0;
   for (const auto& c : Classes()) poses += static_cast<int>(c.stable_poses.size());
   std::size_t hypotheses = 0;
+  int pruned = 0, icp_iterations = 0;
   for (auto _ : state) {
     const HypothesisSet set = GenerateHypotheses(View(), Classes(), prepared, params);
     hypotheses = set.hypotheses.size();
+    pruned = icp_iterations = 0;
+    for (const PlanarRegistration& r : set.registrations) {
+      pruned += r.pruned ? 1 : 0;
+      icp_iterations += r.icp_iterations;
+    }
     benchmark::DoNotOptimize(set);
   }
+  state.counters["pruned_poses"] = pruned;
+  state.counters["icp_iterations"] = icp_iterations;
   state.counters["classes"] = static_cast<double>(Classes().size());
   state.counters["stable_poses"] = poses;
   state.counters["target_points"] = static_cast<double>(View().target_W.size());
   state.counters["hypotheses"] = static_cast<double>(hypotheses);
 }
-BENCHMARK(BM_GenerateHypotheses)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+// CPU time is that of the whole process (both threads), so on a loaded machine it shows
+// whether the work is split without overhead; wall time shows the gain when cores are free.
+BENCHMARK(BM_GenerateHypotheses)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 void BM_PrepareDatabase(benchmark::State& state) {
   PerceptionParams params;
