@@ -451,22 +451,38 @@ Segmentation Finish(const Prepared& prep, const Plane& table, const Eigen::Vecto
   }
   int target = -1;
   if (hint_W != nullptr) {
-    double best = std::numeric_limits<double>::infinity();
+    // A cluster's distance from the hint: the smaller of the 3D distance to its nearest point
+    // and the table-plane distance to its footprint's convex hull (0 inside). A hint over a
+    // hollow or flat object (a pan's or a plate's centre, whose bottom lies in the table band
+    // and is not an object point) is inside that object's footprint though far from its walls.
+    // Ties (a hint inside two footprints) go to the nearer point.
+    const Eigen::Matrix3d R_TW = TableRotation(table.coeffs.head<3>());
+    const Eigen::Vector2d hint_xy = (R_TW * *hint_W).head<2>();
+    double best = std::numeric_limits<double>::infinity(), best_3d = best;
     for (std::size_t c = 0; c < kept.size(); ++c) {
+      double d3 = std::numeric_limits<double>::infinity();
+      std::vector<Eigen::Vector2d> xy;
       for (const int k : kept[c]) {
-        const double d = (prep.points[object_points[k]] - *hint_W).norm();
-        if (d < best) {
-          best = d;
-          target = static_cast<int>(c);
-        }
+        d3 = std::min(d3, (prep.points[object_points[k]] - *hint_W).norm());
+        xy.push_back((R_TW * prep.points[object_points[k]]).head<2>());
+      }
+      const double d2 = std::max(
+          0.0, perception::SignedDistanceToConvexPolygon(perception::ConvexHull(xy), hint_xy));
+      const double d = std::min(d3, d2);
+      if (d < best || (d == best && d3 < best_3d)) {
+        best = d;
+        best_3d = d3;
+        target = static_cast<int>(c);
       }
     }
     if (target < 0 || best > params.hint_max_distance_m) {
       seg.status = PerceptionStatus::kNoTargetCluster;
-      seg.message = kept.empty() ? "no object cluster above the table"
-                                 : "the hint is " + std::to_string(best) +
-                                       " m from the nearest cluster (hint_max_distance_m = " +
-                                       std::to_string(params.hint_max_distance_m) + ")";
+      seg.message =
+          kept.empty()
+              ? "no object cluster above the table"
+              : "the hint is " + std::to_string(best) +
+                    " m from the nearest cluster and its footprint (hint_max_distance_m = " +
+                    std::to_string(params.hint_max_distance_m) + ")";
       return seg;
     }
   } else {
