@@ -1,5 +1,6 @@
 #include "sim/world/object_catalog.h"
 
+#include <numbers>
 #include <stdexcept>
 
 #include "sim/core/mesh_io.h"
@@ -13,13 +14,24 @@ std::shared_ptr<const TriangleMesh> Raised(TriangleMesh mesh, double dz) {
   return std::make_shared<const TriangleMesh>(std::move(mesh));
 }
 
+// A resting pose: O turned by `angle_rad` about `axis` (of P), its origin `z_m` above the plane.
+planner::StablePose Resting(const Eigen::Vector3d& axis, double angle_rad, double z_m,
+                            double probability) {
+  planner::StablePose pose;
+  pose.R_PO = Eigen::AngleAxisd(angle_rad, axis).toRotationMatrix();
+  pose.z_m = z_m;
+  pose.probability = probability;
+  return pose;
+}
+
 CatalogObject Shape(const char* name, std::shared_ptr<const TriangleMesh> mesh, double mass_kg,
-                    std::array<float, 4> rgba) {
+                    std::array<float, 4> rgba, std::vector<planner::StablePose> stable_poses) {
   CatalogObject model;
   model.class_name = name;
   model.mesh = std::move(mesh);
   model.mass_kg = mass_kg;
   model.rgba = rgba;
+  model.stable_poses = std::move(stable_poses);
   return model;
 }
 
@@ -27,14 +39,23 @@ CatalogObject Shape(const char* name, std::shared_ptr<const TriangleMesh> mesh, 
 
 ObjectCatalog ObjectCatalog::TestShapes() {
   ObjectCatalog catalog;
+  const double quarter = 0.5 * std::numbers::pi;
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d y = Eigen::Vector3d::UnitY();
+  // A quarter turn about x puts the -y face down, about y the +x face; O's origin (the centre
+  // of the base face) then lies half that extent above the plane.
   catalog.Add(Shape("test_box", Raised(MakeBoxMesh(Eigen::Vector3d(0.06, 0.06, 0.12)), 0.06), 0.2,
-                    {0.85F, 0.35F, 0.25F, 1.0F}));
+                    {0.85F, 0.35F, 0.25F, 1.0F},
+                    {Resting(x, 0.0, 0.0, 0.25), Resting(x, quarter, 0.03, 0.75)}));
   catalog.Add(Shape("test_flat_box", Raised(MakeBoxMesh(Eigen::Vector3d(0.12, 0.08, 0.04)), 0.02),
-                    0.15, {0.3F, 0.6F, 0.85F, 1.0F}));
+                    0.15, {0.3F, 0.6F, 0.85F, 1.0F},
+                    {Resting(x, 0.0, 0.0, 0.8), Resting(x, quarter, 0.04, 0.15),
+                     Resting(y, quarter, 0.06, 0.05)}));
   catalog.Add(Shape("test_cylinder", Raised(MakeCylinderMesh(0.035, 0.11, 24), 0.055), 0.25,
-                    {0.35F, 0.75F, 0.35F, 1.0F}));
+                    {0.35F, 0.75F, 0.35F, 1.0F},
+                    {Resting(x, 0.0, 0.0, 0.4), Resting(x, quarter, 0.035, 0.6)}));
   catalog.Add(Shape("test_short_cylinder", Raised(MakeCylinderMesh(0.045, 0.05, 24), 0.025), 0.2,
-                    {0.9F, 0.8F, 0.3F, 1.0F}));
+                    {0.9F, 0.8F, 0.3F, 1.0F}, {Resting(x, 0.0, 0.0, 1.0)}));
   return catalog;
 }
 
@@ -44,6 +65,8 @@ ObjectCatalog ObjectCatalog::FromDatabase(const planner::ObjectDatabase& databas
     CatalogObject model;
     model.class_name = object_class.name;
     model.mass_kg = object_class.mass_kg;
+    model.stable_poses = object_class.stable_poses;
+    model.com_O = object_class.com_O;
     try {
       model.mesh = std::make_shared<const TriangleMesh>(LoadMesh(object_class.mesh_file));
       for (const std::filesystem::path& piece : object_class.decomposition_files) {

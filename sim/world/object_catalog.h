@@ -7,6 +7,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -22,7 +23,12 @@ struct CatalogObject {
   /// Convex pieces in O for the dynamics; when empty, the convex hull of `mesh` is used.
   std::vector<std::shared_ptr<const TriangleMesh>> convex_pieces;
   double mass_kg = 0.1;
+  /// Centre of mass in O (the database's); when unset, the mean of the dynamics hull's points.
+  std::optional<Eigen::Vector3d> com_O;
   std::array<float, 4> rgba{0.8F, 0.5F, 0.2F, 1.0F};
+  /// The ways the class rests on a plane, with their probabilities (the database's; for the
+  /// test shapes, their faces). Objects are spawned in one of these (DropSpec::kStable).
+  std::vector<planner::StablePose> stable_poses;
 };
 
 class ObjectCatalog {
@@ -30,11 +36,13 @@ class ObjectCatalog {
   /// Boxes and cylinders built in code, for tests and for runs without a database:
   /// test_box (0.06 × 0.06 × 0.12 m, 0.2 kg), test_flat_box (0.12 × 0.08 × 0.04, 0.15 kg),
   /// test_cylinder (r 0.035, h 0.11, 0.25 kg), test_short_cylinder (r 0.045, h 0.05, 0.2 kg).
+  /// Stable poses: the boxes on each pair of opposite faces, the tall cylinder upright or on
+  /// its side, the short one upright (probabilities rough, by face area).
   static ObjectCatalog TestShapes();
 
   /// Every class of the database: `mesh_file` as the surface, `decomposition_files` as the
-  /// convex pieces, `mass_kg`. @throws std::runtime_error naming the class and file when a
-  /// mesh cannot be loaded.
+  /// convex pieces, `mass_kg`, `stable_poses`. @throws std::runtime_error naming the class and file
+  /// when a mesh cannot be loaded.
   static ObjectCatalog FromDatabase(const planner::ObjectDatabase& database);
 
   /// Adds a model. @throws std::invalid_argument when the class name is taken or the model has

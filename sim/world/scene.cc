@@ -183,6 +183,15 @@ Scene ParseScene(std::string_view yaml, std::string_view source_name) {
   }
   if (top.Has("drop")) {
     Reader drop = top.Child("drop");
+    const std::string orientation = drop.String("orientation", "stable");
+    if (orientation == "stable") {
+      scene.drop.orientation = DropSpec::Orientation::kStable;
+    } else if (orientation == "random") {
+      scene.drop.orientation = DropSpec::Orientation::kRandom;
+    } else {
+      drop.Fail(drop.Get("orientation"), "drop.orientation",
+                "must be stable or random, got " + orientation);
+    }
     if (drop.Has("region_radius_m")) {
       scene.drop.region_radius_m = drop.Number("region_radius_m", 0, 0.0, 5.0);
     }
@@ -190,6 +199,7 @@ Scene ParseScene(std::string_view yaml, std::string_view source_name) {
       const std::vector<double> size = drop.Numbers("region_size_m", 2, 0.0, 10.0);
       scene.drop.region_size_m = Eigen::Vector2d(size[0], size[1]);
     }
+    scene.drop.clearance_m = drop.Number("clearance_m", scene.drop.clearance_m, 0.0, 0.5);
     scene.drop.height_m = drop.Number("height_m", scene.drop.height_m, 0.0, 2.0);
     if (drop.Has("height_range_m")) {
       scene.drop.height_range_m = drop.Number("height_range_m", 0.0, 0.0, 5.0);
@@ -289,6 +299,8 @@ std::string SceneToYaml(const Scene& scene) {
     out << YAML::Key << "ring_radius_m" << YAML::Value << *scene.ring_radius_m;
   out << YAML::EndMap;
   out << YAML::Key << "drop" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "orientation" << YAML::Value
+      << (scene.drop.orientation == DropSpec::Orientation::kStable ? "stable" : "random");
   if (scene.drop.region_radius_m) {
     out << YAML::Key << "region_radius_m" << YAML::Value << *scene.drop.region_radius_m;
   }
@@ -296,6 +308,7 @@ std::string SceneToYaml(const Scene& scene) {
     out << YAML::Key << "region_size_m" << YAML::Value << YAML::Flow << YAML::BeginSeq
         << scene.drop.region_size_m->x() << scene.drop.region_size_m->y() << YAML::EndSeq;
   }
+  out << YAML::Key << "clearance_m" << YAML::Value << scene.drop.clearance_m;
   out << YAML::Key << "height_m" << YAML::Value << scene.drop.height_m;
   if (scene.drop.height_range_m) {
     out << YAML::Key << "height_range_m" << YAML::Value << *scene.drop.height_range_m;

@@ -17,10 +17,13 @@
 ///   start_view: {base_angle_rad: 0.0, torso_m: 0.1}
 ///   ring_radius_m: 0.93            # optional; default: the table's circumradius + 0.384 m
 /// drop:                            # optional; how objects without a pose are dropped
+///   orientation: stable            # stable | random (see DropSpec)
 ///   region_radius_m: 0.3           # round: disk of spawn centres (default radius − 0.15)
 ///   region_size_m: [0.8, 0.5]      # rectangular: spawn rectangle (default size − 0.3)
-///   height_m: 0.05                 # lowest gap between an object and the table top
-///   height_range_m: 0.3            # spawn heights spread over this range above that
+///   clearance_m: 0.002             # stable: gap above the support when released
+///   height_m: 0.05                 # random: lowest gap between an object and the table top
+///   height_range_m: 0.3            # random: spawn heights spread over this range above that;
+///                                  # stable: how high a stacked object may rest (default 0.3)
 ///   off_table: redrop              # redrop | reject: objects that fall off the table top
 ///   max_redrops: 3
 /// objects:
@@ -66,11 +69,25 @@ struct TableSpec {
 };
 
 struct DropSpec {
+  /// How dropped objects are spawned.
+  /// kStable (default): each in one of its class's stable poses (drawn by their probabilities)
+  /// with a random yaw, at a random point of the region, lowered (a convex sweep) onto the
+  /// table or whatever lies under it and released `clearance_m` above it. A point where it
+  /// would rest on the table itself is preferred (up to 64 tries); failing that, the lowest
+  /// resting place tried, as long as its lowest point stays within `height_range_m` (default
+  /// 0.3 m) of the table top. Classes without stable poses take a random orientation.
+  /// kRandom: a uniformly random orientation, a random height in
+  /// [height_m, height_m + height_range_m] above the table plus the object's radius, spawned
+  /// without bounding-sphere overlap: a free fall, slower to settle and not in stable poses.
+  enum class Orientation { kStable, kRandom };
+  Orientation orientation = Orientation::kStable;
   std::optional<double> region_radius_m;         ///< round tables; default radius − 0.15
   std::optional<Eigen::Vector2d> region_size_m;  ///< rectangular; default size − 0.3
-  double height_m = 0.05;
-  /// Spawn heights spread over this range above `height_m`. Unset: 0.3 m, grown by 0.1 m
-  /// steps (up to 3 m) while the objects do not fit; set: a hard limit.
+  double clearance_m = 0.002;                    ///< kStable
+  double height_m = 0.05;                        ///< kRandom
+  /// kRandom: spawn heights spread over this range above `height_m`. Unset: 0.3 m, grown by
+  /// 0.1 m steps (up to 3 m) while the objects do not fit; set: a hard limit.
+  /// kStable: the highest an object's lowest point may rest above the table top (unset: 0.3).
   std::optional<double> height_range_m;
   enum class OffTable { kRedrop, kReject };
   OffTable off_table = OffTable::kRedrop;

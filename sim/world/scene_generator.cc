@@ -47,40 +47,67 @@ std::pair<int, int> TargetVisibility(const World& world, const std::string& targ
 GeneratedScene GenerateScene(const RandomSceneSpec& spec, const ObjectCatalog& catalog,
                              const Pr2Model& pr2, const LaserParams& laser, int threads,
                              const WorldOptions& options) {
-  if (spec.objects < 1) throw std::runtime_error("a random scene needs at least one object");
+  if (spec.objects < (spec.base ? 0 : 1)) {
+    throw std::runtime_error("a random scene needs at least one object");
+  }
   const std::vector<std::string> classes = spec.classes.empty() ? catalog.names() : spec.classes;
   for (const std::string& name : classes) catalog.Find(name);  // throws for unknown classes
-  if (classes.empty()) throw std::runtime_error("no object classes to draw from");
+  if (classes.empty() && spec.objects > 0) {
+    throw std::runtime_error("no object classes to draw from");
+  }
+  if (spec.base) {
+    for (const SceneObject& object : spec.base->objects) catalog.Find(object.class_name);
+  }
   SceneRejections rejections;
   for (int draw = 0; draw < spec.max_draws; ++draw) {
     ++rejections.draws;
     const std::uint64_t seed = draw == 0 ? spec.seed : SplitMix64(spec.seed * 1000003ULL + draw);
     std::mt19937_64 rng(SplitMix64(seed ^ 0x5CE11E5ULL));
     Scene scene;
+    if (spec.base) {
+      scene = *spec.base;
+    } else {
+      scene.table = spec.table;
+      scene.start_view = spec.start_view;
+    }
     scene.seed = seed;
-    scene.table = spec.table;
-    scene.start_view = spec.start_view;
     for (int i = 0; i < spec.objects; ++i) {
       SceneObject object;
       object.class_name = classes[Pick(rng, classes.size())];
-      object.name = object.class_name + "_" + std::to_string(i);
+      object.name = object.class_name + "_" + std::to_string(scene.objects.size());
       scene.objects.push_back(object);
     }
     std::optional<World> world;
     try {
       world.emplace(World::Build(scene, catalog, pr2, options));
-    } catch (const std::runtime_error& e) {
-      if (std::string(e.what()).find("settle") == std::string::npos &&
-          std::string(e.what()).find("table") == std::string::npos) {
-        throw;
-      }
+    } catch (const SettleError& e) {
       ++rejections.did_not_settle;
+      rejections.last_error = e.what();
       continue;
+    }
+    GeneratedScene generated;
+    generated.scene = world->SettledScene();
+    generated.settle = world->build_report();
+    auto accept = [&](const std::string& target, int hits, int alone) {
+      generated.scene.target = target;
+      generated.target_points = hits;
+      generated.target_points_alone = alone;
+      generated.visible_fraction = alone > 0 ? static_cast<double>(hits) / alone : 0.0;
+      generated.rejections = rejections;
+      return generated;
+    };
+    if (scene.objects.empty()) return accept("", 0, 0);
+    if (!scene.target.empty()) {
+      const auto [hits, alone] = TargetVisibility(*world, scene.target, laser, threads);
+      return accept(scene.target, hits, alone);
     }
     // Try the objects as the target in a seeded order.
     std::vector<std::size_t> order(scene.objects.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[Pick(rng, i)]);
+    if (spec.target_choice == RandomSceneSpec::TargetChoice::kAny) {
+      return accept(scene.objects[order.front()].name, 0, 0);
+    }
     for (std::size_t index : order) {
       const std::string& name = scene.objects[index].name;
       const auto [hits, alone] = TargetVisibility(*world, name, laser, threads);
@@ -89,21 +116,23 @@ GeneratedScene GenerateScene(const RandomSceneSpec& spec, const ObjectCatalog& c
       if (spec.visible && (fraction < spec.visible->first || fraction > spec.visible->second)) {
         continue;
       }
-      GeneratedScene generated;
-      generated.scene = world->SettledScene();
-      generated.scene.target = name;
-      generated.visible_fraction = fraction;
-      generated.target_points = hits;
-      generated.target_points_alone = alone;
-      generated.rejections = rejections;
-      return generated;
+      return accept(name, hits, alone);
     }
     ++rejections.target_out_of_band;
+    std::ostringstream message;
+    message << "no object of draw " << draw << " (seed " << seed << ") ";
+    if (spec.visible) {
+      message << "had a visible fraction in [" << spec.visible->first << ", "
+              << spec.visible->second << "]";
+    } else {
+      message << "was visible from the start view";
+    }
+    rejections.last_error = message.str();
   }
   std::ostringstream message;
-  message << "seed " << spec.seed << ": no scene in " << rejections.draws
-          << " draws had a target in the visible band (" << rejections.did_not_settle
-          << " did not settle, " << rejections.target_out_of_band << " had no object in the band)";
+  message << "seed " << spec.seed << ": no scene in " << rejections.draws << " draws was accepted ("
+          << rejections.did_not_settle << " did not settle, " << rejections.target_out_of_band
+          << " had no object in the visible band); last: " << rejections.last_error;
   throw std::runtime_error(message.str());
 }
 

@@ -19,10 +19,22 @@ namespace vantage::sim {
 
 struct RandomSceneSpec {
   std::uint64_t seed = 0;
-  int objects = 5;                   ///< objects dropped on the table (≥ 1)
+  /// Objects dropped on the table (≥ 1 without a base scene; ≥ 0 with one), each of a class
+  /// drawn uniformly from `classes`, named <class>_<index in the scene>.
+  int objects = 5;
   std::vector<std::string> classes;  ///< classes to draw from, uniformly; empty: the catalog's
   TableSpec table;                   ///< default: round, 0.5 m radius, top at 0.75 m
   planner::ViewPose start_view{0.0, 0.1};
+  /// A scene to start from: its table, robot, drop settings, objects (posed or dropped) and
+  /// target are kept (`table` and `start_view` above are then ignored), and the `objects`
+  /// drawn here are appended to its objects.
+  std::optional<Scene> base;
+  /// How the target is chosen when the base scene names none.
+  enum class TargetChoice {
+    kVisible,  ///< the first object, in a seeded order, whose visible fraction is in `visible`
+    kAny,      ///< a seeded uniform pick, without looking
+  };
+  TargetChoice target_choice = TargetChoice::kVisible;
   /// Visible fraction band of the target from the start view (lo..hi); none: any target with at
   /// least one visible point.
   std::optional<std::pair<double, double>> visible;
@@ -31,17 +43,20 @@ struct RandomSceneSpec {
 
 /// Why draws were rejected, for the generator's statistics.
 struct SceneRejections {
-  int did_not_settle = 0;
+  int did_not_settle = 0;      ///< World::Build threw SettleError (time-out, objects off table)
   int target_out_of_band = 0;  ///< every object tried as the target fell outside the band
   int draws = 0;               ///< scenes drawn in all (accepted one included)
+  std::string last_error;      ///< the message of the last rejected draw
 };
 
 struct GeneratedScene {
-  Scene scene;                    ///< settled: every object with its resting pose
-  double visible_fraction = 0.0;  ///< of the target from the start view
-  int target_points = 0;          ///< laser points on the target from the start view
-  int target_points_alone = 0;    ///< the same sweep with every other object removed
+  Scene scene;  ///< settled: every object with its resting pose
+  /// Of the target from the start view (0 when there is no target, or with kAny).
+  double visible_fraction = 0.0;
+  int target_points = 0;        ///< laser points on the target from the start view
+  int target_points_alone = 0;  ///< the same sweep with every other object removed
   SceneRejections rejections;
+  SettleReport settle;  ///< what the accepted draw's drop and settle did
 };
 
 /// The fraction of the target's laser points that the other objects leave visible from the
@@ -51,11 +66,14 @@ std::pair<int, int> TargetVisibility(const World& world, const std::string& targ
                                      const LaserParams& laser, int threads);
 
 /// Draws objects and classes with a generator seeded from the spec's seed, drops and settles
-/// them, then picks the target: objects are tried in a seeded order and the first whose visible
-/// fraction lies in the band wins. A draw with no such object, or that does not settle, is
-/// redrawn from a seed derived from (seed, draw).
-/// @throws std::runtime_error naming the seed and the rejection counts when max_draws draws fail,
-///         or for unknown classes.
+/// them (World::Build, seeded by the draw's seed), then picks the target: objects are tried in
+/// a seeded order and the first whose visible fraction lies in the band wins (or, kAny, a
+/// seeded pick; or the base scene's target). A draw with no such object, or that does not
+/// settle (SettleError), is redrawn from a seed derived from (seed, draw); the scene records
+/// the seed of the draw that was kept.
+/// @throws std::runtime_error naming the seed, the rejection counts and the last rejection's
+///         message when max_draws draws fail; at once for unknown classes, a drop region too
+///         small for the objects and other bad input.
 GeneratedScene GenerateScene(const RandomSceneSpec& spec, const ObjectCatalog& catalog,
                              const Pr2Model& pr2, const LaserParams& laser, int threads,
                              const WorldOptions& options = {});

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <iomanip>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <set>
 #include <sstream>
@@ -22,6 +23,12 @@ constexpr double kBaseHalfLength_m = 0.334;  // facts sheet §1: 0.668 × 0.668 
 constexpr double kRingClearance_m = 0.05;
 constexpr double kFloorHalfSize_m = 3.0;
 constexpr double kLegRadius_m = 0.05;
+constexpr double kStackLimit_m = 0.3;          // DropSpec::height_range_m's default for kStable
+constexpr int kStableTries = 64;               // places tried for an object to rest on the table
+constexpr double kNeighbourGap_m = 0.005;      // preferred gap between objects on the table
+constexpr double kEdgeInset_m = 0.02;          // stable spawns: the footprint stays this far inside
+constexpr double kResettleTolerance_m = 1e-4;  // in one re-settle pass (≥ 0.15 s)
+constexpr double kOverhangReach_m = 0.06;      // ... from this much of the object's reach
 
 // A uniform double in [0, 1) from the top 53 bits: the same on every platform, unlike
 // std::uniform_real_distribution.
@@ -48,8 +55,13 @@ Eigen::Isometry3d Translation(const Eigen::Vector3d& p) {
 // support points of a fixed, evenly spread set of directions (a Fibonacci sphere). The
 // reduced hull lies inside the full one; for the object meshes here it loses at most a few
 // millimetres at rounded edges, and it makes every contact query proportionally cheaper.
+// For each outward normal in `face_normals` (the faces an object rests on in its stable
+// poses) the face's own vertices are kept too, up to 8 of them (the face's supports in 8
+// directions of its plane): without them a mug on its side, resting on rim and handle,
+// loses its resting triangle and rolls.
 std::vector<Eigen::Vector3d> HullPoints(const std::vector<Eigen::Vector3d>& points,
-                                        int max_vertices) {
+                                        int max_vertices,
+                                        const std::vector<Eigen::Vector3d>& face_normals = {}) {
   std::vector<float> coords;
   coords.reserve(points.size() * 3);
   for (const Eigen::Vector3d& p : points) {
@@ -65,27 +77,53 @@ std::vector<Eigen::Vector3d> HullPoints(const std::vector<Eigen::Vector3d>& poin
   if (static_cast<int>(vertices.size()) <= max_vertices) return vertices;
   std::vector<Eigen::Vector3d> reduced;
   std::set<std::size_t> chosen;
+  auto keep_support = [&](const Eigen::Vector3d& d, const std::vector<std::size_t>& among) {
+    std::size_t best = among.front();
+    for (std::size_t i : among) {
+      if (vertices[i].dot(d) > vertices[best].dot(d)) best = i;
+    }
+    if (chosen.insert(best).second) reduced.push_back(vertices[best]);
+  };
+  std::vector<std::size_t> all(vertices.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
   const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
   for (int k = 0; k < max_vertices; ++k) {
     const double z = 1.0 - 2.0 * (k + 0.5) / max_vertices;
     const double r = std::sqrt(1.0 - z * z);
-    const Eigen::Vector3d d(r * std::cos(golden * k), r * std::sin(golden * k), z);
-    std::size_t best = 0;
-    for (std::size_t i = 1; i < vertices.size(); ++i) {
-      if (vertices[i].dot(d) > vertices[best].dot(d)) best = i;
+    keep_support(Eigen::Vector3d(r * std::cos(golden * k), r * std::sin(golden * k), z), all);
+  }
+  constexpr double kFaceTolerance_m = 5e-4;
+  constexpr int kFaceDirections = 8;
+  for (const Eigen::Vector3d& n : face_normals) {
+    double extreme = -1e300;
+    for (const Eigen::Vector3d& v : vertices) extreme = std::max(extreme, v.dot(n));
+    std::vector<std::size_t> face;
+    for (std::size_t i = 0; i < vertices.size(); ++i) {
+      if (vertices[i].dot(n) >= extreme - kFaceTolerance_m) face.push_back(i);
     }
-    if (chosen.insert(best).second) reduced.push_back(vertices[best]);
+    // Two in-plane axes.
+    const Eigen::Vector3d u = n.unitOrthogonal();
+    const Eigen::Vector3d v = n.cross(u);
+    for (int k = 0; k < kFaceDirections; ++k) {
+      const double a = 2.0 * std::numbers::pi * k / kFaceDirections;
+      keep_support(std::cos(a) * u + std::sin(a) * v, face);
+    }
   }
   return reduced;
 }
 
-// Collects which bodies a query object touches (penetration only).
+// Collects which bodies a query object touches (penetration only), or, with `within_m` > 0,
+// comes closer to than that.
 struct TouchCallback : btCollisionWorld::ContactResultCallback {
   const btCollisionObject* query = nullptr;
   std::set<int> touched;
+  double within_m = 0.0;
+  explicit TouchCallback(double within = 0.0) : within_m(within) {
+    m_closestDistanceThreshold = btScalar(within);
+  }
   btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* a, int, int,
                            const btCollisionObjectWrapper* b, int, int) override {
-    if (cp.getDistance() >= 0) return 0;
+    if (cp.getDistance() >= within_m) return 0;
     const btCollisionObject* other =
         a->getCollisionObject() == query ? b->getCollisionObject() : a->getCollisionObject();
     touched.insert(other->getUserIndex());
@@ -93,11 +131,85 @@ struct TouchCallback : btCollisionWorld::ContactResultCallback {
   }
 };
 
+// The closest hit of a convex sweep among the table and the objects, skipping the swept body.
+struct SweepCallback : btCollisionWorld::ClosestConvexResultCallback {
+  const btCollisionObject* self = nullptr;
+  SweepCallback(const btVector3& from, const btVector3& to)
+      : ClosestConvexResultCallback(from, to) {
+    m_collisionFilterGroup = btBroadphaseProxy::DefaultFilter;
+    m_collisionFilterMask = btBroadphaseProxy::DefaultFilter | btBroadphaseProxy::StaticFilter;
+  }
+  bool needsCollision(btBroadphaseProxy* proxy) const override {
+    return static_cast<const btCollisionObject*>(proxy->m_clientObject) != self &&
+           ClosestConvexResultCallback::needsCollision(proxy);
+  }
+};
+
+// An index into `poses` drawn by their probabilities.
+std::size_t PickStablePose(const std::vector<planner::StablePose>& poses, double u) {
+  double total = 0.0;
+  for (const planner::StablePose& pose : poses) total += std::max(0.0, pose.probability);
+  if (!(total > 0.0)) return static_cast<std::size_t>(u * static_cast<double>(poses.size()));
+  double cumulative = 0.0;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    cumulative += std::max(0.0, poses[i].probability) / total;
+    if (u < cumulative) return i;
+  }
+  return poses.size() - 1;
+}
+
 std::string Format(double x) {
   std::ostringstream out;
   out << std::setprecision(4) << x;
   return out.str();
 }
+
+// A uniformly random point (x, y) of the drop region: a disk on round tables, a rectangle on
+// rectangular ones, centred on the table.
+Eigen::Vector2d DropPoint(const TableSpec& table, const DropSpec& drop, std::mt19937_64& rng) {
+  if (table.shape == TableSpec::Shape::kRound) {
+    const double region = drop.region_radius_m.value_or(std::max(0.0, table.radius_m - 0.15));
+    const double rho = region * std::sqrt(Uniform(rng));
+    const double phi = 2.0 * std::numbers::pi * Uniform(rng);
+    return Eigen::Vector2d(rho * std::cos(phi), rho * std::sin(phi));
+  }
+  const Eigen::Vector2d region =
+      drop.region_size_m.value_or((table.size_m - Eigen::Vector2d::Constant(0.3)).cwiseMax(0.0));
+  const double x = (Uniform(rng) - 0.5) * region.x();
+  const double y = (Uniform(rng) - 0.5) * region.y();
+  return Eigen::Vector2d(x, y);
+}
+
+// A random point (x, y) for the centre of mass of an object spawned in a stable pose whose
+// footprint reaches `reach_m` from it: the drop region if the scene gives one, else the whole
+// top less kEdgeInset_m and the reach, at most kOverhangReach_m: small objects start wholly
+// over the table, large ones (a pan's handle, a plate's rim) may overhang the edge as they do
+// on real tables. Measured on 40 drops of 10 kitchen objects on the 0.5 m table: the default
+// centre region (radius − 0.15 m) left 7 unsettled after 10 s, the whole top less each
+// object's full reach 6, this 5, with half the settle time.
+Eigen::Vector2d StableDropPoint(const TableSpec& table, const DropSpec& drop, double reach_m,
+                                std::mt19937_64& rng) {
+  if (drop.region_radius_m || drop.region_size_m) return DropPoint(table, drop, rng);
+  DropSpec fitted = drop;
+  reach_m = std::min(reach_m, kOverhangReach_m);
+  if (table.shape == TableSpec::Shape::kRound) {
+    fitted.region_radius_m = std::max(0.0, table.radius_m - reach_m - kEdgeInset_m);
+  } else {
+    fitted.region_size_m =
+        (table.size_m - Eigen::Vector2d::Constant(2.0 * (reach_m + kEdgeInset_m))).cwiseMax(0.0);
+  }
+  return DropPoint(table, fitted, rng);
+}
+
+std::string RegionText(const TableSpec& table, const DropSpec& drop) {
+  if (table.shape == TableSpec::Shape::kRound) {
+    return "drop.region_radius_m is " +
+           Format(drop.region_radius_m.value_or(std::max(0.0, table.radius_m - 0.15)));
+  }
+  return "drop.region_size_m is set or defaults to the table size less 0.3 m";
+}
+
+constexpr double kTiltedAngle_rad = 10.0 * std::numbers::pi / 180.0;
 
 }  // namespace
 
@@ -407,21 +519,31 @@ void World::AddObject(int object, const CatalogObject& model, const Eigen::Isome
   const SceneObject& spec = scene_.objects[static_cast<std::size_t>(object)];
   std::vector<std::vector<Eigen::Vector3d>> pieces;
   if (model.convex_pieces.empty() || !options_.use_decomposition) {
-    pieces.push_back(HullPoints(model.mesh->vertices_M, options_.max_hull_vertices));
+    std::vector<Eigen::Vector3d> resting_faces_O;  // outward normals, in O
+    for (const planner::StablePose& pose : model.stable_poses) {
+      resting_faces_O.push_back(pose.R_PO.transpose() * -Eigen::Vector3d::UnitZ());
+    }
+    pieces.push_back(
+        HullPoints(model.mesh->vertices_M, options_.max_hull_vertices, resting_faces_O));
   } else {
     for (const auto& piece : model.convex_pieces) {
       pieces.push_back(HullPoints(piece->vertices_M, options_.max_hull_vertices));
     }
   }
-  // Body frame C: O moved to the mean of the hull points (close to the centre of mass for
-  // the compact shapes of a table-top database), axes of O.
+  // Body frame C: O moved to the centre of mass (the class's, else the mean of the hull
+  // points), axes of O. Bullet takes a body's origin as its centre of mass; whether a pose
+  // is stable depends on it.
   Eigen::Vector3d c_O = Eigen::Vector3d::Zero();
-  std::size_t count = 0;
-  for (const auto& piece : pieces) {
-    for (const Eigen::Vector3d& p : piece) c_O += p;
-    count += piece.size();
+  if (model.com_O) {
+    c_O = *model.com_O;
+  } else {
+    std::size_t count = 0;
+    for (const auto& piece : pieces) {
+      for (const Eigen::Vector3d& p : piece) c_O += p;
+      count += piece.size();
+    }
+    c_O /= static_cast<double>(std::max<std::size_t>(count, 1));
   }
-  c_O /= static_cast<double>(std::max<std::size_t>(count, 1));
   auto body = std::make_unique<Impl::Body>();
   body->shape = std::make_unique<btCompoundShape>();
   double radius = 0.0;
@@ -456,9 +578,33 @@ void World::AddObject(int object, const CatalogObject& model, const Eigen::Isome
                               btScalar(options_.sleep_angular_rps));
   w.Insert(index);
   w.object_bodies[static_cast<std::size_t>(object)] = index;
-  if (object_radius_m_.size() < scene_.objects.size())
+  if (object_radius_m_.size() < scene_.objects.size()) {
     object_radius_m_.resize(scene_.objects.size());
+    object_stable_poses_.resize(scene_.objects.size());
+    spawn_R_WC_.resize(scene_.objects.size(), Eigen::Matrix3d::Identity());
+    spawned_stable_.resize(scene_.objects.size(), false);
+    spawned_stacked_.resize(scene_.objects.size(), false);
+  }
   object_radius_m_[static_cast<std::size_t>(object)] = radius;
+  object_stable_poses_[static_cast<std::size_t>(object)] = model.stable_poses;
+}
+
+void World::PlaceBody(int object, const Eigen::Isometry3d& X_WC) {
+  Impl& w = *impl_;
+  btRigidBody& rigid =
+      *w.bodies[static_cast<std::size_t>(w.object_bodies[static_cast<std::size_t>(object)])]->rigid;
+  const btTransform X = ToBullet(X_WC);
+  rigid.setWorldTransform(X);
+  rigid.setInterpolationWorldTransform(X);
+  rigid.getMotionState()->setWorldTransform(X);
+  rigid.setLinearVelocity(btVector3(0, 0, 0));
+  rigid.setAngularVelocity(btVector3(0, 0, 0));
+  rigid.setInterpolationLinearVelocity(btVector3(0, 0, 0));
+  rigid.setInterpolationAngularVelocity(btVector3(0, 0, 0));
+  rigid.clearForces();
+  rigid.activate(true);
+  w.world->updateSingleAabb(&rigid);
+  spawn_R_WC_[static_cast<std::size_t>(object)] = X_WC.linear();
 }
 
 void World::Spawn(const std::vector<int>& objects, std::mt19937_64& rng) {
@@ -494,19 +640,7 @@ void World::Spawn(const std::vector<int>& objects, std::mt19937_64& rng) {
         range += 0.1;
         attempt = 0;
       }
-      if (spec.drop_xy_m) {
-        c.head<2>() = *spec.drop_xy_m;
-      } else if (table.shape == TableSpec::Shape::kRound) {
-        const double region = drop.region_radius_m.value_or(std::max(0.0, table.radius_m - 0.15));
-        const double rho = region * std::sqrt(Uniform(rng));
-        const double phi = 2.0 * std::numbers::pi * Uniform(rng);
-        c.head<2>() = Eigen::Vector2d(rho * std::cos(phi), rho * std::sin(phi));
-      } else {
-        const Eigen::Vector2d region = drop.region_size_m.value_or(
-            (table.size_m - Eigen::Vector2d::Constant(0.3)).cwiseMax(0.0));
-        c.head<2>() =
-            Eigen::Vector2d((Uniform(rng) - 0.5) * region.x(), (Uniform(rng) - 0.5) * region.y());
-      }
+      c.head<2>() = spec.drop_xy_m ? *spec.drop_xy_m : DropPoint(table, drop, rng);
       c.z() = table.height_m + drop.height_m + r + range * Uniform(rng);
       ok = std::all_of(placed.begin(), placed.end(),
                        [&](const Sphere& s) { return (s.c - c).norm() >= s.r + r + kGap_m; });
@@ -515,14 +649,8 @@ void World::Spawn(const std::vector<int>& objects, std::mt19937_64& rng) {
       std::ostringstream message;
       message << "drop region too small for " << objects.size() << " objects: placed " << done
               << " without overlap, then found no free place for '" << spec.name << "' (radius "
-              << Format(r) << " m) in " << kAttempts << " tries; ";
-      if (table.shape == TableSpec::Shape::kRound) {
-        message << "drop.region_radius_m is "
-                << Format(drop.region_radius_m.value_or(std::max(0.0, table.radius_m - 0.15)));
-      } else {
-        message << "drop.region_size_m is set or defaults to the table size less 0.3 m";
-      }
-      message << ", drop.height_range_m " << Format(range)
+              << Format(r) << " m) in " << kAttempts << " tries; " << RegionText(table, drop)
+              << ", drop.height_range_m " << Format(range)
               << " (enlarge them or drop fewer objects)";
       throw std::runtime_error(message.str());
     }
@@ -531,17 +659,153 @@ void World::Spawn(const std::vector<int>& objects, std::mt19937_64& rng) {
     Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
     X_WC.linear() = RandomRotation(rng).toRotationMatrix();
     X_WC.translation() = c;
-    btRigidBody& rigid =
-        *w.bodies[static_cast<std::size_t>(w.object_bodies[static_cast<std::size_t>(object)])]
-             ->rigid;
-    const btTransform X = ToBullet(X_WC);
-    rigid.setWorldTransform(X);
-    rigid.setInterpolationWorldTransform(X);
-    rigid.getMotionState()->setWorldTransform(X);
-    rigid.setLinearVelocity(btVector3(0, 0, 0));
-    rigid.setAngularVelocity(btVector3(0, 0, 0));
-    rigid.clearForces();
-    rigid.activate(true);
+    PlaceBody(object, X_WC);
+    spawned_stable_[static_cast<std::size_t>(object)] = false;
+    spawned_stacked_[static_cast<std::size_t>(object)] = false;
+  }
+}
+
+void World::SpawnStable(const std::vector<int>& objects, std::mt19937_64& rng) {
+  Impl& w = *impl_;
+  const TableSpec& table = scene_.table;
+  const DropSpec& drop = scene_.drop;
+  const double limit = drop.height_range_m.value_or(kStackLimit_m);
+  auto rigid_of = [&](int i) -> btRigidBody& {
+    return *w.bodies[static_cast<std::size_t>(w.object_bodies[static_cast<std::size_t>(i)])]->rigid;
+  };
+  const btCollisionObject* table_body = nullptr;
+  for (const auto& body : w.bodies) {
+    if (body->geometry.kind == BodyKind::kTable) table_body = body->rigid.get();
+  }
+  // Sweeps start above everything already resting (and everything placed here).
+  double top_z = table.height_m;
+  auto raise_top = [&](int i) {
+    btVector3 lo;
+    btVector3 hi;
+    rigid_of(i).getAabb(lo, hi);
+    top_z = std::max(top_z, static_cast<double>(hi.z()));
+  };
+  const std::set<int> pending(objects.begin(), objects.end());
+  for (std::size_t i = 0; i < scene_.objects.size(); ++i) {
+    if (pending.count(static_cast<int>(i)) == 0) raise_top(static_cast<int>(i));
+  }
+  int done = 0;
+  for (int object : objects) {
+    const auto o = static_cast<std::size_t>(object);
+    const SceneObject& spec = scene_.objects[o];
+    btRigidBody& rigid = rigid_of(object);
+    const auto& compound = *static_cast<const btCompoundShape*>(rigid.getCollisionShape());
+    const std::vector<planner::StablePose>& poses = object_stable_poses_[o];
+    const bool stable = !poses.empty();
+    Eigen::Matrix3d R_WC;
+    if (stable) {
+      const planner::StablePose& pose = poses[PickStablePose(poses, Uniform(rng))];
+      const double yaw = 2.0 * std::numbers::pi * Uniform(rng);
+      R_WC = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * pose.R_PO;
+    } else {
+      R_WC = RandomRotation(rng).toRotationMatrix();
+    }
+    // Depth of the shape's lowest point (hull points plus margin) below C, and its reach
+    // from C across the table.
+    double below = 0.0;
+    double reach = 0.0;
+    for (int k = 0; k < compound.getNumChildShapes(); ++k) {
+      const auto& hull = *static_cast<const btConvexHullShape*>(compound.getChildShape(k));
+      const double margin = hull.getMargin();
+      for (int i = 0; i < hull.getNumPoints(); ++i) {
+        const Eigen::Vector3d p_W = R_WC * ToEigen(hull.getUnscaledPoints()[i]);
+        below = std::max(below, -p_W.z() + margin);
+        reach = std::max(reach, p_W.head<2>().norm() + margin);
+      }
+    }
+    struct Candidate {
+      Eigen::Vector3d c;
+      double support_m;  // height of the lowest point above the table top at rest
+      bool on_table;
+      bool clear;  // on the table, kNeighbourGap_m from every other object
+      int Rank() const { return on_table ? (clear ? 0 : 1) : 2; }
+    };
+    std::optional<Candidate> best;
+    const int tries = spec.drop_xy_m ? 1 : kStableTries;
+    for (int t = 0; t < tries; ++t) {
+      const Eigen::Vector2d xy =
+          spec.drop_xy_m ? *spec.drop_xy_m : StableDropPoint(table, drop, reach, rng);
+      const Eigen::Vector3d from(xy.x(), xy.y(), top_z + 0.01 + below);
+      const Eigen::Vector3d to(xy.x(), xy.y(), table.height_m - 0.01 + below);
+      double fraction = 1.0;
+      const btCollisionObject* hit = nullptr;
+      for (int k = 0; k < compound.getNumChildShapes(); ++k) {
+        const auto* child = static_cast<const btConvexShape*>(compound.getChildShape(k));
+        Eigen::Isometry3d X_from = Eigen::Isometry3d::Identity();
+        X_from.linear() = R_WC;
+        X_from.translation() = from;
+        Eigen::Isometry3d X_to = X_from;
+        X_to.translation() = to;
+        const btTransform X_CK = compound.getChildTransform(k);
+        SweepCallback callback(ToBullet(from), ToBullet(to));
+        callback.self = &rigid;
+        w.world->convexSweepTest(child, ToBullet(X_from) * X_CK, ToBullet(X_to) * X_CK, callback);
+        if (callback.hasHit() && callback.m_closestHitFraction < fraction) {
+          fraction = callback.m_closestHitFraction;
+          hit = callback.m_hitCollisionObject;
+        }
+      }
+      // Nothing below (a fixed drop point beyond the edge): released at table height.
+      const Eigen::Vector3d c = hit != nullptr
+                                    ? Eigen::Vector3d(from + fraction * (to - from))
+                                    : Eigen::Vector3d(xy.x(), xy.y(), table.height_m + below);
+      Candidate candidate{c, c.z() - below - table.height_m, hit == nullptr || hit == table_body,
+                          false};
+      if (candidate.support_m > limit + 1e-3) continue;
+      if (candidate.on_table) {
+        // Objects that touch their neighbours jostle each other for a long time.
+        Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
+        X_WC.linear() = R_WC;
+        X_WC.translation() = c + Eigen::Vector3d(0.0, 0.0, drop.clearance_m);
+        PlaceBody(object, X_WC);
+        TouchCallback near(kNeighbourGap_m);
+        near.query = &rigid;
+        near.m_collisionFilterGroup = btBroadphaseProxy::DefaultFilter;
+        near.m_collisionFilterMask = btBroadphaseProxy::DefaultFilter;  // objects only
+        w.world->contactTest(&rigid, near);
+        candidate.clear = near.touched.empty();
+      }
+      if (!best || candidate.Rank() < best->Rank() ||
+          (candidate.Rank() == best->Rank() && candidate.support_m < best->support_m)) {
+        best = candidate;
+      }
+      if (best->Rank() == 0) break;
+    }
+    if (!best) {
+      std::ostringstream message;
+      message << "drop region too small for " << objects.size() << " objects: placed " << done
+              << " in stable poses, then found no place for '" << spec.name
+              << "' whose lowest point rests within drop.height_range_m " << Format(limit)
+              << " m of the table top in " << tries << " tries; " << RegionText(table, drop)
+              << " (enlarge them or drop fewer objects)";
+      throw std::runtime_error(message.str());
+    }
+    Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
+    X_WC.linear() = R_WC;
+    X_WC.translation() = best->c + Eigen::Vector3d(0.0, 0.0, drop.clearance_m);
+    PlaceBody(object, X_WC);
+    // The sweep stops at first touch, within Bullet's cast tolerance: make sure the released
+    // pose overlaps nothing, raising it by millimetres if it does.
+    for (int k = 0; k < 10; ++k) {
+      TouchCallback touch;
+      touch.query = &rigid;
+      touch.m_collisionFilterGroup = btBroadphaseProxy::DefaultFilter;
+      touch.m_collisionFilterMask =
+          btBroadphaseProxy::DefaultFilter | btBroadphaseProxy::StaticFilter;
+      w.world->contactTest(&rigid, touch);
+      if (touch.touched.empty()) break;
+      X_WC.translation().z() += 0.001;
+      PlaceBody(object, X_WC);
+    }
+    spawned_stable_[o] = stable;
+    spawned_stacked_[o] = !best->on_table;
+    raise_top(object);
+    ++done;
   }
 }
 
@@ -556,7 +820,11 @@ void World::DropAndSettle(const std::vector<int>& objects, std::mt19937_64& rng)
   std::vector<int> pending = objects;
   SettleReport total;
   for (int round = 0;; ++round) {
-    Spawn(pending, rng);
+    if (scene_.drop.orientation == DropSpec::Orientation::kStable) {
+      SpawnStable(pending, rng);
+    } else {
+      Spawn(pending, rng);
+    }
     const SettleReport report = Settle();
     total.steps += report.steps;
     total.simulated_s += report.simulated_s;
@@ -572,14 +840,64 @@ void World::DropAndSettle(const std::vector<int>& objects, std::mt19937_64& rng)
     std::string names;
     for (const std::string& name : total.off_table) names += (names.empty() ? "" : ", ") + name;
     if (scene_.drop.off_table == DropSpec::OffTable::kReject) {
-      throw std::runtime_error("objects left the table top: " + names +
-                               " (the scene's drop.off_table is reject)");
+      throw SettleError("objects left the table top: " + names +
+                        " (the scene's drop.off_table is reject)");
     }
     if (round >= scene_.drop.max_redrops) {
-      throw std::runtime_error("objects still off the table top after " +
-                               std::to_string(scene_.drop.max_redrops) + " redrops: " + names);
+      throw SettleError("objects still off the table top after " +
+                        std::to_string(scene_.drop.max_redrops) + " redrops: " + names);
     }
     total.redrops += static_cast<int>(pending.size());
+  }
+  // A pile can rest on friction that its contacts' warm-started impulses hold, or creep below
+  // the settle speeds: loaded afresh (no contacts, no impulses) it slips again. So the rest is
+  // checked as a reload would see it: every contact is dropped and the objects are settled
+  // again, until a pass moves no object by kResettleTolerance_m; a pile still creeping after
+  // 3 passes did not settle.
+  Impl& w = *impl_;
+  for (int pass = 0;; ++pass) {
+    std::vector<Eigen::Vector3d> before;
+    for (int b : w.object_bodies) {
+      btRigidBody& rigid = *w.bodies[static_cast<std::size_t>(b)]->rigid;
+      before.push_back(ToEigen(rigid.getWorldTransform().getOrigin()));
+      rigid.setLinearVelocity(btVector3(0, 0, 0));
+      rigid.setAngularVelocity(btVector3(0, 0, 0));
+      rigid.activate(true);
+      w.world->getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(
+          rigid.getBroadphaseHandle(), w.dispatcher.get());
+    }
+    const SettleReport report = Settle();
+    total.steps += report.steps;
+    total.simulated_s += report.simulated_s;
+    double moved = 0.0;
+    std::string creeping;
+    for (std::size_t i = 0; i < w.object_bodies.size(); ++i) {
+      const btRigidBody& rigid = *w.bodies[static_cast<std::size_t>(w.object_bodies[i])]->rigid;
+      const double d = (ToEigen(rigid.getWorldTransform().getOrigin()) - before[i]).norm();
+      moved = std::max(moved, d);
+      if (d >= kResettleTolerance_m) {
+        creeping += (creeping.empty() ? "" : ", ") + scene_.objects[i].name + " (" +
+                    Format(1e3 * d) + " mm)";
+      }
+    }
+    if (moved < kResettleTolerance_m) break;
+    if (pass == 2) {
+      throw SettleError("scene did not settle: still creeping after its contacts were reset 3 " +
+                        std::string("times: ") + creeping + " in the last " +
+                        Format(report.simulated_s) + " s");
+    }
+  }
+  for (int object : objects) {
+    const auto o = static_cast<std::size_t>(object);
+    total.stacked += spawned_stacked_[o] ? 1 : 0;
+    if (!spawned_stable_[o]) continue;
+    const Eigen::Matrix3d R_WC =
+        ToEigen(impl_->bodies[static_cast<std::size_t>(impl_->object_bodies[o])]
+                    ->rigid->getWorldTransform())
+            .linear();
+    const Eigen::Vector3d up_then = spawn_R_WC_[o].transpose() * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d up_now = R_WC.transpose() * Eigen::Vector3d::UnitZ();
+    if (std::acos(std::clamp(up_then.dot(up_now), -1.0, 1.0)) > kTiltedAngle_rad) ++total.tilted;
   }
   build_report_ = total;
 }
@@ -611,10 +929,9 @@ SettleReport World::Settle() {
                   Format(rigid.getLinearVelocity().length()) + " m/s, " +
                   Format(rigid.getAngularVelocity().length()) + " rad/s)";
       }
-      throw std::runtime_error(
-          "scene did not settle within " + Format(options_.settle_timeout_s) +
-          " s of simulated time; still moving: " +
-          (moving.empty() ? std::string("none (not calm long enough)") : moving));
+      throw SettleError("scene did not settle within " + Format(options_.settle_timeout_s) +
+                        " s of simulated time; still moving: " +
+                        (moving.empty() ? std::string("none (not calm long enough)") : moving));
     }
     w.world->stepSimulation(btScalar(dt), 0, btScalar(dt));
     ++w.steps;

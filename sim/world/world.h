@@ -14,6 +14,7 @@
 #include <Eigen/Geometry>
 #include <memory>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -39,20 +40,28 @@ struct MotionLimits {
 struct WorldOptions {
   double step_hz = 240.0;
   double friction = 0.6;  ///< objects; the table 0.6, the floor 0.8
-  double rolling_friction =
-      0.002;  ///< m (Bullet rolling/spinning friction): stops cylinders rolling forever
+  /// m (Bullet rolling and spinning friction): stops cylinders rolling forever and damps the
+  /// rocking of objects resting on small faces (a pot on its side, on rim and handle). Measured
+  /// over 40 drops of 10 kitchen objects on a 0.8 m table: 0.002 settled in 225 steps on
+  /// average, 0.005 in 120; 0.01 in 110, but it would hold an object tipped 1 cm past its edge.
+  double rolling_friction = 0.005;
   double restitution = 0.0;
   double hull_margin_m = 0.001;  ///< Bullet's default 0.04 m floats objects visibly
-  int max_hull_vertices = 48;    ///< hulls are reduced to this many support points
+  /// Hulls are reduced to this many support points, plus up to 8 vertices of each face the
+  /// class rests on in a stable pose (without them a mug on its side loses its resting
+  /// triangle and rolls). 24 and 32 were no faster in settling kitchen drops (measured).
+  int max_hull_vertices = 48;
   /// Dynamics shape of objects: false, one convex hull of the mesh (fast; concave classes such
   /// as bowls become solid); true, the class's convex decomposition pieces (when it has them).
   bool use_decomposition = false;
   double linear_damping = 0.05;
   double angular_damping = 0.1;
-  /// Settled: every object's speed below these for `settle_window_s` (or asleep in Bullet).
+  /// Settled: every object's speed below these for `settle_window_s` (or asleep in Bullet);
+  /// the settle loop stops at the first step where that holds. 0.15 s (was 0.3) took the mean
+  /// settle of those drops from 120 to 80 steps; the reloaded scenes still stay put.
   double settle_linear_mps = 0.005;
   double settle_angular_rps = 0.05;
-  double settle_window_s = 0.3;
+  double settle_window_s = 0.15;
   double settle_timeout_s = 10.0;  ///< simulated seconds before "did not settle"
   /// Bullet's own sleeping thresholds (its defaults 0.8 m/s and 1 rad/s freeze small objects
   /// mid-motion); set below the settle thresholds so bodies sleep only once truly at rest.
@@ -74,6 +83,19 @@ struct SettleReport {
   double simulated_s = 0.0;
   int redrops = 0;                     ///< objects dropped again after leaving the table
   std::vector<std::string> off_table;  ///< objects that left the table top (last attempt)
+  /// Dropped objects spawned in a stable pose (DropSpec::kStable) that came to rest in
+  /// another orientation: world up, seen in O, turned by more than 10° (toppled, or resting
+  /// tilted on another object).
+  int tilted = 0;
+  int stacked = 0;  ///< dropped objects spawned on another object rather than on the table
+};
+
+/// A drop that did not come to rest: it "did not settle" within the time-out, or objects left
+/// the table top (reject policy, or redrops exhausted). Scene generators redraw on it; other
+/// bad input throws plain std::runtime_error.
+class SettleError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 /// The result of a move request.
@@ -110,10 +132,10 @@ class World {
   /// without overlap above the table at seeded random positions and orientations, then stepped
   /// until all settle. Objects that leave the table top are dropped again (up to
   /// `max_redrops` rounds) or rejected, as the scene says. `pr2` must outlive the world.
+  /// @throws SettleError: a scene that does not settle within the time-out ("did not
+  ///         settle"); objects off the table (reject policy, or redrops exhausted).
   /// @throws std::runtime_error: unknown object class; a drop region too small for the
-  ///         objects; a scene that does not settle within the time-out ("did not settle");
-  ///         objects off the table (reject policy, or redrops exhausted); a start view whose
-  ///         robot would collide with the table or an object.
+  ///         objects; a start view whose robot would collide with the table or an object.
   static World Build(const Scene& scene, const ObjectCatalog& catalog, const Pr2Model& pr2,
                      const WorldOptions& options = {});
 
@@ -171,6 +193,8 @@ class World {
   explicit World(std::unique_ptr<Impl> impl);
   void AddObject(int object, const CatalogObject& model, const Eigen::Isometry3d& X_WO);
   void Spawn(const std::vector<int>& objects, std::mt19937_64& rng);
+  void SpawnStable(const std::vector<int>& objects, std::mt19937_64& rng);
+  void PlaceBody(int object, const Eigen::Isometry3d& X_WC);
   void DropAndSettle(const std::vector<int>& objects, std::mt19937_64& rng);
   bool OnTable(int object) const;
 
@@ -182,6 +206,10 @@ class World {
   double ring_radius_m_ = 0.0;
   SettleReport build_report_;
   std::vector<double> object_radius_m_;  // bounding-sphere radius about the centre of mass
+  std::vector<std::vector<planner::StablePose>> object_stable_poses_;  // per object, its class's
+  std::vector<Eigen::Matrix3d> spawn_R_WC_;  // per object: orientation at its last spawn
+  std::vector<bool> spawned_stable_;         // per object: last spawned in a stable pose
+  std::vector<bool> spawned_stacked_;        // per object: last spawned on another object
 };
 
 }  // namespace vantage::sim

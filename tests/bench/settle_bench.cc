@@ -1,5 +1,13 @@
 // Wall time to drop and settle 10 objects on the table (World::Build of a scene whose objects
-// all have drop specs), with the simulated time it took as counters.
+// all have drop specs), a new seed per iteration, with what each drop did as counters:
+//   sim_s      simulated seconds until every object was at rest (mean over the iterations)
+//   steps      240 Hz steps (mean)
+//   unsettled  share of drops that hit the 10 s time-out ("did not settle")
+//   off_table  share of drops rejected because objects kept leaving the table
+//   tilted     share of stable-spawned objects that came to rest in another orientation
+//   stacked    share of objects spawned on another object rather than on the table
+//   redrops    objects dropped again after leaving the table (mean per drop)
+// Google Benchmark's Time column is wall time, CPU the process's CPU time.
 //   bench_settle_bench --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
@@ -29,46 +37,74 @@ Scene DropScene(const ObjectCatalog& catalog, int count, std::uint64_t seed) {
   return scene;
 }
 
-void Run(benchmark::State& state, const ObjectCatalog& catalog, const WorldOptions& options) {
+struct Setup {
+  DropSpec::Orientation orientation = DropSpec::Orientation::kStable;
+  double table_radius_m = 0.5;
+  std::optional<double> height_range_m;
+};
+
+void Run(benchmark::State& state, const ObjectCatalog& catalog, const WorldOptions& options,
+         const Setup& setup) {
   const int count = static_cast<int>(state.range(0));
   std::uint64_t seed = 1;
-  // Kitchen classes are up to 0.27 m across: ten of them do not fit a 0.5 m round table
-  // (most drops end in piles that creep for over 10 s); they get a 0.8 m table and a 1 m
-  // spread of spawn heights.
-  const bool kitchen = !catalog.Contains("test_box");
-  double failed = 0.0;
+  double unsettled = 0.0;
+  double off_table = 0.0;
   double simulated_s = 0.0;
   double steps = 0.0;
   double redrops = 0.0;
+  double tilted = 0.0;
+  double stacked = 0.0;
+  double settled = 0.0;
   for (auto _ : state) {
     // A new seed each iteration: the figure is a mean over drops, not one lucky layout.
     Scene scene = DropScene(catalog, count, seed++);
-    if (kitchen) {
-      scene.table.radius_m = 0.8;
-      scene.drop.height_range_m = 1.0;
-    }
+    scene.table.radius_m = setup.table_radius_m;
+    scene.drop.orientation = setup.orientation;
+    scene.drop.height_range_m = setup.height_range_m;
     try {
       const World world = World::Build(scene, catalog, Pr2(), options);
-      simulated_s += world.build_report().simulated_s;
-      steps += world.build_report().steps;
-      redrops += world.build_report().redrops;
+      const SettleReport& report = world.build_report();
+      simulated_s += report.simulated_s;
+      steps += report.steps;
+      redrops += report.redrops;
+      tilted += report.tilted;
+      stacked += report.stacked;
+      settled += 1.0;
       benchmark::DoNotOptimize(world.time_s());
-    } catch (const std::runtime_error&) {
-      failed += 1.0;  // did not settle in time, or objects kept falling off: counted, not hidden
+    } catch (const SettleError& e) {
+      // Counted, not hidden.
+      if (std::string(e.what()).find("did not settle") != std::string::npos) {
+        unsettled += 1.0;
+      } else {
+        off_table += 1.0;
+      }
     }
   }
   const double n = static_cast<double>(state.iterations());
-  state.counters["sim_s"] = simulated_s / n;
-  state.counters["steps"] = steps / n;
-  state.counters["redrops"] = redrops / n;
-  state.counters["failed"] = failed / n;
+  const double ok = std::max(settled, 1.0);
+  state.counters["sim_s"] = simulated_s / ok;
+  state.counters["steps"] = steps / ok;
+  state.counters["redrops"] = redrops / ok;
+  state.counters["unsettled"] = unsettled / n;
+  state.counters["off_table"] = off_table / n;
+  state.counters["tilted"] = tilted / (ok * count);
+  state.counters["stacked"] = stacked / (ok * count);
 }
 
 void BM_SettleTestShapes(benchmark::State& state) {
   static const ObjectCatalog catalog = ObjectCatalog::TestShapes();
-  Run(state, catalog, WorldOptions());
+  Run(state, catalog, WorldOptions(), Setup{});
 }
-BENCHMARK(BM_SettleTestShapes)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(20);
+BENCHMARK(BM_SettleTestShapes)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(50);
+
+void BM_SettleTestShapesRandomOrientation(benchmark::State& state) {
+  static const ObjectCatalog catalog = ObjectCatalog::TestShapes();
+  Run(state, catalog, WorldOptions(), Setup{DropSpec::Orientation::kRandom, 0.5, std::nullopt});
+}
+BENCHMARK(BM_SettleTestShapesRandomOrientation)
+    ->Arg(10)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(20);
 
 const ObjectCatalog* Database() {
   static const ObjectCatalog* catalog = []() -> const ObjectCatalog* {
@@ -81,17 +117,42 @@ const ObjectCatalog* Database() {
   return catalog;
 }
 
-// Database classes, one reduced convex hull each (the default).
-void BM_SettleDatabaseHulls(benchmark::State& state) {
+// Ten kitchen objects (the 8 classes, two of them twice) in stable poses on the default
+// 0.5 m table: they do not all fit side by side, so some are stacked.
+void BM_SettleDatabase(benchmark::State& state) {
   if (Database() == nullptr) {
     state.SkipWithError("no object database (assets/objects)");
     return;
   }
-  Run(state, *Database(), WorldOptions());
+  Run(state, *Database(), WorldOptions(), Setup{});
 }
-BENCHMARK(BM_SettleDatabaseHulls)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(20);
+BENCHMARK(BM_SettleDatabase)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(100);
 
-// Database classes with full hulls and Bullet's default contacts: the reference setting.
+// The same on a 0.8 m table, where they fit side by side.
+void BM_SettleDatabaseWideTable(benchmark::State& state) {
+  if (Database() == nullptr) {
+    state.SkipWithError("no object database (assets/objects)");
+    return;
+  }
+  Run(state, *Database(), WorldOptions(), Setup{DropSpec::Orientation::kStable, 0.8, {}});
+}
+BENCHMARK(BM_SettleDatabaseWideTable)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(100);
+
+// The previous default for comparison: full random orientations dropped from up to 1 m on the
+// 0.8 m table (ten free-falling kitchen objects do not fit the 0.5 m one).
+void BM_SettleDatabaseRandomOrientation(benchmark::State& state) {
+  if (Database() == nullptr) {
+    state.SkipWithError("no object database (assets/objects)");
+    return;
+  }
+  Run(state, *Database(), WorldOptions(), Setup{DropSpec::Orientation::kRandom, 0.8, 1.0});
+}
+BENCHMARK(BM_SettleDatabaseRandomOrientation)
+    ->Arg(10)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(20);
+
+// Stable poses with full hulls and Bullet's default contacts: the reference setting.
 void BM_SettleDatabaseFullHullsDefaultContacts(benchmark::State& state) {
   if (Database() == nullptr) {
     state.SkipWithError("no object database (assets/objects)");
@@ -101,14 +162,14 @@ void BM_SettleDatabaseFullHullsDefaultContacts(benchmark::State& state) {
   options.max_hull_vertices = 100000;
   options.multipoint_iterations = 0;
   options.polyhedral_contacts = false;
-  Run(state, *Database(), options);
+  Run(state, *Database(), options, Setup{});
 }
 BENCHMARK(BM_SettleDatabaseFullHullsDefaultContacts)
     ->Arg(10)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(10);
 
-// Database classes as their convex decomposition pieces.
+// Database classes as their convex decomposition pieces, stable poses.
 void BM_SettleDatabaseDecomposition(benchmark::State& state) {
   if (Database() == nullptr) {
     state.SkipWithError("no object database (assets/objects)");
@@ -116,7 +177,7 @@ void BM_SettleDatabaseDecomposition(benchmark::State& state) {
   }
   WorldOptions options;
   options.use_decomposition = true;
-  Run(state, *Database(), options);
+  Run(state, *Database(), options, Setup{});
 }
 BENCHMARK(BM_SettleDatabaseDecomposition)->Arg(10)->Unit(benchmark::kMillisecond)->Iterations(3);
 

@@ -18,6 +18,7 @@ target_compile_definitions(sim_campaign_campaign_test PRIVATE
 add_dependencies(sim_campaign_campaign_test sim_campaign_fake_episode)
 vantage_test(sim/world/scene_test.cc vantage_sim)
 vantage_test(sim/world/world_test.cc vantage_sim)
+vantage_test(sim/world/scene_generator_test.cc vantage_sim)
 vantage_test(sim/objects/object_database_sim_test.cc vantage_sim)
 vantage_test(sim/objects/importer_test.cc vantage_sim)
 vantage_test(sim/laser/pcd_io_test.cc vantage_sim)

@@ -1,12 +1,13 @@
 // `vantage scene`: build a scene (from a seed and an object count, or from a scene file), drop
-// and settle its objects in the Bullet world, and write the settled scene.
+// and settle its objects in the Bullet world and pick a target (sim::GenerateScene, the same
+// generator `vantage episode --seed` uses), and write the settled scene.
 
 #include <iostream>
-#include <random>
 
 #include "planner/objects/object_database.h"
+#include "sim/campaign/campaign.h"
 #include "sim/robot/pr2.h"
-#include "sim/world/world.h"
+#include "sim/world/scene_generator.h"
 #include "tools/vantage/command.h"
 
 namespace vantage::tools {
@@ -25,74 +26,69 @@ struct SceneArgs {
   std::string urdf;
   std::vector<std::string> package_paths;
   double timeout_s = 10.0;
+  std::string visible;
 };
 
 int RunScene(const SceneArgs& args) {
-  sim::Scene scene;
-  if (!args.in.empty()) scene = sim::LoadScene(args.in);
-  if (args.seed_given || args.in.empty()) scene.seed = args.seed;
-  if (args.in.empty() && args.table == "rectangular") {
-    scene.table.shape = sim::TableSpec::Shape::kRectangular;
+  sim::RandomSceneSpec spec;
+  spec.objects = args.objects;
+  if (!args.in.empty()) spec.base = sim::LoadScene(args.in);
+  spec.seed = args.seed_given || !spec.base ? args.seed : spec.base->seed;
+  if (!spec.base && args.table == "rectangular") {
+    spec.table.shape = sim::TableSpec::Shape::kRectangular;
+  }
+  if (!args.visible.empty()) {
+    const sim::RealRange band = sim::ParseRealRange(args.visible, "--visible");
+    spec.visible = std::make_pair(band.lo, band.hi);
   }
 
+  // The catalog: the database's classes (drawn from by default), plus the test shapes so that a
+  // scene file may use them; or the test shapes alone.
   sim::ObjectCatalog catalog;
-  std::vector<std::string> drop_classes;
   if (args.test_shapes) {
     catalog = sim::ObjectCatalog::TestShapes();
-    drop_classes = catalog.names();
   } else {
     const planner::ObjectDatabase database = planner::ObjectDatabase::Load(
         args.db.empty() ? planner::DefaultObjectDatabaseDir() : std::filesystem::path(args.db));
     catalog = sim::ObjectCatalog::FromDatabase(database);
-    drop_classes = catalog.names();
-    for (sim::CatalogObject& shape : [] {
-           std::vector<sim::CatalogObject> models;
-           const sim::ObjectCatalog shapes = sim::ObjectCatalog::TestShapes();
-           for (const std::string& name : shapes.names()) models.push_back(shapes.Find(name));
-           return models;
-         }()) {
-      if (!catalog.Contains(shape.class_name)) catalog.Add(std::move(shape));
+    spec.classes = catalog.names();
+    if (args.objects > 0 && spec.classes.empty()) {
+      throw std::runtime_error("the object database has no classes to drop");
+    }
+    const sim::ObjectCatalog shapes = sim::ObjectCatalog::TestShapes();
+    for (const std::string& name : shapes.names()) {
+      if (!catalog.Contains(name)) catalog.Add(shapes.Find(name));
     }
   }
-  if (!args.classes.empty()) {
-    for (const std::string& name : args.classes) catalog.Find(name);  // throws for unknown ones
-    drop_classes = args.classes;
-  }
-  if (args.objects > 0 && drop_classes.empty()) {
-    throw std::runtime_error("the object database has no classes to drop");
-  }
-
-  // Classes and the target are chosen by a generator of their own, seeded from the scene seed,
-  // so that the drop (seeded by the seed itself inside the world) does not depend on them.
-  std::mt19937_64 rng(scene.seed ^ 0x9E3779B97F4A7C15ULL);
-  auto pick = [&rng](std::size_t n) {
-    return static_cast<std::size_t>(static_cast<double>(rng() >> 11) * 0x1.0p-53 *
-                                    static_cast<double>(n));
-  };
-  for (int i = 0; i < args.objects; ++i) {
-    sim::SceneObject object;
-    object.class_name = drop_classes[pick(drop_classes.size())];
-    object.name = object.class_name + "_" + std::to_string(scene.objects.size());
-    scene.objects.push_back(object);
-  }
-  if (scene.target.empty() && !scene.objects.empty()) {
-    scene.target = scene.objects[pick(scene.objects.size())].name;
-  }
+  if (!args.classes.empty()) spec.classes = args.classes;
 
   sim::PackagePaths packages;
-  for (const std::string& spec : args.package_paths) packages.AddSpec(spec);
+  for (const std::string& path_spec : args.package_paths) packages.AddSpec(path_spec);
   packages.AddFromEnvironment();
   const sim::Pr2Model pr2 = sim::Pr2Model::Load(
       args.urdf.empty() ? sim::DefaultPr2UrdfPath() : std::filesystem::path(args.urdf), packages);
   sim::WorldOptions options;
   options.settle_timeout_s = args.timeout_s;
-  const sim::World world = sim::World::Build(scene, catalog, pr2, options);
-  sim::SaveScene(world.SettledScene(), args.out);
-  const sim::SettleReport& report = world.build_report();
-  std::cout << "settled " << scene.objects.size() << " objects in " << report.simulated_s
+  const sim::GeneratedScene generated =
+      sim::GenerateScene(spec, catalog, pr2, sim::LaserPreset("pr2"), 1, options);
+  sim::SaveScene(generated.scene, args.out);
+  const sim::SettleReport& report = generated.settle;
+  std::cout << "settled " << generated.scene.objects.size() << " objects in " << report.simulated_s
             << " s simulated (" << report.steps << " steps at " << options.step_hz << " Hz, "
-            << report.redrops << " redrops); target " << scene.target << "\n"
-            << "wrote " << args.out << "\n";
+            << report.redrops << " redrops, " << report.stacked << " stacked, " << report.tilted
+            << " tilted)";
+  if (generated.rejections.draws > 1) {
+    std::cout << "; draw " << generated.rejections.draws << " (seed " << generated.scene.seed
+              << "), " << generated.rejections.draws - 1
+              << " redrawn: " << generated.rejections.last_error;
+  }
+  std::cout << "\n";
+  if (!generated.scene.target.empty()) {
+    std::cout << "target " << generated.scene.target << ", visible fraction "
+              << generated.visible_fraction << " from the start view (" << generated.target_points
+              << " of " << generated.target_points_alone << " laser points)\n";
+  }
+  std::cout << "wrote " << args.out << "\n";
   return kExitOk;
 }
 
@@ -120,6 +116,8 @@ void AddSceneCommand(CLI::App& app, Action& action) {
   cmd->add_option("--urdf", args->urdf, "robot URDF (default robots/pr2/pr2.urdf)");
   cmd->add_option("--package-path", args->package_paths,
                   "NAME=DIR for package://NAME/ URIs (repeatable; then $VANTAGE_PACKAGE_PATH)");
+  cmd->add_option("--visible", args->visible,
+                  "A..B: the target's visible fraction from the start view (default: any > 0)");
   cmd->add_option("--timeout", args->timeout_s, "simulated seconds before 'did not settle'")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

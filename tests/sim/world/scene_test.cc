@@ -17,7 +17,7 @@ table: {shape: rectangular, size_m: [1.0, 0.7], height_m: 0.72, thickness_m: 0.0
 robot:
   start_view: {base_angle_rad: 0.5, torso_m: 0.1}
   ring_radius_m: 1.1
-drop: {region_size_m: [0.5, 0.3], height_m: 0.02, height_range_m: 0.2, off_table: reject, max_redrops: 0}
+drop: {orientation: random, region_size_m: [0.5, 0.3], clearance_m: 0.004, height_m: 0.02, height_range_m: 0.2, off_table: reject, max_redrops: 0}
 objects:
   - name: a
     class: test_box
@@ -51,6 +51,9 @@ TEST(SceneTest, ParsesEveryField) {
   ASSERT_TRUE(scene.ring_radius_m);
   EXPECT_DOUBLE_EQ(*scene.ring_radius_m, 1.1);
   EXPECT_EQ(scene.drop.off_table, DropSpec::OffTable::kReject);
+  EXPECT_EQ(scene.drop.orientation, DropSpec::Orientation::kRandom);
+  EXPECT_DOUBLE_EQ(scene.drop.clearance_m, 0.004);
+  EXPECT_EQ(ParseScene("seed: 1\n").drop.orientation, DropSpec::Orientation::kStable);
   EXPECT_EQ(scene.drop.max_redrops, 0);
   ASSERT_TRUE(scene.drop.region_size_m);
   ASSERT_EQ(scene.objects.size(), 4U);
@@ -85,6 +88,8 @@ TEST(SceneTest, WritingAndReadingGivesTheSameNumbers) {
   EXPECT_EQ(again.start_view, scene.start_view);
   EXPECT_EQ(again.objects[2].drop_xy_m, scene.objects[2].drop_xy_m);
   EXPECT_EQ(again.target, "a");
+  EXPECT_EQ(again.drop.orientation, DropSpec::Orientation::kRandom);
+  EXPECT_EQ(again.drop.clearance_m, 0.004);
 }
 
 TEST(SceneTest, UnknownKeysAreErrorsWithFieldAndLine) {
@@ -122,6 +127,9 @@ TEST(SceneTest, BadValuesAreErrors) {
   EXPECT_THAT(ErrorOf("format_version: 2\n"), HasSubstr("format_version"));
   EXPECT_THAT(ErrorOf("drop: {off_table: maybe}\n"),
               HasSubstr("drop.off_table: must be redrop or reject"));
+  EXPECT_THAT(ErrorOf("drop: {orientation: sideways}\n"),
+              HasSubstr("s.yaml:1: drop.orientation: must be stable or random, got sideways"));
+  EXPECT_THAT(ErrorOf("drop: {clearance_m: -0.1}\n"), HasSubstr("drop.clearance_m: must lie in"));
 }
 
 TEST(SceneTest, FilesAreWrittenWholeOrNotAtAll) {

@@ -3,9 +3,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <numbers>
+#include <optional>
 
 namespace vantage::sim {
 namespace {
@@ -72,6 +75,79 @@ TEST(WorldTest, TenDroppedObjectsSettleAtRestOnTheTableTop) {
   EXPECT_GE(on_top, 8);
 }
 
+// The angle between world up seen in O and the up of the nearest of the class's stable poses.
+double StablePoseError(const ObjectState& object, const ObjectCatalog& catalog) {
+  const Eigen::Vector3d up_O = object.X_WO.linear().transpose() * Eigen::Vector3d::UnitZ();
+  double best = 10.0;
+  for (const planner::StablePose& pose : catalog.Find(object.class_name).stable_poses) {
+    const Eigen::Vector3d pose_up_O = pose.R_PO.transpose() * Eigen::Vector3d::UnitZ();
+    best = std::min(best, std::acos(std::clamp(up_O.dot(pose_up_O), -1.0, 1.0)));
+  }
+  return best;
+}
+
+TEST(WorldTest, ObjectsAreSpawnedAndComeToRestInStablePoses) {
+  for (const std::uint64_t seed : {1U, 2U, 3U}) {
+    const World world = World::Build(DropScene(8, seed), Shapes(), Pr2());
+    EXPECT_EQ(world.build_report().tilted, 0) << seed;
+    EXPECT_EQ(world.build_report().stacked, 0) << seed;  // eight small shapes fit side by side
+    // Released 2 mm above the table and at rest within a second of simulated time.
+    EXPECT_LT(world.build_report().simulated_s, 1.0) << seed;
+    for (const ObjectState& object : world.Objects()) {
+      EXPECT_TRUE(object.on_table) << object.name;
+      EXPECT_LT(StablePoseError(object, Shapes()), 0.02) << object.name << " seed " << seed;
+    }
+    // Every object rests on the table top itself: its lowest point 1 mm (the margin) above it.
+    for (const BodyGeometry& body : world.Geometry().bodies) {
+      if (body.kind == BodyKind::kObject) {
+        EXPECT_NEAR(LowestZ(body), 0.751, 5e-4) << body.name;
+      }
+    }
+  }
+}
+
+TEST(WorldTest, CrowdedObjectsAreStackedOrRefused) {
+  Scene scene;
+  scene.seed = 4;
+  for (int i = 0; i < 3; ++i) {
+    scene.objects.push_back(
+        {"flat_" + std::to_string(i), "test_flat_box", std::nullopt, Eigen::Vector2d(0.0, 0.0)});
+  }
+  // Three flat boxes dropped at one point end up in a pile.
+  const World world = World::Build(scene, Shapes(), Pr2());
+  EXPECT_EQ(world.build_report().stacked, 2);
+  EXPECT_TRUE(world.AtRest());
+  std::vector<double> heights;
+  for (const ObjectState& object : world.Objects())
+    heights.push_back(object.X_WO.translation().z());
+  std::sort(heights.begin(), heights.end());
+  EXPECT_NEAR(heights[0], 0.751, 2e-3);
+  EXPECT_GT(heights[2], heights[1] + 0.02);
+  // With no height allowed above the table, the second box has nowhere to go.
+  scene.drop.height_range_m = 0.0;
+  EXPECT_THAT(BuildError(scene), HasSubstr("drop region too small for 3 objects: placed 1"));
+}
+
+TEST(WorldTest, RandomOrientationDropsRemainAnOption) {
+  Scene scene = DropScene(10, 3);
+  scene.drop.orientation = DropSpec::Orientation::kRandom;
+  const World a = World::Build(scene, Shapes(), Pr2());
+  const World b = World::Build(scene, Shapes(), Pr2());
+  EXPECT_TRUE(a.AtRest());
+  EXPECT_EQ(a.build_report().tilted, 0);  // counted for stable spawns only
+  const auto pa = a.Objects();
+  const auto pb = b.Objects();
+  for (std::size_t i = 0; i < pa.size(); ++i) {
+    EXPECT_TRUE(pa[i].on_table) << pa[i].name;
+    EXPECT_EQ(
+        std::memcmp(pa[i].X_WO.matrix().data(), pb[i].X_WO.matrix().data(), sizeof(double) * 16), 0)
+        << pa[i].name;
+  }
+  // Free falls from up to 0.35 m take longer to settle than releases 2 mm above the table.
+  const World stable = World::Build(DropScene(10, 3), Shapes(), Pr2());
+  EXPECT_GT(a.build_report().steps, stable.build_report().steps);
+}
+
 TEST(WorldTest, SameSceneAndSeedGiveBitwiseIdenticalPoses) {
   const World a = World::Build(DropScene(10, 11), Shapes(), Pr2());
   const World b = World::Build(DropScene(10, 11), Shapes(), Pr2());
@@ -107,6 +183,47 @@ TEST(WorldTest, ReloadedSettledSceneStaysPut) {
     const Eigen::AngleAxisd turn(before[i].X_WO.linear().transpose() * after[i].X_WO.linear());
     EXPECT_LT(std::abs(turn.angle()), 0.02) << before[i].name;
   }
+}
+
+TEST(WorldTest, DatabaseObjectsSettleAndReloadAtRest) {
+  const std::filesystem::path dir = planner::DefaultObjectDatabaseDir();
+  if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "no object database at " << dir;
+  const ObjectCatalog catalog = ObjectCatalog::FromDatabase(planner::ObjectDatabase::Load(dir));
+  const std::vector<std::string> classes = catalog.names();
+  int settled = 0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    // Ten kitchen objects on the default table: some end up stacked.
+    Scene scene;
+    scene.seed = seed;
+    for (std::size_t i = 0; i < 10; ++i) {
+      scene.objects.push_back({classes[i % classes.size()] + "_" + std::to_string(i),
+                               classes[i % classes.size()], std::nullopt, std::nullopt});
+    }
+    std::optional<World> world;
+    try {
+      world.emplace(World::Build(scene, catalog, Pr2()));
+    } catch (const SettleError&) {
+      continue;  // the bench measures how often; here the settled ones must stay put
+    }
+    ++settled;
+    const SettleReport& report = world->build_report();
+    int off_pose = 0;
+    for (const ObjectState& object : world->Objects()) {
+      EXPECT_TRUE(object.on_table) << object.name << " seed " << seed;
+      off_pose += StablePoseError(object, catalog) > 0.1 ? 1 : 0;
+    }
+    // Only objects that came to rest on another one may be out of their stable poses.
+    EXPECT_LE(off_pose, report.stacked) << "seed " << seed;
+    World reloaded = World::Build(ParseScene(SceneToYaml(world->SettledScene())), catalog, Pr2());
+    const auto before = reloaded.Objects();
+    reloaded.Step(1.0);
+    const auto after = reloaded.Objects();
+    for (std::size_t i = 0; i < before.size(); ++i) {
+      EXPECT_LT((after[i].X_WO.translation() - before[i].X_WO.translation()).norm(), 1e-3)
+          << before[i].name << " seed " << seed;
+    }
+  }
+  EXPECT_GE(settled, 2);
 }
 
 TEST(WorldTest, AnObjectPlacedOnTheTableRestsOnItsBase) {
@@ -251,6 +368,7 @@ TEST(WorldTest, BadScenesGiveClearErrors) {
   WorldOptions hurry;
   hurry.settle_timeout_s = 0.05;
   EXPECT_THAT(BuildError(DropScene(10, 0), hurry), HasSubstr("did not settle within 0.05 s"));
+  EXPECT_THROW(World::Build(DropScene(10, 0), Shapes(), Pr2(), hurry), SettleError);
 
   Scene off = DropScene(1, 0);
   off.objects[0].drop_xy_m = Eigen::Vector2d(0.7, 0.0);  // beyond the edge: it lands on the floor

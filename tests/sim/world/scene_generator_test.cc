@@ -1,0 +1,102 @@
+#include "sim/world/scene_generator.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace vantage::sim {
+namespace {
+
+using ::testing::HasSubstr;
+
+const Pr2Model& Pr2() {
+  static const Pr2Model model = Pr2Model::LoadDefault();
+  return model;
+}
+
+const ObjectCatalog& Shapes() {
+  static const ObjectCatalog catalog = ObjectCatalog::TestShapes();
+  return catalog;
+}
+
+std::string GenerateError(const RandomSceneSpec& spec, const WorldOptions& options = {}) {
+  try {
+    GenerateScene(spec, Shapes(), Pr2(), LaserPreset("pr2"), 1, options);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(SceneGeneratorTest, DrawsSettlesAndPicksAVisibleTarget) {
+  RandomSceneSpec spec;
+  spec.seed = 5;
+  spec.objects = 4;
+  const GeneratedScene a = GenerateScene(spec, Shapes(), Pr2(), LaserPreset("pr2"), 1);
+  ASSERT_EQ(a.scene.objects.size(), 4U);
+  for (const SceneObject& object : a.scene.objects) EXPECT_TRUE(object.X_WO) << object.name;
+  EXPECT_EQ(a.scene.objects[2].name, a.scene.objects[2].class_name + "_2");
+  EXPECT_FALSE(a.scene.target.empty());
+  EXPECT_GT(a.target_points, 0);
+  EXPECT_GE(a.target_points_alone, a.target_points);
+  EXPECT_DOUBLE_EQ(a.visible_fraction,
+                   static_cast<double>(a.target_points) / a.target_points_alone);
+  EXPECT_GT(a.settle.steps, 0);
+  // A function of the spec alone.
+  const GeneratedScene b = GenerateScene(spec, Shapes(), Pr2(), LaserPreset("pr2"), 2);
+  EXPECT_EQ(SceneToYaml(a.scene), SceneToYaml(b.scene));
+}
+
+TEST(SceneGeneratorTest, ABaseSceneKeepsItsObjectsAndTarget) {
+  Scene base;
+  base.seed = 9;
+  base.table.shape = TableSpec::Shape::kRectangular;
+  SceneObject box{"crate", "test_box", Eigen::Isometry3d::Identity(), std::nullopt};
+  box.X_WO->translation() = Eigen::Vector3d(0.1, 0.0, 0.751);
+  base.objects.push_back(box);
+  base.target = "crate";
+  RandomSceneSpec spec;
+  spec.seed = base.seed;
+  spec.base = base;
+  spec.objects = 2;
+  spec.target_choice = RandomSceneSpec::TargetChoice::kAny;
+  const GeneratedScene generated = GenerateScene(spec, Shapes(), Pr2(), LaserPreset("pr2"), 1);
+  ASSERT_EQ(generated.scene.objects.size(), 3U);
+  EXPECT_EQ(generated.scene.objects[0].name, "crate");
+  EXPECT_EQ(generated.scene.objects[1].name, generated.scene.objects[1].class_name + "_1");
+  EXPECT_EQ(generated.scene.table.shape, TableSpec::Shape::kRectangular);
+  EXPECT_EQ(generated.scene.target, "crate");
+  EXPECT_EQ(generated.scene.seed, 9U);
+  // Nothing to add: the base scene is settled as it is.
+  spec.objects = 0;
+  EXPECT_EQ(GenerateScene(spec, Shapes(), Pr2(), LaserPreset("pr2"), 1).scene.objects.size(), 1U);
+}
+
+TEST(SceneGeneratorTest, UnsettledDrawsAreRedrawnThenReported) {
+  RandomSceneSpec spec;
+  spec.objects = 5;
+  spec.max_draws = 3;
+  WorldOptions hurry;
+  hurry.settle_timeout_s = 0.01;
+  const std::string error = GenerateError(spec, hurry);
+  EXPECT_THAT(error, HasSubstr("no scene in 3 draws was accepted (3 did not settle"));
+  EXPECT_THAT(error, HasSubstr("last: scene did not settle within 0.01 s"));
+}
+
+TEST(SceneGeneratorTest, BadInputFailsAtOnce) {
+  RandomSceneSpec spec;
+  spec.objects = 2;
+  spec.classes = {"teapot"};
+  EXPECT_THAT(GenerateError(spec), HasSubstr("unknown object class 'teapot'"));
+  spec.classes.clear();
+  spec.objects = 0;
+  EXPECT_THAT(GenerateError(spec), HasSubstr("at least one object"));
+  Scene tight;
+  tight.drop.region_radius_m = 0.01;
+  tight.drop.height_range_m = 0.0;
+  spec.base = tight;
+  spec.objects = 10;
+  EXPECT_THAT(GenerateError(spec), HasSubstr("drop region too small for 10 objects"));
+}
+
+}  // namespace
+}  // namespace vantage::sim
