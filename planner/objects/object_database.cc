@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <exception>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -156,6 +157,29 @@ const SymmetryDef& ObjectClass::Symmetry(int label) const {
                           std::to_string(label));
 }
 
+bool ObjectClass::GraspUsableInPose(int pose_index, int grasp_index) const {
+  if (pose_index < 0 || pose_index >= static_cast<int>(stable_poses.size())) {
+    throw std::out_of_range("object class '" + name + "' has no stable pose " +
+                            std::to_string(pose_index));
+  }
+  if (grasp_index < 0 || grasp_index >= static_cast<int>(grasps.size())) {
+    throw std::out_of_range("object class '" + name + "' has no grasp " +
+                            std::to_string(grasp_index));
+  }
+  const std::vector<int>& usable = stable_poses[pose_index].grasp_indices;
+  return std::binary_search(usable.begin(), usable.end(), grasp_index);
+}
+
+std::vector<const Grasp*> ObjectClass::UsableGrasps(int pose_index) const {
+  if (pose_index < 0 || pose_index >= static_cast<int>(stable_poses.size())) {
+    throw std::out_of_range("object class '" + name + "' has no stable pose " +
+                            std::to_string(pose_index));
+  }
+  std::vector<const Grasp*> out;
+  for (const int g : stable_poses[pose_index].grasp_indices) out.push_back(&grasps.at(g));
+  return out;
+}
+
 std::string_view ToString(SymmetryType type) {
   switch (type) {
     case SymmetryType::kNone:
@@ -218,26 +242,6 @@ ObjectClass LoadObjectClass(const fs::path& class_dir) {
     }
   }
 
-  c.stable_poses =
-      ParseList(in, root, "stable_poses", false, [&](const YAML::Node& n, const std::string& f) {
-        StablePose pose;
-        pose.R_PO = in.Quaternion(in.Child(n, "quaternion_PO_wxyz", f),
-                                  YamlReader::Join(f, "quaternion_PO_wxyz"))
-                        .toRotationMatrix();
-        pose.z_m = in.Double(in.Child(n, "z_m", f), YamlReader::Join(f, "z_m"));
-        const std::string p_field = YamlReader::Join(f, "probability");
-        pose.probability = in.Double(in.Child(n, "probability", f), p_field);
-        if (pose.probability <= 0.0 || pose.probability > 1.0) {
-          in.Fail(p_field, "probability must lie in (0, 1]");
-        }
-        return pose;
-      });
-  double total = 0.0;
-  for (const StablePose& pose : c.stable_poses) total += pose.probability;
-  if (std::abs(total - 1.0) > 1e-3) {
-    in.Fail("stable_poses", "probabilities sum to " + std::to_string(total) + ", not 1");
-  }
-
   c.grasps = ParseList(in, root, "grasps", true, [&](const YAML::Node& n, const std::string& f) {
     Grasp grasp;
     grasp.name = in.String(in.Child(n, "name", f), YamlReader::Join(f, "name"));
@@ -256,6 +260,49 @@ ObjectClass LoadObjectClass(const fs::path& class_dir) {
     }
     return grasp;
   });
+
+  std::map<std::string, int> grasp_index;
+  for (std::size_t i = 0; i < c.grasps.size(); ++i) {
+    if (!grasp_index.emplace(c.grasps[i].name, static_cast<int>(i)).second) {
+      in.Fail(YamlReader::Index("grasps", i) + ".name",
+              "grasp name '" + c.grasps[i].name + "' used twice");
+    }
+  }
+
+  c.stable_poses =
+      ParseList(in, root, "stable_poses", false, [&](const YAML::Node& n, const std::string& f) {
+        StablePose pose;
+        pose.R_PO = in.Quaternion(in.Child(n, "quaternion_PO_wxyz", f),
+                                  YamlReader::Join(f, "quaternion_PO_wxyz"))
+                        .toRotationMatrix();
+        pose.z_m = in.Double(in.Child(n, "z_m", f), YamlReader::Join(f, "z_m"));
+        const std::string p_field = YamlReader::Join(f, "probability");
+        pose.probability = in.Double(in.Child(n, "probability", f), p_field);
+        if (pose.probability <= 0.0 || pose.probability > 1.0) {
+          in.Fail(p_field, "probability must lie in (0, 1]");
+        }
+        const std::string u_field = YamlReader::Join(f, "usable_grasps");
+        const YAML::Node usable = in.Child(n, "usable_grasps", f);
+        if (!usable.IsSequence()) in.Fail(u_field, "expected a list of grasp names");
+        for (std::size_t k = 0; k < usable.size(); ++k) {
+          const std::string g_field = YamlReader::Index(u_field, k);
+          const std::string g = in.String(usable[k], g_field);
+          const auto it = grasp_index.find(g);
+          if (it == grasp_index.end()) in.Fail(g_field, "no grasp named '" + g + "'");
+          pose.grasp_indices.push_back(it->second);
+        }
+        std::sort(pose.grasp_indices.begin(), pose.grasp_indices.end());
+        if (std::adjacent_find(pose.grasp_indices.begin(), pose.grasp_indices.end()) !=
+            pose.grasp_indices.end()) {
+          in.Fail(u_field, "a grasp is listed twice");
+        }
+        return pose;
+      });
+  double total = 0.0;
+  for (const StablePose& pose : c.stable_poses) total += pose.probability;
+  if (std::abs(total - 1.0) > 1e-3) {
+    in.Fail("stable_poses", "probabilities sum to " + std::to_string(total) + ", not 1");
+  }
 
   const fs::path cloud_file = in.File(in.Child(root, "template_cloud", ""), "template_cloud");
   try {

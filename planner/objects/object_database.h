@@ -48,6 +48,12 @@ struct StablePose {
   Eigen::Matrix3d R_PO = Eigen::Matrix3d::Identity();  ///< orientation of O on the plane
   double z_m = 0.0;                                    ///< height of O's origin above the plane
   double probability = 0.0;  ///< share of random drops that end in this pose (sums to 1)
+  /// Indices into ObjectClass::grasps of the grasps usable while the object rests in this pose
+  /// (ascending): the open gripper at X_PG = X_PO · X_OG, and along the last 0.10 m of its
+  /// straight approach (−x of G), stays above the table plane z = 0 of P. Yaw and position on
+  /// the table do not change this; the table must still be checked for grasps of an object that
+  /// is not resting in one of its stable poses.
+  std::vector<int> grasp_indices;
 
   Eigen::Isometry3d X_PO() const;
 };
@@ -75,6 +81,13 @@ struct ObjectClass {
 
   /// The symmetry definition for `label`. @throws std::out_of_range if the class has none.
   const SymmetryDef& Symmetry(int label) const;
+
+  /// Whether grasps[grasp_index] is usable while the object rests in stable_poses[pose_index]
+  /// (see StablePose::grasp_indices). @throws std::out_of_range for an index out of range.
+  bool GraspUsableInPose(int pose_index, int grasp_index) const;
+  /// The grasps usable in stable_poses[pose_index], in the order of `grasps`.
+  /// @throws std::out_of_range for an index out of range.
+  std::vector<const Grasp*> UsableGrasps(int pose_index) const;
 };
 
 /// The loaded database. Immutable once loaded; cheap to pass by const reference.
@@ -99,7 +112,8 @@ class ObjectDatabase {
 std::filesystem::path DefaultObjectDatabaseDir();
 
 /// The object.yaml format version this loader reads (the file's `format_version` field).
-inline constexpr int kObjectFormatVersion = 1;
+/// Version 2 added `usable_grasps` to every stable pose.
+inline constexpr int kObjectFormatVersion = 2;
 /// The PR2 gripper's largest finger gap, m (r_gripper_joint upper limit).
 inline constexpr double kMaxGripperOpening_m = 0.09;
 

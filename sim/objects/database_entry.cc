@@ -1,5 +1,6 @@
 #include "sim/objects/database_entry.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -255,9 +256,75 @@ DatabaseEntry BuildDatabaseEntry(ObjectModel model, const EntryOptions& options)
   }
   GraspOptions grasp_options;
   grasp_options.max_grasps = options.max_grasps;
-  entry.grasps =
-      GenerateGrasps(target, ThinEvenly(dense, grasp_options.contact_spacing_m), grasp_options);
+  const std::vector<FoundGrasp> found =
+      FindGrasps(target, ThinEvenly(dense, grasp_options.contact_spacing_m), grasp_options);
+  entry.grasps = SpreadGrasps(found, options.max_grasps);
+  const auto name_grasps = [&] {
+    for (std::size_t i = 0; i < entry.grasps.size(); ++i) {
+      entry.grasps[i].name = (i < 10 ? "g0" : "g") + std::to_string(i);
+    }
+  };
+  name_grasps();
   if (entry.grasps.empty()) entry.notes.push_back("no grasp fits the PR2 gripper");
+
+  // Per stable pose, the grasps whose gripper stays clear of the table, checked on the values
+  // object.yaml will hold (so the loaded file agrees with the check).
+  entry.grasp_approach_m = options.grasp_approach_m;
+  const auto usable_in = [&](const planner::Grasp& g, const planner::StablePose& pose) {
+    planner::Grasp written = g;
+    const Eigen::Vector4d q = Wxyz(g.X_OG.linear());
+    written.X_OG.linear() = Eigen::Quaterniond(std::stod(Num(q[0], 6)), std::stod(Num(q[1], 6)),
+                                               std::stod(Num(q[2], 6)), std::stod(Num(q[3], 6)))
+                                .normalized()
+                                .toRotationMatrix();
+    for (int k = 0; k < 3; ++k) {
+      written.X_OG.translation()[k] = std::stod(Num(g.X_OG.translation()[k], 5));
+    }
+    written.opening_m = std::stod(Num(g.opening_m, 4));
+    return GripperClearanceAbovePlane(written, pose.X_PO(), options.grasp_approach_m) >=
+           options.table_clearance_m;
+  };
+  const auto count_usable = [&](const planner::StablePose& pose) {
+    return static_cast<int>(std::count_if(entry.grasps.begin(), entry.grasps.end(),
+                                          [&](const auto& g) { return usable_in(g, pose); }));
+  };
+  // A pose the spread-out grasps serve poorly gets more, chosen among the grasps usable in it
+  // (appended, so the first max_grasps stay as they are).
+  // The candidates for those include every contact depth up to the pads' tips (a low rim is
+  // pinched by the fingertips, the gripper held high enough to clear the table).
+  std::vector<FoundGrasp> table_found;
+  for (const planner::StablePose& pose : entry.stable_poses) {
+    const int need = options.min_usable_grasps - count_usable(pose);
+    if (need <= 0) continue;
+    if (table_found.empty()) {
+      GraspOptions tips = grasp_options;
+      tips.contact_depths_m = {0.0, 0.006, 0.012};
+      tips.keep_every_depth = true;
+      table_found = FindGrasps(target, ThinEvenly(dense, tips.contact_spacing_m), tips);
+    }
+    std::vector<FoundGrasp> pool;
+    for (const FoundGrasp& f : table_found) {
+      if (usable_in(f.grasp, pose)) pool.push_back(f);
+    }
+    for (const planner::Grasp& g : SpreadGrasps(pool, need, entry.grasps)) {
+      entry.grasps.push_back(g);
+    }
+  }
+  name_grasps();
+  for (std::size_t i = 0; i < entry.stable_poses.size(); ++i) {
+    planner::StablePose& pose = entry.stable_poses[i];
+    for (std::size_t g = 0; g < entry.grasps.size(); ++g) {
+      if (usable_in(entry.grasps[g], pose)) pose.grasp_indices.push_back(static_cast<int>(g));
+    }
+    if (pose.grasp_indices.empty() && !entry.grasps.empty()) {
+      char note[160];
+      std::snprintf(note, sizeof(note),
+                    "no grasp is usable in stable pose %zu (probability %.3f): every gripper "
+                    "would cut the table",
+                    i, pose.probability);
+      entry.notes.push_back(note);
+    }
+  }
   if (options.verbose) {
     for (const std::string& note : entry.notes) std::cerr << model.name << ": " << note << "\n";
   }
@@ -303,6 +370,9 @@ void WriteDatabaseEntry(const DatabaseEntry& entry, const fs::path& class_dir) {
   y +=
       "# Stable pose on a table (top z = h): X_WO = ToIsometry(planar, h) * [R_PO, (0, 0, z_m)].\n";
   y += "# Grasps: X_OG of the PR2 gripper tool frame G (+x approach, y closing), opening in m.\n";
+  y += "# usable_grasps of a stable pose: the grasps whose open gripper, at the grasp and along\n";
+  y += "# the last " + Num(100.0 * entry.grasp_approach_m, 0) +
+       " cm of its approach, stays clear of the table while the object rests in that pose.\n";
   y += "format_version: " + std::to_string(planner::kObjectFormatVersion) + "\n";
   y += "name: " + m.name + "\n";
   y += "description: " + Quoted(m.description) + "\n";
@@ -330,6 +400,11 @@ void WriteDatabaseEntry(const DatabaseEntry& entry, const fs::path& class_dir) {
     y += "  - quaternion_PO_wxyz: " + Vec(Wxyz(p.R_PO), 6) + "\n";
     y += "    z_m: " + Num(p.z_m, 5) + "\n";
     y += "    probability: " + Num(p.probability, 4) + "\n";
+    std::string usable;
+    for (const int g : p.grasp_indices) {
+      usable += (usable.empty() ? "" : ", ") + entry.grasps[static_cast<std::size_t>(g)].name;
+    }
+    y += "    usable_grasps: [" + usable + "]\n";
   }
   y += entry.grasps.empty() ? "grasps: []\n" : "grasps:\n";
   for (const planner::Grasp& g : entry.grasps) {
@@ -339,6 +414,33 @@ void WriteDatabaseEntry(const DatabaseEntry& entry, const fs::path& class_dir) {
     y += "    opening_m: " + Num(g.opening_m, 4) + "\n";
   }
   WriteFileAtomically(class_dir / "object.yaml", y);
+}
+
+fs::path InstallDatabaseEntry(const DatabaseEntry& entry, const fs::path& db_dir) {
+  const std::string& name = entry.model.name;
+  if (fs::exists(db_dir) && !fs::is_directory(db_dir)) {
+    throw std::runtime_error(db_dir.string() + ": --db is not a directory");
+  }
+  const fs::path staging = db_dir / (".staging-" + name);
+  const fs::path target = db_dir / name;
+  std::error_code ignored;
+  try {
+    fs::remove_all(staging);
+    fs::create_directories(staging);
+    WriteDatabaseEntry(entry, staging / name);
+    planner::LoadObjectClass(staging / name);  // the one loader must accept what we wrote
+    if (fs::exists(target)) fs::rename(target, staging / "previous");
+    fs::rename(staging / name, target);
+  } catch (const std::exception& e) {
+    // Put a moved-away previous class back before cleaning up.
+    if (!fs::exists(target) && fs::exists(staging / "previous")) {
+      fs::rename(staging / "previous", target, ignored);
+    }
+    fs::remove_all(staging, ignored);
+    throw std::runtime_error(target.string() + ": not written: " + e.what());
+  }
+  fs::remove_all(staging, ignored);
+  return target;
 }
 
 TriangleMesh LoadObjectMesh(const planner::ObjectClass& object_class) {

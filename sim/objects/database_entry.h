@@ -45,7 +45,14 @@ struct EntryOptions {
   int max_grasps = 24;                 ///< grasps kept (spread out by farthest-point selection)
   double min_pose_probability = 0.01;  ///< stable poses rarer than this are dropped
   int drop_directions = 4096;          ///< directions of the quasi-static drop estimate
-  bool verbose = false;                ///< print a line per dropped pose or rejected item
+  /// A grasp is usable in a stable pose when the open gripper, at the grasp and along this much
+  /// of its straight approach, stays at least `table_clearance_m` above the table plane.
+  double grasp_approach_m = 0.10;
+  double table_clearance_m = 0.0;
+  /// A stable pose in which fewer of the `max_grasps` spread-out grasps are usable gets up to
+  /// this many more, appended (g24, g25, ...), chosen among the grasps usable in it.
+  int min_usable_grasps = 4;
+  bool verbose = false;  ///< print a line per dropped pose or rejected item
 };
 
 /// A finished entry, in memory.
@@ -57,6 +64,7 @@ struct DatabaseEntry {
   planner::TemplateCloud cloud;
   std::vector<planner::StablePose> stable_poses;
   std::vector<planner::Grasp> grasps;
+  double grasp_approach_m = 0.0;   ///< the approach length the usable-grasp check used
   std::vector<std::string> notes;  ///< what the analysis dropped, for the user
 };
 
@@ -68,6 +76,14 @@ DatabaseEntry BuildDatabaseEntry(ObjectModel model, const EntryOptions& options 
 /// Writes `<class_dir>/object.yaml`, `mesh.obj`, `convex/piece_NN.obj` and `template.pcd`
 /// (each through a temporary file renamed into place). Removes stale `convex/piece_*.obj`.
 void WriteDatabaseEntry(const DatabaseEntry& entry, const std::filesystem::path& class_dir);
+
+/// Writes the entry as `<db_dir>/<name>/` without leaving a half-written class behind: the
+/// files go to a staging folder `<db_dir>/.staging-<name>/<name>/`, are read back through
+/// planner::LoadObjectClass (the one loader), and only then replace any previous
+/// `<db_dir>/<name>/`. On failure the staging folder is removed and the previous class (if any)
+/// is untouched. Returns the class folder. @throws std::runtime_error naming the folder.
+std::filesystem::path InstallDatabaseEntry(const DatabaseEntry& entry,
+                                           const std::filesystem::path& db_dir);
 
 /// The class's watertight mesh, loaded (assimp) and checked closed and manifold.
 /// @throws std::runtime_error naming the file and the field "mesh".

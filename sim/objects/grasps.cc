@@ -130,14 +130,28 @@ std::string CheckGrasp(const GraspTarget& target, const planner::Grasp& grasp,
   return "";
 }
 
-std::vector<planner::Grasp> GenerateGrasps(const GraspTarget& target,
-                                           const std::vector<SurfacePoint>& contacts,
-                                           const GraspOptions& options) {
-  struct Candidate {
-    planner::Grasp grasp;
-    double alignment;
-  };
-  std::vector<Candidate> found;
+double GripperClearanceAbovePlane(const planner::Grasp& grasp, const Eigen::Isometry3d& X_PO,
+                                  double approach_m) {
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const double back : {0.0, approach_m}) {
+    Eigen::Isometry3d X_PG = X_PO * grasp.X_OG;
+    X_PG.translation() -= back * X_PG.linear().col(0);
+    for (const GripperBox& box : GripperBoxes(grasp.opening_m)) {
+      for (int c = 0; c < 8; ++c) {
+        const Eigen::Vector3d corner((c & 1) ? box.hi.x() : box.lo.x(),
+                                     (c & 2) ? box.hi.y() : box.lo.y(),
+                                     (c & 4) ? box.hi.z() : box.lo.z());
+        lowest = std::min(lowest, (X_PG * corner).z());
+      }
+    }
+  }
+  return lowest;
+}
+
+std::vector<FoundGrasp> FindGrasps(const GraspTarget& target,
+                                   const std::vector<SurfacePoint>& contacts,
+                                   const GraspOptions& options) {
+  std::vector<FoundGrasp> found;
   const double max_width = planner::kMaxGripperOpening_m - 2.0 * options.clearance_m;
   for (const SurfacePoint& c : contacts) {
     const Eigen::Vector3d r = -c.n_M;
@@ -163,7 +177,7 @@ std::vector<planner::Grasp> GenerateGrasps(const GraspTarget& target,
         const double th = 2.0 * 3.14159265358979323846 * k / options.approach_angles;
         const Eigen::Vector3d x = std::cos(th) * u + std::sin(th) * v;
         // The contact at the pads' middle, or near their tips (for rims and edges).
-        for (const double depth : {0.0, 0.012}) {
+        for (const double depth : options.contact_depths_m) {
           planner::Grasp g;
           g.X_OG.linear().col(0) = x;
           g.X_OG.linear().col(1) = y;
@@ -172,34 +186,51 @@ std::vector<planner::Grasp> GenerateGrasps(const GraspTarget& target,
           g.opening_m = opening;
           if (CheckGrasp(target, g, options).empty()) {
             found.push_back({g, alignment});
-            break;
+            if (!options.keep_every_depth) break;
           }
         }
       }
     }
   }
+  return found;
+}
+
+std::vector<planner::Grasp> SpreadGrasps(const std::vector<FoundGrasp>& found, int count,
+                                         const std::vector<planner::Grasp>& chosen_before) {
   std::vector<planner::Grasp> chosen;
-  if (found.empty()) return chosen;
+  if (found.empty() || count <= 0) return chosen;
   // Farthest-point selection: position plus 5 cm per radian of approach direction.
+  const auto distance = [](const planner::Grasp& a, const planner::Grasp& b) {
+    const double angle =
+        std::acos(std::clamp(a.X_OG.linear().col(0).dot(b.X_OG.linear().col(0)), -1.0, 1.0));
+    return (a.X_OG.translation() - b.X_OG.translation()).norm() + 0.05 * angle;
+  };
   std::vector<double> dist(found.size(), std::numeric_limits<double>::infinity());
   std::size_t next = 0;
-  for (std::size_t i = 1; i < found.size(); ++i) {
-    if (found[i].alignment > found[next].alignment + 1e-12) next = i;
+  if (chosen_before.empty()) {
+    for (std::size_t i = 1; i < found.size(); ++i) {
+      if (found[i].alignment > found[next].alignment + 1e-12) next = i;
+    }
+  } else {
+    double far = -1.0;
+    for (std::size_t i = 0; i < found.size(); ++i) {
+      for (const planner::Grasp& b : chosen_before) {
+        dist[i] = std::min(dist[i], distance(found[i].grasp, b));
+      }
+      if (dist[i] > far) {
+        far = dist[i];
+        next = i;
+      }
+    }
+    if (far < 1e-9) return chosen;
   }
-  while (static_cast<int>(chosen.size()) < options.max_grasps) {
-    planner::Grasp g = found[next].grasp;
-    char name[16];
-    std::snprintf(name, sizeof(name), "g%02zu", chosen.size());
-    g.name = name;
+  while (static_cast<int>(chosen.size()) < count) {
+    const planner::Grasp& g = found[next].grasp;
     chosen.push_back(g);
     double far = 0.0;
     std::size_t far_i = 0;
     for (std::size_t i = 0; i < found.size(); ++i) {
-      const planner::Grasp& a = found[i].grasp;
-      const double angle =
-          std::acos(std::clamp(a.X_OG.linear().col(0).dot(g.X_OG.linear().col(0)), -1.0, 1.0));
-      const double d = (a.X_OG.translation() - g.X_OG.translation()).norm() + 0.05 * angle;
-      dist[i] = std::min(dist[i], d);
+      dist[i] = std::min(dist[i], distance(found[i].grasp, g));
       if (dist[i] > far) {
         far = dist[i];
         far_i = i;
@@ -207,6 +238,17 @@ std::vector<planner::Grasp> GenerateGrasps(const GraspTarget& target,
     }
     if (far < 1e-9) break;
     next = far_i;
+  }
+  return chosen;
+}
+
+std::vector<planner::Grasp> GenerateGrasps(const GraspTarget& target,
+                                           const std::vector<SurfacePoint>& contacts,
+                                           const GraspOptions& options) {
+  std::vector<planner::Grasp> chosen =
+      SpreadGrasps(FindGrasps(target, contacts, options), options.max_grasps);
+  for (std::size_t i = 0; i < chosen.size(); ++i) {
+    chosen[i].name = (i < 10 ? "g0" : "g") + std::to_string(i);
   }
   return chosen;
 }

@@ -38,6 +38,11 @@ struct GraspOptions {
   double extra_opening_m = 0.02;     ///< opening = min(0.09, width + this)
   int approach_angles = 8;           ///< approach directions tried around the closing axis
   double contact_spacing_m = 0.008;  ///< spacing of candidate contact points
+  /// How far behind the contact pair the tool frame may sit, along the approach (0: the
+  /// contacts at the pads' middle; 0.012: near their tips, for rims and edges). The first depth
+  /// that passes CheckGrasp is kept, or every passing one when `keep_every_depth`.
+  std::vector<double> contact_depths_m = {0.0, 0.012};
+  bool keep_every_depth = false;
 };
 
 /// The object as grasps see it: its surface (exact rays) and a dense sample of it (for the
@@ -58,10 +63,38 @@ struct GraspTarget {
 std::string CheckGrasp(const GraspTarget& target, const planner::Grasp& grasp,
                        const GraspOptions& options = {});
 
+/// How far the open gripper (palm, finger links, pads) stays above the plane z = 0 of a frame P
+/// when the object rests at X_PO and the gripper is at X_PG = X_PO · X_OG or anywhere along the
+/// last `approach_m` of its straight approach (retracted along −x of G), m; negative when it
+/// cuts the plane. Heights are linear along the approach, so the box corners at its two ends
+/// bound it. The pads' closing motion stays inside the boxes of the open pads.
+double GripperClearanceAbovePlane(const planner::Grasp& grasp, const Eigen::Isometry3d& X_PO,
+                                  double approach_m);
+
+/// A grasp that passed CheckGrasp, with how well its contact normals align with the closing
+/// direction (cosine, the worse of the two).
+struct FoundGrasp {
+  planner::Grasp grasp;
+  double alignment = 0.0;
+};
+
+/// Every antipodal grasp from contact candidates (points with outward normals): for each, the
+/// ray into the object finds opposite faces within the gripper's reach; each pair is tried with
+/// `approach_angles` approach directions and kept when CheckGrasp passes. Unnamed.
+std::vector<FoundGrasp> FindGrasps(const GraspTarget& target,
+                                   const std::vector<SurfacePoint>& contacts,
+                                   const GraspOptions& options = {});
+
+/// Up to `count` of `found`, spread out by farthest-point order (position plus 5 cm per radian
+/// of approach direction): from the best-aligned one, or, when `chosen_before` is not empty,
+/// from the one farthest from those (which are not repeated). Names are left as found.
+std::vector<planner::Grasp> SpreadGrasps(const std::vector<FoundGrasp>& found, int count,
+                                         const std::vector<planner::Grasp>& chosen_before = {});
+
 /// Antipodal grasps from contact candidates (points with outward normals): for each, the ray
 /// into the object finds opposite faces within the gripper's reach; each pair is tried with
-/// `approach_angles` approach directions and kept when CheckGrasp passes; then up to
-/// `max_grasps` are chosen spread out (farthest-point order from the best-aligned one).
+/// `approach_angles` approach directions and kept when CheckGrasp passes (FindGrasps); then up
+/// to `max_grasps` are chosen spread out (SpreadGrasps) and named g00, g01, ...
 std::vector<planner::Grasp> GenerateGrasps(const GraspTarget& target,
                                            const std::vector<SurfacePoint>& contacts,
                                            const GraspOptions& options = {});

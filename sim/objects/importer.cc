@@ -211,12 +211,14 @@ DatabaseEntry ImportMesh(const std::filesystem::path& mesh_file, const ImportOpt
   axis.axis_O = Eigen::Vector3d::UnitZ();
   axis.point_O = FitRevolutionAxis(dense, Eigen::Vector3d::UnitZ()).point_O;
   int order = 0;
+  int rest_order = 0;
   switch (options.symmetry.kind) {
     case SymmetryChoice::Kind::kAuto: {
       const DetectedSymmetry found = DetectSymmetry(dense, *surface, tol);
       body.type = found.type;
       axis = found.axis;
       order = found.order;
+      rest_order = found.rest_order;
       break;
     }
     case SymmetryChoice::Kind::kNone:
@@ -230,6 +232,16 @@ DatabaseEntry ImportMesh(const std::filesystem::path& mesh_file, const ImportOpt
       order = options.symmetry.order;
       break;
   }
+  // A vertical symmetry axis passes through the centre of the resting face: put O's origin on
+  // it (a scan's resting face is often only part of its foot ring, whose centroid is off).
+  if (body.type != planner::SymmetryType::kNone && std::abs(axis.axis_O.z()) > 1.0 - 1e-6) {
+    const Eigen::Vector3d shift(axis.point_O.x(), axis.point_O.y(), 0.0);
+    for (auto& v : mesh.vertices_M) v -= shift;
+    for (auto& p : dense) p -= shift;
+    surface = std::make_shared<PointGrid>(dense, 0.005);
+    axis.point_O -= shift;
+    part.mesh = mesh;
+  }
   if (body.type != planner::SymmetryType::kNone) {
     body.axis_O = axis.axis_O;
     body.point_O = axis.point_O;
@@ -240,6 +252,12 @@ DatabaseEntry ImportMesh(const std::filesystem::path& mesh_file, const ImportOpt
     planner::SymmetryDef rest;
     rest.label = kLabelAsymmetric;
     rest.type = planner::SymmetryType::kNone;
+    if (rest_order >= 2) {  // e.g. a pot's two side handles
+      rest.type = planner::SymmetryType::kNFold;
+      rest.order = rest_order;
+      rest.axis_O = axis.axis_O;
+      rest.point_O = axis.point_O;
+    }
     model.symmetries.push_back(rest);
     // Label by neighbourhood: a point is invariant when most points within 8 mm are.
     const std::vector<bool> flags =

@@ -33,13 +33,14 @@ struct ImportOptions {
 };
 
 /// Imports a mesh given in metres with z up. The frame O: the hull face most nearly facing −z
-/// becomes the resting face (turned exactly to −z), its area centroid the origin. Symmetry
-/// `auto` runs DetectSymmetry on an even surface sample with a tolerance of 3 mm + 1% of the
-/// largest horizontal extent; points whose neighbourhood (8 mm) is invariant carry label 0
-/// (revolution or n-fold about the axis), the rest label 1 (none). The convex decomposition
-/// splits the triangles into 8 sectors about the axis times 3 height bands and takes each cell's
-/// hull. @throws std::runtime_error naming the file (missing, unreadable, empty, not a closed
-/// manifold) or the option (bad name).
+/// becomes the resting face (turned exactly to −z), its area centroid the origin; when the
+/// symmetry axis found (or imposed) is vertical, the origin moves onto it. Symmetry `auto` runs
+/// DetectSymmetry on an even 2.5 mm surface sample with a tolerance of 4 mm + 2% of the largest
+/// horizontal extent; points whose neighbourhood (8 mm) is invariant carry label 0 (revolution
+/// or n-fold about the axis), the rest label 1 (none, or n-fold when DetectSymmetry found them
+/// repeating). The convex decomposition splits the triangles into 8 sectors about the axis times
+/// 3 height bands and takes each cell's hull. @throws std::runtime_error naming the file
+/// (missing, unreadable, empty, not a closed manifold) or the option (bad name).
 DatabaseEntry ImportMesh(const std::filesystem::path& mesh_file, const ImportOptions& options);
 
 }  // namespace vantage::sim

@@ -77,8 +77,14 @@ std::vector<HullFace> HullFaces(const TriangleMesh& mesh) {
   return faces;
 }
 
-// Hull triangles merged into planar faces (Bullet's hull triangulates coplanar faces): each
-// face keeps its boundary edges, CCW about its normal, and the face across each.
+// Hull triangles merged into support facets. Bullet's hull triangulates coplanar faces, and a
+// polygonal rim or a faceted scan leaves neighbouring faces that differ by a fraction of a degree:
+// an object whose centre of mass projects onto such a ridge balances on both faces at once (the
+// frying pan upside down, on its rim and the end of its handle). Faces are grouped by region
+// growing from the largest one: a neighbour joins when its normal lies within
+// `merge_rad` of the seed's and its vertices within `merge_depth_m` of the seed's plane. Growth
+// compares with the seed, not with the last face added, so a finely faceted curve is not
+// flattened. Each facet keeps its boundary edges, CCW about its normal, and the facet across each.
 struct Facet {
   Eigen::Vector3d n = Eigen::Vector3d::UnitZ();
   double d = 0.0;
@@ -86,41 +92,82 @@ struct Facet {
   std::vector<int> across;
 };
 
-std::vector<Facet> MergeCoplanar(const std::vector<HullFace>& faces) {
+std::vector<Facet> MergeFaces(const std::vector<HullFace>& faces, double merge_rad,
+                              double merge_depth_m) {
   const int nf = static_cast<int>(faces.size());
-  std::vector<int> parent(faces.size());
-  for (int f = 0; f < nf; ++f) parent[f] = f;
-  const auto find = [&](int f) {
-    while (parent[f] != f) f = parent[f] = parent[parent[f]];
-    return f;
-  };
+  std::vector<double> area(faces.size());
   for (int f = 0; f < nf; ++f) {
-    for (const int g : faces[f].neighbour) {
-      if (g < 0) continue;
-      if (faces[f].n.dot(faces[g].n) > 1.0 - 1e-10 && std::abs(faces[f].d - faces[g].d) < 1e-8) {
-        parent[find(f)] = find(g);
+    Eigen::Vector3d n = Eigen::Vector3d::Zero();
+    const auto& loop = faces[f].loop;
+    for (std::size_t k = 0; k < loop.size(); ++k) n += loop[k].cross(loop[(k + 1) % loop.size()]);
+    area[f] = 0.5 * n.norm();
+  }
+  std::vector<int> seeds(faces.size());
+  for (int f = 0; f < nf; ++f) seeds[f] = f;
+  std::stable_sort(seeds.begin(), seeds.end(), [&](int a, int b) { return area[a] > area[b]; });
+  const double min_cos = std::cos(merge_rad);
+  std::vector<int> facet_of(faces.size(), -1);
+  std::vector<Facet> facets;
+  for (const int seed : seeds) {
+    if (facet_of[seed] >= 0) continue;
+    const int id = static_cast<int>(facets.size());
+    facets.emplace_back();
+    const HullFace& s = faces[seed];
+    std::vector<int> members{seed};
+    facet_of[seed] = id;
+    bool all_coplanar = true;
+    for (std::size_t next = 0; next < members.size(); ++next) {
+      for (const int g : faces[members[next]].neighbour) {
+        if (g < 0 || facet_of[g] >= 0) continue;
+        const bool coplanar =
+            faces[g].n.dot(s.n) > 1.0 - 1e-10 && std::abs(faces[g].d - s.d) < 1e-8;
+        bool joins = coplanar;
+        if (!joins && faces[g].n.dot(s.n) >= min_cos) {
+          joins = std::all_of(faces[g].loop.begin(), faces[g].loop.end(), [&](const auto& p) {
+            return std::abs(s.n.dot(p) - s.d) <= merge_depth_m;
+          });
+        }
+        if (!joins) continue;
+        all_coplanar = all_coplanar && coplanar;
+        facet_of[g] = id;
+        members.push_back(g);
+      }
+    }
+    Facet& facet = facets.back();
+    facet.n = s.n;
+    facet.d = s.d;
+    if (!all_coplanar) {
+      // The plane the facet rests on: the area-weighted mean normal, touching its highest vertex.
+      Eigen::Vector3d n = Eigen::Vector3d::Zero();
+      for (const int m : members) n += area[m] * faces[m].n;
+      facet.n = n.normalized();
+      facet.d = -1e18;
+      for (const int m : members) {
+        for (const auto& p : faces[m].loop) facet.d = std::max(facet.d, facet.n.dot(p));
       }
     }
   }
-  std::vector<int> facet_of(faces.size(), -1);
-  std::vector<Facet> facets;
-  for (int f = 0; f < nf; ++f) {
-    const int root = find(f);
-    if (facet_of[root] < 0) {
-      facet_of[root] = static_cast<int>(facets.size());
-      facets.emplace_back();
-      facets.back().n = faces[root].n;
-      facets.back().d = faces[root].d;
-    }
-    facet_of[f] = facet_of[root];
+  // Number the facets by their first hull face, whatever the growth order.
+  std::vector<int> first(facets.size(), nf);
+  for (int f = 0; f < nf; ++f) first[facet_of[f]] = std::min(first[facet_of[f]], f);
+  std::vector<int> rank(facets.size());
+  for (std::size_t i = 0; i < rank.size(); ++i) rank[i] = static_cast<int>(i);
+  std::sort(rank.begin(), rank.end(), [&](int a, int b) { return first[a] < first[b]; });
+  std::vector<int> renumber(facets.size());
+  std::vector<Facet> sorted(facets.size());
+  for (std::size_t i = 0; i < rank.size(); ++i) {
+    renumber[rank[i]] = static_cast<int>(i);
+    sorted[i] = facets[rank[i]];
   }
+  facets = std::move(sorted);
+  for (int& id : facet_of) id = renumber[id];
   for (int f = 0; f < nf; ++f) {
     Facet& facet = facets[facet_of[f]];
     const auto& loop = faces[f].loop;
     for (std::size_t k = 0; k < loop.size(); ++k) {
       const int g = faces[f].neighbour[k];
-      const int other = g < 0 ? -1 : facet_of[find(g)];
-      if (other == facet_of[f]) continue;  // inner edge of the merged face
+      const int other = g < 0 ? -1 : facet_of[g];
+      if (other == facet_of[f]) continue;  // inner edge of the merged facet
       facet.edges.emplace_back(loop[k], loop[(k + 1) % loop.size()]);
       facet.across.push_back(other);
     }
@@ -155,7 +202,8 @@ double TiltTo(const Eigen::Vector3d& down, const Eigen::Vector3d& axis) {
 std::vector<planner::StablePose> ComputeStablePoses(const TriangleMesh& mesh_O,
                                                     const Eigen::Vector3d& com_O,
                                                     const StablePoseOptions& options) {
-  const std::vector<Facet> faces = MergeCoplanar(HullFaces(mesh_O));
+  const std::vector<Facet> faces =
+      MergeFaces(HullFaces(mesh_O), options.ridge_merge_rad, options.ridge_merge_depth_m);
   const int nf = static_cast<int>(faces.size());
   std::vector<bool> stable(faces.size());
   for (int f = 0; f < nf; ++f) {

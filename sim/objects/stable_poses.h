@@ -29,6 +29,12 @@ struct StablePoseOptions {
   /// one of its rotations maps onto each other are one pose.
   int nfold_order = 0;
   Eigen::Vector3d nfold_axis_O = Eigen::Vector3d::UnitZ();
+  /// Hull faces are merged into one support facet when their normals lie within
+  /// `ridge_merge_rad` of the largest one's and their vertices within `ridge_merge_depth_m` of
+  /// its plane: the object balances on such a shallow ridge (a polygonal rim plus a handle's
+  /// end) as on one face.
+  double ridge_merge_rad = 1.0 * 3.14159265358979323846 / 180.0;
+  double ridge_merge_depth_m = 0.0005;
   /// Resting faces whose normals lie closer than this (and rest O's origin at heights within
   /// 2 mm) are one pose: neighbouring facets of a faceted round side are one way of lying.
   double merge_angle_rad = 12.0 * 3.14159265358979323846 / 180.0;

@@ -73,6 +73,59 @@ Axis FitRevolutionAxis(const std::vector<Eigen::Vector3d>& points_O,
     const double cut = std::max(0.002, 3.0 * sorted[sorted.size() / 2]);
     for (std::size_t i = 0; i < q.size(); ++i) use[i] = dev[i] <= cut;
   }
+  // Refine on the outline: per 5° sector about c, the point farthest from the axis. A body of
+  // revolution's outline is a circle about its axis whatever its profile, whereas the slices of
+  // a nearly flat shape (a plate) are discs that pin the centre down poorly. Sectors whose
+  // outline stands out (a handle) are dropped, twice.
+  constexpr int kSectors = 72;
+  for (int round = 0; round < 3; ++round) {
+    std::vector<int> far(kSectors, -1);
+    std::vector<double> far_r(kSectors, -1.0);
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      const Eigen::Vector2d d = q[i] - c;
+      const double r = d.norm();
+      if (r < 1e-9) continue;
+      const double angle = std::atan2(d.y(), d.x()) + std::numbers::pi;
+      const int k =
+          std::min(kSectors - 1, static_cast<int>(angle / (2 * std::numbers::pi) * kSectors));
+      if (r > far_r[k]) {
+        far_r[k] = r;
+        far[k] = static_cast<int>(i);
+      }
+    }
+    std::vector<double> radii;
+    for (int k = 0; k < kSectors; ++k) {
+      if (far[k] >= 0) radii.push_back(far_r[k]);
+    }
+    if (radii.size() < kSectors / 2) break;
+    std::nth_element(radii.begin(), radii.begin() + static_cast<long>(radii.size() / 2),
+                     radii.end());
+    const double median = radii[radii.size() / 2];
+    std::vector<double> devs;
+    for (int k = 0; k < kSectors; ++k) {
+      if (far[k] >= 0) devs.push_back(std::abs(far_r[k] - median));
+    }
+    std::nth_element(devs.begin(), devs.begin() + static_cast<long>(devs.size() / 2), devs.end());
+    const double cut = std::max(0.002, 3.0 * devs[devs.size() / 2]);
+    // Kåsa circle fit: x² + y² = 2c·p + k, least squares.
+    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d b = Eigen::Vector3d::Zero();
+    int used = 0;
+    for (int k = 0; k < kSectors; ++k) {
+      if (far[k] < 0 || std::abs(far_r[k] - median) > cut) continue;
+      const Eigen::Vector2d& p = q[static_cast<std::size_t>(far[k])];
+      const Eigen::Vector3d row(2.0 * p.x(), 2.0 * p.y(), 1.0);
+      A += row * row.transpose();
+      b += row * p.squaredNorm();
+      ++used;
+    }
+    if (used < kSectors / 2 || std::abs(A.determinant()) < 1e-30) break;
+    const Eigen::Vector3d x = A.ldlt().solve(b);
+    const Eigen::Vector2d next(x.x(), x.y());
+    const bool converged = (next - c).norm() < 1e-6;
+    c = next;
+    if (converged) break;
+  }
   Axis axis;
   axis.axis_O = a;
   axis.point_O = c.x() * u + c.y() * v;
@@ -87,7 +140,10 @@ std::vector<bool> InvariantPoints(const std::vector<Eigen::Vector3d>& points_O,
   if (order >= 2) {
     for (int k = 1; k < order; ++k) angles.push_back(2.0 * std::numbers::pi * k / order);
   } else {
-    for (int k = 1; k < 6; ++k) angles.push_back(std::numbers::pi * k / 3.0);
+    // Angles at least 8° away from every multiple of 360°/n for n = 2 … 8, so that an n-fold
+    // shape (a box, a hexagonal prism) does not pass for a body of revolution.
+    for (const double deg : kRevolutionTestAngles_deg)
+      angles.push_back(deg * std::numbers::pi / 180);
     allowed_misses = 1;
   }
   std::vector<Eigen::Matrix3d> rotations;
@@ -128,8 +184,7 @@ std::vector<bool> SmoothFlags(const std::vector<Eigen::Vector3d>& points_O,
 DetectedSymmetry DetectSymmetry(const std::vector<Eigen::Vector3d>& points_O,
                                 const PointGrid& surface, double tol_m,
                                 double min_revolution_fraction) {
-  DetectedSymmetry best;
-  if (points_O.size() < 10) return best;
+  if (points_O.size() < 10) return DetectedSymmetry{};
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (const auto& p : points_O) mean += p;
   mean /= static_cast<double>(points_O.size());
@@ -150,25 +205,44 @@ DetectedSymmetry DetectSymmetry(const std::vector<Eigen::Vector3d>& points_O,
   };
   std::vector<Axis> axes;
   for (const Eigen::Vector3d& d : directions) axes.push_back(FitRevolutionAxis(points_O, d));
-  // The z axis (first candidate) wins unless another is clearly better (by 1% of the points):
-  // meshes come z up, and near-ties between nearly equal axes should not pick a tilted one.
+  // Revolution: the z axis (first candidate) wins unless another is clearly better (by 1% of the
+  // points): meshes come z up, and near-ties between nearly equal axes should not pick a tilted
+  // one.
+  DetectedSymmetry revolution;
+  std::vector<bool> revolution_flags;
   for (std::size_t k = 0; k < axes.size(); ++k) {
-    const Axis& axis = axes[k];
-    const double f = fraction(InvariantPoints(points_O, surface, axis, 0, tol_m));
-    if (k == 0 || f > best.invariant_fraction + 0.01) {
-      best.invariant_fraction = f;
-      best.axis = axis;
+    std::vector<bool> flags = InvariantPoints(points_O, surface, axes[k], 0, tol_m);
+    const double f = fraction(flags);
+    if (k == 0 || f > revolution.invariant_fraction + 0.01) {
+      revolution.invariant_fraction = f;
+      revolution.axis = axes[k];
+      revolution_flags = std::move(flags);
     }
   }
-  if (best.invariant_fraction >= min_revolution_fraction) {
-    best.type = planner::SymmetryType::kRevolution;
-    return best;
+  revolution.type = planner::SymmetryType::kRevolution;
+  // The points that are not invariant under revolution (a handle, two side handles) may still
+  // repeat n-fold about the same axis.
+  const auto rest_order = [&] {
+    std::vector<Eigen::Vector3d> rest;
+    for (std::size_t i = 0; i < points_O.size(); ++i) {
+      if (!revolution_flags[i]) rest.push_back(points_O[i]);
+    }
+    if (rest.size() < 10) return 0;
+    for (int n = kMaxNFoldOrder; n >= 2; --n) {
+      if (fraction(InvariantPoints(rest, surface, revolution.axis, n, tol_m)) >= 0.8) return n;
+    }
+    return 0;
+  };
+  if (revolution.invariant_fraction >= kClearRevolutionFraction) {
+    revolution.rest_order = rest_order();
+    return revolution;
   }
+  // n-fold: the largest order n ≤ 8 under which nearly all points are invariant, on any axis.
   DetectedSymmetry nfold;
-  for (int n = 8; n >= 2 && nfold.type == planner::SymmetryType::kNone; --n) {
+  for (int n = kMaxNFoldOrder; n >= 2 && nfold.type == planner::SymmetryType::kNone; --n) {
     for (const Axis& axis : axes) {
       const double f = fraction(InvariantPoints(points_O, surface, axis, n, tol_m));
-      if (f >= 0.9) {
+      if (f >= kNFoldFraction) {
         nfold.type = planner::SymmetryType::kNFold;
         nfold.order = n;
         nfold.axis = axis;
@@ -177,9 +251,20 @@ DetectedSymmetry DetectSymmetry(const std::vector<Eigen::Vector3d>& points_O,
       }
     }
   }
+  // A box's faces hold large invariant patches under revolution (the disc inscribed in a square
+  // face), but its n-fold symmetry explains clearly more points.
+  if (nfold.type == planner::SymmetryType::kNFold &&
+      nfold.invariant_fraction > revolution.invariant_fraction + 0.05) {
+    return nfold;
+  }
+  if (revolution.invariant_fraction >= min_revolution_fraction) {
+    revolution.rest_order = rest_order();
+    return revolution;
+  }
   if (nfold.type == planner::SymmetryType::kNFold) return nfold;
-  best.type = planner::SymmetryType::kNone;
-  return best;
+  DetectedSymmetry none = revolution;
+  none.type = planner::SymmetryType::kNone;
+  return none;
 }
 
 }  // namespace vantage::sim

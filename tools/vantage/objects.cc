@@ -52,9 +52,7 @@ int Generate(const ObjectsOptions& o) {
       continue;
     }
     const sim::DatabaseEntry entry = sim::BuildDatabaseEntry(sim::GenerateModel(spec), options);
-    const std::filesystem::path dir = std::filesystem::path(o.db) / spec.name;
-    sim::WriteDatabaseEntry(entry, dir);
-    PrintEntry(entry, dir.string());
+    PrintEntry(entry, sim::InstallDatabaseEntry(entry, o.db).string());
   }
   return kExitOk;
 }
@@ -66,11 +64,9 @@ int Import(const ObjectsOptions& o) {
   options.mass_kg = o.mass_kg;
   options.verbose = o.verbose;
   const sim::DatabaseEntry entry = sim::ImportMesh(o.mesh, options);
-  const std::filesystem::path dir = std::filesystem::path(o.db) / o.name;
-  sim::WriteDatabaseEntry(entry, dir);
+  // Staged, read back through the one loader, then moved into place: a failure leaves nothing.
+  const std::filesystem::path dir = sim::InstallDatabaseEntry(entry, o.db);
   PrintEntry(entry, dir.string());
-  // Read back through the one loader, so a bad entry is caught here, not by its first user.
-  planner::LoadObjectClass(dir);
   return kExitOk;
 }
 
@@ -124,8 +120,15 @@ int Show(const ObjectsOptions& o) {
     const planner::StablePose& p = c.stable_poses[i];
     const Eigen::Vector3d up = p.R_PO.transpose() * Eigen::Vector3d::UnitZ();
     const double tilt_deg = std::acos(std::clamp(up.z(), -1.0, 1.0)) * 180.0 / std::numbers::pi;
-    std::printf("pose %-5zu probability %.3f, tilt of O's z %.1f deg, z %.4f m\n", i, p.probability,
-                tilt_deg, p.z_m);
+    std::string usable;
+    for (const int g : p.grasp_indices) {
+      usable += (usable.empty() ? "" : " ") + c.grasps[static_cast<std::size_t>(g)].name;
+    }
+    std::printf(
+        "pose %-5zu probability %.3f, tilt of O's z %.1f deg, z %.4f m, %zu of %zu grasps "
+        "usable: %s\n",
+        i, p.probability, tilt_deg, p.z_m, p.grasp_indices.size(), c.grasps.size(),
+        usable.empty() ? "none" : usable.c_str());
   }
   for (const planner::Grasp& g : c.grasps) {
     const Eigen::Vector3d x = g.X_OG.linear().col(0);
@@ -156,29 +159,27 @@ void AddObjectsCommand(CLI::App& app, Action& action) {
   generate->add_flag("--verbose", o->verbose, "print what the analysis dropped");
   generate->callback([o, &action] { action = [o] { return Generate(*o); }; });
 
-  CLI::App* import = objects->add_subcommand("import", "make a database entry from any mesh");
-  import->add_option("MESH", o->mesh, "mesh file (OBJ, PLY, STL, ...; metres, z up)")->required();
-  import->add_option("--name", o->name, "class name (the folder under --db)")->required();
-  import->add_option("--symmetry", o->symmetry, "auto | none | revolution-z | n-fold:N")
+  CLI::App* import_cmd = objects->add_subcommand("import", "make a database entry from any mesh");
+  import_cmd->add_option("MESH", o->mesh, "mesh file (OBJ, PLY, STL, ...; metres, z up)")
+      ->required();
+  import_cmd->add_option("--name", o->name, "class name (the folder under --db)")->required();
+  import_cmd->add_option("--symmetry", o->symmetry, "auto | none | revolution-z | n-fold:N")
       ->default_str("auto");
-  import->add_option("--mass", o->mass_kg,
-                     "mass in kg (default: the volume at 2400 kg/m^3, ceramic)");
-  import->add_option("--db", o->db, db_help);
-  import->add_flag("--verbose", o->verbose, "print what the analysis dropped");
-  import->callback([o, &action] { action = [o] { return Import(*o);
-};
-}  // namespace vantage::tools
-);
+  import_cmd->add_option("--mass", o->mass_kg,
+                         "mass in kg (default: the volume at 2400 kg/m^3, ceramic)");
+  import_cmd->add_option("--db", o->db, db_help);
+  import_cmd->add_flag("--verbose", o->verbose, "print what the analysis dropped");
+  import_cmd->callback([o, &action] { action = [o] { return Import(*o); }; });
 
-CLI::App* list = objects->add_subcommand("list", "one line per class of the database");
-list->add_option("--db", o->db, db_help);
-list->callback([o, &action] { action = [o] { return List(*o); }; });
+  CLI::App* list = objects->add_subcommand("list", "one line per class of the database");
+  list->add_option("--db", o->db, db_help);
+  list->callback([o, &action] { action = [o] { return List(*o); }; });
 
-CLI::App* show = objects->add_subcommand("show", "summary of one class");
-show->add_option("NAME", o->name, "class name")->required();
-show->add_option("--db", o->db, db_help);
-show->add_option("--png", o->png, "also render the class with its grasps to this PNG");
-show->callback([o, &action] { action = [o] { return Show(*o); }; });
+  CLI::App* show = objects->add_subcommand("show", "summary of one class");
+  show->add_option("NAME", o->name, "class name")->required();
+  show->add_option("--db", o->db, db_help);
+  show->add_option("--png", o->png, "also render the class with its grasps to this PNG");
+  show->callback([o, &action] { action = [o] { return Show(*o); }; });
 }
 
 }  // namespace vantage::tools

@@ -8,7 +8,9 @@
 #   label 1 = asymmetric part (a handle): type none, it pins the pose down.
 # Stable pose on a table (top z = h): X_WO = ToIsometry(planar, h) * [R_PO, (0, 0, z_m)].
 # Grasps: X_OG of the PR2 gripper tool frame G (+x approach, y closing), opening in m.
-format_version: 1
+# usable_grasps of a stable pose: the grasps whose open gripper, at the grasp and along
+# the last 10 cm of its approach, stays clear of the table while the object rests in that pose.
+format_version: 2
 name: bowl
 description: "serving bowl, 24 cm, stoneware; a bowl of revolution with a flat foot"
 source: "nominal 24 cm serving bowl (rim diameter as sold); 70 mm tall, 110 mm foot, 5 mm wall: typical proportions of such bowls; 0.75 kg typical for stoneware"
@@ -51,9 +53,11 @@ stable_poses:
   - quaternion_PO_wxyz: [1.000000, 0.000000, 0.000000, 0.000000]
     z_m: 0.00000
     probability: 0.6560
+    usable_grasps: [g00, g01, g02, g03, g04, g05, g06, g07, g08, g09, g10, g11, g12, g13, g14, g15, g16, g17, g18, g19, g20, g21, g22, g23]
   - quaternion_PO_wxyz: [0.000000, 1.000000, 0.000000, 0.000000]
     z_m: 0.07000
     probability: 0.3440
+    usable_grasps: []
 grasps:
   - name: g00
     position_OG_m: [-0.07224, -0.09158, 0.05894]

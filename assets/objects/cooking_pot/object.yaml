@@ -8,7 +8,9 @@
 #   label 1 = asymmetric part (a handle): type none, it pins the pose down.
 # Stable pose on a table (top z = h): X_WO = ToIsometry(planar, h) * [R_PO, (0, 0, z_m)].
 # Grasps: X_OG of the PR2 gripper tool frame G (+x approach, y closing), opening in m.
-format_version: 1
+# usable_grasps of a stable pose: the grasps whose open gripper, at the grasp and along
+# the last 10 cm of its approach, stays clear of the table while the object rests in that pose.
+format_version: 2
 name: cooking_pot
 description: "stock pot, 20 cm, 4 l, stainless steel, two side handles (no lid)"
 source: "nominal 20 cm stock pot (inner diameter as sold, about 4 l); 130 mm tall; side handles 70 mm apart standing out 35 mm: typical of such pots; 1.3 kg typical"
@@ -71,19 +73,24 @@ symmetry:
 stable_poses:
   - quaternion_PO_wxyz: [1.000000, 0.000000, 0.000000, 0.000000]
     z_m: 0.00000
-    probability: 0.4403
+    probability: 0.4405
+    usable_grasps: [g00, g01, g02, g03, g04, g05, g06, g07, g08, g09, g10, g11, g12, g13, g14, g15, g16, g17, g18, g19, g20, g21, g22, g23]
   - quaternion_PO_wxyz: [0.000000, 1.000000, 0.000000, 0.000000]
     z_m: 0.13000
-    probability: 0.2973
+    probability: 0.2971
+    usable_grasps: []
   - quaternion_PO_wxyz: [0.707107, -0.669581, -0.227292, 0.000000]
     z_m: 0.09979
-    probability: 0.0986
+    probability: 0.0987
+    usable_grasps: [g01, g03, g05, g07, g08, g11, g13, g14, g15, g18, g20, g21, g22]
   - quaternion_PO_wxyz: [0.707107, 0.705593, -0.046247, 0.000000]
     z_m: 0.09979
     probability: 0.0983
+    usable_grasps: [g00, g02, g04, g07, g10, g12, g14, g16, g17, g19, g20, g23]
   - quaternion_PO_wxyz: [0.707107, -0.634185, 0.312745, 0.000000]
     z_m: 0.09979
     probability: 0.0655
+    usable_grasps: [g01, g03, g05, g06, g08, g09, g13, g15, g16, g18, g21, g22, g23]
 grasps:
   - name: g00
     position_OG_m: [0.01784, 0.09616, 0.10063]

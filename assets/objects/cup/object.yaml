@@ -8,7 +8,9 @@
 #   label 1 = asymmetric part (a handle): type none, it pins the pose down.
 # Stable pose on a table (top z = h): X_WO = ToIsometry(planar, h) * [R_PO, (0, 0, z_m)].
 # Grasps: X_OG of the PR2 gripper tool frame G (+x approach, y closing), opening in m.
-format_version: 1
+# usable_grasps of a stable pose: the grasps whose open gripper, at the grasp and along
+# the last 10 cm of its approach, stays clear of the table while the object rests in that pose.
+format_version: 2
 name: cup
 description: "handleless cup (tumbler) with the mug's body"
 source: "the 11 oz mug's body (82 mm x 95 mm, the standard sublimation-blank size) without a handle, so that cup and mug agree until the handle shows; 0.30 kg typical ceramic"
@@ -51,12 +53,15 @@ stable_poses:
   - quaternion_PO_wxyz: [0.707107, 0.046247, -0.705593, 0.000000]
     z_m: 0.04091
     probability: 0.7451
+    usable_grasps: [g02, g06, g11, g13, g14, g21, g23]
   - quaternion_PO_wxyz: [1.000000, 0.000000, 0.000000, 0.000000]
     z_m: 0.00000
     probability: 0.1670
+    usable_grasps: [g01, g02, g05, g06, g07, g09, g10, g11, g12, g13, g15, g18, g19, g20, g21, g22]
   - quaternion_PO_wxyz: [0.000000, 1.000000, 0.000000, 0.000000]
     z_m: 0.09500
     probability: 0.0879
+    usable_grasps: [g00, g03, g04, g07, g08, g14, g16, g17, g19, g20, g23]
 grasps:
   - name: g00
     position_OG_m: [0.00735, 0.01099, 0.01755]

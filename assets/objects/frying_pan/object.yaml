@@ -8,7 +8,9 @@
 #   label 1 = asymmetric part (a handle): type none, it pins the pose down.
 # Stable pose on a table (top z = h): X_WO = ToIsometry(planar, h) * [R_PO, (0, 0, z_m)].
 # Grasps: X_OG of the PR2 gripper tool frame G (+x approach, y closing), opening in m.
-format_version: 1
+# usable_grasps of a stable pose: the grasps whose open gripper, at the grasp and along
+# the last 10 cm of its approach, stays clear of the table while the object rests in that pose.
+format_version: 2
 name: frying_pan
 description: "frying pan, 24 cm, aluminium, one long handle"
 source: "nominal 24 cm frying pan (rim diameter as sold); 190 mm base, 45 mm deep, 190 mm handle rising 12 degrees: typical of such pans; 0.9 kg typical for aluminium"
@@ -47,7 +49,12 @@ symmetry:
 stable_poses:
   - quaternion_PO_wxyz: [1.000000, 0.000000, 0.000000, 0.000000]
     z_m: 0.00000
-    probability: 1.0000
+    probability: 0.6078
+    usable_grasps: [g00, g01, g02, g04, g05, g06, g07, g08, g09, g10, g11, g12, g14, g16, g17, g18, g19, g20, g22, g23]
+  - quaternion_PO_wxyz: [0.040872, 0.065348, -0.997025, 0.000000]
+    z_m: 0.05452
+    probability: 0.3922
+    usable_grasps: []
 grasps:
   - name: g00
     position_OG_m: [0.26110, 0.00059, 0.06413]

@@ -8,7 +8,9 @@
 #   label 1 = asymmetric part (a handle): type none, it pins the pose down.
 # Stable pose on a table (top z = h): X_WO = ToIsometry(planar, h) * [R_PO, (0, 0, z_m)].
 # Grasps: X_OG of the PR2 gripper tool frame G (+x approach, y closing), opening in m.
-format_version: 1
+# usable_grasps of a stable pose: the grasps whose open gripper, at the grasp and along
+# the last 10 cm of its approach, stays clear of the table while the object rests in that pose.
+format_version: 2
 name: mug
 description: "11 oz mug, ceramic, one loop handle"
 source: "standard 11 oz (325 ml) mug, 82 mm x 95 mm (the common sublimation-blank size); loop handle 56 mm tall standing out 32 mm: typical; 0.34 kg typical ceramic"
@@ -58,22 +60,28 @@ symmetry:
 stable_poses:
   - quaternion_PO_wxyz: [0.707107, -0.613098, 0.352294, 0.000000]
     z_m: 0.04100
-    probability: 0.3416
+    probability: 0.3415
+    usable_grasps: [g10, g11, g12, g14, g19, g21]
   - quaternion_PO_wxyz: [0.707107, 0.613098, 0.352294, 0.000000]
     z_m: 0.04100
     probability: 0.3413
+    usable_grasps: [g04, g06, g07, g10, g15, g18]
   - quaternion_PO_wxyz: [1.000000, 0.000000, 0.000000, 0.000000]
     z_m: 0.00000
-    probability: 0.1704
+    probability: 0.1705
+    usable_grasps: [g00, g03, g04, g06, g07, g08, g09, g10, g11, g12, g14, g15, g16, g17, g18, g19, g20]
   - quaternion_PO_wxyz: [0.000000, 1.000000, 0.000000, 0.000000]
     z_m: 0.09500
     probability: 0.0903
+    usable_grasps: [g01, g02, g05, g06, g12, g13, g17, g21, g22, g23]
   - quaternion_PO_wxyz: [0.707107, 0.046247, -0.705593, 0.000000]
     z_m: 0.04091
     probability: 0.0423
+    usable_grasps: [g00, g02, g08, g09, g13, g15, g16]
   - quaternion_PO_wxyz: [0.707107, -0.137950, -0.693520, 0.000000]
     z_m: 0.04091
     probability: 0.0141
+    usable_grasps: [g00, g02, g08, g09, g15]
 grasps:
   - name: g00
     position_OG_m: [0.00890, -0.00439, 0.07372]

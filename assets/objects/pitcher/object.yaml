@@ -8,7 +8,9 @@
 #   label 1 = asymmetric part (a handle): type none, it pins the pose down.
 # Stable pose on a table (top z = h): X_WO = ToIsometry(planar, h) * [R_PO, (0, 0, z_m)].
 # Grasps: X_OG of the PR2 gripper tool frame G (+x approach, y closing), opening in m.
-format_version: 1
+# usable_grasps of a stable pose: the grasps whose open gripper, at the grasp and along
+# the last 10 cm of its approach, stays clear of the table while the object rests in that pose.
+format_version: 2
 name: pitcher
 description: "jug, 1.5 l, glass, one loop handle (no spout)"
 source: "1.5 l jug: 110 mm base narrowing to 96 mm at the rim, 200 mm tall; loop handle 120 mm tall standing out 45 mm: typical of such jugs; 0.8 kg typical for glass"
@@ -64,18 +66,22 @@ symmetry:
   - label: 1
     type: none
 stable_poses:
-  - quaternion_PO_wxyz: [0.694513, 0.637093, 0.334312, 0.000000]
-    z_m: 0.05492
+  - quaternion_PO_wxyz: [0.694506, 0.637092, 0.334329, 0.000000]
+    z_m: 0.05493
     probability: 0.5404
-  - quaternion_PO_wxyz: [0.694513, -0.637093, 0.334312, 0.000000]
-    z_m: 0.05492
+    usable_grasps: [g00, g04, g08, g12, g15]
+  - quaternion_PO_wxyz: [0.694506, -0.637092, 0.334329, 0.000000]
+    z_m: 0.05493
     probability: 0.2221
+    usable_grasps: [g03, g05, g09, g10, g12, g17, g18]
   - quaternion_PO_wxyz: [1.000000, 0.000000, 0.000000, 0.000000]
     z_m: 0.00000
     probability: 0.1258
+    usable_grasps: [g00, g02, g03, g04, g05, g07, g08, g09, g10, g11, g12, g13, g14, g15, g16, g17, g18, g19, g20, g21, g22, g23]
   - quaternion_PO_wxyz: [0.000000, 1.000000, 0.000000, 0.000000]
     z_m: 0.19993
     probability: 0.1117
+    usable_grasps: [g01, g06, g11, g20, g23]
 grasps:
   - name: g00
     position_OG_m: [0.01270, 0.04518, 0.17079]

@@ -8,7 +8,9 @@
 #   label 1 = asymmetric part (a handle): type none, it pins the pose down.
 # Stable pose on a table (top z = h): X_WO = ToIsometry(planar, h) * [R_PO, (0, 0, z_m)].
 # Grasps: X_OG of the PR2 gripper tool frame G (+x approach, y closing), opening in m.
-format_version: 1
+# usable_grasps of a stable pose: the grasps whose open gripper, at the grasp and along
+# the last 10 cm of its approach, stays clear of the table while the object rests in that pose.
+format_version: 2
 name: plate
 description: "dinner plate, 26.7 cm (10.5 in), ceramic"
 source: "standard 10.5 in (267 mm) dinner plate; 170 mm flat well, 24 mm tall, 5 mm thick: typical; 0.6 kg typical ceramic"
@@ -43,9 +45,11 @@ stable_poses:
   - quaternion_PO_wxyz: [1.000000, 0.000000, 0.000000, 0.000000]
     z_m: 0.00000
     probability: 0.5498
+    usable_grasps: []
   - quaternion_PO_wxyz: [0.000000, 1.000000, 0.000000, 0.000000]
     z_m: 0.02400
     probability: 0.4502
+    usable_grasps: []
 grasps:
   - name: g00
     position_OG_m: [0.07866, -0.09662, 0.01639]

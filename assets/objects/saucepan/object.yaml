@@ -8,7 +8,9 @@
 #   label 1 = asymmetric part (a handle): type none, it pins the pose down.
 # Stable pose on a table (top z = h): X_WO = ToIsometry(planar, h) * [R_PO, (0, 0, z_m)].
 # Grasps: X_OG of the PR2 gripper tool frame G (+x approach, y closing), opening in m.
-format_version: 1
+# usable_grasps of a stable pose: the grasps whose open gripper, at the grasp and along
+# the last 10 cm of its approach, stays clear of the table while the object rests in that pose.
+format_version: 2
 name: saucepan
 description: "saucepan, 16 cm, 1.6 l, stainless steel, one long handle (no lid)"
 source: "nominal 16 cm saucepan (diameter as sold, about 1.6 l); 85 mm tall; 180 mm handle rising 15 degrees: typical; 0.8 kg typical for stainless steel"
@@ -55,16 +57,24 @@ symmetry:
 stable_poses:
   - quaternion_PO_wxyz: [1.000000, 0.000000, 0.000000, 0.000000]
     z_m: 0.00000
-    probability: 0.5230
+    probability: 0.3940
+    usable_grasps: [g00, g01, g02, g03, g04, g05, g06, g07, g08, g09, g10, g11, g12, g13, g14, g15, g16, g17, g18, g19, g20, g21, g22, g23]
+  - quaternion_PO_wxyz: [0.053695, 0.065309, -0.996419, 0.000000]
+    z_m: 0.09290
+    probability: 0.2467
+    usable_grasps: []
   - quaternion_PO_wxyz: [0.707107, -0.679723, 0.194877, 0.000000]
     z_m: 0.07999
-    probability: 0.2254
+    probability: 0.1698
+    usable_grasps: [g02, g04, g07, g09, g11, g14, g15, g17, g18, g20, g21, g23]
   - quaternion_PO_wxyz: [0.707107, 0.679723, 0.194877, 0.000000]
     z_m: 0.07999
-    probability: 0.2254
+    probability: 0.1698
+    usable_grasps: [g00, g03, g05, g07, g08, g10, g12, g13, g14, g18, g19, g21, g22]
   - quaternion_PO_wxyz: [0.707107, 0.046247, -0.705593, 0.000000]
     z_m: 0.07983
-    probability: 0.0261
+    probability: 0.0197
+    usable_grasps: [g01, g02, g03, g04, g06, g08, g10, g11, g12, g13, g16, g17, g19, g20, g22, g23]
 grasps:
   - name: g00
     position_OG_m: [0.03752, 0.06854, 0.08910]

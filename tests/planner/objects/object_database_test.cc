@@ -72,6 +72,35 @@ TEST(ObjectDatabaseTest, LoadsEveryCommittedClass) {
   }
 }
 
+TEST(ObjectDatabaseTest, UsableGraspsPerStablePose) {
+  const ObjectDatabase db = ObjectDatabase::Load(Assets());
+  for (const ObjectClass& c : db.classes()) {
+    SCOPED_TRACE(c.name);
+    for (int i = 0; i < static_cast<int>(c.stable_poses.size()); ++i) {
+      const std::vector<int>& usable = c.stable_poses[i].grasp_indices;
+      EXPECT_TRUE(std::is_sorted(usable.begin(), usable.end()));
+      const std::vector<const Grasp*> grasps = c.UsableGrasps(i);
+      ASSERT_EQ(grasps.size(), usable.size());
+      for (std::size_t k = 0; k < usable.size(); ++k) {
+        EXPECT_EQ(grasps[k], &c.grasps[usable[k]]);
+      }
+      int count = 0;
+      for (int g = 0; g < static_cast<int>(c.grasps.size()); ++g) {
+        count += c.GraspUsableInPose(i, g) ? 1 : 0;
+      }
+      EXPECT_EQ(count, static_cast<int>(usable.size()));
+    }
+    EXPECT_THROW(c.GraspUsableInPose(static_cast<int>(c.stable_poses.size()), 0),
+                 std::out_of_range);
+    EXPECT_THROW(c.GraspUsableInPose(0, static_cast<int>(c.grasps.size())), std::out_of_range);
+    EXPECT_THROW(c.UsableGrasps(-1), std::out_of_range);
+  }
+  // Upside down, a bowl's grasps that come from below its rim would cut the table.
+  const ObjectClass& bowl = db.Find("bowl");
+  ASSERT_EQ(bowl.stable_poses.size(), 2U);
+  EXPECT_LT(bowl.stable_poses[1].grasp_indices.size(), bowl.grasps.size());
+}
+
 TEST(ObjectDatabaseTest, ConfusablePairsShareTheirBodies) {
   const ObjectDatabase db = ObjectDatabase::Load(Assets());
   // Mug and cup: the same body; bowl and pan: the same 24 cm rim; the handle tells them apart.
@@ -226,8 +255,38 @@ TEST_F(BadInputTest, NotAMapping) {
 }
 
 TEST_F(BadInputTest, WrongFormatVersion) {
-  Edit("format_version: 1", "format_version: 7");
+  Edit("format_version: 2", "format_version: 7");
   ExpectError("field 'format_version': unsupported version 7");
+}
+
+TEST_F(BadInputTest, VersionOneHasNoUsableGrasps) {
+  Edit("format_version: 2", "format_version: 1");
+  ExpectError("field 'format_version': unsupported version 1 (this build reads 2)");
+}
+
+TEST_F(BadInputTest, UsableGraspThatDoesNotExist) {
+  Edit("usable_grasps: \\[g[0-9]+", "usable_grasps: [g99");
+  ExpectError("field 'stable_poses[0].usable_grasps[0]': no grasp named 'g99'");
+}
+
+TEST_F(BadInputTest, UsableGraspsMissing) {
+  Edit("    usable_grasps: [^\n]*\n", "");
+  ExpectError("field 'stable_poses[0].usable_grasps': missing");
+}
+
+TEST_F(BadInputTest, UsableGraspsNotAList) {
+  Edit("usable_grasps: \\[[^\\]]*\\]", "usable_grasps: g00");
+  ExpectError("field 'stable_poses[0].usable_grasps': expected a list of grasp names");
+}
+
+TEST_F(BadInputTest, UsableGraspListedTwice) {
+  Edit("usable_grasps: \\[(g[0-9]+)", "usable_grasps: [$1, $1");
+  ExpectError("field 'stable_poses[0].usable_grasps': a grasp is listed twice");
+}
+
+TEST_F(BadInputTest, GraspNameUsedTwice) {
+  Edit("name: g01", "name: g00");
+  ExpectError("field 'grasps[1].name': grasp name 'g00' used twice");
 }
 
 TEST_F(BadInputTest, MissingMass) {

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 
 #include "planner/objects/object_database.h"
@@ -59,6 +61,81 @@ TEST(ImporterTest, GeneratedCupIsARevolutionAboutZ) {
   EXPECT_EQ(CountLabel(e, 0), static_cast<int>(e.cloud.label.size()));
   EXPECT_FALSE(e.stable_poses.empty());
   EXPECT_FALSE(e.grasps.empty());
+  fs::remove_all(dir);
+}
+
+// `auto` on shapes that are n-fold but not bodies of revolution.
+TriangleMesh PrismMesh(int sides, double radius_m, double height_m) {
+  TriangleMesh m;
+  for (const double z : {0.0, height_m}) {
+    for (int k = 0; k < sides; ++k) {
+      const double a = 2.0 * 3.14159265358979323846 * k / sides;
+      m.vertices_M.emplace_back(radius_m * std::cos(a), radius_m * std::sin(a), z);
+    }
+  }
+  const auto n = static_cast<std::uint32_t>(sides);
+  for (std::uint32_t k = 1; k + 1 < n; ++k) {
+    m.triangles.push_back({0, k + 1, k});          // bottom, facing −z
+    m.triangles.push_back({n, n + k, n + k + 1});  // top, facing +z
+  }
+  for (std::uint32_t k = 0; k < n; ++k) {
+    const std::uint32_t j = (k + 1) % n;
+    m.triangles.push_back({k, j, n + j});
+    m.triangles.push_back({k, n + j, n + k});
+  }
+  return m;
+}
+
+DatabaseEntry ImportShape(const TriangleMesh& mesh, const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("vantage_import_" + name);
+  fs::create_directories(dir);
+  WriteObj(mesh, (dir / "shape.obj").string(), name);
+  DatabaseEntry e = ImportMesh(dir / "shape.obj", Named(name));
+  fs::remove_all(dir);
+  return e;
+}
+
+TEST(ImporterTest, SquareBoxIsFourFoldAboutZ) {
+  const DatabaseEntry e = ImportShape(MakeBoxMesh(Eigen::Vector3d(0.10, 0.10, 0.06)), "sq_box");
+  const planner::SymmetryDef& s = Def(e, 0);
+  ASSERT_EQ(s.type, planner::SymmetryType::kNFold);
+  EXPECT_EQ(s.order, 4);
+  EXPECT_GT(std::abs(s.axis_O.z()), 0.999);
+  EXPECT_LT(s.point_O.head<2>().norm(), 0.001);
+  // Every point lies on a 4-fold symmetric surface.
+  EXPECT_GT(CountLabel(e, 0), 0.97 * e.cloud.label.size());
+  // Bottom, top and one side (the four sides are one pose under the 4-fold symmetry).
+  EXPECT_EQ(e.stable_poses.size(), 3U);
+  EXPECT_FALSE(e.grasps.empty());
+}
+
+TEST(ImporterTest, OblongBoxIsTwoFoldAboutZ) {
+  const DatabaseEntry e = ImportShape(MakeBoxMesh(Eigen::Vector3d(0.08, 0.14, 0.05)), "ob_box");
+  const planner::SymmetryDef& s = Def(e, 0);
+  ASSERT_EQ(s.type, planner::SymmetryType::kNFold);
+  EXPECT_EQ(s.order, 2);
+  EXPECT_GT(std::abs(s.axis_O.z()), 0.999);
+  EXPECT_GT(CountLabel(e, 0), 0.97 * e.cloud.label.size());
+  // Bottom, top, a long side and a short side (opposite sides are one pose under 2-fold).
+  EXPECT_EQ(e.stable_poses.size(), 4U);
+}
+
+TEST(ImporterTest, TriangularPrismIsThreeFoldNotARevolution) {
+  // Invariant under 120° turns, so the revolution test must not turn by multiples of 120°.
+  const DatabaseEntry e = ImportShape(PrismMesh(3, 0.06, 0.04), "tri_prism");
+  const planner::SymmetryDef& s = Def(e, 0);
+  ASSERT_EQ(s.type, planner::SymmetryType::kNFold);
+  EXPECT_EQ(s.order, 3);
+  EXPECT_GT(std::abs(s.axis_O.z()), 0.999);
+}
+
+TEST(ImporterTest, GeneratedPotHasARevolutionBodyAndTwoFoldHandles) {
+  const fs::path dir = fs::temp_directory_path() / "vantage_import_pot";
+  const DatabaseEntry e = ImportMesh(WriteGenerated("cooking_pot", dir), Named("pot_copy"));
+  EXPECT_EQ(Def(e, 0).type, planner::SymmetryType::kRevolution);
+  EXPECT_EQ(Def(e, 1).type, planner::SymmetryType::kNFold);
+  EXPECT_EQ(Def(e, 1).order, 2);
+  EXPECT_GT(CountLabel(e, 1), 30);
   fs::remove_all(dir);
 }
 
@@ -183,6 +260,11 @@ TEST(ImporterYcbTest, PlateIsRevolutionSymmetric) {
   EXPECT_EQ(Def(e, 0).type, planner::SymmetryType::kRevolution);
   EXPECT_GT(std::abs(Def(e, 0).axis_O.z()), 0.99);
   EXPECT_GT(CountLabel(e, 0), 0.95 * e.cloud.label.size());
+  // The axis goes through the rim's centre (the middle of the round plate's bounding box), and
+  // O's origin lies on it; the scan's resting face is only part of the foot ring, 17 mm off.
+  const auto box = BoundingBox(e.mesh);
+  EXPECT_LT((0.5 * (box[0] + box[1]) - Def(e, 0).point_O).head<2>().norm(), 0.0015);
+  EXPECT_LT(Def(e, 0).point_O.head<2>().norm(), 1e-9);
   EXPECT_FALSE(e.stable_poses.empty());
 }
 
@@ -192,8 +274,10 @@ TEST(ImporterYcbTest, MugBodyIsSymmetricAndItsHandleIsNot) {
   const planner::SymmetryDef& s = Def(e, 0);
   ASSERT_EQ(s.type, planner::SymmetryType::kRevolution);
   EXPECT_GT(std::abs(s.axis_O.z()), 0.99);
-  // Split the template points by their distance from the axis: the body's outer wall is at
-  // the body radius (about 40 mm); the handle stands out beyond it.
+  EXPECT_EQ(Def(e, 1).type, planner::SymmetryType::kNone);
+  // Split the template points by their distance from the axis: the body's outer wall is the
+  // radius below which 80% of the points lie (41 mm on this scan); the handle stands out more
+  // than 6 mm beyond it; the 3 mm in between (rim bulge, handle roots) are not counted.
   std::vector<double> radial;
   for (const auto& p : e.cloud.p_O) {
     const Eigen::Vector3d d = p - s.point_O;
@@ -201,23 +285,23 @@ TEST(ImporterYcbTest, MugBodyIsSymmetricAndItsHandleIsNot) {
   }
   std::vector<double> sorted = radial;
   std::sort(sorted.begin(), sorted.end());
-  const double body_radius = sorted[sorted.size() * 80 / 100];
+  const double wall = sorted[sorted.size() * 80 / 100];
   int handle = 0, handle_asym = 0, body = 0, body_sym = 0;
   for (std::size_t i = 0; i < radial.size(); ++i) {
-    if (radial[i] > body_radius + 0.012) {
+    if (radial[i] > wall + 0.006) {
       ++handle;
       handle_asym += e.cloud.label[i] == 1 ? 1 : 0;
-    } else if (radial[i] < body_radius - 0.008) {
+    } else if (radial[i] <= wall + 0.003) {
       ++body;
       body_sym += e.cloud.label[i] == 0 ? 1 : 0;
     }
   }
+  // Measured: body 1514 of 1514 points labelled revolution, handle 88 of 89 labelled none
+  // (1664 template points; the rest lie between the two bands).
   ASSERT_GT(handle, 50);
-  EXPECT_GT(handle_asym, 0.9 * handle) << "handle points labelled asymmetric";
-  // Measured: 78% of the body points (radius 8 mm inside the wall) are labelled symmetric;
-  // the scan's inner wall is not round enough for the 4 + 1.9 mm tolerance everywhere. 95% is
-  // the goal (not yet met); 75% still tells a symmetric body from an asymmetric one.
-  EXPECT_GT(body_sym, 0.75 * body) << "body points labelled symmetric";
+  EXPECT_GE(handle_asym, 0.95 * handle) << "handle points labelled asymmetric";
+  ASSERT_GT(body, 1000);
+  EXPECT_GE(body_sym, 0.98 * body) << "body points labelled symmetric";
   EXPECT_FALSE(e.stable_poses.empty());
   EXPECT_FALSE(e.grasps.empty());
 }

@@ -273,6 +273,129 @@ TEST(GraspCheckTest, RejectsGraspsThatCannotHold) {
   EXPECT_FALSE(CheckGrasp(target, inside).empty());
 }
 
+// Issue: a grasp is usable in a stable pose only if the open gripper stays above the table. An
+// independent check of object.yaml's usable_grasps: the corners of every gripper box, at the
+// grasp and every 1 cm along its last 10 cm of approach, with the object resting in the pose.
+TEST(ObjectAssetsTest, UsableGraspsKeepTheGripperAboveTheTable) {
+  const planner::ObjectDatabase db = planner::ObjectDatabase::Load(Assets());
+  for (const planner::ObjectClass& c : db.classes()) {
+    for (int i = 0; i < static_cast<int>(c.stable_poses.size()); ++i) {
+      const planner::StablePose& pose = c.stable_poses[i];
+      for (int g = 0; g < static_cast<int>(c.grasps.size()); ++g) {
+        SCOPED_TRACE(c.name + " pose " + std::to_string(i) + " " + c.grasps[g].name);
+        double lowest = 1e9;
+        for (int step = 0; step <= 10; ++step) {
+          Eigen::Isometry3d X_PG = pose.X_PO() * c.grasps[g].X_OG;
+          X_PG.translation() -= 0.01 * step * X_PG.linear().col(0);
+          for (const GripperBox& box : GripperBoxes(c.grasps[g].opening_m)) {
+            for (int k = 0; k < 8; ++k) {
+              const Eigen::Vector3d corner(k & 1 ? box.hi.x() : box.lo.x(),
+                                           k & 2 ? box.hi.y() : box.lo.y(),
+                                           k & 4 ? box.hi.z() : box.lo.z());
+              lowest = std::min(lowest, (X_PG * corner).z());
+            }
+          }
+        }
+        EXPECT_NEAR(GripperClearanceAbovePlane(c.grasps[g], pose.X_PO(), 0.10), lowest, 1e-12);
+        EXPECT_EQ(c.GraspUsableInPose(i, g), lowest >= 0.0) << "lowest point " << lowest << " m";
+      }
+    }
+    // Standing upright (the identity pose), every class but the plate can be grasped. A plate
+    // lying flat cannot: its rim is 24 mm high, and every antipodal grasp on it puts a pad or the
+    // finger links at least 1.9 mm below the table top (measured).
+    if (c.name == "plate") {
+      for (const planner::StablePose& p : c.stable_poses) EXPECT_TRUE(p.grasp_indices.empty());
+      continue;
+    }
+    EXPECT_TRUE(std::any_of(c.stable_poses.begin(), c.stable_poses.end(),
+                            [](const planner::StablePose& p) {
+                              return p.R_PO.isIdentity(1e-9) && !p.grasp_indices.empty();
+                            }))
+        << c.name;
+  }
+}
+
+TEST(GraspCheckTest, GripperClearanceOnExactPoses) {
+  planner::Grasp g;
+  g.opening_m = 0.05;
+  // Approaching straight down (x of G = −z) with the tool frame 5 cm up: the fingertip pads'
+  // front (x = 0.019 m) is the lowest point; retracting lifts the gripper.
+  g.X_OG.linear() << 0, 0, 1, 0, 1, 0, -1, 0, 0;
+  g.X_OG.translation() = Eigen::Vector3d(0.0, 0.0, 0.05);
+  EXPECT_NEAR(GripperClearanceAbovePlane(g, Eigen::Isometry3d::Identity(), 0.10), 0.031, 1e-12);
+  // Approaching straight up from 30 cm: the palm's back (x = −0.151 m) 10 cm further back.
+  g.X_OG.linear() << 0, 0, -1, 0, 1, 0, 1, 0, 0;
+  g.X_OG.translation() = Eigen::Vector3d(0.0, 0.0, 0.30);
+  EXPECT_NEAR(GripperClearanceAbovePlane(g, Eigen::Isometry3d::Identity(), 0.10), 0.049, 1e-12);
+  EXPECT_NEAR(GripperClearanceAbovePlane(g, Eigen::Isometry3d::Identity(), 0.0), 0.149, 1e-12);
+  // Horizontal at 2 cm, fingers closing sideways: the finger links reach 2.8 cm down and cut it.
+  g.X_OG = Eigen::Isometry3d::Identity();
+  g.X_OG.translation() = Eigen::Vector3d(0.0, 0.0, 0.02);
+  EXPECT_NEAR(GripperClearanceAbovePlane(g, Eigen::Isometry3d::Identity(), 0.10), -0.008, 1e-12);
+  // The object's pose on the plane lifts everything with it.
+  Eigen::Isometry3d X_PO = Eigen::Isometry3d::Identity();
+  X_PO.translation().z() = 0.01;
+  EXPECT_NEAR(GripperClearanceAbovePlane(g, X_PO, 0.10), 0.002, 1e-12);
+}
+
+// Issue: the frying pan also rests upside down, on its rim and the end of its handle (the
+// handle rises 12° from below the rim, so its end stands 34 mm proud of the rim plane): a
+// support polygon from the rim to the handle's end, about which the centre of mass (27 mm
+// towards the handle) lies well inside. The hull's faces there meet at a ridge of 0.6° that the
+// centre of mass sits on; both are one support facet.
+TEST(StablePosesTest, FryingPanAlsoRestsUpsideDownOnRimAndHandle) {
+  const planner::ObjectDatabase db = planner::ObjectDatabase::Load(Assets());
+  const planner::ObjectClass& pan = db.Find("frying_pan");
+  ASSERT_EQ(pan.stable_poses.size(), 2U);
+  EXPECT_TRUE(pan.stable_poses[0].R_PO.isIdentity(1e-9));
+  const planner::StablePose& flipped = pan.stable_poses[1];
+  const Eigen::Vector3d down_O = flipped.R_PO.transpose() * -Eigen::Vector3d::UnitZ();
+  // Tilted towards the handle by atan(34 mm / 420 mm) ≈ 4.7°.
+  const double tilt_deg = std::acos(down_O.z()) * 180.0 / 3.14159265358979;
+  EXPECT_NEAR(tilt_deg, 4.7, 0.5);
+  EXPECT_LT(down_O.x(), 0.0);
+  EXPECT_GT(flipped.probability, 0.2);
+  // It rests on the rim far from the handle and on the handle's end.
+  const TriangleMesh mesh = LoadObjectMesh(pan);
+  double x_min = 1e9, x_max = -1e9;
+  for (const auto& v : mesh.vertices_M) {
+    if ((flipped.X_PO() * v).z() < 0.001) {
+      x_min = std::min(x_min, v.x());
+      x_max = std::max(x_max, v.x());
+    }
+  }
+  EXPECT_LT(x_min, -0.11);
+  EXPECT_GT(x_max, 0.29);
+}
+
+TEST(StablePosesTest, ShallowRidgeIsOneRestingFacet) {
+  // A block 0.1 × 0.08 × 0.05 m whose bottom is a V of two faces meeting at a ridge along x,
+  // 0.3° from flat. The centre of mass lies above the ridge, on the edge of both faces: alone,
+  // neither holds it 1 mm inside; merged, they do, and the block rests on its bottom.
+  const double rise = 0.04 * std::tan(0.3 * 3.14159265358979 / 180.0);
+  std::vector<Eigen::Vector3d> corners;
+  for (const double x : {-0.05, 0.05}) {
+    corners.emplace_back(x, 0.0, 0.0);
+    for (const double y : {-0.04, 0.04}) {
+      corners.emplace_back(x, y, rise);
+      corners.emplace_back(x, y, 0.05);
+    }
+  }
+  const TriangleMesh block = ConvexHullMesh(corners);
+  const Eigen::Vector3d com = ComputeMassProperties(block).com_M;
+  ASSERT_NEAR(com.y(), 0.0, 1e-12);
+  const auto rests_on_bottom = [](const std::vector<planner::StablePose>& poses) {
+    return std::any_of(poses.begin(), poses.end(), [](const planner::StablePose& p) {
+      return (p.R_PO.transpose() * -Eigen::Vector3d::UnitZ()).z() < -1.0 + 1e-7;
+    });
+  };
+  StablePoseOptions options;
+  options.min_probability = 0.0;
+  EXPECT_TRUE(rests_on_bottom(ComputeStablePoses(block, com, options)));
+  options.ridge_merge_rad = 0.0;
+  EXPECT_FALSE(rests_on_bottom(ComputeStablePoses(block, com, options)));
+}
+
 TEST(StablePosesTest, BoxRestsOnItsSixFacesLargestFirst) {
   // A 0.1 × 0.2 × 0.3 box with its centre of mass at the centre rests on each face; the faces
   // with the lowest centre of mass (the 0.2 × 0.3 ones) catch the most drops.
