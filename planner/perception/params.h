@@ -96,8 +96,10 @@ struct PerceptionParams {
   double icp_tolerance_m = 1e-4;     ///< stop when the pose moves less than this (0.1 mm)
   /// Fitness e = mean over target points of min(distance to the nearest model point, cap).
   double fitness_cap_m = 0.02;
-  /// e_T: a class is a candidate when its fitness is below this (paper eq. 13).
-  double fitness_threshold_m = 0.006;
+  /// e_T: a class is a candidate when its fitness is below this (paper eq. 13). 8 mm: on the
+  /// PR2 laser's scans (σ = 5 mm) true fits measured 2.7–6.9 mm (tests/sim/perception); on
+  /// 1 mm-noise views they are 1–3 mm.
+  double fitness_threshold_m = 0.008;
   /// A template point "has a correspondence" when it is a target point's nearest model point
   /// within this distance (for symmetry labels).
   double correspondence_distance_m = 0.008;
