@@ -70,6 +70,12 @@ std::optional<std::string> Validate(const DecisionParams& p) {
     return Describe("max_observations", p.max_observations, "must be >= 1");
   }
   if (!non_negative(p.min_gain)) return Describe("min_gain", p.min_gain, "must be >= 0");
+  if (p.utility_max_points < 0) {
+    return Describe("utility_max_points", p.utility_max_points, "must be >= 0");
+  }
+  if (!(p.gain_min_relative_p >= 0.0 && p.gain_min_relative_p < 1.0)) {
+    return Describe("gain_min_relative_p", p.gain_min_relative_p, "is outside [0, 1)");
+  }
   if (p.num_threads < 1) return Describe("num_threads", p.num_threads, "must be >= 1");
   if (!p.rig.table_center_xy_W.allFinite() || !positive(p.rig.base_circle_radius_m) ||
       !std::isfinite(p.rig.laser_forward_m) || !std::isfinite(p.rig.laser_lateral_m) ||

@@ -98,8 +98,15 @@ struct DecisionParams {
   double utility_threshold = 0.9;  ///< Q, in (0, 1)
   int max_observations = 10;       ///< budget on scans, including the first
   double min_gain = 1e-9;          ///< actions with Δ_f at or below this are not informative
-  int num_threads = 2;             ///< action selection threads; results do not depend on it
-  std::uint64_t seed = 0;          ///< the random policy's generator seed
+  /// Δ_f leaves out hypotheses whose p is below this fraction of the most probable one's: a
+  /// hypothesis adds at most its own mass to Δ_f, and pricing every pair costs O(H²). Two
+  /// prior penalties (ε_p² = 0.0025) put a hypothesis below the default. 0 keeps every one.
+  double gain_min_relative_p = 0.01;
+  /// Δ_f compares hypotheses on every k-th template point, at most this many per hypothesis
+  /// (the belief update always uses all of them). 0 keeps every point.
+  int utility_max_points = 500;
+  int num_threads = 2;     ///< action selection threads; results do not depend on it
+  std::uint64_t seed = 0;  ///< the random policy's generator seed
   bool record_gains_for_all_policies = true;  ///< BFS / random records still carry Δ_f
 };
 

@@ -61,6 +61,8 @@ const std::map<std::string, std::map<std::string, Field>>& Fields() {
         {"utility_threshold", MakeTop(&D::utility_threshold)},
         {"max_observations", MakeTop(&D::max_observations)},
         {"min_gain", MakeTop(&D::min_gain)},
+        {"gain_min_relative_p", MakeTop(&D::gain_min_relative_p)},
+        {"utility_max_points", MakeTop(&D::utility_max_points)},
         {"seed", MakeTop(&D::seed)}}},
       {"belief",
        {{"fitness_threshold_m", MakeField(&D::belief, &B::fitness_threshold_m)},

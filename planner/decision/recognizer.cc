@@ -24,6 +24,22 @@ Decision GiveUp(GiveUpReason reason, std::string message) {
   return d;
 }
 
+// The hypothesis with every k-th template point (and normal), at most `max_points` of them:
+// the expected-utility model compares every pair of hypotheses point by point.
+Hypothesis Thinned(const Hypothesis& h, int max_points) {
+  const size_t n = h.cloud_W.size();
+  if (max_points <= 0 || n <= static_cast<size_t>(max_points)) return h;
+  const size_t stride = (n + static_cast<size_t>(max_points) - 1) / static_cast<size_t>(max_points);
+  Hypothesis out = h;
+  out.cloud_W.clear();
+  out.normals_W.clear();
+  for (size_t i = 0; i < n; i += stride) {
+    out.cloud_W.push_back(h.cloud_W[i]);
+    if (i < h.normals_W.size()) out.normals_W.push_back(h.normals_W[i]);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string_view ToString(DecisionKind kind) {
@@ -295,11 +311,32 @@ Decision Recognizer::Step(const Scan& scan, const ViewPose& view) {
   }
   std::vector<ActionGain> gains;
   if (policy_->NeedsGains() || params_.record_gains_for_all_policies) {
-    if (model_ == nullptr || !model_->BuiltFor(belief_)) {
-      model_ = std::make_unique<ExpectedUtilityModel>(belief_, params_.belief, params_.num_threads);
+    // Hypotheses far below the most probable one add at most their tiny mass to Δ_f; p never
+    // grows, so the model is built once over those that count at its first use and stays
+    // valid: later steps pass p = 0 for members that have dropped below the cut since.
+    double p_max = 0.0;
+    for (const Hypothesis& h : belief_) {
+      if (std::isfinite(h.p)) p_max = std::max(p_max, h.p);
+    }
+    const double cut = params_.gain_min_relative_p * p_max;
+    if (model_ == nullptr) {
+      std::vector<Hypothesis> members;
+      model_members_.clear();
+      for (size_t i = 0; i < belief_.size(); ++i) {
+        if (std::isfinite(belief_[i].p) && belief_[i].p > 0.0 && belief_[i].p >= cut) {
+          members.push_back(Thinned(belief_[i], params_.utility_max_points));
+          model_members_.push_back(static_cast<int>(i));
+        }
+      }
+      model_ = std::make_unique<ExpectedUtilityModel>(members, params_.belief, params_.num_threads);
+    }
+    std::vector<double> p_members(model_members_.size(), 0.0);
+    for (size_t m = 0; m < model_members_.size(); ++m) {
+      const double p = belief_[model_members_[m]].p;
+      p_members[m] = std::isfinite(p) && p >= cut ? p : 0.0;
     }
     gains = model_->EvaluateAll(
-        Probabilities(belief_), candidate_views,
+        p_members, candidate_views,
         have_observation_ ? last_observation_.primitives : std::vector<ObstaclePrimitive>{},
         params_.rig, params_.num_threads);
     for (auto& g : gains) {

@@ -174,6 +174,7 @@ class Recognizer {
   Observation last_observation_;
   bool have_observation_ = false;
   std::unique_ptr<ExpectedUtilityModel> model_;  ///< built once: the hypotheses do not move
+  std::vector<int> model_members_;               ///< belief index of each of the model's hypotheses
   std::vector<StepRecord> records_;
 };
 

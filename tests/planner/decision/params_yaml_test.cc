@@ -1,0 +1,75 @@
+#include "planner/decision/params_yaml.h"
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace vantage::planner {
+namespace {
+
+std::string ErrorOf(const std::string& yaml) {
+  DecisionParams p;
+  try {
+    ApplyDecisionYaml(YAML::Load(yaml), "p.yaml: decision", p);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(DecisionParamsYaml, SectionsTopLevelAndLegacyFlatNames) {
+  DecisionParams p;
+  ApplyDecisionYaml(YAML::Load("utility_threshold: 0.95\n"
+                               "termination: grasp-share\n"
+                               "gain_min_relative_p: 0.0\n"
+                               "belief: {fitness_threshold_m: 0.02, fitness_tolerance_m: 0.004}\n"
+                               "grid: {torso_levels_m: [0.0, 0.3]}\n"
+                               "c_0: 3.5\n"),
+                    "p.yaml", p);
+  EXPECT_DOUBLE_EQ(p.utility_threshold, 0.95);
+  EXPECT_EQ(p.termination, TerminationRule::kGraspShare);
+  EXPECT_DOUBLE_EQ(p.gain_min_relative_p, 0.0);
+  EXPECT_DOUBLE_EQ(p.belief.fitness_threshold_m, 0.02);
+  EXPECT_DOUBLE_EQ(p.belief.fitness_tolerance_m, 0.004);
+  ASSERT_EQ(p.grid.torso_levels_m.size(), 2u);
+  EXPECT_DOUBLE_EQ(p.grid.torso_levels_m[1], 0.3);
+  EXPECT_DOUBLE_EQ(p.cost.c_0, 3.5);  // the older flat name still reads into cost
+  // Untouched fields keep their defaults.
+  EXPECT_DOUBLE_EQ(p.cost.c_theta_per_rad, DecisionParams{}.cost.c_theta_per_rad);
+}
+
+TEST(DecisionParamsYaml, RoundTripsEveryField) {
+  DecisionParams a;
+  a.utility_threshold = 0.8;
+  a.max_observations = 4;
+  a.belief.prior_penalty = 0.2;
+  a.grasp.reach_z_max_m = 1.2;
+  a.utility_max_points = 100;
+  DecisionParams b;
+  ApplyDecisionYaml(YAML::Load(ToYaml(a)), "round trip", b);
+  EXPECT_EQ(ToYaml(a), ToYaml(b));
+  EXPECT_DOUBLE_EQ(b.utility_threshold, 0.8);
+  EXPECT_EQ(b.max_observations, 4);
+  EXPECT_DOUBLE_EQ(b.belief.prior_penalty, 0.2);
+  EXPECT_DOUBLE_EQ(b.grasp.reach_z_max_m, 1.2);
+  EXPECT_EQ(b.utility_max_points, 100);
+}
+
+TEST(DecisionParamsYaml, ErrorsNameTheFileAndField) {
+  EXPECT_NE(ErrorOf("belief: {fitnes_threshold_m: 0.01}")
+                .find("p.yaml: decision.belief.fitnes_threshold_m: unknown field"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("utility_threshold: high").find("decision.utility_threshold"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("termination: sometimes").find("not utility or grasp-share"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("utility_threshold: 1.5").find("outside (0, 1)"), std::string::npos);
+  EXPECT_NE(ErrorOf("belief: {fitness_tolerance_m: -0.001}").find("fitness_tolerance_m"),
+            std::string::npos);
+  EXPECT_EQ(ErrorOf("max_observations: 3"), "");
+}
+
+}  // namespace
+}  // namespace vantage::planner
