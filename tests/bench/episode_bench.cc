@@ -1,0 +1,83 @@
+// Wall time of one closed-loop episode per paper scene (assets/scenes/paper_scene_*.yaml),
+// without rendering, snapshots or plots: settle, sweeps, perception, decision, moves, scoring.
+// Counters: observations and the result (1 = success) of the last iteration, and the
+// episode's own split of its wall time (settle / scan / perception / decision, seconds).
+//   bench_episode_bench --benchmark_counters_tabular=true
+// The target is a median of at most 2 s per paper scene episode.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "planner/objects/object_database.h"
+#include "sim/episode/episode.h"
+#include "sim/world/scene.h"
+
+#ifndef VANTAGE_SOURCE_DIR
+#error "VANTAGE_SOURCE_DIR must be defined"
+#endif
+
+namespace vantage::sim {
+namespace {
+
+void BM_PaperSceneEpisode(benchmark::State& state, const std::string& scene_file,
+                          const std::string& policy) {
+  const std::filesystem::path path = std::filesystem::path(VANTAGE_SOURCE_DIR) / scene_file;
+  if (!std::filesystem::exists(path)) {
+    state.SkipWithError((path.string() + " does not exist").c_str());
+    return;
+  }
+  const planner::ObjectDatabase db = planner::ObjectDatabase::Load(
+      std::filesystem::path(VANTAGE_SOURCE_DIR) / "assets" / "objects");
+  const Pr2Model pr2 = Pr2Model::LoadDefault();
+  const Scene scene = LoadScene(path);
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() / ("vantage_episode_bench_" + policy);
+  EpisodeOptions options;
+  options.scene_name = path.stem().string();
+  options.policy = policy;
+  options.out_dir = out;
+  EpisodeSummary summary;
+  for (auto _ : state) summary = RunEpisode(scene, options, db, pr2, nullptr);
+  state.counters["observations"] = summary.observations;
+  state.counters["success"] = summary.outcome == "success" ? 1.0 : 0.0;
+  std::ifstream in(summary.episode_json);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  for (const char* key : {"settle_s", "scan_s", "perception_s", "decision_s"}) {
+    state.counters[key] = j["timings"][key].get<double>();
+  }
+  std::filesystem::remove_all(out);
+}
+
+void Register() {
+  for (int k = 1; k <= 4; ++k) {
+    const std::string file = "assets/scenes/paper_scene_" + std::to_string(k) + ".yaml";
+    if (!std::filesystem::exists(std::filesystem::path(VANTAGE_SOURCE_DIR) / file)) continue;
+    for (const std::string policy : {"greedy", "bfs"}) {
+      benchmark::RegisterBenchmark(
+          ("episode/paper_scene_" + std::to_string(k) + "/" + policy).c_str(), BM_PaperSceneEpisode,
+          file, policy)
+          ->Unit(benchmark::kSecond)
+          ->Iterations(3)
+          ->UseRealTime()
+          ->ComputeStatistics("median", [](const std::vector<double>& v) {
+            std::vector<double> s = v;
+            std::sort(s.begin(), s.end());
+            return s[s.size() / 2];
+          });
+    }
+  }
+}
+
+}  // namespace
+}  // namespace vantage::sim
+
+int main(int argc, char** argv) {
+  vantage::sim::Register();
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
