@@ -13,6 +13,7 @@
 #include "planner/perception/pcd_io.h"
 #include "planner/perception/perception.h"
 #include "tools/vantage/command.h"
+#include "tools/vantage/perceive_picture.h"
 
 namespace vantage::tools {
 namespace {
@@ -63,7 +64,7 @@ json Primitive(const planner::ObstaclePrimitive& p) {
 }
 
 struct Options {
-  std::string cloud, hint, sensor_origin = "0,0,0", frame_up = "auto", params, out, db;
+  std::string cloud, hint, sensor_origin = "0,0,0", frame_up = "auto", params, out, db, png;
 };
 
 int Run(const Options& o) {
@@ -143,6 +144,9 @@ int Run(const Options& o) {
                           {"X_CO", Matrix(X_CW * h.X_WO)}});
   }
   out["hypotheses"] = hypotheses;
+  // The picture is drawn in W (z up) and written before the JSON, so that a finished JSON
+  // means both are there.
+  if (!o.png.empty()) WritePerceptionPicture(o.png, obs, set, db);
   return finish(set.status, set.message);
 }
 
@@ -164,6 +168,8 @@ void AddPerceiveCommand(CLI::App& app, Action& action) {
   sub->add_option("--params", options->params, "YAML file of perception parameters");
   sub->add_option("--db", options->db, "object database directory (default assets/objects)");
   sub->add_option("--out", options->out, "JSON result file")->required();
+  sub->add_option("--png", options->png,
+                  "also draw the result: cloud, table plane, clusters, primitives, best fits");
   sub->callback([options, &action] { action = [options] { return Run(*options); }; });
 }
 
