@@ -23,12 +23,15 @@ constexpr double kBaseHalfLength_m = 0.334;  // facts sheet §1: 0.668 × 0.668 
 constexpr double kRingClearance_m = 0.05;
 constexpr double kFloorHalfSize_m = 3.0;
 constexpr double kLegRadius_m = 0.05;
-constexpr double kStackLimit_m = 0.3;          // DropSpec::height_range_m's default for kStable
-constexpr int kStableTries = 64;               // places tried for an object to rest on the table
-constexpr double kNeighbourGap_m = 0.005;      // preferred gap between objects on the table
-constexpr double kEdgeInset_m = 0.02;          // stable spawns: the footprint stays this far inside
-constexpr double kResettleTolerance_m = 1e-4;  // in one re-settle pass (≥ 0.15 s)
-constexpr double kOverhangReach_m = 0.06;      // ... from this much of the object's reach
+constexpr double kStackLimit_m = 0.3;      // DropSpec::height_range_m's default for kStable
+constexpr int kStableTries = 64;           // places tried for an object to rest on the table
+constexpr double kNeighbourGap_m = 0.005;  // preferred gap between objects on the table
+constexpr double kEdgeInset_m = 0.02;      // stable spawns: the footprint stays this far inside
+// A re-settle pass (at least 0.15 s) that moves an object more than this finds the pile still
+// creeping. Measured: a rate limit instead (0.5 mm/s) let through a pile whose reload moved
+// 1.8 mm in its first second.
+constexpr double kResettleTolerance_m = 1e-4;
+constexpr double kOverhangReach_m = 0.06;  // ... from this much of the object's reach
 
 // A uniform double in [0, 1) from the top 53 bits: the same on every platform, unlike
 // std::uniform_real_distribution.
