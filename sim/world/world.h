@@ -129,11 +129,15 @@ class World {
  public:
   /// Builds the world of a scene: floor, table, the robot at the scene's start view, every
   /// object with a pose placed there (at rest), and every object with a drop spec spawned
-  /// without overlap above the table at seeded random positions and orientations, then stepped
-  /// until all settle. Objects that leave the table top are dropped again (up to
-  /// `max_redrops` rounds) or rejected, as the scene says. `pr2` must outlive the world.
+  /// without overlap as DropSpec says (by default in a stable pose, released just above its
+  /// support; or at a random orientation and height), seeded by the scene's seed, then stepped
+  /// until all settle; then every contact is reset and the objects settled again until
+  /// nothing creeps (as a reload would start). Objects that leave the table top are dropped
+  /// again (up to `max_redrops` rounds) or rejected, as the scene says. `pr2` must outlive the
+  /// world.
   /// @throws SettleError: a scene that does not settle within the time-out ("did not
-  ///         settle"); objects off the table (reject policy, or redrops exhausted).
+  ///         settle"), or still creeps after 3 contact resets; objects off the table (reject
+  ///         policy, or redrops exhausted).
   /// @throws std::runtime_error: unknown object class; a drop region too small for the
   ///         objects; a start view whose robot would collide with the table or an object.
   static World Build(const Scene& scene, const ObjectCatalog& catalog, const Pr2Model& pr2,
