@@ -104,8 +104,10 @@ struct PerceptionParams {
   /// within this distance (for symmetry labels).
   double correspondence_distance_m = 0.008;
   /// ... and a label counts as corresponded when at least this share of the corresponded
-  /// target points (and at least 3) land on it.
-  double label_min_share = 0.02;
+  /// target points (and at least 3) land on it. 5 %: on the PR2 laser's scan of paper scene 1
+  /// (handle hidden) 2 % let noise at the body's edge claim the handle, so the upright mug got
+  /// one hypothesis 166° off instead of 8 about its axis.
+  double label_min_share = 0.05;
   /// j: poses spread about a body-of-revolution axis when the pose about it is undetermined.
   int symmetric_poses = 8;
   int threads = 2;         ///< worker threads for registration (results do not depend on it)
