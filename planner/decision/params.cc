@@ -70,6 +70,9 @@ std::optional<std::string> Validate(const DecisionParams& p) {
     return Describe("max_observations", p.max_observations, "must be >= 1");
   }
   if (!non_negative(p.min_gain)) return Describe("min_gain", p.min_gain, "must be >= 0");
+  if (!(p.agreement_position_m >= 0.0) || !(p.agreement_angle_rad >= 0.0)) {
+    return std::string("agreement_position_m and agreement_angle_rad must be >= 0");
+  }
   if (p.utility_max_points < 0) {
     return Describe("utility_max_points", p.utility_max_points, "must be >= 0");
   }

@@ -86,6 +86,12 @@ struct GraspParams {
 enum class TerminationRule {
   kUtility,     ///< f ≥ Q (paper Algorithm 1 line 24)
   kGraspShare,  ///< one feasible grasp serves hypotheses holding ≥ Q of the normalised mass
+  /// f ≥ Q, and the hypotheses whose pose agrees with the MAP's (same class, within
+  /// agreement_position_m and agreement_angle_rad modulo the class's symmetry) hold ≥ Q of the
+  /// normalised mass. f = 1 − M alone fires as soon as enough hypotheses are pruned, however
+  /// spread the survivors are: with ~140 hypotheses from 4–7 candidate classes, the priors of
+  /// the first view alone took f past 0.9 in paper scenes 1–3 while cup and mug still tied.
+  kUtilityAndAgreement,
 };
 
 struct DecisionParams {
@@ -94,17 +100,20 @@ struct DecisionParams {
   ActionGridParams grid;
   CostParams cost;
   GraspParams grasp;
-  TerminationRule termination = TerminationRule::kUtility;
-  double utility_threshold = 0.9;  ///< Q, in (0, 1)
-  int max_observations = 10;       ///< budget on scans, including the first
-  double min_gain = 1e-9;          ///< actions with Δ_f at or below this are not informative
+  TerminationRule termination = TerminationRule::kUtilityAndAgreement;
+  double agreement_position_m = 0.02;         ///< kUtilityAndAgreement: the scoring tolerances
+  double agreement_angle_rad = 0.2617993878;  ///< 15°
+  double utility_threshold = 0.9;             ///< Q, in (0, 1)
+  int max_observations = 10;                  ///< budget on scans, including the first
+  double min_gain = 1e-9;  ///< actions with Δ_f at or below this are not informative
   /// Δ_f leaves out hypotheses whose p is below this fraction of the most probable one's: a
   /// hypothesis adds at most its own mass to Δ_f, and pricing every pair costs O(H²). Two
   /// prior penalties (ε_p² = 0.0025) put a hypothesis below the default. 0 keeps every one.
   double gain_min_relative_p = 0.01;
   /// Δ_f compares hypotheses on every k-th template point, at most this many per hypothesis
-  /// (the belief update always uses all of them). 0 keeps every point.
-  int utility_max_points = 500;
+  /// (the belief update always uses all of them). 0 keeps every point: the default, because
+  /// 500 changed which view the mug-vs-cup test chose (the thinned z-buffer is coarser).
+  int utility_max_points = 0;
   int num_threads = 2;     ///< action selection threads; results do not depend on it
   std::uint64_t seed = 0;  ///< the random policy's generator seed
   bool record_gains_for_all_policies = true;  ///< BFS / random records still carry Δ_f

@@ -39,12 +39,17 @@ Field TerminationField() {
                    p.termination = TerminationRule::kUtility;
                  } else if (rule == "grasp-share") {
                    p.termination = TerminationRule::kGraspShare;
+                 } else if (rule == "utility+agreement") {
+                   p.termination = TerminationRule::kUtilityAndAgreement;
                  } else {
-                   throw std::runtime_error("'" + rule + "' is not utility or grasp-share");
+                   throw std::runtime_error("'" + rule +
+                                            "' is not utility, utility+agreement or grasp-share");
                  }
                },
                [](const DecisionParams& p, YAML::Emitter& out) {
-                 out << (p.termination == TerminationRule::kUtility ? "utility" : "grasp-share");
+                 out << (p.termination == TerminationRule::kUtility      ? "utility"
+                         : p.termination == TerminationRule::kGraspShare ? "grasp-share"
+                                                                         : "utility+agreement");
                }};
 }
 
@@ -63,7 +68,9 @@ const std::map<std::string, std::map<std::string, Field>>& Fields() {
         {"min_gain", MakeTop(&D::min_gain)},
         {"gain_min_relative_p", MakeTop(&D::gain_min_relative_p)},
         {"utility_max_points", MakeTop(&D::utility_max_points)},
-        {"seed", MakeTop(&D::seed)}}},
+        {"seed", MakeTop(&D::seed)},
+        {"agreement_position_m", MakeTop(&D::agreement_position_m)},
+        {"agreement_angle_rad", MakeTop(&D::agreement_angle_rad)}}},
       {"belief",
        {{"fitness_threshold_m", MakeField(&D::belief, &B::fitness_threshold_m)},
         {"fitness_tolerance_m", MakeField(&D::belief, &B::fitness_tolerance_m)},

@@ -1,8 +1,9 @@
 #pragma once
 /// @file
 /// DecisionParams from and to YAML. Sections mirror the struct: top-level fields
-/// (`utility_threshold`, `max_observations`, `termination: utility|grasp-share`, `min_gain`,
-/// `seed`) and maps `belief:`, `grid:`, `cost:`, `grasp:` holding their fields by name, e.g.
+/// (`utility_threshold`, `max_observations`, `termination: utility|utility+agreement|grasp-share`,
+/// `min_gain`, `seed`) and maps `belief:`, `grid:`, `cost:`, `grasp:` holding their fields by name,
+/// e.g.
 ///
 ///     utility_threshold: 0.9
 ///     belief: {fitness_threshold_m: 0.015, fitness_tolerance_m: 0.008}

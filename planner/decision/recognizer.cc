@@ -1,11 +1,13 @@
 #include "planner/decision/recognizer.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
 
 #include "planner/decision/actions.h"
+#include "planner/objects/pose_distance.h"
 
 namespace vantage::planner {
 namespace {
@@ -250,7 +252,28 @@ Decision Recognizer::Step(const Scan& scan, const ViewPose& view) {
           ? &(*classes_)[map.class_index]
           : nullptr;
   const double q = params_.utility_threshold;
-  if (params_.termination == TerminationRule::kUtility && record.utility >= q) {
+  bool agreed = true;
+  if (params_.termination == TerminationRule::kUtilityAndAgreement && record.utility >= q) {
+    double share = 0.0;
+    for (size_t i = 0; i < belief_.size(); ++i) {
+      if (normalised[i] <= 0.0) continue;
+      const Hypothesis& h = belief_[i];
+      if (h.class_index != map.class_index) continue;
+      const double d = (h.X_WO.translation() - map.X_WO.translation()).norm();
+      const double angle =
+          map_class != nullptr
+              ? RotationModuloSymmetry(*map_class, map.X_WO.linear(), h.X_WO.linear())
+              : Eigen::AngleAxisd(map.X_WO.linear().transpose() * h.X_WO.linear()).angle();
+      if (d <= params_.agreement_position_m && angle <= params_.agreement_angle_rad) {
+        share += normalised[i];
+      }
+    }
+    record.pose_agreement = share;
+    agreed = share >= q;
+  }
+  if ((params_.termination == TerminationRule::kUtility ||
+       params_.termination == TerminationRule::kUtilityAndAgreement) &&
+      record.utility >= q && agreed) {
     if (map_class == nullptr) {
       return finish(GiveUp(GiveUpReason::kNoFeasibleGrasp,
                            "the most probable hypothesis names no class of the database"));

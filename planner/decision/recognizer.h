@@ -125,6 +125,8 @@ struct StepRecord {
   std::string policy_reason;
   std::vector<GraspCandidate> grasps;  ///< the MAP hypothesis' grasps, when checked
   double grasp_share = 0.0;  ///< grasp-share rule: normalised mass served by the chosen grasp
+  /// utility+agreement rule, once f ≥ Q: normalised mass of the hypotheses agreeing with the MAP
+  double pose_agreement = 0.0;
   Decision decision;
   StepTimings timings;
 };

@@ -63,8 +63,7 @@ TEST(DecisionParamsYaml, ErrorsNameTheFileAndField) {
             std::string::npos);
   EXPECT_NE(ErrorOf("utility_threshold: high").find("decision.utility_threshold"),
             std::string::npos);
-  EXPECT_NE(ErrorOf("termination: sometimes").find("not utility or grasp-share"),
-            std::string::npos);
+  EXPECT_NE(ErrorOf("termination: sometimes").find("is not utility"), std::string::npos);
   EXPECT_NE(ErrorOf("utility_threshold: 1.5").find("outside (0, 1)"), std::string::npos);
   EXPECT_NE(ErrorOf("belief: {fitness_tolerance_m: -0.001}").find("fitness_tolerance_m"),
             std::string::npos);

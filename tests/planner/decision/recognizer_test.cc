@@ -133,6 +133,7 @@ TEST(Recognizer, GreedyRevealsTheHiddenHandleThenGrasps) {
   EXPECT_TRUE(second.X_WG.isApprox(scene.hypotheses[1].X_WO * scene.classes[1].grasps[0].X_OG));
   const StepRecord& r1 = r.records()[1];
   EXPECT_GE(r1.utility, 0.85);
+  EXPECT_GE(r1.pose_agreement, 0.85);  // the default rule also wants the survivors to agree
   EXPECT_NE(r1.hypotheses[0].weight.PenaltyReasons(), "");  // the cup cannot explain the handle
   EXPECT_TRUE(r1.grasps[0].feasible);
   ExpectFinite(r1);
