@@ -10,6 +10,13 @@
 namespace vantage::planner {
 namespace {
 
+// Eq. 13 exactly as the paper writes it: no per-point dead band in the fitness error.
+BeliefParams Eq13Params() {
+  BeliefParams p;
+  p.fitness_tolerance_m = 0.0;
+  return p;
+}
+
 // A 10 × 10 patch at x = 0, y, z ∈ {0, …, 9} cm, normals −x (towards the sensor at x = −1).
 Hypothesis Patch() {
   Hypothesis h;
@@ -57,8 +64,26 @@ Observation SensorAt(const Eigen::Vector3d& s) {
 // Tolerance: sums of a few hundred doubles.
 constexpr double kTol = 1e-12;
 
+TEST(WeighHypothesis, FitnessToleranceIsAPerPointDeadBand) {
+  BeliefParams params;  // the default: e_T = 15 mm, tolerance 8 mm
+  ASSERT_DOUBLE_EQ(params.fitness_tolerance_m, 0.008);
+  const Hypothesis h = Patch();
+  // 5 mm off (within the sensor noise): no error at all.
+  Observation near = SensorAt({-1.0, 0.045, 0.045});
+  for (const auto& p : h.cloud_W) near.target_W.push_back(p + Eigen::Vector3d(-0.005, 0, 0));
+  const WeightRecord a = UpdateBelief({h}, near, params).weights[0];
+  EXPECT_NEAR(a.fitness_m, 0.0, kTol);
+  EXPECT_NEAR(a.weight, 1.0, kTol);
+  // 12 mm off: 4 mm of it counts, both ways.
+  Observation far = SensorAt({-1.0, 0.045, 0.045});
+  for (const auto& p : h.cloud_W) far.target_W.push_back(p + Eigen::Vector3d(-0.012, 0, 0));
+  const WeightRecord b = UpdateBelief({h}, far, params).weights[0];
+  EXPECT_NEAR(b.fitness_m, 0.004, 1e-9);
+  EXPECT_NEAR(b.fitness_weight, 1.0 - 0.004 / 0.015, 1e-9);
+}
+
 TEST(WeighHypothesis, FitnessWeightIsEquation13) {
-  const BeliefParams params;  // e_T = 0.015
+  const BeliefParams params = Eq13Params();  // e_T = 0.015
   Observation o = SensorAt({-1.0, 0.045, 0.045});
   const Hypothesis h = Patch();
   // Every observed point 5 mm in front of its template point: both directed means are 5 mm.
@@ -76,7 +101,7 @@ TEST(WeighHypothesis, FitnessWeightIsEquation13) {
 }
 
 TEST(WeighHypothesis, HalfSeenPatchViolatesVisibility) {
-  const BeliefParams params;
+  const BeliefParams params = Eq13Params();
   Observation o = SensorAt({-1.0, 0.045, 0.045});
   const Hypothesis h = Patch();
   for (const auto& p : h.cloud_W) {
@@ -103,7 +128,7 @@ TEST(WeighHypothesis, HalfSeenPatchViolatesVisibility) {
 }
 
 TEST(WeighHypothesis, ObservedPointsOffTheSurfaceViolateShape) {
-  const BeliefParams params;
+  const BeliefParams params = Eq13Params();
   Observation o = SensorAt({-1.0, 0.045, 0.045});
   const Hypothesis h = Patch();
   o.target_W = h.cloud_W;
@@ -120,7 +145,7 @@ TEST(WeighHypothesis, ObservedPointsOffTheSurfaceViolateShape) {
 }
 
 TEST(WeighHypothesis, ObstaclePointsInsideCollide) {
-  const BeliefParams params;
+  const BeliefParams params = Eq13Params();
   const Eigen::Vector3d c(0.0, 0.0, 0.8);
   const Hypothesis h = Cube(c);
   Observation o = SensorAt({-1.0, 0.0, 1.2});
@@ -139,7 +164,7 @@ TEST(WeighHypothesis, ObstaclePointsInsideCollide) {
 }
 
 TEST(WeighHypothesis, TableSeenThroughTheBodyViolatesFreeSpace) {
-  const BeliefParams params;
+  const BeliefParams params = Eq13Params();
   const Eigen::Vector3d c(0.0, 0.0, 0.8);
   const Hypothesis h = Cube(c);
   const Eigen::Vector3d s(-1.0, 0.0, 1.2);
@@ -164,7 +189,7 @@ TEST(WeighHypothesis, TableSeenThroughTheBodyViolatesFreeSpace) {
 }
 
 TEST(UpdateBelief, NeverRenormalisesAndIgnoresThreadCount) {
-  const BeliefParams params;
+  const BeliefParams params = Eq13Params();
   const auto belief = testing::CupVsMugBelief();
   const testing::World world = testing::MugWorld(testing::PoseOnTable(0, 0, 0.0), true, {});
   const Eigen::Vector3d s = SensorOrigin({testing::kPi, 0.0}, SensorRigParams{});
@@ -209,7 +234,7 @@ TEST(Mass, IgnoresNonFiniteAndNegative) {
 // scenes: f never decreases along a sequence of observations, and the gain an observation o
 // brings after a sequence A is at least the gain it brings after a longer sequence B ⊇ A.
 TEST(UpdateBelief, MonotoneAndDiminishingOnRandomScenes) {
-  const BeliefParams params;
+  const BeliefParams params = Eq13Params();
   std::mt19937_64 rng(2024);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int scene = 0; scene < 6; ++scene) {

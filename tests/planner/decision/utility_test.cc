@@ -11,6 +11,13 @@
 namespace vantage::planner {
 namespace {
 
+// Eq. 13 exactly as the paper writes it: no per-point dead band in the fitness error.
+BeliefParams Eq13Params() {
+  BeliefParams p;
+  p.fitness_tolerance_m = 0.0;
+  return p;
+}
+
 using testing::kPi;
 
 // Δ_f straight from its definition, with brute-force nearest neighbours.
@@ -92,7 +99,7 @@ std::vector<ObstaclePrimitive> Obstacles() {
 }
 
 TEST(ExpectedUtilityModel, MatchesTheDefinition) {
-  const BeliefParams params;
+  const BeliefParams params = Eq13Params();
   auto belief = testing::CupVsMugBelief();
   // Uneven probabilities and one dead hypothesis.
   for (size_t i = 0; i < belief.size(); ++i) belief[i].p = 0.02 * (i + 1);
@@ -113,7 +120,7 @@ TEST(ExpectedUtilityModel, MatchesTheDefinition) {
 }
 
 TEST(ExpectedUtilityModel, IdenticalForOneOrTwoThreads) {
-  const BeliefParams params;
+  const BeliefParams params = Eq13Params();
   const auto belief = testing::CupVsMugBelief();
   ActionGridParams grid;
   const auto views = MakeActionGrid(grid, {kPi, 0.0});
@@ -130,7 +137,7 @@ TEST(ExpectedUtilityModel, IdenticalForOneOrTwoThreads) {
 }
 
 TEST(ExpectedUtilityModel, NothingToLearnGivesZero) {
-  const BeliefParams params;
+  const BeliefParams params = Eq13Params();
   // One hypothesis: no other to prune.
   const auto full = testing::CupVsMugBelief();
   const std::vector<Hypothesis> one = {full[1]};
@@ -158,7 +165,7 @@ TEST(ExpectedUtilityModel, NothingToLearnGivesZero) {
 
 TEST(ExpectedUtilityModel, ShrinksAsTheBeliefIsPrunedUniformly) {
   // Scaling every p by α scales Δ_f by α (P is normalised, the losses are linear in p).
-  const BeliefParams params;
+  const BeliefParams params = Eq13Params();
   auto belief = testing::CupVsMugBelief();
   const Eigen::Vector3d s = SensorOrigin({kPi - 1.0, 0.0}, SensorRigParams{});
   const ExpectedUtilityModel model(belief, params);
