@@ -15,22 +15,9 @@ cleanup() {
 }
 trap cleanup EXIT
 export VANTAGE_CAMPAIGN_WORKER=$fake
-failures=0
+source "$(dirname "$0")/lib.sh"
+check() { check_output "$@"; }  # NAME STATUS PATTERN COMMAND...
 fail() { echo "FAIL $1"; failures=$((failures + 1)); }
-check() {  # check NAME EXPECTED_STATUS PATTERN COMMAND...
-  local name=$1 expected=$2 pattern=$3
-  shift 3
-  local out status
-  out=$("$@" 2>&1)
-  status=$?
-  if [ "$status" != "$expected" ]; then
-    fail "$name: exit $status (expected $expected)"; printf '%s\n' "$out" | sed 's/^/     /'
-  elif [ -n "$pattern" ] && ! grep -qE -- "$pattern" <<<"$out"; then
-    fail "$name: output lacks /$pattern/"; printf '%s\n' "$out" | sed 's/^/     /'
-  else
-    echo "ok   $name"
-  fi
-}
 # same_results NAME DIR_A DIR_B: the same (seed, policy) set, each once, with the same results
 # (the worker's wall time aside).
 same_results() {

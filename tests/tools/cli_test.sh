@@ -3,28 +3,7 @@
 set -uo pipefail
 vantage=$1
 root=$2
-failures=0
-check() {  # check NAME EXPECTED_STATUS COMMAND...
-  local name=$1 expected=$2
-  shift 2
-  local out status
-  out=$("$@" 2>&1)
-  status=$?
-  if [ "$expected" = nonzero ] && [ "$status" -ne 0 ] || [ "$status" = "$expected" ]; then
-    echo "ok   $name"
-  else
-    echo "FAIL $name: exit $status (expected $expected)"
-    printf '%s\n' "$out" | sed 's/^/     /'
-    failures=$((failures + 1))
-  fi
-  LAST_OUT=$out
-}
-expect_in_output() {  # expect_in_output NAME PATTERN
-  if grep -qE "$2" <<<"$LAST_OUT"; then echo "ok   $1"; else
-    echo "FAIL $1: output lacks /$2/"; printf '%s\n' "$LAST_OUT" | sed 's/^/     /'
-    failures=$((failures + 1))
-  fi
-}
+source "$(dirname "$0")/lib.sh"
 
 check "version" 0 "$vantage" --version
 expect_in_output "version names the program" '^vantage [0-9]+\.[0-9]+\.[0-9]+$'

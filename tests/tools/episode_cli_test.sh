@@ -9,28 +9,7 @@ fixtures=$root/tests/tools/fixtures/episode
 scene1=$root/assets/scenes/paper_scene_1.yaml
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-failures=0
-check() {  # check NAME EXPECTED_STATUS COMMAND...
-  local name=$1 expected=$2
-  shift 2
-  local status
-  LAST_OUT=$("$@" 2>&1)
-  status=$?
-  if [ "$expected" = nonzero ] && [ "$status" -ne 0 ] || [ "$status" = "$expected" ]; then
-    echo "ok   $name"
-  else
-    echo "FAIL $name: exit $status (expected $expected)"
-    printf '%s\n' "$LAST_OUT" | sed 's/^/     /'
-    failures=$((failures + 1))
-  fi
-}
-expect_in_output() {  # expect_in_output NAME PATTERN
-  if grep -qE "$2" <<<"$LAST_OUT"; then echo "ok   $1"; else
-    echo "FAIL $1: output lacks /$2/"
-    printf '%s\n' "$LAST_OUT" | sed 's/^/     /'
-    failures=$((failures + 1))
-  fi
-}
+source "$(dirname "$0")/lib.sh"
 expect_no_json() {  # expect_no_json NAME DIR
   if [ -e "$2/episode.json" ] || compgen -G "$2/.episode.json*" >/dev/null; then
     echo "FAIL $1: $2 holds an episode.json"

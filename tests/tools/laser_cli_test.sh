@@ -6,27 +6,7 @@ root=$2
 scene="$root/assets/scenes/paper_scene_1.yaml"
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-failures=0
-check() {  # check NAME EXPECTED_STATUS COMMAND...
-  local name=$1 expected=$2
-  shift 2
-  local status
-  LAST_OUT=$("$@" 2>&1)
-  status=$?
-  if [ "$expected" = nonzero ] && [ "$status" -ne 0 ] || [ "$status" = "$expected" ]; then
-    echo "ok   $name"
-  else
-    echo "FAIL $name: exit $status (expected $expected)"
-    printf '%s\n' "$LAST_OUT" | sed 's/^/     /'
-    failures=$((failures + 1))
-  fi
-}
-expect_in_output() {  # expect_in_output NAME PATTERN
-  if grep -qE "$2" <<<"$LAST_OUT"; then echo "ok   $1"; else
-    echo "FAIL $1: output lacks /$2/"; printf '%s\n' "$LAST_OUT" | sed 's/^/     /'
-    failures=$((failures + 1))
-  fi
-}
+source "$(dirname "$0")/lib.sh"
 
 check "scan" 0 "$vantage" scan --scene "$scene" --view 0.3,0.1 --threads 1 --out "$out/a.pcd"
 expect_in_output "scan sees the target" "[1-9][0-9]* on the target 'target_mug'"

@@ -7,23 +7,8 @@ vantage=$1
 root=$2
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-failures=0
-check() {  # check NAME EXPECTED_STATUS PATTERN COMMAND...
-  local name=$1 expected=$2 pattern=$3
-  shift 3
-  local out status
-  out=$("$@" 2>&1)
-  status=$?
-  if [ "$status" != "$expected" ]; then
-    echo "FAIL $name: exit $status (expected $expected)"; printf '%s\n' "$out" | sed 's/^/     /'
-    failures=$((failures + 1))
-  elif [ -n "$pattern" ] && ! grep -qE -- "$pattern" <<<"$out"; then
-    echo "FAIL $name: output lacks /$pattern/"; printf '%s\n' "$out" | sed 's/^/     /'
-    failures=$((failures + 1))
-  else
-    echo "ok   $name"
-  fi
-}
+source "$(dirname "$0")/lib.sh"
+check() { check_output "$@"; }  # NAME STATUS PATTERN COMMAND...
 absent() {  # absent NAME PATH...
   local name=$1
   shift
