@@ -23,20 +23,13 @@
 
 #include "planner/core/atomic_file.h"
 #include "planner/core/random.h"
+#include "sim/campaign/process.h"
 #include "sim/campaign/summary.h"
 
 namespace vantage::sim {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-std::string ReadText(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path.string());
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 long long ParseInteger(const std::string& text, const std::string& what, const std::string& all) {
   std::size_t used = 0;
@@ -89,36 +82,6 @@ struct Running {
   Clock::time_point start;
   std::filesystem::path dir;
 };
-
-pid_t Spawn(const std::vector<std::string>& argv, const std::filesystem::path& log) {
-  std::vector<char*> cargv;
-  for (const std::string& a : argv) cargv.push_back(const_cast<char*>(a.c_str()));
-  cargv.push_back(nullptr);
-  const pid_t parent = ::getpid();
-  const pid_t pid = ::fork();
-  if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
-  if (pid == 0) {
-    // The worker: its own process group (so a timeout kills all it started), killed with its
-    // parent (so a killed campaign leaves no orphan writing into an episode directory).
-    ::setpgid(0, 0);
-    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (::getppid() != parent) ::_exit(127);
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd >= 0) {
-      ::dup2(fd, STDOUT_FILENO);
-      ::dup2(fd, STDERR_FILENO);
-      ::close(fd);
-    }
-    const int devnull = ::open("/dev/null", O_RDONLY);
-    if (devnull >= 0) ::dup2(devnull, STDIN_FILENO);
-    ::execv(cargv[0], cargv.data());
-    const std::string msg = std::string("cannot exec ") + cargv[0] + ": " + std::strerror(errno);
-    (void)!::write(STDERR_FILENO, msg.data(), msg.size());
-    ::_exit(127);
-  }
-  ::setpgid(pid, pid);
-  return pid;
-}
 
 // "42 s", "3 min 05 s", "2 h 07 min".
 std::string Duration(double seconds) {
@@ -220,7 +183,7 @@ CampaignLock::CampaignLock(const std::filesystem::path& dir) {
                              std::strerror(errno));
   }
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-    const std::string holder = ReadText(path);
+    const std::string holder = ReadTextFile(path);
     ::close(fd_);
     fd_ = -1;
     throw std::runtime_error(dir.string() + " is in use by another vantage campaign" +
@@ -379,6 +342,12 @@ std::vector<std::string> EpisodeArgv(const CampaignSpec& spec, const RunnerOptio
     argv.insert(argv.end(), {"--visible", band.str()});
   }
   argv.insert(argv.end(), {"--out", EpisodeDir(options.out_dir, item).string()});
+  const bool threads_given = std::any_of(
+      spec.episode_args.begin(), spec.episode_args.end(),
+      [](const std::string& a) { return a == "--threads" || a.rfind("--threads=", 0) == 0; });
+  if (options.episode_threads > 0 && !threads_given) {
+    argv.insert(argv.end(), {"--threads", std::to_string(options.episode_threads)});
+  }
   argv.insert(argv.end(), spec.episode_args.begin(), spec.episode_args.end());
   return argv;
 }
@@ -387,7 +356,7 @@ ResultLine ReadEpisodeResult(const std::filesystem::path& episode_dir, const Wor
   const std::filesystem::path path = episode_dir / "episode.json";
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(ReadText(path));
+    j = nlohmann::json::parse(ReadTextFile(path));
   } catch (const std::exception& e) {
     throw std::runtime_error(path.string() + ": " + e.what());
   }
@@ -439,7 +408,7 @@ CampaignReport RunCampaign(const CampaignSpec& spec, const RunnerOptions& option
                                " already holds a campaign; pass --resume to continue it or "
                                "choose another --out");
     }
-    const CampaignSpec stored = CampaignSpec::FromJson(ReadText(spec_path), spec_path.string());
+    const CampaignSpec stored = CampaignSpec::FromJson(ReadTextFile(spec_path), spec_path.string());
     const std::string diff = spec.FirstDifference(stored);
     if (!diff.empty()) {
       throw std::runtime_error("--resume: " + out.string() + " was made with other options; " +
@@ -490,7 +459,13 @@ CampaignReport RunCampaign(const CampaignSpec& spec, const RunnerOptions& option
       std::filesystem::remove_all(r.dir);
       std::filesystem::create_directories(r.dir);
       r.start = Clock::now();
-      r.pid = Spawn(EpisodeArgv(spec, options, r.item), r.dir / "worker.log");
+      ChildOptions child;
+      child.output_file = r.dir / "worker.log";
+      child.own_group = true;
+      const std::vector<std::string> argv = EpisodeArgv(spec, options, r.item);
+      r.pid = options.in_process
+                  ? StartChild(child, [&options, &argv] { return options.in_process(argv); })
+                  : SpawnProcess(argv, child);
       running.push_back(std::move(r));
     }
     bool reaped = false;
@@ -554,7 +529,7 @@ CampaignSpec ReadCampaignSpec(const std::filesystem::path& dir) {
   if (!std::filesystem::is_regular_file(spec_path)) {
     throw std::runtime_error(dir.string() + " is not a campaign directory (no campaign.json)");
   }
-  return CampaignSpec::FromJson(ReadText(spec_path), spec_path.string());
+  return CampaignSpec::FromJson(ReadTextFile(spec_path), spec_path.string());
 }
 
 std::vector<WorkItem> MissingItems(const CampaignSpec& spec,

@@ -83,6 +83,16 @@ std::vector<WorkItem> PlanItems(const CampaignSpec& spec);
 struct RunnerOptions {
   std::filesystem::path out_dir;
   std::vector<std::string> episode_command;  ///< argv prefix, e.g. {"/usr/bin/vantage", "episode"}
+  /// When set, each episode runs in a forked child of this process that calls
+  /// `in_process(EpisodeArgv(...))` and exits with its value, instead of exec'ing
+  /// episode_command: the executable, its libraries and what the caller loaded before are shared
+  /// copy-on-write, so an episode pays no process start. Isolation is the same as with exec (its
+  /// own process group, killed with the campaign, a crash or hang ends that child only). The
+  /// caller must be single-threaded when RunCampaign starts children.
+  std::function<int(const std::vector<std::string>& argv)> in_process;
+  /// `--threads T` added to every episode's argv unless its episode_args set --threads (0: not
+  /// added; the episode's own default). Threads never change an episode's results.
+  int episode_threads = 0;
   int jobs = 1;
   double episode_timeout_s = 600.0;
   bool resume = false;
@@ -99,7 +109,7 @@ struct CampaignReport {
 };
 
 /// The argv of one episode: the command prefix, then --seed, --policy, --objects, --visible,
-/// --out, then the spec's episode_args.
+/// --out, --threads (RunnerOptions::episode_threads), then the spec's episode_args.
 std::vector<std::string> EpisodeArgv(const CampaignSpec& spec, const RunnerOptions& options,
                                      const WorkItem& item);
 

@@ -18,59 +18,12 @@
 #include <thread>
 
 #include "planner/core/atomic_file.h"
+#include "sim/campaign/process.h"
 
 namespace vantage::sim {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-struct Captured {
-  int status = -1;     ///< exit status, or -1 when killed by a signal / not run
-  std::string output;  ///< stdout and stderr together
-};
-
-// Runs argv[0] (looked up on PATH) with stdin from /dev/null and returns its exit status and
-// output. @throws std::runtime_error when it cannot be started at all.
-Captured RunCapture(const std::vector<std::string>& argv) {
-  int fds[2];
-  if (::pipe2(fds, O_CLOEXEC) != 0) {
-    throw std::runtime_error(std::string("pipe failed: ") + std::strerror(errno));
-  }
-  std::vector<char*> cargv;
-  for (const std::string& a : argv) cargv.push_back(const_cast<char*>(a.c_str()));
-  cargv.push_back(nullptr);
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    ::close(fds[0]);
-    ::close(fds[1]);
-    throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
-  }
-  if (pid == 0) {
-    ::dup2(fds[1], STDOUT_FILENO);
-    ::dup2(fds[1], STDERR_FILENO);
-    const int devnull = ::open("/dev/null", O_RDONLY);
-    if (devnull >= 0) ::dup2(devnull, STDIN_FILENO);
-    ::execvp(cargv[0], cargv.data());
-    const std::string msg = std::string("cannot run ") + cargv[0] + ": " + std::strerror(errno);
-    (void)!::write(STDERR_FILENO, msg.data(), msg.size());
-    ::_exit(127);
-  }
-  ::close(fds[1]);
-  Captured c;
-  char buffer[4096];
-  for (;;) {
-    const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    c.output.append(buffer, static_cast<std::size_t>(n));
-  }
-  ::close(fds[0]);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  c.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return c;
-}
 
 std::string Trimmed(std::string s) {
   while (!s.empty() && (s.back() == '\n' || s.back() == ' ' || s.back() == '\r')) s.pop_back();
@@ -89,14 +42,6 @@ std::string RangeText(const IntRange& r) {
 
 std::filesystem::path ArrayJsonPath(const std::filesystem::path& out) {
   return out / "slurm" / "array.json";
-}
-
-std::string ReadText(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path.string());
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 CampaignSpec ShardSpec(const CampaignSpec& spec, int index, int count) {
@@ -261,7 +206,7 @@ SlurmPlan PrepareSlurmCampaign(const CampaignSpec& spec, SlurmOptions& o) {
                                "resume it without --slurm");
     }
     try {
-      stored_tasks = nlohmann::json::parse(ReadText(ArrayJsonPath(out))).at("array_tasks");
+      stored_tasks = nlohmann::json::parse(ReadTextFile(ArrayJsonPath(out))).at("array_tasks");
     } catch (const std::exception& e) {
       throw std::runtime_error(ArrayJsonPath(out).string() + ": field 'array_tasks': " + e.what());
     }
@@ -330,7 +275,7 @@ std::string SubmitSlurmArray(const SlurmPlan& plan, const SlurmOptions& o) {
   if (id.empty() || id.find_first_not_of("0123456789") != std::string::npos) {
     throw std::runtime_error("sbatch printed no job id: " + output);
   }
-  nlohmann::ordered_json a = nlohmann::ordered_json::parse(ReadText(ArrayJsonPath(o.out_dir)));
+  nlohmann::ordered_json a = nlohmann::ordered_json::parse(ReadTextFile(ArrayJsonPath(o.out_dir)));
   a["job_ids"].push_back(id);
   WriteFileAtomically(ArrayJsonPath(o.out_dir), a.dump(2) + "\n");
   return id;
@@ -341,7 +286,7 @@ std::vector<std::string> ActiveSlurmJobs(const SlurmOptions& o) {
   if (!std::filesystem::exists(ArrayJsonPath(o.out_dir))) return active;
   std::vector<std::string> ids;
   try {
-    ids = nlohmann::json::parse(ReadText(ArrayJsonPath(o.out_dir)))
+    ids = nlohmann::json::parse(ReadTextFile(ArrayJsonPath(o.out_dir)))
               .at("job_ids")
               .get<std::vector<std::string>>();
   } catch (const std::exception& e) {

@@ -5,6 +5,7 @@
 // Test-only: VANTAGE_CAMPAIGN_WORKER=PROGRAM replaces `vantage episode` as the worker (the tests
 // use a stand-in that is fast and can crash or hang on request).
 
+#include <sched.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -60,6 +61,36 @@ std::string WorkerOverride() {
   return path.string();
 }
 
+// `vantage episode ARGV...` inside a forked campaign worker: the very parser and action of that
+// command (tools/vantage/episode.cc), so the episode.json is the one `vantage episode` writes.
+int RunEpisodeCommand(const std::vector<std::string>& argv) {
+  CLI::App app{"vantage"};
+  app.name("vantage");
+  app.require_subcommand(1);
+  Action action;
+  AddEpisodeCommand(app, action);
+  std::vector<std::string> args(argv.rbegin(), argv.rend() - 1);  // CLI11 takes them reversed
+  try {
+    app.parse(args);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? kExitOk : kExitUsage;
+  }
+  try {
+    return action ? action() : kExitUsage;
+  } catch (const std::exception& e) {
+    std::cerr << "vantage: error: " << e.what() << "\n";
+    return kExitError;
+  }
+}
+
+// The cores this process may run on (its affinity mask: a Slurm task's allocation, say).
+int UsableCores() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (::sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 0) return CPU_COUNT(&set);
+  return std::max(1, static_cast<int>(::sysconf(_SC_NPROCESSORS_ONLN)));
+}
+
 // Seeds in one campaign at most (the plan is held in memory).
 constexpr long long kMaxSeeds = 10'000'000;
 
@@ -75,6 +106,7 @@ struct CampaignArgs {
   std::string shard = "0/1";
   std::vector<std::string> episode_args;
   double progress_every_s = 10.0;
+  std::string worker_mode = "fork";
   bool slurm = false;
   int array_tasks = 0;
   std::string partition;
@@ -168,6 +200,11 @@ void AddCampaignCommand(CLI::App& app, Action& action) {
   cmd->add_option("--episode-arg", args->episode_args,
                   "an argument passed to every episode (repeatable), e.g. --episode-arg=--ablate "
                   "--episode-arg=no-priors");
+  cmd->add_option("--worker", args->worker_mode,
+                  "fork: each episode in a child forked from this process (no process start); "
+                  "exec: a fresh `vantage episode` process per episode")
+      ->check(CLI::IsMember({"fork", "exec"}))
+      ->capture_default_str();
   cmd->add_option("--progress-every", args->progress_every_s,
                   "seconds between progress lines when stderr is not a terminal")
       ->capture_default_str();
@@ -239,16 +276,17 @@ void AddCampaignCommand(CLI::App& app, Action& action) {
       const std::string worker = WorkerOverride();
       options.episode_command = worker.empty() ? std::vector<std::string>{SelfExe(), "episode"}
                                                : std::vector<std::string>{worker};
+      if (worker.empty() && args->worker_mode == "fork") options.in_process = RunEpisodeCommand;
       if (args->jobs < 0) throw std::runtime_error("--jobs must be at least 1");
-      options.jobs = args->jobs > 0
-                         ? args->jobs
-                         : std::max(1, static_cast<int>(::sysconf(_SC_NPROCESSORS_ONLN)));
+      options.jobs = args->jobs > 0 ? args->jobs : UsableCores();
       if (!(args->timeout_s > 0.0)) throw std::runtime_error("--episode-timeout must be > 0");
       options.episode_timeout_s = args->timeout_s;
       if (!(args->progress_every_s >= 0.0)) {
         throw std::runtime_error("--progress-every must be ≥ 0");
       }
       options.progress_every_s = args->progress_every_s;
+      // Threads per episode: the cores shared among the workers (never more threads than cores).
+      options.episode_threads = std::max(1, UsableCores() / options.jobs);
       if (args->slurm) return RunOnSlurm(*args, spec, options.out_dir, worker);
       options.resume = args->resume;
       options.progress = &std::cerr;

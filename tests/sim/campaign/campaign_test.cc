@@ -1,37 +1,26 @@
 #include "sim/campaign/campaign.h"
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <fstream>
 #include <map>
 #include <thread>
 
+#include "tests/sim/campaign/campaign_fixture.h"
+
 namespace vantage::sim {
 namespace {
 
-CampaignSpec Spec(long long first, long long last) {
-  CampaignSpec spec;
-  spec.seeds = {first, last};
-  spec.policies = {"greedy", "bfs"};
-  spec.objects = {4, 10};
-  return spec;
-}
+CampaignSpec Spec(long long first, long long last) { return testing::TwoPolicySpec(first, last); }
 
-class CampaignTest : public ::testing::Test {
+class CampaignTest : public testing::CampaignDirTest {
  protected:
-  void SetUp() override {
-    root_ = std::filesystem::temp_directory_path() /
-            ("vantage_campaign_" + std::to_string(::getpid()) + "_" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::remove_all(root_);
-    std::filesystem::create_directories(root_);
-  }
-  void TearDown() override { std::filesystem::remove_all(root_); }
-
   RunnerOptions Options(const std::string& name, int jobs = 2) const {
     RunnerOptions options;
     options.out_dir = root_ / name;
@@ -59,7 +48,6 @@ class CampaignTest : public ::testing::Test {
           << key << ": " << r.ToJsonLine() << " vs " << b.at(key).ToJsonLine();
     }
   }
-  std::filesystem::path root_;
 };
 
 TEST(ParseRanges, AcceptsRangesAndRejectsMalformedOnes) {
@@ -193,6 +181,86 @@ TEST_F(CampaignTest, ShardsMergeToTheUnshardedRun) {
   EXPECT_EQ(MergeCampaigns(dirs, root_ / "merged"), 16);
   ExpectSameResults(ByKey(root_ / "merged"), ByKey(whole.out_dir));
   EXPECT_TRUE(std::filesystem::exists(root_ / "merged" / "summary.json"));
+}
+
+// What the parent loaded before the campaign: a forked worker sees it without loading it.
+std::string g_preloaded;
+
+// A stand-in episode run in the forked worker itself (RunnerOptions::in_process): it answers from
+// the argv as fake_episode.cc does, crashes on seed 2, hangs on seed 4, fails on seed 5, and
+// records what it inherited (the parent's preloaded state; any open descriptor above 2).
+int InProcessEpisode(const std::vector<std::string>& argv) {
+  long long seed = -1;
+  std::string policy, out, threads = "none";
+  for (std::size_t i = 1; i + 1 < argv.size(); ++i) {
+    if (argv[i] == "--seed") seed = std::stoll(argv[i + 1]);
+    if (argv[i] == "--policy") policy = argv[i + 1];
+    if (argv[i] == "--out") out = argv[i + 1];
+    if (argv[i] == "--threads") threads = argv[i + 1];
+  }
+  if (seed == 2) std::abort();
+  if (seed == 4) {
+    for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));
+  }
+  if (seed == 5) {
+    std::cerr << "vantage: error: scene of seed 5 did not settle\n";
+    return 1;
+  }
+  int open_fds = 0;
+  for (int fd = 3; fd < 256; ++fd) open_fds += ::fcntl(fd, F_GETFD) != -1 ? 1 : 0;
+  std::ofstream(std::filesystem::path(out) / "episode.json")
+      << R"({"result": {"outcome": "success", "reason": ")" << g_preloaded << " fds=" << open_fds
+      << " threads=" << threads << R"("}, "totals": {"observations": 1, "cost": {"total": )" << seed
+      << "}}}\n";
+  return 0;
+}
+
+TEST_F(CampaignTest, InProcessWorkersShareWhatTheParentLoadedAndStayIsolated) {
+  g_preloaded = "db-preloaded";
+  RunnerOptions options = Options("in_process");
+  options.in_process = InProcessEpisode;
+  options.episode_timeout_s = 1.0;
+  options.episode_threads = 3;
+  const CampaignReport report = RunCampaign(Spec(0, 6), options);
+  EXPECT_EQ(report.ran, 14);
+  const auto results = ByKey(options.out_dir);
+  ASSERT_EQ(results.size(), 14U);
+  EXPECT_EQ(results.at("2/greedy").result, "error");
+  EXPECT_NE(results.at("2/greedy").reason.find("signal 6"), std::string::npos)
+      << results.at("2/greedy").reason;
+  EXPECT_EQ(results.at("4/bfs").result, "timeout");
+  EXPECT_EQ(results.at("5/greedy").result, "error");
+  EXPECT_NE(results.at("5/greedy").reason.find("status 1: vantage: error: scene of seed 5"),
+            std::string::npos)
+      << results.at("5/greedy").reason;
+  // The worker saw the parent's state, none of its descriptors (lock, results file), and the
+  // thread count the runner passes.
+  EXPECT_EQ(results.at("6/bfs").result, "success");
+  EXPECT_EQ(results.at("6/bfs").reason, "db-preloaded fds=0 threads=3");
+  EXPECT_DOUBLE_EQ(results.at("6/bfs").cost, 6.0);
+  // The campaign's lock was not inherited by the hung worker: the directory is free at once.
+  EXPECT_NO_THROW(CampaignLock lock(options.out_dir));
+}
+
+TEST(EpisodeArgv, PassesThreadsUnlessTheEpisodeArgsSetThem) {
+  CampaignSpec spec = Spec(0, 1);
+  RunnerOptions options;
+  options.episode_command = {"vantage", "episode"};
+  options.out_dir = "/c";
+  options.episode_threads = 1;
+  const WorkItem item{7, "bfs", 5};
+  const std::vector<std::string> expected = {
+      "vantage",   "episode",   "--seed", "7",     "--policy",
+      "bfs",       "--objects", "5",      "--out", "/c/episodes/seed-7-bfs",
+      "--threads", "1"};
+  EXPECT_EQ(EpisodeArgv(spec, options, item), expected);
+  spec.episode_args = {"--threads=2"};
+  const std::vector<std::string> argv = EpisodeArgv(spec, options, item);
+  EXPECT_EQ(std::count(argv.begin(), argv.end(), "--threads"), 0);
+  EXPECT_EQ(argv.back(), "--threads=2");
+  options.episode_threads = 0;
+  spec.episode_args.clear();
+  EXPECT_EQ(EpisodeArgv(spec, options, item).size(), 10U);
 }
 
 TEST_F(CampaignTest, UnwritableDirectoryIsAnError) {

@@ -8,26 +8,15 @@
 #include <fstream>
 #include <sstream>
 
+#include "tests/sim/campaign/campaign_fixture.h"
+
 namespace vantage::sim {
 namespace {
 
-CampaignSpec Spec(long long first, long long last) {
-  CampaignSpec spec;
-  spec.seeds = {first, last};
-  spec.policies = {"greedy", "bfs"};
-  return spec;
-}
+CampaignSpec Spec(long long first, long long last) { return testing::TwoPolicySpec(first, last); }
 
-class SlurmTest : public ::testing::Test {
+class SlurmTest : public testing::CampaignDirTest {
  protected:
-  void SetUp() override {
-    root_ = std::filesystem::temp_directory_path() /
-            ("vantage_slurm_" + std::to_string(::getpid()) + "_" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::remove_all(root_);
-    std::filesystem::create_directories(root_);
-  }
-  void TearDown() override { std::filesystem::remove_all(root_); }
   SlurmOptions Options(int tasks) const {
     SlurmOptions o;
     o.out_dir = root_ / "c";
@@ -35,7 +24,6 @@ class SlurmTest : public ::testing::Test {
     o.array_tasks = tasks;
     return o;
   }
-  std::filesystem::path root_;
 };
 
 // Runs `bash -c SCRIPT ARGS...` and returns its stdout.
