@@ -382,13 +382,47 @@ ResultLine ReadEpisodeResult(const std::filesystem::path& episode_dir, const Wor
   return r;
 }
 
-void WriteSummary(const std::filesystem::path& dir, double wall_hours, int jobs,
-                  int timed_episodes) {
+std::vector<RunRecord> ReadRunRecords(const std::filesystem::path& dir) {
+  std::vector<RunRecord> runs;
+  std::ifstream in(dir / "runs.jsonl");
+  for (std::string line; std::getline(in, line);) {
+    try {
+      const nlohmann::json j = nlohmann::json::parse(line);
+      runs.push_back({j.at("ran").get<int>(), j.at("wall_s").get<double>(), j.at("jobs").get<int>(),
+                      j.value("episode_wall_s", 0.0)});
+    } catch (const std::exception&) {
+      // A torn line of a killed run: that run reported nothing.
+    }
+  }
+  return runs;
+}
+
+void WriteSummary(const std::filesystem::path& dir,
+                  const std::vector<std::filesystem::path>& timed_dirs) {
   const std::vector<ResultLine> results = ReadResults(dir / "results.jsonl");
   SummaryOptions options;
-  options.wall_hours = wall_hours;
-  options.jobs = jobs;
-  options.timed_episodes = timed_episodes;
+  options.jobs = 0;
+  double wall_s = 0.0;
+  int episodes = 0, timed = 0;
+  for (const std::filesystem::path& timed_dir : timed_dirs) {
+    double dir_wall_s = 0.0;
+    int dir_episodes = 0;
+    for (const RunRecord& run : ReadRunRecords(timed_dir)) {
+      dir_wall_s += run.wall_s;
+      dir_episodes += run.ran;
+      options.jobs = std::max(options.jobs, run.jobs);
+      options.episode_wall_s += run.episode_wall_s;
+    }
+    if (dir_wall_s <= 0.0) continue;
+    ++timed;
+    wall_s += dir_wall_s;
+    episodes += dir_episodes;
+    options.aggregate_episodes_per_hour += dir_episodes / (dir_wall_s / 3600.0);
+  }
+  options.wall_hours = wall_s / 3600.0;
+  options.timed_episodes = episodes;
+  options.jobs = std::max(1, options.jobs);
+  if (timed_dirs.size() > 1) options.shards = timed;
   WriteFileAtomically(dir / "summary.json", SummaryJson(results, options));
   WriteFileAtomically(dir / "summary.md", SummaryMarkdown(results, options));
 }
@@ -451,6 +485,7 @@ CampaignReport RunCampaign(const CampaignSpec& spec, const RunnerOptions& option
 
   std::vector<Running> running;
   std::size_t next = 0;
+  double episode_wall_s = 0.0;
   while (next < todo.size() || !running.empty()) {
     while (next < todo.size() && static_cast<int>(running.size()) < options.jobs) {
       Running r;
@@ -507,6 +542,7 @@ CampaignReport RunCampaign(const CampaignSpec& spec, const RunnerOptions& option
         }
       }
       line.wall_s = elapsed;
+      episode_wall_s += elapsed;
       appender.Append(line);
       progress.Record(line);
       ++report.ran;
@@ -520,7 +556,16 @@ CampaignReport RunCampaign(const CampaignSpec& spec, const RunnerOptions& option
   }
   progress.Finish();
   report.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
-  WriteSummary(out, report.ran > 0 ? report.wall_s / 3600.0 : 0.0, options.jobs, report.ran);
+  if (report.ran > 0) {
+    nlohmann::ordered_json run;
+    run["ran"] = report.ran;
+    run["wall_s"] = report.wall_s;
+    run["jobs"] = options.jobs;
+    run["episode_wall_s"] = episode_wall_s;
+    const std::string line = run.dump() + "\n";
+    std::ofstream(out / "runs.jsonl", std::ios::app) << line;
+  }
+  WriteSummary(out, {out});
   return report;
 }
 
@@ -602,7 +647,7 @@ int MergeCampaigns(const std::vector<std::filesystem::path>& dirs,
   std::string text;
   for (const ResultLine& r : all) text += r.ToJsonLine() + "\n";
   WriteFileAtomically(out_dir / "results.jsonl", text);
-  WriteSummary(out_dir, 0.0, 1);
+  WriteSummary(out_dir, dirs);
   return static_cast<int>(merged.size());
 }
 

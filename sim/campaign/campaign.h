@@ -136,9 +136,24 @@ CampaignSpec ReadCampaignSpec(const std::filesystem::path& dir);
 std::vector<WorkItem> MissingItems(const CampaignSpec& spec,
                                    const std::vector<ResultLine>& results);
 
-/// Writes summary.json and summary.md of the results in `dir`; throughput is `timed_episodes`
-/// (-1: all results) over `wall_hours` (0: not reported).
-void WriteSummary(const std::filesystem::path& dir, double wall_hours, int jobs,
-                  int timed_episodes = -1);
+/// One run of RunCampaign on a directory (an invocation, or a resume), appended to
+/// DIR/runs.jsonl at its end: the source of the summaries' throughput.
+struct RunRecord {
+  int ran = 0;                  ///< episodes it ran
+  double wall_s = 0.0;          ///< its wall time, start to end
+  int jobs = 1;                 ///< its --jobs
+  double episode_wall_s = 0.0;  ///< Σ of its episodes' worker wall times
+};
+
+/// DIR/runs.jsonl (empty when missing; lines that do not parse are skipped).
+std::vector<RunRecord> ReadRunRecords(const std::filesystem::path& dir);
+
+/// Writes summary.json and summary.md of the results in `dir`. Throughput comes from the
+/// runs.jsonl of `timed_dirs`: Σ episodes run / Σ run wall times (a resumed campaign counts all
+/// its runs). With several directories (merged shards) that is the rate of one shard process
+/// (per machine when each shard has one), and the summaries add Σ of the shards' own rates, the
+/// shards' rate together when they run at once. No runs: no throughput.
+void WriteSummary(const std::filesystem::path& dir,
+                  const std::vector<std::filesystem::path>& timed_dirs);
 
 }  // namespace vantage::sim

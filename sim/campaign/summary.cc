@@ -228,8 +228,20 @@ std::string SummaryJson(std::vector<ResultLine> results, const SummaryOptions& o
                           {"losses", paired.losses}};
   }
   if (options.wall_hours > 0.0) {
-    j["throughput"] = {{"episodes_per_hour", TimedEpisodes(results, options) / options.wall_hours},
-                       {"jobs", options.jobs}};
+    const double episodes = TimedEpisodes(results, options);
+    nlohmann::ordered_json t;
+    t["episodes_per_hour"] = episodes / options.wall_hours;
+    t["jobs"] = options.jobs;
+    t["episodes"] = episodes;
+    t["wall_hours"] = options.wall_hours;
+    if (options.episode_wall_s > 0.0 && episodes > 0) {
+      t["mean_episode_wall_s"] = options.episode_wall_s / episodes;
+    }
+    if (options.shards > 0) {
+      t["shards"] = options.shards;
+      t["aggregate_episodes_per_hour"] = options.aggregate_episodes_per_hour;
+    }
+    j["throughput"] = t;
   }
   j["by_occlusion"] =
       Breakdown(results, [](const ResultLine& r) { return OcclusionBand(r.visible_fraction); });
@@ -271,8 +283,24 @@ std::string SummaryMarkdown(std::vector<ResultLine> results, const SummaryOption
        << ", tied on " << paired.ties << ", dearer on " << paired.losses << ".\n";
   }
   if (options.wall_hours > 0.0) {
-    md << "\nThroughput: " << TimedEpisodes(results, options) / options.wall_hours
-       << " episodes/hour with " << options.jobs << " jobs.\n";
+    const double episodes = TimedEpisodes(results, options);
+    md.precision(1);
+    md << "\nThroughput: " << episodes / options.wall_hours << " episodes/hour";
+    if (options.shards > 0) {
+      md << " per shard process (Σ episodes / Σ shard wall times: " << episodes << " episodes in "
+         << options.wall_hours * 3600.0 << " s over " << options.shards << " shards, up to "
+         << options.jobs << " jobs each); the shards together "
+         << options.aggregate_episodes_per_hour
+         << " episodes/hour when they run at the same time (Σ of their rates)";
+    } else {
+      md << " with " << options.jobs << " jobs (" << episodes << " episodes in "
+         << options.wall_hours * 3600.0 << " s)";
+    }
+    if (options.episode_wall_s > 0.0 && episodes > 0) {
+      md << "; an episode takes " << options.episode_wall_s / episodes
+         << " s of wall time in its worker on average";
+    }
+    md << ".\n";
   }
   return md.str();
 }

@@ -31,6 +31,11 @@ struct SummaryOptions {
   int timed_episodes = -1;  ///< episodes run in that wall time (-1: all results; a resumed run
                             ///< ran fewer than it holds)
   int jobs = 1;
+  double episode_wall_s = 0.0;  ///< Σ of those episodes' worker wall times (0: not reported)
+  /// Merged shards: how many were timed, and Σ of their own rates (episodes/hour the shards
+  /// achieve together when they run at the same time). 0: a single campaign directory.
+  int shards = 0;
+  double aggregate_episodes_per_hour = 0.0;
   std::uint64_t bootstrap_seed = 1;
   int bootstrap_resamples = 2000;
 };

@@ -17,38 +17,7 @@ trap cleanup EXIT
 export VANTAGE_CAMPAIGN_WORKER=$fake
 source "$(dirname "$0")/lib.sh"
 check() { check_output "$@"; }  # NAME STATUS PATTERN COMMAND...
-fail() { echo "FAIL $1"; failures=$((failures + 1)); }
-# same_results NAME DIR_A DIR_B: the same (seed, policy) set, each once, with the same results
-# (the worker's wall time aside).
-same_results() {
-  local out
-  if out=$(python3 - "$2/results.jsonl" "$3/results.jsonl" 2>&1 <<'PY'
-import json, sys
-def load(path):
-    rows = {}
-    for line in open(path):
-        r = json.loads(line)
-        key = (r["seed"], r["policy"])
-        if key in rows:
-            sys.exit(f"{path}: {key} appears twice")
-        r.pop("wall_s")
-        rows[key] = r
-    return rows
-a, b = load(sys.argv[1]), load(sys.argv[2])
-if a != b:
-    sys.exit(f"{len(a)} vs {len(b)} results; differing: "
-             f"{sorted(k for k in a.keys() | b.keys() if a.get(k) != b.get(k))[:5]}")
-print(len(a))
-PY
-  ); then
-    echo "ok   $1 ($out results)"
-  else
-    fail "$1: $out"
-  fi
-}
-lines() { if [ -f "$1" ]; then grep -c '' "$1"; else echo 0; fi; }
-# workers_left DIR: worker processes still running for the campaign in DIR.
-workers_left() { pgrep -f -- "--out $1/" | wc -l; }
+source "$(dirname "$0")/campaign_lib.sh"  # fail, lines, same_results, workers_left
 
 # --- a whole campaign; progress on a pipe is plain lines ------------------------------------------
 check "campaign of 12 seeds x 2 policies" 0 '24 ran, 0 already done, of 24' \

@@ -52,10 +52,10 @@ drain_queue() {
   return 1
 }
 trap cleanup EXIT
-failures=0
+source "$(dirname "$0")/lib.sh"
+source "$(dirname "$0")/campaign_lib.sh"  # lines, same_results
 fail() { echo "FAIL $1"; failures=$((failures + 1)); keep_logs=1; }
 ok() { echo "ok   $1"; }
-lines() { if [ -f "$1" ]; then grep -c '' "$1"; else echo 0; fi; }
 
 # Two free TCP ports for slurmctld and slurmd, so the test never meets another Slurm.
 read -r ctld_port slurmd_port < <(python3 -c '
@@ -152,23 +152,7 @@ if [ "$n" = 24 ]; then ok "merged results.jsonl holds 24 lines"; else fail "merg
 "$vantage" campaign merge --out "$tmp/merged" "$tmp"/campaign/shards/shard-* >/dev/null 2>&1 ||
   fail "vantage campaign merge of the shards"
 for dir in campaign merged; do
-  if python3 - "$tmp/$dir/results.jsonl" "$tmp/local/results.jsonl" <<'PY'; then
-import json, sys
-def load(path):
-    rows = {}
-    for line in open(path):
-        r = json.loads(line)
-        r.pop("wall_s")
-        key = (r["seed"], r["policy"])
-        assert key not in rows, f"{key} twice in {path}"
-        rows[key] = r
-    return rows
-sys.exit(load(sys.argv[1]) != load(sys.argv[2]))
-PY
-    ok "$dir/results.jsonl equals the local unsharded run"
-  else
-    fail "$dir/results.jsonl differs from the local unsharded run"
-  fi
+  same_results "$dir/results.jsonl equals the local unsharded run" "$tmp/$dir" "$tmp/local"
 done
 if [ -s "$tmp/campaign/summary.json" ] && grep -q '"bfs"' "$tmp/campaign/summary.json"; then
   ok "summary.json of the merged campaign"

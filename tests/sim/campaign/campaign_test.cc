@@ -10,6 +10,7 @@
 #include <csignal>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <thread>
 
 #include "tests/sim/campaign/campaign_fixture.h"
@@ -146,6 +147,10 @@ TEST_F(CampaignTest, KilledCampaignResumesToTheUninterruptedResult) {
   resume.resume = true;
   const CampaignReport report = RunCampaign(spec, resume);
   EXPECT_EQ(report.skipped, static_cast<int>(before));
+  // The killed run left no run record; the resume's counts what it ran.
+  const std::vector<RunRecord> runs = ReadRunRecords(options.out_dir);
+  ASSERT_EQ(runs.size(), 1U);
+  EXPECT_EQ(runs[0].ran, 24 - static_cast<int>(before));
   ExpectSameResults(ByKey(options.out_dir), ByKey(reference.out_dir));
 }
 
@@ -180,7 +185,26 @@ TEST_F(CampaignTest, ShardsMergeToTheUnshardedRun) {
   }
   EXPECT_EQ(MergeCampaigns(dirs, root_ / "merged"), 16);
   ExpectSameResults(ByKey(root_ / "merged"), ByKey(whole.out_dir));
-  EXPECT_TRUE(std::filesystem::exists(root_ / "merged" / "summary.json"));
+  // The merged throughput: Σ episodes / Σ shard wall times, and Σ of the shards' own rates.
+  double wall_s = 0.0, rates = 0.0;
+  for (const std::filesystem::path& dir : dirs) {
+    const std::vector<RunRecord> runs = ReadRunRecords(dir);
+    ASSERT_EQ(runs.size(), 1U) << dir;
+    EXPECT_EQ(runs[0].ran, 8);
+    EXPECT_EQ(runs[0].jobs, 1);
+    EXPECT_GT(runs[0].episode_wall_s, 0.0);
+    wall_s += runs[0].wall_s;
+    rates += 8 / (runs[0].wall_s / 3600.0);
+  }
+  std::ifstream in(root_ / "merged" / "summary.json");
+  const nlohmann::json t = nlohmann::json::parse(in).at("throughput");
+  EXPECT_EQ(t.at("shards").get<int>(), 2);
+  EXPECT_EQ(t.at("episodes").get<int>(), 16);
+  EXPECT_NEAR(t.at("episodes_per_hour").get<double>(), 16 / (wall_s / 3600.0), 1e-6);
+  EXPECT_NEAR(t.at("aggregate_episodes_per_hour").get<double>(), rates, 1e-6);
+  EXPECT_GT(t.at("mean_episode_wall_s").get<double>(), 0.0);
+  // A merge leaves no run record of its own: merging again gives the same throughput.
+  EXPECT_FALSE(std::filesystem::exists(root_ / "merged" / "runs.jsonl"));
 }
 
 // What the parent loaded before the campaign: a forked worker sees it without loading it.
