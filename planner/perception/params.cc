@@ -46,6 +46,8 @@ const std::map<std::string, Field>& Fields() {
       {"crease_variation", MakeField(&P::crease_variation, false)},
       {"merge_fraction", MakeField(&P::merge_fraction, true)},
       {"footprint_saddle_m", MakeField(&P::footprint_saddle_m, true)},
+      {"footprint_min_core_m", MakeField(&P::footprint_min_core_m, true)},
+      {"footprint_min_solidity", MakeField(&P::footprint_min_solidity, true)},
       {"min_cluster_points", MakeField(&P::min_cluster_points, false)},
       {"hint_max_distance_m", MakeField(&P::hint_max_distance_m, false)},
       {"min_target_points", MakeField(&P::min_target_points, false)},

@@ -42,9 +42,11 @@ struct PerceptionParams {
   /// where two convex objects meet is concave; an object's own edges are convex).
   double concave_cut_deg = 50.0;
   /// ... or when it is concave and either end lies on a crease: surface variation
-  /// λ0/(λ0+λ1+λ2) of its PCA neighbourhood above this (a plane gives 0, a 90° crease ~0.1;
-  /// smooth concave surfaces such as a bowl's inside stay far below).
-  double crease_variation = 0.03;
+  /// λ0/(λ0+λ1+λ2) of its PCA neighbourhood above this (a plane gives 0, a 90° crease ~0.1).
+  /// 0.25, above range noise: with σ = 5 mm (the PR2 laser) a plane already reads ~0.15–0.18
+  /// over the normal radius, and at the former 0.03 nearly every concave-by-noise link was cut
+  /// (a pot, a cup behind a mug, a pitcher came apart on laser scans; README, segmentation).
+  double crease_variation = 0.25;
   /// A fragment cut off that way is merged back into the neighbour it touches most when it has
   /// fewer points than this fraction of that neighbour (a mug's handle, a bowl's inner lip).
   double merge_fraction = 0.25;
@@ -53,6 +55,14 @@ struct PerceptionParams {
   /// stands this much above the neck where it meets another is an object of its own (a
   /// handle's or a box ridge's bumps stand lower and merge). 0 disables the split.
   double footprint_saddle_m = 0.006;
+  /// ... and only a basin whose peak (the largest distance from its footprint's edge) reaches
+  /// this stands as an object: a container's near wall (a thin arc beside the shadow it casts
+  /// into its own inside), a rim or a handle is thinner and merges into the basin it meets.
+  double footprint_min_core_m = 0.025;
+  /// ... and a basin covering less than this share of its footprint's convex hull joins the
+  /// basin it borders most (a container's near wall and handle that an occluder's shadow cut
+  /// off from the rest; solid footprints, such as two objects side by side, stay). 0: off.
+  double footprint_min_solidity = 0.55;
   /// Clusters with fewer points are dropped as noise.
   int min_cluster_points = 20;
   /// The hint must lie within this distance of the target cluster's nearest point, or of its

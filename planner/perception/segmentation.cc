@@ -198,7 +198,7 @@ std::vector<std::vector<int>> SplitByFootprint(const std::vector<Eigen::Vector2d
     lo = lo.cwiseMin(xy[i]);
     hi = hi.cwiseMax(xy[i]);
   }
-  const int pad = 2;
+  const int pad = 4;
   const int w = static_cast<int>((hi.x() - lo.x()) / cell) + 1 + 2 * pad;
   const int h = static_cast<int>((hi.y() - lo.y()) / cell) + 1 + 2 * pad;
   if (static_cast<double>(w) * h > 4.0e6) return {cluster};
@@ -228,6 +228,61 @@ std::vector<std::vector<int>> SplitByFootprint(const std::vector<Eigen::Vector2d
   };
   std::vector<char> closed = morph(morph(occ, true), false);
   for (int c = 0; c < n_cells; ++c) closed[c] = closed[c] || occ[c];
+  // Holes filled: empty cells that the outside (the padded border) does not reach through
+  // empty cells are enclosed by the cluster, such as the inside of a bowl or a pan that its
+  // near wall hides from the sensor. Unseen, not seen empty: an object's own, not a gap
+  // between two objects (which opens to the outside).
+  // The flood runs on the footprint dilated by two cells (a rim's 5 mm gaps do not let it
+  // in), and the outside it reaches is dilated back by two cells.
+  {
+    const std::vector<char> sealed = morph(morph(closed, true), true);
+    std::vector<char> outside(n_cells, 0);
+    std::vector<int> stack;
+    for (int x = 0; x < w; ++x) {
+      for (const int y : {0, h - 1}) stack.push_back(y * w + x);
+    }
+    for (int y = 0; y < h; ++y) {
+      for (const int x : {0, w - 1}) stack.push_back(y * w + x);
+    }
+    while (!stack.empty()) {
+      const int c = stack.back();
+      stack.pop_back();
+      if (outside[c] || sealed[c]) continue;
+      outside[c] = 1;
+      const int x = c % w, y = c / w;
+      if (x > 0) stack.push_back(c - 1);
+      if (x < w - 1) stack.push_back(c + 1);
+      if (y > 0) stack.push_back(c - w);
+      if (y < h - 1) stack.push_back(c + w);
+    }
+    outside = morph(morph(outside, true), true);
+    // Only holes of 10 cm² or more: the sealing also encloses the tip of the wedge between
+    // two touching round objects (a few cm²), which must stay empty.
+    constexpr int kMinHoleCells = 40;
+    std::vector<char> seen(n_cells, 0);
+    std::vector<int> hole;
+    for (int start = 0; start < n_cells; ++start) {
+      if (seen[start] || outside[start] || closed[start]) continue;
+      hole.clear();
+      stack.push_back(start);
+      seen[start] = 1;
+      while (!stack.empty()) {
+        const int c = stack.back();
+        stack.pop_back();
+        hole.push_back(c);
+        const int x = c % w, y = c / w;
+        for (const int next : {x > 0 ? c - 1 : -1, x < w - 1 ? c + 1 : -1, y > 0 ? c - w : -1,
+                               y < h - 1 ? c + w : -1}) {
+          if (next < 0 || seen[next] || outside[next] || closed[next]) continue;
+          seen[next] = 1;
+          stack.push_back(next);
+        }
+      }
+      if (static_cast<int>(hole.size()) >= kMinHoleCells) {
+        for (const int c : hole) closed[c] = 1;
+      }
+    }
+  }
   // Chamfer distance transform (1, √2) to the nearest empty cell, in cells.
   constexpr double kInf = 1e18;
   std::vector<double> dt(n_cells, kInf);
@@ -259,14 +314,17 @@ std::vector<std::vector<int>> SplitByFootprint(const std::vector<Eigen::Vector2d
   std::vector<double> peak(n_cells, 0.0);
   std::vector<char> done(n_cells, 0);
   const double saddle = params.footprint_saddle_m / cell;
+  const double min_core = params.footprint_min_core_m / cell;
   std::vector<int> roots;
   roots.reserve(8);
   for (const int c : order) {
     roots.clear();
+    int steepest = -1;  // the done neighbour with the largest distance: c drains into it
     for (int dy = -1; dy <= 1; ++dy) {
       for (int dx = -1; dx <= 1; ++dx) {
         const int r = c + dy * w + dx;
         if ((dx == 0 && dy == 0) || r < 0 || r >= n_cells || !done[r]) continue;
+        if (steepest < 0 || dt[r] > dt[steepest]) steepest = r;
         const int root = uf.Find(r);
         if (std::find(roots.begin(), roots.end(), root) == roots.end()) roots.push_back(root);
       }
@@ -278,14 +336,68 @@ std::vector<std::vector<int>> SplitByFootprint(const std::vector<Eigen::Vector2d
     }
     std::sort(roots.begin(), roots.end(),
               [&](int a, int b) { return peak[a] > peak[b] || (peak[a] == peak[b] && a < b); });
-    // c joins the highest basin; the others merge into it unless they stand out.
+    // c joins the basin it drains into (steepest ascent: a cell at the neck between two
+    // objects goes with its own object's slope, not with the larger object); basins that do
+    // not stand out merge into the highest one.
     const int top = roots[0];
-    uf.parent[c] = top;
+    uf.parent[c] = uf.Find(steepest);
     for (std::size_t k = 1; k < roots.size(); ++k) {
-      if (peak[roots[k]] - dt[c] < saddle) {
+      if (peak[roots[k]] - dt[c] < saddle || peak[roots[k]] < min_core) {
         uf.parent[roots[k]] = top;
       }
     }
+  }
+  // A basin that fills less than footprint_min_solidity of its convex hull is no object's core
+  // but a part that wraps around another: a container's near wall and handle when an
+  // occluder's shadow breaks its rim (then its hidden inside is no hole). It joins the basin
+  // it shares the longest border with. Objects side by side have solid footprints.
+  for (bool changed = params.footprint_min_solidity > 0.0; changed;) {
+    changed = false;
+    std::map<int, std::vector<Eigen::Vector2d>> cells_of;
+    for (int c = 0; c < n_cells; ++c) {
+      if (closed[c]) cells_of[uf.Find(c)].emplace_back(c % w, c / w);
+    }
+    if (cells_of.size() < 2) break;
+    double worst = params.footprint_min_solidity;
+    int worst_root = -1;
+    for (const auto& [root, cells] : cells_of) {
+      const std::vector<Eigen::Vector2d> hull = perception::ConvexHull(cells);
+      if (hull.size() < 3) continue;
+      Eigen::Vector2d lo_c = cells[0], hi_c = cells[0];
+      for (const auto& q : cells) {
+        lo_c = lo_c.cwiseMin(q);
+        hi_c = hi_c.cwiseMax(q);
+      }
+      int in_hull = 0;
+      for (int y = static_cast<int>(lo_c.y()); y <= static_cast<int>(hi_c.y()); ++y) {
+        for (int x = static_cast<int>(lo_c.x()); x <= static_cast<int>(hi_c.x()); ++x) {
+          in_hull += perception::SignedDistanceToConvexPolygon(hull, Eigen::Vector2d(x, y)) <= 0.5;
+        }
+      }
+      const double solidity = static_cast<double>(cells.size()) / std::max(in_hull, 1);
+      if (solidity < worst) {
+        worst = solidity;
+        worst_root = root;
+      }
+    }
+    if (worst_root < 0) break;
+    std::map<int, int> border;
+    for (int c = 0; c < n_cells; ++c) {
+      if (!closed[c] || uf.Find(c) != worst_root) continue;
+      for (const int r : {c - 1, c + 1, c - w, c + w}) {
+        if (r >= 0 && r < n_cells && closed[r] && uf.Find(r) != worst_root) ++border[uf.Find(r)];
+      }
+    }
+    int best = -1, best_count = 0;
+    for (const auto& [root, count] : border) {
+      if (count > best_count) {
+        best = root;
+        best_count = count;
+      }
+    }
+    if (best < 0) break;
+    uf.parent[worst_root] = best;
+    changed = true;
   }
   std::map<int, int> part_of_root;
   std::vector<std::vector<int>> out;

@@ -78,10 +78,18 @@ TEST(Segment, TouchingObjectsAreKeptApart) {
     const Segmentation seg = Segment(MakeScan(pts, kSensor), Centroid(k.a), PerceptionParams{});
     ASSERT_EQ(seg.status, PerceptionStatus::kOk) << k.name << ": " << seg.message;
     EXPECT_EQ(seg.observation.obstacle_clusters.size(), 1u) << k.name;
-    // The target holds (nearly) only the first object's points: y < 0 (the contact is y = 0).
-    int wrong = 0;
-    for (const auto& p : seg.observation.target_W) wrong += p.y() > 0.004 ? 1 : 0;
-    EXPECT_LT(wrong, 3) << k.name << ": " << wrong << " of " << seg.observation.target_W.size();
+    // The target holds only the first object's points: y < 0 (the contact is y = 0), up to
+    // the footprint's 5 mm cells, which the split follows (each cell goes to the basin it
+    // drains into): none beyond one cell, and under 1.5 % in the cell past the contact
+    // (measured 11 of 1236, 4.8 mm at most).
+    int wrong = 0, beyond_cell = 0;
+    for (const auto& p : seg.observation.target_W) {
+      wrong += p.y() > 0.004 ? 1 : 0;
+      beyond_cell += p.y() > 0.005 ? 1 : 0;
+    }
+    EXPECT_EQ(beyond_cell, 0) << k.name;
+    EXPECT_LT(wrong, 0.015 * seg.observation.target_W.size())
+        << k.name << ": " << wrong << " of " << seg.observation.target_W.size();
     EXPECT_GT(seg.observation.target_W.size(), 100u) << k.name;
   }
 }

@@ -116,10 +116,11 @@ Outcome ScanAndSegment(const std::string& name, const Placed& target, const Plac
 // Sizes (object_catalog.cc): test_box 0.06 × 0.06 × 0.12, test_flat_box 0.12 × 0.08 × 0.04,
 // test_cylinder r 0.035 h 0.11, test_short_cylinder r 0.045 h 0.05. The sensor is at +x.
 TEST(TouchingObjects, AreKeptApartWhereTheGeometrySaysSo) {
-  // `apart`: asserted to come apart (target cluster ≥ 80 % of the target, < 10 % of the
-  // other). The others are printed only: measured to merge on this 5 mm-noise laser data
-  // (README, "touching objects"), where the geometry would allow a split: the crease cut relies
-  // on normals over 1.5 cm, which the range noise scrambles.
+  // `apart`: asserted to come apart (target cluster ≥ 90 % of the target, < 10 % of the
+  // other). The others are printed only, and asserted to stay one cluster so that a change is
+  // noticed: they merge on this 5 mm-noise laser data (README, "touching objects"): no neck in
+  // the footprint, and the crease cut relies on normals over 1.5 cm, which the range noise
+  // scrambles.
   struct Case {
     std::string name;
     Placed target, other;
@@ -134,11 +135,12 @@ TEST(TouchingObjects, AreKeptApartWhereTheGeometrySaysSo) {
        true},
       // Two boxes face to face, one turned 45°: a neck in the footprint (split).
       {"box-box turned", {"test_box", 0.0, -0.0303, 0.0}, {"test_box", 0.0, 0.0427, pi / 4}, true},
-      // A cylinder tangent to a box's side, the box 1 cm taller: merges.
+      // A cylinder tangent to a box's side, the box 1 cm taller: a neck in the footprint
+      // (split since each footprint cell goes with the basin it drains into).
       {"cylinder-box side",
        {"test_cylinder", 0.0, -0.0353, 0.0},
        {"test_box", 0.0, 0.0303, 0.0},
-       false},
+       true},
       // The same, the cylinder in front of the box (towards the sensor): merges.
       {"cylinder-box front",
        {"test_cylinder", 0.0655, 0.0, 0.0},
@@ -158,8 +160,11 @@ TEST(TouchingObjects, AreKeptApartWhereTheGeometrySaysSo) {
     const Outcome o = ScanAndSegment(c.name, c.target, c.other, 300 + k);
     std::cout << "[touching] " << o.line << std::endl;
     if (c.apart) {
-      EXPECT_GT(o.target_share, 0.8) << o.line;
+      EXPECT_GT(o.target_share, 0.9) << o.line;
       EXPECT_LT(o.other_share, 0.1) << o.line;
+      EXPECT_EQ(o.clusters, 2) << o.line;
+    } else {
+      EXPECT_EQ(o.clusters, 1) << "now splits: update the test and README: " << o.line;
     }
   }
 }
