@@ -119,6 +119,13 @@ import json, sys
 a, b = (json.load(open(p)) for p in sys.argv[1:])
 for j in (a, b): j.pop("throughput", None)
 sys.exit(a != b)' "$tmp/merged/summary.json" "$tmp/ref/summary.json"
+check "merged summary: throughput of the 2 shards" 0 '"shards": 2' cat "$tmp/merged/summary.json"
+check "merged summary: Σ episodes / Σ shard wall times" 0 \
+  'Throughput: [0-9.]+ episodes/hour per shard process \(Σ episodes / Σ shard wall times: 24\.0 episodes in [0-9.]+ s over 2 shards' \
+  cat "$tmp/merged/summary.md"
+check "each shard's run recorded" 0 '"ran":12,' cat "$tmp/s0/runs.jsonl"
+check "merge without --out is a usage error" 2 'out is required' \
+  "$vantage" campaign merge "$tmp/s0" "$tmp/s1"
 check "merge of one shard is refused as incomplete" 1 '12 of 24 \(seed/policy\) results are missing \(1/greedy, 1/bfs' \
   "$vantage" campaign merge --out "$tmp/half" "$tmp/s0"
 check "nothing written by the refused merge" 1 '' test -e "$tmp/half/results.jsonl"
@@ -211,6 +218,7 @@ check "--resume --slurm on a local campaign" 1 'holds a local campaign, not a Sl
 check "--slurm without sbatch on PATH" 1 "--slurm: sbatch is not on PATH" \
   env PATH=/nonexistent "$vantage" campaign --seeds 0..3 --slurm --out "$tmp/x4"
 check "nothing written without sbatch" 1 '' test -e "$tmp/x4"
+check "an unknown --worker is a usage error" 2 'worker' "${c[@]}" --seeds 0..1 --worker thread --out "$tmp/x5"
 check "--partition without --slurm is a usage error" 2 '' "${c[@]}" --seeds 0..1 --partition p --out "$tmp/x5"
 check "--wait with --no-submit is a usage error" 2 '' "${c[@]}" --seeds 0..1 --slurm --wait --no-submit --out "$tmp/x5"
 
