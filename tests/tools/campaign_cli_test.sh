@@ -7,17 +7,11 @@
 set -uo pipefail
 vantage=$1
 fake=$2
-tmp=$(mktemp -d)
-bg_pid=
-cleanup() {
-  [ -n "$bg_pid" ] && kill -9 "$bg_pid" 2>/dev/null
-  rm -rf "$tmp"
-}
-trap cleanup EXIT
 export VANTAGE_CAMPAIGN_WORKER=$fake
 source "$(dirname "$0")/lib.sh"
 check() { check_output "$@"; }  # NAME STATUS PATTERN COMMAND...
-source "$(dirname "$0")/campaign_lib.sh"  # fail, lines, same_results, workers_left
+source "$(dirname "$0")/campaign_lib.sh"  # with_scratch_dir, fail, lines, same_results, workers_left
+with_scratch_dir
 
 # --- a whole campaign; progress on a pipe is plain lines ------------------------------------------
 check "campaign of 12 seeds x 2 policies" 0 '24 ran, 0 already done, of 24' \

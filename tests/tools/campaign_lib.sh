@@ -3,6 +3,14 @@
 # through `fail NAME` (which the script may redefine) and print "ok   NAME".
 fail() { echo "FAIL $1"; failures=$((failures + 1)); }
 
+# with_scratch_dir: $tmp, a fresh directory removed on exit, and $bg_pid, a background campaign
+# that the exit kills (-9) if it is still set.
+with_scratch_dir() {
+  tmp=$(mktemp -d)
+  bg_pid=
+  trap '[ -n "$bg_pid" ] && kill -9 "$bg_pid" 2>/dev/null; rm -rf "$tmp"' EXIT
+}
+
 # lines FILE: its line count (0 when missing).
 lines() { if [ -f "$1" ]; then grep -c '' "$1"; else echo 0; fi; }
 
