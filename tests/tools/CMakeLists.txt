@@ -36,6 +36,11 @@ add_test(NAME tools.slurm_campaign
                  "$<TARGET_FILE:sim_campaign_fake_episode>")
 set_tests_properties(tools.slurm_campaign PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 
+# `vantage perceive`: JSON and --png on a laser scan (a valid 1280 x 480 PNG, same bytes twice), a bad
+# --png path exits 1 with no output left, other bad input.
+add_test(NAME tools.perceive_cli COMMAND bash "${tools_dir}/perceive_cli_test.sh"
+                                         "$<TARGET_FILE:vantage>" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(tools.perceive_cli PROPERTIES TIMEOUT 300)
 # `vantage episode`: bad input, exit codes, no partial episode.json, 1 vs 2 threads.
 add_test(NAME tools.episode_cli COMMAND bash "${tools_dir}/episode_cli_test.sh"
                                         "$<TARGET_FILE:vantage>" "${PROJECT_SOURCE_DIR}")
