@@ -97,12 +97,18 @@ BENCHMARK(BM_GenerateHypotheses)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
 
+// The offline part (model FPFH, grids, near tables of every stable pose), once per run.
 void BM_PrepareDatabase(benchmark::State& state) {
-  PerceptionParams params;
-  params.threads = 2;
+  PerceptionParams params = BenchParams();
+  params.threads = static_cast<int>(state.range(0));
   for (auto _ : state) benchmark::DoNotOptimize(PrepareDatabase(Classes(), params));
 }
-BENCHMARK(BM_PrepareDatabase)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PrepareDatabase)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 void BM_RegisterOnePose(benchmark::State& state) {
   const PerceptionParams params;
