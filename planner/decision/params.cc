@@ -66,6 +66,14 @@ std::optional<std::string> Validate(const DecisionParams& p) {
   if (!(p.grasp.reach_z_min_m <= p.grasp.reach_z_max_m)) {
     return std::string("grasp.reach_z_min_m must be <= grasp.reach_z_max_m");
   }
+  if (!positive(p.tracking.cell_m) || !(p.tracking.min_coverage > 0.0) ||
+      !(p.tracking.min_coverage <= 1.0) || !(p.tracking.min_inside_share > 0.0) ||
+      !(p.tracking.min_inside_share <= 1.0)) {
+    return std::string("tracking: cell_m must be > 0, min_coverage and min_inside_share in (0, 1]");
+  }
+  if (!(p.refine_max_move_m >= 0.0) || !(p.refine_max_turn_rad >= 0.0)) {
+    return std::string("refine_max_move_m and refine_max_turn_rad must be >= 0");
+  }
   if (p.max_observations < 1) {
     return Describe("max_observations", p.max_observations, "must be >= 1");
   }

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "planner/decision/target_tracking.h"
+
 namespace vantage::planner {
 
 /// Where the tilting laser is for a view pose (θ, h), without knowing the simulator.
@@ -100,6 +102,7 @@ struct DecisionParams {
   ActionGridParams grid;
   CostParams cost;
   GraspParams grasp;
+  TargetTrackingParams tracking;
   TerminationRule termination = TerminationRule::kUtilityAndAgreement;
   double agreement_position_m = 0.02;         ///< kUtilityAndAgreement: the scoring tolerances
   double agreement_angle_rad = 0.2617993878;  ///< 15°
@@ -114,6 +117,12 @@ struct DecisionParams {
   /// (the belief update always uses all of them). 0 keeps every point: the default, because
   /// 500 changed which view the mug-vs-cup test chose (the thinned z-buffer is coarser).
   int utility_max_points = 0;
+  /// Before grasping, refine the most probable hypothesis' pose by ICP (x, y, yaw) against
+  /// the target points of every scan (planner/perception/refine.h); kept only when it lowers
+  /// the fitness and stays within these bounds (a larger jump is another hypothesis).
+  bool refine_map_pose = true;
+  double refine_max_move_m = 0.03;
+  double refine_max_turn_rad = 0.5;
   int num_threads = 2;     ///< action selection threads; results do not depend on it
   std::uint64_t seed = 0;  ///< the random policy's generator seed
   bool record_gains_for_all_policies = true;  ///< BFS / random records still carry Δ_f

@@ -60,6 +60,7 @@ const std::map<std::string, std::map<std::string, Field>>& Fields() {
   using G = ActionGridParams;
   using C = CostParams;
   using R = GraspParams;
+  using T = TargetTrackingParams;
   static const std::map<std::string, std::map<std::string, Field>> fields = {
       {"",
        {{"termination", TerminationField()},
@@ -70,7 +71,10 @@ const std::map<std::string, std::map<std::string, Field>>& Fields() {
         {"utility_max_points", MakeTop(&D::utility_max_points)},
         {"seed", MakeTop(&D::seed)},
         {"agreement_position_m", MakeTop(&D::agreement_position_m)},
-        {"agreement_angle_rad", MakeTop(&D::agreement_angle_rad)}}},
+        {"agreement_angle_rad", MakeTop(&D::agreement_angle_rad)},
+        {"refine_map_pose", MakeTop(&D::refine_map_pose)},
+        {"refine_max_move_m", MakeTop(&D::refine_max_move_m)},
+        {"refine_max_turn_rad", MakeTop(&D::refine_max_turn_rad)}}},
       {"belief",
        {{"fitness_threshold_m", MakeField(&D::belief, &B::fitness_threshold_m)},
         {"fitness_tolerance_m", MakeField(&D::belief, &B::fitness_tolerance_m)},
@@ -107,6 +111,11 @@ const std::map<std::string, std::map<std::string, Field>>& Fields() {
         {"obstacle_max_points", MakeField(&D::grasp, &R::obstacle_max_points)},
         {"share_position_m", MakeField(&D::grasp, &R::share_position_m)},
         {"share_angle_rad", MakeField(&D::grasp, &R::share_angle_rad)}}},
+      {"tracking",
+       {{"enabled", MakeField(&D::tracking, &T::enabled)},
+        {"cell_m", MakeField(&D::tracking, &T::cell_m)},
+        {"min_coverage", MakeField(&D::tracking, &T::min_coverage)},
+        {"min_inside_share", MakeField(&D::tracking, &T::min_inside_share)}}},
   };
   return fields;
 }

@@ -1,5 +1,7 @@
 #include "planner/decision/perception_functions.h"
 
+#include "planner/perception/refine.h"
+
 namespace vantage::planner {
 
 PerceptionFunctions MakePerceptionFunctions(const std::vector<ObjectClass>& classes,
@@ -11,6 +13,10 @@ PerceptionFunctions MakePerceptionFunctions(const std::vector<ObjectClass>& clas
   };
   f.hypothesize = [&classes, &prepared, &params](const Observation& observation) {
     return GenerateHypotheses(observation, classes, prepared, params);
+  };
+  f.refine = [&classes, &prepared, &params](const Hypothesis& h, const Observation& observation,
+                                            double max_move_m, double max_turn_rad) {
+    return RefineHypothesis(h, observation, classes, prepared, params, max_move_m, max_turn_rad);
   };
   return f;
 }

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "planner/decision/actions.h"
+#include "planner/decision/target_tracking.h"
 #include "planner/objects/pose_distance.h"
 
 namespace vantage::planner {
@@ -144,10 +145,18 @@ Decision Recognizer::Step(const Scan& scan, const ViewPose& view) {
   }
 
   // 1. Perception.
-  const Segmentation segmentation = perception_.segment(scan, hint_W_);
+  Segmentation segmentation = perception_.segment(scan, hint_W_);
   record.perception_status = segmentation.status;
   record.perception_message = segmentation.message;
   const bool segmented = segmentation.status == PerceptionStatus::kOk;
+  if (segmented && started_) {
+    // Later scans: obstacle clusters inside the belief's footprint of the target are the
+    // target's own pieces (target_tracking.h).
+    const TrackingRecord tracked = AbsorbTargetFragments(
+        segmentation.observation, belief_, NormalisedBelief(belief_), params_.tracking);
+    record.absorbed_clusters = tracked.absorbed_clusters;
+    record.absorbed_points = tracked.absorbed_points;
+  }
   if (segmented) {
     const Observation& o = segmentation.observation;
     record.sensor_origin_W =
@@ -197,6 +206,8 @@ Decision Recognizer::Step(const Scan& scan, const ViewPose& view) {
     weights = std::move(update.weights);
     last_observation_ = segmentation.observation;
     have_observation_ = true;
+    all_target_W_.insert(all_target_W_.end(), segmentation.observation.target_W.begin(),
+                         segmentation.observation.target_W.end());
     record.belief_updated = true;
   } else {
     for (size_t i = 0; i < belief_.size(); ++i) {
@@ -236,13 +247,31 @@ Decision Recognizer::Step(const Scan& scan, const ViewPose& view) {
     return finish(GiveUp(GiveUpReason::kBeliefEmpty, "every hypothesis has probability 0"));
   }
   const Hypothesis& map = belief_[record.map_index];
+  // The pose grasped: the MAP hypothesis, refined once against every scan's target points.
+  Hypothesis grasp_map = map;
+  bool refine_tried = false;
+  auto refined_map = [&]() -> const Hypothesis& {
+    if (refine_tried) return grasp_map;
+    refine_tried = true;
+    if (!params_.refine_map_pose || !perception_.refine || !have_observation_) return grasp_map;
+    Observation combined = last_observation_;
+    combined.target_W = all_target_W_;
+    RefinedHypothesis r =
+        perception_.refine(map, combined, params_.refine_max_move_m, params_.refine_max_turn_rad);
+    record.refinement_attempted = true;
+    if (r.refined) grasp_map = r.hypothesis;
+    r.hypothesis = Hypothesis();  // the record keeps the figures, not the clouds
+    record.refinement = std::move(r);
+    return grasp_map;
+  };
   auto grasp_decision = [&](const GraspCandidate& g) {
+    const Hypothesis& chosen = refined_map();
     Decision d;
     d.kind = DecisionKind::kGrasp;
-    d.class_name = map.class_name;
-    d.class_index = map.class_index;
+    d.class_name = chosen.class_name;
+    d.class_index = chosen.class_index;
     d.hypothesis_index = record.map_index;
-    d.X_WO = map.X_WO;
+    d.X_WO = chosen.X_WO;
     d.X_WG = g.X_WG;
     d.grasp_name = g.name;
     return d;
@@ -278,7 +307,7 @@ Decision Recognizer::Step(const Scan& scan, const ViewPose& view) {
       return finish(GiveUp(GiveUpReason::kNoFeasibleGrasp,
                            "the most probable hypothesis names no class of the database"));
     }
-    record.grasps = EvaluateGrasps(map, *map_class, last_observation_, params_.grasp);
+    record.grasps = EvaluateGrasps(refined_map(), *map_class, last_observation_, params_.grasp);
     for (const auto& g : record.grasps) {
       if (g.feasible) return finish(grasp_decision(g));
     }
@@ -286,7 +315,7 @@ Decision Recognizer::Step(const Scan& scan, const ViewPose& view) {
                          "f >= Q but no grasp of " + map.class_name + " is feasible"));
   }
   if (params_.termination == TerminationRule::kGraspShare && map_class != nullptr) {
-    record.grasps = EvaluateGrasps(map, *map_class, last_observation_, params_.grasp);
+    record.grasps = EvaluateGrasps(refined_map(), *map_class, last_observation_, params_.grasp);
     int best = -1;
     double best_share = 0.0;
     for (size_t g = 0; g < record.grasps.size(); ++g) {

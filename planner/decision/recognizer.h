@@ -36,6 +36,7 @@
 #include "planner/decision/utility.h"
 #include "planner/objects/object_database.h"
 #include "planner/perception/perception.h"
+#include "planner/perception/refine.h"
 
 namespace vantage::planner {
 
@@ -45,6 +46,13 @@ struct PerceptionFunctions {
   std::function<Segmentation(const Scan& scan, const Eigen::Vector3d& hint_W)> segment;
   /// Registers the database to the observation's target and returns the hypotheses.
   std::function<HypothesisSet(const Observation& observation)> hypothesize;
+  /// Optional: refines a hypothesis' pose against an observation's target points (ICP); the
+  /// recognizer refines the most probable hypothesis once before grasping, against the target
+  /// points of every scan so far (DecisionParams::refine_map_pose).
+  /// Kept only when it moves at most max_move_m and turns at most max_turn_rad.
+  std::function<RefinedHypothesis(const Hypothesis& h, const Observation& observation,
+                                  double max_move_m, double max_turn_rad)>
+      refine;
 };
 
 enum class DecisionKind { kMoveTo, kGrasp, kGiveUp };
@@ -110,6 +118,10 @@ struct StepRecord {
   int target_points = 0;
   int obstacle_points = 0;
   int primitives = 0;
+  /// Later steps: obstacle clusters (and their points) moved into the target because they lie
+  /// inside the belief's footprint of it (target_tracking.h). Counted in target_points.
+  int absorbed_clusters = 0;
+  int absorbed_points = 0;
   /// First step only (hypotheses are generated once): every database class's best
   /// registration fitness (m, by class name) and the candidates (fitness < e_T).
   std::vector<std::pair<std::string, double>> class_fitness_m;
@@ -127,6 +139,10 @@ struct StepRecord {
   double grasp_share = 0.0;  ///< grasp-share rule: normalised mass served by the chosen grasp
   /// utility+agreement rule, once f ≥ Q: normalised mass of the hypotheses agreeing with the MAP
   double pose_agreement = 0.0;
+  /// Grasp steps with refine_map_pose: what refining the most probable hypothesis did
+  /// (attempted false when it was not tried). decision.X_WO is the refined pose when refined.
+  bool refinement_attempted = false;
+  RefinedHypothesis refinement;
   Decision decision;
   StepTimings timings;
 };
@@ -175,6 +191,7 @@ class Recognizer {
   std::vector<Hypothesis> belief_;
   Observation last_observation_;
   bool have_observation_ = false;
+  std::vector<Eigen::Vector3d> all_target_W_;    ///< every segmented scan's target points
   std::unique_ptr<ExpectedUtilityModel> model_;  ///< built once: the hypotheses do not move
   std::vector<int> model_members_;               ///< belief index of each of the model's hypotheses
   std::vector<StepRecord> records_;

@@ -57,6 +57,8 @@ const std::map<std::string, Field>& Fields() {
       {"primitive_iterations", MakeField(&P::primitive_iterations, false)},
       {"primitive_min_radius_m", MakeField(&P::primitive_min_radius_m, false)},
       {"primitive_max_radius_m", MakeField(&P::primitive_max_radius_m, false)},
+      {"primitive_max_axis_tilt_deg", MakeField(&P::primitive_max_axis_tilt_deg, false)},
+      {"primitive_max_radius_per_width", MakeField(&P::primitive_max_radius_per_width, false)},
       {"registration_voxel_m", MakeField(&P::registration_voxel_m, false)},
       {"prune_tolerance_m", MakeField(&P::prune_tolerance_m, true)},
       {"fpfh_radius_m", MakeField(&P::fpfh_radius_m, false)},

@@ -79,6 +79,15 @@ struct PerceptionParams {
   int primitive_iterations = 400;
   double primitive_min_radius_m = 0.01;
   double primitive_max_radius_m = 0.25;
+  /// A cylinder's axis must be within this angle of the table normal. The slab z_min..z_max
+  /// bounds only an upright cylinder: a tilted one fitted to a small fragment (a handle seen
+  /// alone) reached far beyond its points and hid the target in every prediction.
+  double primitive_max_axis_tilt_deg = 20.0;
+  /// A sphere or cylinder may not be wider than this times the cluster's footprint (the long
+  /// side of its minimum-area rectangle): a seen arc of under ~85° cannot pin a radius down,
+  /// and a 22-point handle fragment fitted as a 10 cm sphere swallowed the mug it belonged
+  /// to. 0 disables the bound.
+  double primitive_max_radius_per_width = 0.75;
 
   // --- registration (FPFH + SAC-IA + ICP in x, y, yaw) -----------------------------------
   /// Voxel size of model and target for features and ICP.

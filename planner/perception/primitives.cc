@@ -201,8 +201,9 @@ Best Ransac(const Context& ctx, const PerceptionParams& params, std::mt19937_64&
     Model refined = best.model;
     if (!refine(ctx, Inliers(ctx, best.model, inlier), &refined)) break;
     if (refined.radius < params.primitive_min_radius_m ||
-        refined.radius > params.primitive_max_radius_m) {
-      break;
+        refined.radius > params.primitive_max_radius_m ||
+        std::abs(refined.axis.z()) < std::cos(params.primitive_max_axis_tilt_deg * kDegToRad)) {
+      break;  // (a sphere's axis stays +z)
     }
     const std::size_t count = Inliers(ctx, refined, inlier).size();
     if (count + n / 100 < best_count) break;  // refinement must not lose support
@@ -226,6 +227,7 @@ PrimitiveFit FitObstaclePrimitive(const std::vector<Eigen::Vector3d>& points_W,
   const Context ctx{points_W, normals_W, z_max, params.primitive_distance_m,
                     std::cos(params.primitive_normal_deg * kDegToRad)};
   std::mt19937_64 rng(seed);
+  const double max_tilt_cos = std::cos(params.primitive_max_axis_tilt_deg * kDegToRad);
 
   // Sphere from two oriented points: the centre lies at c = p_i − r·n_i and |p_j − c| = r.
   const auto sample_sphere = [&](std::size_t i, std::size_t j, Model* m) {
@@ -242,6 +244,7 @@ PrimitiveFit FitObstaclePrimitive(const std::vector<Eigen::Vector3d>& points_W,
     Eigen::Vector3d axis = normals_W[i].cross(normals_W[j]);
     if (axis.norm() < 0.1) return false;  // normals nearly parallel: axis undetermined
     axis.normalize();
+    if (std::abs(axis.z()) < max_tilt_cos) return false;  // only upright cylinders (params.h)
     const Eigen::Vector3d u = axis.unitOrthogonal();
     const Eigen::Vector3d v = axis.cross(u);
     const Eigen::Vector2d pi(points_W[i].dot(u), points_W[i].dot(v));
@@ -261,8 +264,20 @@ PrimitiveFit FitObstaclePrimitive(const std::vector<Eigen::Vector3d>& points_W,
     return true;
   };
 
-  const Best sphere = Ransac(ctx, params, rng, sample_sphere, SphereInlier, RefineSphere);
-  const Best cylinder = Ransac(ctx, params, rng, sample_cylinder, CylinderInlier, RefineCylinder);
+  // The footprint's minimum-area rectangle: the box fallback, and the bound on the radius a
+  // curved fit may claim (a fragment cannot support a primitive much wider than itself).
+  std::vector<Eigen::Vector2d> xy;
+  xy.reserve(points_W.size());
+  for (const auto& p : points_W) xy.push_back(p.head<2>());
+  const perception::Rectangle2d rect = perception::MinAreaRectangle(xy);
+  PerceptionParams bounded = params;
+  if (params.primitive_max_radius_per_width > 0.0) {
+    const double width = 2.0 * std::max(rect.half_extents.x(), rect.half_extents.y());
+    bounded.primitive_max_radius_m =
+        std::min(params.primitive_max_radius_m, params.primitive_max_radius_per_width * width);
+  }
+  const Best sphere = Ransac(ctx, bounded, rng, sample_sphere, SphereInlier, RefineSphere);
+  const Best cylinder = Ransac(ctx, bounded, rng, sample_cylinder, CylinderInlier, RefineCylinder);
   fit.sphere_inlier_fraction = sphere.found ? sphere.fraction : 0.0;
   fit.cylinder_inlier_fraction = cylinder.found ? cylinder.fraction : 0.0;
 
@@ -288,10 +303,6 @@ PrimitiveFit FitObstaclePrimitive(const std::vector<Eigen::Vector3d>& points_W,
     return fit;
   }
   // Oriented box from the table to the top: the minimum-area rectangle of the footprint.
-  std::vector<Eigen::Vector2d> xy;
-  xy.reserve(points_W.size());
-  for (const auto& p : points_W) xy.push_back(p.head<2>());
-  const perception::Rectangle2d rect = perception::MinAreaRectangle(xy);
   out.kind = ObstaclePrimitive::Kind::kBox;
   out.X_WB = Eigen::Isometry3d::Identity();
   out.X_WB.linear() =

@@ -432,4 +432,22 @@ PlanarRegistration RegisterPlanar(const RegistrationTarget& target, const Regist
   return best;
 }
 
+PlanarRegistration RefinePlanar(const RegistrationTarget& target, const RegistrationModel& model,
+                                int pose_slot, const PlanarPose& start,
+                                const PerceptionParams& params) {
+  const RegistrationModel::PoseModel& pm = model.poses.at(pose_slot);
+  std::vector<Eigen::Vector3d> icp_points;
+  const std::size_t nt = target.p_T.size();
+  const std::size_t max_points = static_cast<std::size_t>(std::max(1, params.icp_max_points));
+  const std::size_t icp_stride = std::max<std::size_t>(1, (nt + max_points - 1) / max_points);
+  for (std::size_t i = 0; i < nt; i += icp_stride) icp_points.push_back(target.p_T[i]);
+  int iterations = 0;
+  const Planar refined =
+      Icp(icp_points, pm, Planar::Make(start.yaw_rad, start.x_m, start.y_m), params, &iterations);
+  PlanarRegistration out = EvaluatePlanarPose(
+      target, model, pose_slot, PlanarPose{refined.x, refined.y, WrapAngle(refined.yaw)}, params);
+  out.icp_iterations = iterations;
+  return out;
+}
+
 }  // namespace vantage::planner

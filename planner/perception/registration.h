@@ -111,4 +111,10 @@ PlanarRegistration EvaluatePlanarPose(const RegistrationTarget& target,
                                       const RegistrationModel& model, int pose_slot,
                                       const PlanarPose& X_TP, const PerceptionParams& params);
 
+/// ICP (the same 3-DoF refinement RegisterPlanar uses) from a given pose `start` of stable pose
+/// `pose_slot`, then its fitness: a local refinement, no feature search.
+PlanarRegistration RefinePlanar(const RegistrationTarget& target, const RegistrationModel& model,
+                                int pose_slot, const PlanarPose& start,
+                                const PerceptionParams& params);
+
 }  // namespace vantage::planner

@@ -24,6 +24,7 @@
 #include "planner/objects/pose_distance.h"
 #include "planner/perception/params.h"
 #include "planner/perception/perception.h"
+#include "planner/perception/refine.h"
 #include "sim/core/version.h"
 #include "sim/episode/grasp_check.h"
 #include "sim/laser/laser.h"
@@ -149,7 +150,9 @@ Json StepJson(const planner::StepRecord& r) {
                 {"message", r.perception_message},
                 {"target_points", r.target_points},
                 {"obstacle_points", r.obstacle_points},
-                {"primitives", r.primitives}}},
+                {"primitives", r.primitives},
+                {"absorbed_clusters", r.absorbed_clusters},
+                {"absorbed_points", r.absorbed_points}}},
               {"class_fitness_m", fitness},
               {"candidate_classes", r.candidate_classes},
               {"belief_updated", r.belief_updated},
@@ -158,6 +161,14 @@ Json StepJson(const planner::StepRecord& r) {
               {"map_index", r.map_index},
               {"map_probability", r.map_probability},
               {"pose_agreement", r.pose_agreement},
+              {"refinement", r.refinement_attempted
+                                 ? Json{{"refined", r.refinement.refined},
+                                        {"fitness_before_m", r.refinement.fitness_before_m},
+                                        {"fitness_after_m", r.refinement.fitness_after_m},
+                                        {"moved_m", r.refinement.moved_m},
+                                        {"turned_rad", r.refinement.turned_rad},
+                                        {"reason", r.refinement.reason}}
+                                 : Json(nullptr)},
               {"hypotheses", hypotheses},
               {"actions", actions},
               {"chosen_action", r.chosen_action},
@@ -307,6 +318,11 @@ EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
   };
   perception.hypothesize = [&](const planner::Observation& observation) {
     return planner::GenerateHypotheses(observation, database, prepared, pp);
+  };
+  perception.refine = [&](const planner::Hypothesis& h, const planner::Observation& observation,
+                          double max_move_m, double max_turn_rad) {
+    return planner::RefineHypothesis(h, observation, database.classes(), prepared, pp, max_move_m,
+                                     max_turn_rad);
   };
   const std::string policy_name = policy->name();
   planner::Recognizer recognizer(database.classes(), hint_W, dp, std::move(policy), perception);

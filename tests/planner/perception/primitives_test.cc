@@ -45,6 +45,48 @@ TEST(FitObstaclePrimitive, UprightCylinderFromItsVisibleHalf) {
   EXPECT_GT(fit.cylinder_inlier_fraction, 0.9);
 }
 
+// A small patch of a large sphere (a 3 cm piece of a 10 cm radius, as a handle seen alone
+// fits): the fit may not claim a radius much wider than the patch, so it falls back to a box
+// instead of a sphere that would swallow its neighbours. With the bound off it is the sphere.
+TEST(FitObstaclePrimitive, ASmallPatchCannotClaimAWidePrimitive) {
+  std::vector<Eigen::Vector3d> p, n;
+  const Eigen::Vector3d centre(0.0, 0.0, 0.7);
+  for (double a = -0.15; a <= 0.15; a += 0.03) {
+    for (double b = -0.15; b <= 0.15; b += 0.03) {
+      const Eigen::Vector3d dir =
+          Eigen::Vector3d(std::cos(b) * std::cos(a), std::cos(b) * std::sin(a), std::sin(b))
+              .normalized();
+      p.push_back(centre + 0.1 * dir);
+      n.push_back(dir);
+    }
+  }
+  PerceptionParams unbounded;
+  unbounded.primitive_max_radius_per_width = 0.0;
+  const PrimitiveFit wide = FitObstaclePrimitive(p, n, 0.65, unbounded, 3);
+  ASSERT_EQ(wide.primitive.kind, ObstaclePrimitive::Kind::kSphere);
+  EXPECT_NEAR(wide.primitive.radius_m, 0.1, 0.005);
+  const PrimitiveFit fit = FitObstaclePrimitive(p, n, 0.65, PerceptionParams{}, 3);
+  EXPECT_EQ(fit.primitive.kind, ObstaclePrimitive::Kind::kBox)
+      << "radius " << fit.primitive.radius_m;
+}
+
+// A cylinder lying on its side is not fitted as one (the slab bounds only an upright one).
+TEST(FitObstaclePrimitive, ATiltedCylinderFallsBackToABox) {
+  const ObjectClass can = MakeCup("can", 0.035, 0.12, false);
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  X_WO.linear() =
+      Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  X_WO.translation() = Eigen::Vector3d(0.1, -0.05, 0.735);
+  std::vector<Eigen::Vector3d> p, n;
+  View(can, X_WO, Eigen::Vector3d(0.1, -1.0, 1.4), 0.0005, &p, &n);
+  const PrimitiveFit fit = FitObstaclePrimitive(p, n, 0.7, PerceptionParams{}, 3);
+  EXPECT_NE(fit.primitive.kind, ObstaclePrimitive::Kind::kCylinder);
+  PerceptionParams any_tilt;
+  any_tilt.primitive_max_axis_tilt_deg = 90.0;
+  EXPECT_EQ(FitObstaclePrimitive(p, n, 0.7, any_tilt, 3).primitive.kind,
+            ObstaclePrimitive::Kind::kCylinder);
+}
+
 TEST(FitObstaclePrimitive, SphereFromItsVisibleHalf) {
   ObjectClass ball;
   // A sphere of radius 5 cm centred 5 cm above the table.
