@@ -69,18 +69,7 @@ int RunEpisodeCommand(const std::vector<std::string>& argv) {
   app.require_subcommand(1);
   Action action;
   AddEpisodeCommand(app, action);
-  std::vector<std::string> args(argv.rbegin(), argv.rend() - 1);  // CLI11 takes them reversed
-  try {
-    app.parse(args);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? kExitOk : kExitUsage;
-  }
-  try {
-    return action ? action() : kExitUsage;
-  } catch (const std::exception& e) {
-    std::cerr << "vantage: error: " << e.what() << "\n";
-    return kExitError;
-  }
+  return ParseAndRun(app, action, std::vector<std::string>(argv.rbegin(), argv.rend() - 1));
 }
 
 // The cores this process may run on (its affinity mask: a Slurm task's allocation, say).

@@ -25,6 +25,11 @@ void AddEpisodeCommand(CLI::App& app, Action& action);
 void AddCampaignCommand(CLI::App& app, Action& action);
 void AddReportCommand(CLI::App& app, Action& action);
 
+/// Parses `args` (the command line without the program name, reversed, as CLI11 takes them) and
+/// runs the action it set: the exit code, with a ParseError printed by CLI11 (exit 2, or 0 for
+/// --help) and a thrown exception as "vantage: error: ..." (exit 1).
+int ParseAndRun(CLI::App& app, const Action& action, std::vector<std::string> args);
+
 /// Runs tools/SCRIPT with /usr/bin/python3 and ARGS; @throws std::runtime_error when it fails.
 int RunPythonTool(const std::string& script, const std::vector<std::string>& args);
 void AddObjectsCommand(CLI::App& app, Action& action);

@@ -1,6 +1,7 @@
 // `vantage`: the command-line front end. It parses arguments, calls the libraries and writes
 // files; no algorithm lives here.
 
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -38,15 +39,7 @@ int main(int argc, char** argv) {
     };
   });
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? kExitOk : kExitUsage;
-  }
-  try {
-    return action ? action() : kExitUsage;
-  } catch (const std::exception& e) {
-    std::cerr << "vantage: error: " << e.what() << "\n";
-    return kExitError;
-  }
+  std::vector<std::string> args(argv + 1, argv + argc);
+  std::reverse(args.begin(), args.end());  // CLI11 takes them reversed
+  return ParseAndRun(app, action, std::move(args));
 }

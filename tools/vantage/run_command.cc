@@ -1,0 +1,24 @@
+// ParseAndRun: the one place that turns a parsed command line into an exit code (main() and the
+// campaign's forked episode workers).
+
+#include <iostream>
+
+#include "tools/vantage/command.h"
+
+namespace vantage::tools {
+
+int ParseAndRun(CLI::App& app, const Action& action, std::vector<std::string> args) {
+  try {
+    app.parse(args);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? kExitOk : kExitUsage;
+  }
+  try {
+    return action ? action() : kExitUsage;
+  } catch (const std::exception& e) {
+    std::cerr << "vantage: error: " << e.what() << "\n";
+    return kExitError;
+  }
+}
+
+}  // namespace vantage::tools
