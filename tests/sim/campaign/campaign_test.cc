@@ -40,6 +40,19 @@ class CampaignTest : public testing::CampaignDirTest {
     }
     return out;
   }
+  // Seed 2 crashed (SIGABRT), seed 4 hung past the timeout, seed 5 exited 1 with a message.
+  static void ExpectFaultsRecorded(const std::map<std::string, ResultLine>& results) {
+    EXPECT_EQ(results.at("2/greedy").result, "error");
+    EXPECT_NE(results.at("2/greedy").reason.find("signal 6"), std::string::npos)
+        << results.at("2/greedy").reason;
+    EXPECT_EQ(results.at("4/bfs").result, "timeout");
+    EXPECT_EQ(results.at("5/greedy").result, "error");
+    EXPECT_NE(results.at("5/greedy")
+                  .reason.find("status 1: vantage: error: scene of seed 5 did "
+                               "not settle"),
+              std::string::npos)
+        << results.at("5/greedy").reason;
+  }
   static void ExpectSameResults(const std::map<std::string, ResultLine>& a,
                                 const std::map<std::string, ResultLine>& b) {
     ASSERT_EQ(a.size(), b.size());
@@ -103,12 +116,7 @@ TEST_F(CampaignTest, CrashAndHangAreRecordedAndTheCampaignFinishes) {
   RunCampaign(spec, options);
   const auto results = ByKey(options.out_dir);
   ASSERT_EQ(results.size(), 12U);
-  EXPECT_EQ(results.at("2/greedy").result, "error");
-  EXPECT_NE(results.at("2/greedy").reason.find("signal 6"), std::string::npos)
-      << results.at("2/greedy").reason;
-  EXPECT_EQ(results.at("4/bfs").result, "timeout");
-  EXPECT_EQ(results.at("5/greedy").result, "error");
-  EXPECT_NE(results.at("5/greedy").reason.find("did not settle"), std::string::npos);
+  ExpectFaultsRecorded(results);
   EXPECT_EQ(results.at("1/greedy").result, "success");
 }
 
@@ -249,14 +257,7 @@ TEST_F(CampaignTest, InProcessWorkersShareWhatTheParentLoadedAndStayIsolated) {
   EXPECT_EQ(report.ran, 14);
   const auto results = ByKey(options.out_dir);
   ASSERT_EQ(results.size(), 14U);
-  EXPECT_EQ(results.at("2/greedy").result, "error");
-  EXPECT_NE(results.at("2/greedy").reason.find("signal 6"), std::string::npos)
-      << results.at("2/greedy").reason;
-  EXPECT_EQ(results.at("4/bfs").result, "timeout");
-  EXPECT_EQ(results.at("5/greedy").result, "error");
-  EXPECT_NE(results.at("5/greedy").reason.find("status 1: vantage: error: scene of seed 5"),
-            std::string::npos)
-      << results.at("5/greedy").reason;
+  ExpectFaultsRecorded(results);
   // The worker saw the parent's state, none of its descriptors (lock, results file), and the
   // thread count the runner passes.
   EXPECT_EQ(results.at("6/bfs").result, "success");
