@@ -21,6 +21,13 @@ struct Hypothesis {
   std::vector<Eigen::Vector3d> normals_W;  ///< their outward unit normals at X_WO
   std::vector<Eigen::Isometry3d> X_WG;     ///< the class's grasps (ObjectClass::grasps) at X_WO
   double p = 0.0;                          ///< unnormalised belief p_ψ(φ) (paper eq. 15)
+  /// One of j poses spread about an axis of revolution stands for the whole sector of rotations
+  /// about it nearest to it: sector_rad = 2π/j (0 when the pose is determined or the symmetry
+  /// is an exact n-fold one), about the
+  /// axis sector_axis_W through sector_point_W. The prior checks use it (BeliefParams).
+  double sector_rad = 0.0;
+  Eigen::Vector3d sector_axis_W = Eigen::Vector3d::UnitZ();
+  Eigen::Vector3d sector_point_W = Eigen::Vector3d::Zero();
 };
 
 }  // namespace vantage::planner

@@ -61,6 +61,31 @@ double Utility(const std::vector<Hypothesis>& belief) {
   return std::clamp(1.0 - Mass(belief), 0.0, 1.0);
 }
 
+namespace {
+
+int Violations(const WeightRecord& r) {
+  return int(r.collision) + int(r.visibility) + int(r.free_space) + int(r.shape);
+}
+
+// The hypothesis turned by `turn` about its sector's axis (Hypothesis::sector_axis_W).
+Hypothesis TurnedAboutSector(const Hypothesis& h, double turn) {
+  Eigen::Isometry3d R = Eigen::Isometry3d::Identity();
+  R.linear() = Eigen::AngleAxisd(turn, h.sector_axis_W).toRotationMatrix();
+  R.translation() = h.sector_point_W - R.linear() * h.sector_point_W;
+  Hypothesis out;
+  out.class_name = h.class_name;
+  out.class_index = h.class_index;
+  out.X_WO = R * h.X_WO;
+  out.cloud_W.reserve(h.cloud_W.size());
+  for (const auto& p : h.cloud_W) out.cloud_W.push_back(R * p);
+  out.normals_W.reserve(h.normals_W.size());
+  for (const auto& n : h.normals_W) out.normals_W.push_back(R.linear() * n);
+  out.p = h.p;
+  return out;
+}
+
+}  // namespace
+
 WeightRecord WeighHypothesis(const Hypothesis& hypothesis, const HypothesisGeometry& geometry,
                              const Observation& observation, const PrimitiveSet& primitives,
                              const decision::PointGrid& target_grid,
@@ -179,8 +204,33 @@ BeliefUpdate UpdateBelief(std::vector<Hypothesis> belief, const Observation& obs
 
   out.weights.resize(belief.size());
   decision::ParallelFor(n, num_threads, [&](int i) {
-    out.weights[i] = WeighHypothesis(belief[i], (*geo)[i], observation, primitives, target_grid,
+    WeightRecord r = WeighHypothesis(belief[i], (*geo)[i], observation, primitives, target_grid,
                                      explained_grid, params);
+    const Hypothesis& h = belief[i];
+    if (params.use_priors && params.sector_priors && h.sector_rad > 0.0 && Violations(r) > 0) {
+      // The sector's other rotations: the fewest violated priors count, the fitness stays.
+      for (const double turn : {0.25 * h.sector_rad, -0.25 * h.sector_rad}) {
+        const Hypothesis turned = TurnedAboutSector(h, turn);
+        WeightRecord t =
+            WeighHypothesis(turned, MakeHypothesisGeometry(turned, params), observation, primitives,
+                            target_grid, explained_grid, params);
+        if (Violations(t) < Violations(r)) {
+          const double fitness_weight = r.fitness_weight;
+          const double fitness = r.fitness_m;
+          const int visible = r.predicted_visible, observed = r.observed_points;
+          r = t;
+          r.fitness_weight = fitness_weight;
+          r.fitness_m = fitness;
+          r.predicted_visible = visible;
+          r.observed_points = observed;
+          r.prior_turn_rad = turn;
+        }
+      }
+      double w = r.fitness_weight;
+      for (int k = 0; k < Violations(r); ++k) w *= params.prior_penalty;
+      r.weight = std::clamp(Finite(w), 0.0, 1.0);
+    }
+    out.weights[i] = r;
   });
   for (int i = 0; i < n; ++i) {
     WeightRecord& r = out.weights[i];

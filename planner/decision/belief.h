@@ -46,6 +46,9 @@ struct WeightRecord {
   int unexplained_target_points = 0;  ///< observed target points φ's surface cannot explain
   double unexplained_target_fraction = 0.0;
   bool shape = false;
+  /// sector_priors: the rotation about the hypothesis' symmetry axis at which the priors were
+  /// judged (0: at its own pose).
+  double prior_turn_rad = 0.0;
   double weight = 1.0;  ///< after the penalties
   double p_before = 0.0;
   double p_after = 0.0;

@@ -55,6 +55,12 @@ struct BeliefParams {
   // (c) free space: table / obstacle points observed through φ's body.
   double free_space_margin_m = 0.02;
   int free_space_min_points = 10;
+  /// A hypothesis that is one of j symmetric poses (Hypothesis::sector_rad > 0) stands for its
+  /// sector of rotations: when a prior is violated at its pose, the priors are also checked at
+  /// ± a quarter of the sector about its axis and the fewest violations count (the fitness
+  /// stays the pose's own). With j = 8 a mug whose yaw fell 17° between two poses had both
+  /// vetoed by the free-space prior (the handle of either lay where the laser saw through).
+  bool sector_priors = true;
 };
 
 /// The discrete actions: view poses on a grid of base angles around the start angle and torso

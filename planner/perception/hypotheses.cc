@@ -141,6 +141,11 @@ HypothesisSet GenerateHypotheses(const Observation& observation,
       for (const auto& p : cls.cloud.p_O) h.cloud_W.push_back(h.X_WO * p);
       for (const auto& n : cls.cloud.n_O) h.normals_W.push_back(h.X_WO.linear() * n);
       for (const Grasp& g : cls.grasps) h.X_WG.push_back(h.X_WO * g.X_OG);
+      if (j > 1 && sym != nullptr && sym->type == SymmetryType::kRevolution) {
+        h.sector_rad = 2.0 * std::numbers::pi / j;
+        h.sector_axis_W = (h.X_WO.linear() * sym->axis_O).normalized();
+        h.sector_point_W = h.X_WO * sym->point_O;
+      }
       out.hypotheses.push_back(std::move(h));
     }
   }

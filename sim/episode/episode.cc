@@ -117,7 +117,8 @@ Json WeightJson(const planner::WeightRecord& w) {
               {"weight", w.weight},
               {"predicted_visible", w.predicted_visible},
               {"observed_points", w.observed_points},
-              {"penalties", w.PenaltyReasons()}};
+              {"penalties", w.PenaltyReasons()},
+              {"prior_turn_rad", w.prior_turn_rad}};
 }
 
 Json StepJson(const planner::StepRecord& r) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "tests/planner/decision/decision_fixtures.h"
@@ -60,6 +61,8 @@ Observation SensorAt(const Eigen::Vector3d& s) {
   o.sensor_origin_W = s;
   return o;
 }
+
+constexpr double kDeg = std::numbers::pi / 180.0;
 
 // Tolerance: sums of a few hundred doubles.
 constexpr double kTol = 1e-12;
@@ -186,6 +189,40 @@ TEST(WeighHypothesis, TableSeenThroughTheBodyViolatesFreeSpace) {
   const WeightRecord r = UpdateBelief({h}, o, params).weights[0];
   EXPECT_EQ(r.free_space_points, 12);
   EXPECT_TRUE(r.free_space);
+}
+
+// A mug's symmetric pose 17° from the truth (one of 8, 45° apart) has its handle where the
+// sensor saw the table and nothing: its own pose violates priors. It stands for its 45° sector,
+// and at a quarter-sector turn towards the truth (−11.25°) the priors hold, so with
+// sector_priors it keeps its fitness weight; without them it is penalised. A hypothesis with no
+// sector (sector_rad 0) is judged at its own pose either way.
+TEST(UpdateBelief, ASymmetricPoseIsJudgedOverItsSector) {
+  const double truth = 0.5;
+  const Eigen::Isometry3d X_true = testing::PoseOnTable(0.0, 0.0, truth);
+  const testing::World world = testing::MugWorld(X_true, true, {});
+  const Eigen::Vector3d sensor(0.2, 0.9, 1.2);
+  const Observation o = testing::Render(world, sensor, X_true.translation(), 0.003, 0.2);
+  const double sector = 2.0 * std::numbers::pi / 8.0;
+  Hypothesis h =
+      testing::MakeHypothesis("mug", 1, testing::MugTemplate(),
+                              testing::PoseOnTable(0.0, 0.0, truth + 17.0 * kDeg), 3, 0.5);
+  h.sector_rad = sector;
+  h.sector_axis_W = Eigen::Vector3d::UnitZ();
+  h.sector_point_W = h.X_WO.translation();
+  BeliefParams off;
+  off.sector_priors = false;
+  const WeightRecord at_pose = UpdateBelief({h}, o, off).weights[0];
+  ASSERT_FALSE(at_pose.PenaltyReasons().empty()) << "the pose itself must violate a prior";
+  const WeightRecord over_sector = UpdateBelief({h}, o, BeliefParams{}).weights[0];
+  EXPECT_LT(over_sector.PenaltyReasons().size(), at_pose.PenaltyReasons().size())
+      << at_pose.PenaltyReasons() << " vs " << over_sector.PenaltyReasons();
+  EXPECT_NEAR(over_sector.prior_turn_rad, -0.25 * sector, 1e-12);
+  EXPECT_EQ(over_sector.fitness_m, at_pose.fitness_m);
+  EXPECT_GT(over_sector.weight, at_pose.weight);
+  h.sector_rad = 0.0;
+  const WeightRecord no_sector = UpdateBelief({h}, o, BeliefParams{}).weights[0];
+  EXPECT_EQ(no_sector.PenaltyReasons(), at_pose.PenaltyReasons());
+  EXPECT_EQ(no_sector.prior_turn_rad, 0.0);
 }
 
 TEST(UpdateBelief, NeverRenormalisesAndIgnoresThreadCount) {
