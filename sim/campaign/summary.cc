@@ -232,7 +232,7 @@ std::string SummaryJson(std::vector<ResultLine> results, const SummaryOptions& o
     nlohmann::ordered_json t;
     t["episodes_per_hour"] = episodes / options.wall_hours;
     t["jobs"] = options.jobs;
-    t["episodes"] = episodes;
+    t["episodes"] = static_cast<long long>(episodes);
     t["wall_hours"] = options.wall_hours;
     if (options.episode_wall_s > 0.0 && episodes > 0) {
       t["mean_episode_wall_s"] = options.episode_wall_s / episodes;
@@ -287,14 +287,14 @@ std::string SummaryMarkdown(std::vector<ResultLine> results, const SummaryOption
     md.precision(1);
     md << "\nThroughput: " << episodes / options.wall_hours << " episodes/hour";
     if (options.shards > 0) {
-      md << " per shard process (Σ episodes / Σ shard wall times: " << episodes << " episodes in "
-         << options.wall_hours * 3600.0 << " s over " << options.shards << " shards, up to "
-         << options.jobs << " jobs each); the shards together "
-         << options.aggregate_episodes_per_hour
+      md << " per shard process (Σ episodes / Σ shard wall times: "
+         << static_cast<long long>(episodes) << " episodes in " << options.wall_hours * 3600.0
+         << " s over " << options.shards << " shards, up to " << options.jobs
+         << " jobs each); the shards together " << options.aggregate_episodes_per_hour
          << " episodes/hour when they run at the same time (Σ of their rates)";
     } else {
-      md << " with " << options.jobs << " jobs (" << episodes << " episodes in "
-         << options.wall_hours * 3600.0 << " s)";
+      md << " with " << options.jobs << " jobs (" << static_cast<long long>(episodes)
+         << " episodes in " << options.wall_hours * 3600.0 << " s)";
     }
     if (options.episode_wall_s > 0.0 && episodes > 0) {
       md << "; an episode takes " << options.episode_wall_s / episodes

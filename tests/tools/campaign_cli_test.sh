@@ -115,7 +115,7 @@ for j in (a, b): j.pop("throughput", None)
 sys.exit(a != b)' "$tmp/merged/summary.json" "$tmp/ref/summary.json"
 check "merged summary: throughput of the 2 shards" 0 '"shards": 2' cat "$tmp/merged/summary.json"
 check "merged summary: Σ episodes / Σ shard wall times" 0 \
-  'Throughput: [0-9.]+ episodes/hour per shard process \(Σ episodes / Σ shard wall times: 24\.0 episodes in [0-9.]+ s over 2 shards' \
+  'Throughput: [0-9.]+ episodes/hour per shard process \(Σ episodes / Σ shard wall times: 24 episodes in [0-9.]+ s over 2 shards' \
   cat "$tmp/merged/summary.md"
 check "each shard's run recorded" 0 '"ran":12,' cat "$tmp/s0/runs.jsonl"
 check "merge without --out is a usage error" 2 'out is required' \
