@@ -3,20 +3,15 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "tests/sim/world/world_fixtures.h"
+
 namespace vantage::sim {
 namespace {
 
 using ::testing::HasSubstr;
 
-const Pr2Model& Pr2() {
-  static const Pr2Model model = Pr2Model::LoadDefault();
-  return model;
-}
-
-const ObjectCatalog& Shapes() {
-  static const ObjectCatalog catalog = ObjectCatalog::TestShapes();
-  return catalog;
-}
+using testing::Pr2;
+using testing::Shapes;
 
 std::string GenerateError(const RandomSceneSpec& spec, const WorldOptions& options = {}) {
   try {

@@ -10,20 +10,15 @@
 #include <numbers>
 #include <optional>
 
+#include "tests/sim/world/world_fixtures.h"
+
 namespace vantage::sim {
 namespace {
 
 using ::testing::HasSubstr;
 
-const Pr2Model& Pr2() {
-  static const Pr2Model model = Pr2Model::LoadDefault();
-  return model;
-}
-
-const ObjectCatalog& Shapes() {
-  static const ObjectCatalog catalog = ObjectCatalog::TestShapes();
-  return catalog;
-}
+using testing::Pr2;
+using testing::Shapes;
 
 Scene DropScene(int count, std::uint64_t seed) {
   Scene scene;
