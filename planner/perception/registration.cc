@@ -131,6 +131,17 @@ Planar Icp(const std::vector<Eigen::Vector3d>& p_T, const RegistrationModel::Pos
   return pose;
 }
 
+// The evenly strided subset of at most icp_max_points target points (in T) that ICP runs on.
+std::vector<Eigen::Vector3d> IcpSubset(const RegistrationTarget& target,
+                                       const PerceptionParams& params) {
+  const std::size_t nt = target.p_T.size();
+  const std::size_t max_points = static_cast<std::size_t>(std::max(1, params.icp_max_points));
+  const std::size_t stride = std::max<std::size_t>(1, (nt + max_points - 1) / max_points);
+  std::vector<Eigen::Vector3d> out;
+  for (std::size_t i = 0; i < nt; i += stride) out.push_back(target.p_T[i]);
+  return out;
+}
+
 // Largest distance between two of the points' xy parts (over their convex hull).
 double FootprintDiameter(const std::vector<Eigen::Vector3d>& points) {
   std::vector<Eigen::Vector2d> xy;
@@ -384,12 +395,8 @@ PlanarRegistration RegisterPlanar(const RegistrationTarget& target, const Regist
     }
     if (distinct) starts.push_back(r.pose);
   }
-  // ICP runs on an evenly strided subset of at most icp_max_points target points; the fitness
-  // of each result is then measured on all of them.
-  std::vector<Eigen::Vector3d> icp_points;
-  const std::size_t max_points = static_cast<std::size_t>(std::max(1, params.icp_max_points));
-  const std::size_t icp_stride = std::max<std::size_t>(1, (nt + max_points - 1) / max_points);
-  for (std::size_t i = 0; i < nt; i += icp_stride) icp_points.push_back(target.p_T[i]);
+  // ICP runs on a subset of the target; the fitness of each result is measured on all of it.
+  const std::vector<Eigen::Vector3d> icp_points = IcpSubset(target, params);
   PlanarRegistration best = failed;
   int iterations = 0;
   for (const Planar& start : starts) {
@@ -436,11 +443,7 @@ PlanarRegistration RefinePlanar(const RegistrationTarget& target, const Registra
                                 int pose_slot, const PlanarPose& start,
                                 const PerceptionParams& params) {
   const RegistrationModel::PoseModel& pm = model.poses.at(pose_slot);
-  std::vector<Eigen::Vector3d> icp_points;
-  const std::size_t nt = target.p_T.size();
-  const std::size_t max_points = static_cast<std::size_t>(std::max(1, params.icp_max_points));
-  const std::size_t icp_stride = std::max<std::size_t>(1, (nt + max_points - 1) / max_points);
-  for (std::size_t i = 0; i < nt; i += icp_stride) icp_points.push_back(target.p_T[i]);
+  const std::vector<Eigen::Vector3d> icp_points = IcpSubset(target, params);
   int iterations = 0;
   const Planar refined =
       Icp(icp_points, pm, Planar::Make(start.yaw_rad, start.x_m, start.y_m), params, &iterations);
