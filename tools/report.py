@@ -5,7 +5,9 @@
 
 Plots: success rate per policy with its 95 % Wilson interval, the cost distribution per policy,
 cost against the target's visible fraction, and the histogram of observations; then the summary
-tables and up to six failures with their last snapshot, where the episodes wrote snapshots.
+tables (failures by kind, success by target class), the step snapshots of the failures that
+`vantage report` re-ran into DIR/failures (DIR/failures/index.json), and up to six failures with
+their last snapshot where the campaign's episodes wrote snapshots.
 """
 import argparse
 import glob
@@ -118,6 +120,46 @@ def main():
         paired_html = (f"<p>Greedy vs BFS on {paired['paired_seeds']} paired seeds: cost ratio "
                        f"{paired['cost_ratio']} (95 % bootstrap [{lo}, {hi}]); wins "
                        f"{paired['wins']}, ties {paired['ties']}, losses {paired['losses']}.</p>")
+    kinds = summary.get("failure_kinds", [])
+    kind_rows = "".join(
+        f"<tr><td>{html.escape(k['outcome'] if k['kind'] == k['outcome'] else k['outcome'] + '/' + k['kind'])}</td>"
+        f"<td>{k['count']}</td>"
+        + "".join(f"<td>{k['by_policy'].get(p, 0)}</td>" for p in policies)
+        + f"<td>seed {k['example']['seed']} {html.escape(k['example']['policy'])}: "
+        f"{html.escape(k['example']['reason'])}</td></tr>"
+        for k in kinds)
+    kinds_html = ("<h2>Failures by kind</h2><table><tr><th>kind</th><th>all</th>"
+                  + "".join(f"<th>{html.escape(p)}</th>" for p in policies)
+                  + f"<th>first example</th></tr>{kind_rows}</table>") if kinds else ""
+    by_class = summary.get("by_target_class", {})
+    class_rows = "".join(
+        f"<tr><td>{html.escape(c)}</td>"
+        + "".join(f"<td>{round(cells[p]['success_rate'] * cells[p]['episodes'])}/{cells[p]['episodes']}</td>"
+                  if p in cells else "<td>–</td>" for p in policies) + "</tr>"
+        for c, cells in sorted(by_class.items()))
+    class_html = ("<h2>Success by target class</h2><table><tr><th>target class</th>"
+                  + "".join(f"<th>{html.escape(p)}</th>" for p in policies)
+                  + f"</tr>{class_rows}</table>") if by_class else ""
+    snapshots_html = ""
+    try:
+        with open(os.path.join(d, "failures", "index.json")) as f:
+            index = json.load(f)
+    except (OSError, ValueError):
+        index = {"episodes": []}
+    for e in index.get("episodes", []):
+        imgs = "".join(
+            f'<a href="{html.escape(i)}"><img src="{html.escape(i)}" width="300" '
+            f'title="step {n}"></a> ' for n, i in enumerate(e["images"]))
+        note = (f"<br><i>{html.escape(e['note'])}</i>" if e.get("note") else
+                " (re-run with --snapshots: same result)")
+        snapshots_html += (f"<h3>seed {e['seed']} · {html.escape(e['policy'])}: "
+                           f"{html.escape(e['kind'])}</h3><p>{html.escape(e['reason'])}"
+                           f"{' — target ' + html.escape(e['target_class']) if e.get('target_class') else ''}"
+                           f"{note}</p><p>{imgs or '(no snapshots)'}</p>")
+    if snapshots_html:
+        snapshots_html = ("<h2>Failure snapshots (re-run)</h2><p>Each step's overview: laser "
+                          "points (target red), obstacle primitives, surviving hypotheses.</p>"
+                          + snapshots_html)
     failures = [r for r in results if r["result"] != "success"][:6]
     failure_html = ""
     for r in failures:
@@ -141,6 +183,7 @@ img{{border:1px solid #ccc}}</style></head><body>
 <th>mean cost</th><th>mean observations</th></tr>{rows}</table>{paired_html}
 <p><img src="report/success.png"> <img src="report/cost.png"></p>
 <p><img src="report/cost_vs_visible.png"> <img src="report/observations.png"></p>
+{kinds_html}{class_html}{snapshots_html}
 <h2>Failures (first six)</h2><ul>{failure_html or '<li>none</li>'}</ul>
 </body></html>
 """

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <sys/file.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -367,11 +368,16 @@ ResultLine ReadEpisodeResult(const std::filesystem::path& episode_dir, const Wor
   try {
     r.result = j.at("result").at("outcome").get<std::string>();
     r.reason = j.at("result").value("reason", "");
+    r.reason_kind = j.at("result").value("reason_kind", "");
+    if (r.reason_kind.empty()) r.reason_kind = DeriveReasonKind(r.result, r.reason);
     r.observations = j.at("totals").at("observations").get<int>();
     r.cost = j.at("totals").at("cost").at("total").get<double>();
     r.robot_time_s = j.at("totals").value("robot_time_s", 0.0);
     if (j.contains("truth") && j["truth"].contains("visible_fraction")) {
       r.visible_fraction = j["truth"]["visible_fraction"].get<double>();
+    }
+    if (j.contains("truth") && j["truth"].contains("class")) {
+      r.target_class = j["truth"]["class"].get<std::string>();
     }
     if (j.contains("inputs") && j["inputs"].contains("objects")) {
       r.objects = j["inputs"]["objects"].get<int>();
@@ -389,7 +395,7 @@ std::vector<RunRecord> ReadRunRecords(const std::filesystem::path& dir) {
     try {
       const nlohmann::json j = nlohmann::json::parse(line);
       runs.push_back({j.at("ran").get<int>(), j.at("wall_s").get<double>(), j.at("jobs").get<int>(),
-                      j.value("episode_wall_s", 0.0)});
+                      j.value("episode_wall_s", 0.0), j.value("episode_cpu_s", 0.0)});
     } catch (const std::exception&) {
       // A torn line of a killed run: that run reported nothing.
     }
@@ -412,6 +418,7 @@ void WriteSummary(const std::filesystem::path& dir,
       dir_episodes += run.ran;
       options.jobs = std::max(options.jobs, run.jobs);
       options.episode_wall_s += run.episode_wall_s;
+      options.episode_cpu_s += run.episode_cpu_s;
     }
     if (dir_wall_s <= 0.0) continue;
     ++timed;
@@ -485,7 +492,7 @@ CampaignReport RunCampaign(const CampaignSpec& spec, const RunnerOptions& option
 
   std::vector<Running> running;
   std::size_t next = 0;
-  double episode_wall_s = 0.0;
+  double episode_wall_s = 0.0, episode_cpu_s = 0.0;
   while (next < todo.size() || !running.empty()) {
     while (next < todo.size() && static_cast<int>(running.size()) < options.jobs) {
       Running r;
@@ -506,7 +513,8 @@ CampaignReport RunCampaign(const CampaignSpec& spec, const RunnerOptions& option
     bool reaped = false;
     for (auto it = running.begin(); it != running.end();) {
       int status = 0;
-      const pid_t got = ::waitpid(it->pid, &status, WNOHANG);
+      struct rusage usage {};
+      const pid_t got = ::wait4(it->pid, &status, WNOHANG, &usage);
       const double elapsed = std::chrono::duration<double>(Clock::now() - it->start).count();
       ResultLine line;
       line.seed = it->item.seed;
@@ -518,19 +526,22 @@ CampaignReport RunCampaign(const CampaignSpec& spec, const RunnerOptions& option
       }
       if (got == 0) {  // over time: kill the worker's whole process group
         ::kill(-it->pid, SIGKILL);
-        ::waitpid(it->pid, &status, 0);
+        ::wait4(it->pid, &status, 0, &usage);
         line.result = "timeout";
         std::ostringstream reason;
         reason << "worker exceeded the episode timeout of " << options.episode_timeout_s << " s";
         line.reason = reason.str();
+        line.reason_kind = "timeout";
       } else if (WIFSIGNALED(status)) {
         line.result = "error";
         line.reason = std::string("worker killed by signal ") + std::to_string(WTERMSIG(status)) +
                       " (" + ::strsignal(WTERMSIG(status)) + ")";
+        line.reason_kind = "signal_" + std::to_string(WTERMSIG(status));
       } else if (WIFEXITED(status) && WEXITSTATUS(status) != 0) {
         line.result = "error";
         line.reason = "worker exited with status " + std::to_string(WEXITSTATUS(status)) + ": " +
                       LastLine(it->dir / "worker.log");
+        line.reason_kind = "exit_status_" + std::to_string(WEXITSTATUS(status));
       } else {
         try {
           const double wall = line.wall_s;
@@ -539,10 +550,13 @@ CampaignReport RunCampaign(const CampaignSpec& spec, const RunnerOptions& option
         } catch (const std::runtime_error& e) {
           line.result = "error";
           line.reason = std::string("worker finished but its result is unreadable: ") + e.what();
+          line.reason_kind = "unreadable_result";
         }
       }
       line.wall_s = elapsed;
       episode_wall_s += elapsed;
+      episode_cpu_s += static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+                       1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
       appender.Append(line);
       progress.Record(line);
       ++report.ran;
@@ -562,6 +576,7 @@ CampaignReport RunCampaign(const CampaignSpec& spec, const RunnerOptions& option
     run["wall_s"] = report.wall_s;
     run["jobs"] = options.jobs;
     run["episode_wall_s"] = episode_wall_s;
+    run["episode_cpu_s"] = episode_cpu_s;
     const std::string line = run.dump() + "\n";
     std::ofstream(out / "runs.jsonl", std::ios::app) << line;
   }

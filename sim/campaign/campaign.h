@@ -143,6 +143,9 @@ struct RunRecord {
   double wall_s = 0.0;          ///< its wall time, start to end
   int jobs = 1;                 ///< its --jobs
   double episode_wall_s = 0.0;  ///< Σ of its episodes' worker wall times
+  /// Σ of its episodes' worker CPU times (user + system of the worker and the children it
+  /// waited for, from wait4): unlike wall time, independent of what else the machine runs.
+  double episode_cpu_s = 0.0;
 };
 
 /// DIR/runs.jsonl (empty when missing; lines that do not parse are skipped).

@@ -3,14 +3,50 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 #include <stdexcept>
 
 namespace vantage::sim {
+
+std::string DeriveReasonKind(const std::string& result, const std::string& reason) {
+  if (result == "success") return "";
+  if (result == "timeout") return "timeout";
+  auto starts = [&reason](const char* prefix) { return reason.rfind(prefix, 0) == 0; };
+  int number = 0;
+  if (std::sscanf(reason.c_str(), "worker killed by signal %d", &number) == 1) {
+    return "signal_" + std::to_string(number);
+  }
+  if (std::sscanf(reason.c_str(), "worker exited with status %d", &number) == 1) {
+    return "exit_status_" + std::to_string(number);
+  }
+  if (starts("worker finished but its result is unreadable")) return "unreadable_result";
+  // A give-up reason: "no_feasible_grasp: f >= Q but ...".
+  const std::size_t colon = reason.find(':');
+  if (colon != std::string::npos && colon > 0 &&
+      std::all_of(reason.begin(), reason.begin() + static_cast<std::ptrdiff_t>(colon),
+                  [](char c) { return (c >= 'a' && c <= 'z') || c == '_'; })) {
+    return reason.substr(0, colon);
+  }
+  if (result == "wrong_class" && starts("chose ")) return "wrong_class";
+  double cm = 0.0, deg = 0.0;
+  if (result == "wrong_pose" &&
+      std::sscanf(reason.c_str(), "pose off by %lf cm and %lf", &cm, &deg) == 2) {
+    const bool off_m = cm > 2.0, off_rad = deg > 15.0;
+    return off_m && off_rad ? "position_and_rotation" : (off_m ? "position" : "rotation");
+  }
+  if (starts("the open gripper cuts")) return "gripper_collision";
+  if (starts("closing the gripper does not touch")) return "no_finger_contact";
+  if (starts("the sim refused the move")) return "move_refused";
+  static const std::regex kNumber(R"(-?[0-9]+(\.[0-9]+)?([eE][-+]?[0-9]+)?)");
+  return std::regex_replace(reason, kNumber, "#");
+}
 
 std::string ResultLine::ToJsonLine() const {
   nlohmann::ordered_json j;
@@ -18,11 +54,13 @@ std::string ResultLine::ToJsonLine() const {
   j["policy"] = policy;
   j["result"] = result;
   j["reason"] = reason;
+  j["reason_kind"] = reason_kind;
   j["observations"] = observations;
   j["cost"] = cost;
   j["robot_time_s"] = robot_time_s;
   j["objects"] = objects;
   j["visible_fraction"] = visible_fraction;
+  j["target_class"] = target_class;
   j["wall_s"] = wall_s;
   return j.dump();
 }
@@ -43,11 +81,14 @@ ResultLine ResultLine::FromJson(const std::string& line) {
     r.policy = j.at("policy").get<std::string>();
     r.result = j.at("result").get<std::string>();
     r.reason = j.value("reason", "");
+    r.reason_kind = j.contains("reason_kind") ? j.at("reason_kind").get<std::string>()
+                                              : DeriveReasonKind(r.result, r.reason);
     r.observations = j.value("observations", 0);
     r.cost = j.value("cost", 0.0);
     r.robot_time_s = j.value("robot_time_s", 0.0);
     r.objects = j.value("objects", 0);
     r.visible_fraction = j.value("visible_fraction", -1.0);
+    r.target_class = j.value("target_class", "");
     r.wall_s = j.value("wall_s", 0.0);
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(std::string("result line has a field of the wrong type: ") + e.what());
@@ -57,8 +98,9 @@ ResultLine ResultLine::FromJson(const std::string& line) {
 
 bool ResultLine::SameResult(const ResultLine& o) const {
   return seed == o.seed && policy == o.policy && result == o.result && reason == o.reason &&
-         observations == o.observations && cost == o.cost && robot_time_s == o.robot_time_s &&
-         objects == o.objects && visible_fraction == o.visible_fraction;
+         reason_kind == o.reason_kind && observations == o.observations && cost == o.cost &&
+         robot_time_s == o.robot_time_s && objects == o.objects &&
+         visible_fraction == o.visible_fraction && target_class == o.target_class;
 }
 
 std::vector<ResultLine> ReadResults(const std::filesystem::path& path, int* bad_lines,

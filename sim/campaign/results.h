@@ -24,12 +24,18 @@ struct ResultLine {
   std::string policy;
   std::string result;  ///< one of kOutcomes
   std::string reason;  ///< why, for every outcome but success
+  /// A stable category of the reason without numbers or poses, what summaries group failures
+  /// by: the episode's own `result.reason_kind` (e.g. "no_feasible_grasp", "budget_exhausted",
+  /// "wrong_class", "rotation", "gripper_collision"), the runner's for its outcomes ("timeout",
+  /// "signal_11", "exit_status_1", "unreadable_result"), else DeriveReasonKind. Empty on success.
+  std::string reason_kind;
   int observations = 0;
   double cost = 0.0;               ///< eq. 11 total
   double robot_time_s = 0.0;       ///< simulated motion + sweep time
   int objects = 0;                 ///< objects in the scene
   double visible_fraction = -1.0;  ///< target's visible fraction from the start view; -1 unknown
-  double wall_s = 0.0;             ///< the worker's wall time (not part of result comparisons)
+  std::string target_class;  ///< the target's true class (episode.json truth.class); "" unknown
+  double wall_s = 0.0;       ///< the worker's wall time (not part of result comparisons)
 
   /// Everything but wall_s, as one compact JSON object (keys in a fixed order).
   std::string ToJsonLine() const;
@@ -38,6 +44,12 @@ struct ResultLine {
   /// Equality of the results proper (wall time excluded).
   bool SameResult(const ResultLine& other) const;
 };
+
+/// The category of a failure reason when its episode recorded none (an episode.json or a
+/// results.jsonl line from before `reason_kind`): the give-up reason's name where the reason
+/// starts with one ("no_feasible_grasp: ..."), the categories above for the texts the episode
+/// and runner write, else the reason with every number replaced by '#'. Empty for success.
+std::string DeriveReasonKind(const std::string& result, const std::string& reason);
 
 /// Reads `results.jsonl`. Lines that do not parse are skipped and counted in `*bad_lines`; a
 /// trailing fragment without '\n' is ignored and its byte offset returned in `*valid_bytes`

@@ -46,13 +46,62 @@ std::vector<std::string> Policies(const std::vector<ResultLine>& results) {
   return policies;
 }
 
+// Failures of one kind: the outcome and its reason's category (ResultLine::reason_kind).
+struct FailureKind {
+  std::string outcome;
+  std::string kind;
+  int count = 0;
+  std::map<std::string, int> by_policy;
+  const ResultLine* example = nullptr;  // the first in (seed, policy) order
+  std::vector<long long> seeds;         // the first kMaxKindSeeds, ascending
+};
+constexpr std::size_t kMaxKindSeeds = 10;
+
+// "gave_up/no_feasible_grasp"; the outcome alone when the kind repeats it or is empty.
+std::string KindKey(const ResultLine& r) {
+  const std::string kind =
+      r.reason_kind.empty() ? DeriveReasonKind(r.result, r.reason) : r.reason_kind;
+  return kind.empty() || kind == r.result ? r.result : r.result + "/" + kind;
+}
+
+// Failure kinds of `results` (sorted by seed, policy) for one policy or all (empty), most
+// frequent first, ties by key.
+std::vector<FailureKind> FailureKinds(const std::vector<ResultLine>& results,
+                                      const std::string& policy) {
+  std::map<std::string, FailureKind> by_key;
+  for (const ResultLine& r : results) {
+    if (r.result == "success" || (!policy.empty() && r.policy != policy)) continue;
+    FailureKind& k = by_key[KindKey(r)];
+    if (k.example == nullptr) {
+      k.outcome = r.result;
+      const std::string key = KindKey(r);
+      k.kind = key.size() > r.result.size() ? key.substr(r.result.size() + 1) : r.result;
+      k.example = &r;
+    }
+    ++k.count;
+    ++k.by_policy[r.policy];
+    if (k.seeds.size() < kMaxKindSeeds && (k.seeds.empty() || k.seeds.back() != r.seed)) {
+      k.seeds.push_back(r.seed);
+    }
+  }
+  std::vector<std::pair<std::string, FailureKind>> sorted(by_key.begin(), by_key.end());
+  std::stable_sort(sorted.begin(), sorted.end(),
+                   [](const auto& a, const auto& b) { return a.second.count > b.second.count; });
+  std::vector<FailureKind> out;
+  for (auto& [key, k] : sorted) out.push_back(std::move(k));
+  return out;
+}
+
+std::string KeyOf(const FailureKind& k) {
+  return k.kind == k.outcome ? k.outcome : k.outcome + "/" + k.kind;
+}
+
 struct PolicyStats {
   int episodes = 0;
   int successes = 0;
   std::vector<double> costs;         // of finished episodes
   std::vector<double> observations;  // of finished episodes
   std::map<std::string, int> outcomes;
-  std::map<std::string, int> reasons;  // failure reasons
 };
 
 PolicyStats StatsOf(const std::vector<ResultLine>& results, const std::string& policy) {
@@ -63,8 +112,6 @@ PolicyStats StatsOf(const std::vector<ResultLine>& results, const std::string& p
     ++s.outcomes[r.result];
     if (r.result == "success") {
       ++s.successes;
-    } else {
-      ++s.reasons[r.result + ": " + r.reason];
     }
     if (Finished(r)) {
       s.costs.push_back(r.cost);
@@ -145,6 +192,8 @@ double TimedEpisodes(const std::vector<ResultLine>& results, const SummaryOption
 
 }  // namespace
 
+std::string FailureKindKey(const ResultLine& r) { return KindKey(r); }
+
 std::pair<double, double> WilsonInterval(int successes, int trials, double z) {
   if (trials <= 0) return {0.0, 1.0};
   const double n = trials;
@@ -212,10 +261,31 @@ std::string SummaryJson(std::vector<ResultLine> results, const SummaryOptions& o
     p["observations_mean"] = Num(Mean(s.observations));
     p["observations_median"] = Num(Median(s.observations));
     p["outcomes"] = s.outcomes;
-    p["failure_reasons"] = s.reasons;
+    // Failures grouped by kind (outcome and reason category), most frequent first.
+    nlohmann::ordered_json reasons = nlohmann::ordered_json::object();
+    for (const FailureKind& k : FailureKinds(results, policy)) {
+      reasons[KeyOf(k)] = {{"outcome", k.outcome},
+                           {"kind", k.kind},
+                           {"count", k.count},
+                           {"example", k.example->reason},
+                           {"seeds", k.seeds}};
+    }
+    p["failure_reasons"] = reasons;
     policies[policy] = p;
   }
   j["policies"] = policies;
+  nlohmann::ordered_json kinds = nlohmann::ordered_json::array();
+  for (const FailureKind& k : FailureKinds(results, "")) {
+    kinds.push_back({{"outcome", k.outcome},
+                     {"kind", k.kind},
+                     {"count", k.count},
+                     {"by_policy", k.by_policy},
+                     {"example",
+                      {{"seed", k.example->seed},
+                       {"policy", k.example->policy},
+                       {"reason", k.example->reason}}}});
+  }
+  j["failure_kinds"] = kinds;
   const Paired paired = PairGreedyBfs(results, options);
   if (!paired.greedy_cost.empty()) {
     const double sg = paired.greedy_sum, sb = paired.bfs_sum;
@@ -237,6 +307,9 @@ std::string SummaryJson(std::vector<ResultLine> results, const SummaryOptions& o
     if (options.episode_wall_s > 0.0 && episodes > 0) {
       t["mean_episode_wall_s"] = options.episode_wall_s / episodes;
     }
+    if (options.episode_cpu_s > 0.0 && episodes > 0) {
+      t["mean_episode_cpu_s"] = options.episode_cpu_s / episodes;
+    }
     if (options.shards > 0) {
       t["shards"] = options.shards;
       t["aggregate_episodes_per_hour"] = options.aggregate_episodes_per_hour;
@@ -247,6 +320,9 @@ std::string SummaryJson(std::vector<ResultLine> results, const SummaryOptions& o
       Breakdown(results, [](const ResultLine& r) { return OcclusionBand(r.visible_fraction); });
   j["by_objects"] =
       Breakdown(results, [](const ResultLine& r) { return std::to_string(r.objects); });
+  j["by_target_class"] = Breakdown(results, [](const ResultLine& r) {
+    return r.target_class.empty() ? std::string("unknown") : r.target_class;
+  });
   return j.dump(2) + "\n";
 }
 
@@ -266,11 +342,26 @@ std::string SummaryMarkdown(std::vector<ResultLine> results, const SummaryOption
        << ", " << hi << "] | " << Mean(s.costs) << " | " << Median(s.costs) << " | "
        << Mean(s.observations) << " | " << Median(s.observations) << " |\n";
   }
+  const std::vector<FailureKind> kinds = FailureKinds(results, "");
   md << "\n## Failure reasons\n\n";
-  for (const std::string& policy : Policies(results)) {
-    const PolicyStats s = StatsOf(results, policy);
-    for (const auto& [reason, count] : s.reasons) {
-      md << "- " << policy << ": " << count << " × " << reason << "\n";
+  if (kinds.empty()) {
+    md << "No failures.\n";
+  } else {
+    md << "By kind (the outcome and its reason without numbers), most frequent first, with the "
+          "first example in seed order.\n\n| kind | all";
+    for (const std::string& policy : Policies(results)) md << " | " << policy;
+    md << " | example |\n|---|---";
+    for (std::size_t i = 0; i < Policies(results).size(); ++i) md << "|---";
+    md << "|---|\n";
+    for (const FailureKind& k : kinds) {
+      md << "| " << KeyOf(k) << " | " << k.count;
+      for (const std::string& policy : Policies(results)) {
+        const auto it = k.by_policy.find(policy);
+        md << " | " << (it == k.by_policy.end() ? 0 : it->second);
+      }
+      std::string reason = k.example->reason;
+      std::replace(reason.begin(), reason.end(), '|', '/');  // a table cell
+      md << " | seed " << k.example->seed << " " << k.example->policy << ": " << reason << " |\n";
     }
   }
   const Paired paired = PairGreedyBfs(results, options);
@@ -299,8 +390,34 @@ std::string SummaryMarkdown(std::vector<ResultLine> results, const SummaryOption
     if (options.episode_wall_s > 0.0 && episodes > 0) {
       md << "; an episode takes " << options.episode_wall_s / episodes
          << " s of wall time in its worker on average";
+      if (options.episode_cpu_s > 0.0) {
+        md << " and " << options.episode_cpu_s / episodes << " s of CPU time";
+      }
     }
     md << ".\n";
+  }
+  // Success by the target's true class (results from before target_class: "unknown").
+  std::map<std::string, std::map<std::string, std::pair<int, int>>> by_class;
+  for (const ResultLine& r : results) {
+    auto& cell = by_class[r.target_class.empty() ? "unknown" : r.target_class][r.policy];
+    ++cell.second;
+    if (r.result == "success") ++cell.first;
+  }
+  md << "\n## Success by target class\n\n| target class";
+  for (const std::string& policy : Policies(results)) md << " | " << policy;
+  md << " |\n|---";
+  for (std::size_t i = 0; i < Policies(results).size(); ++i) md << "|---";
+  md << "|\n";
+  for (const auto& [name, per_policy] : by_class) {
+    md << "| " << name;
+    for (const std::string& policy : Policies(results)) {
+      const auto it = per_policy.find(policy);
+      md << " | "
+         << (it == per_policy.end()
+                 ? std::string("–")
+                 : std::to_string(it->second.first) + "/" + std::to_string(it->second.second));
+    }
+    md << " |\n";
   }
   return md.str();
 }

@@ -23,6 +23,11 @@ std::pair<double, double> BootstrapRatioInterval(const std::vector<double>& a,
                                                  const std::vector<double>& b, int resamples,
                                                  std::uint64_t seed, double confidence = 0.95);
 
+/// The failure kind summaries group by: "outcome/reason_kind" (e.g. "gave_up/no_feasible_grasp"),
+/// the outcome alone when the kind is empty or repeats it ("budget_exhausted"); a line without
+/// reason_kind gets DeriveReasonKind's.
+std::string FailureKindKey(const ResultLine& r);
+
 /// Median of a copy of `values` (mean of the middle two for an even count); NaN when empty.
 double Median(std::vector<double> values);
 
@@ -32,6 +37,7 @@ struct SummaryOptions {
                             ///< ran fewer than it holds)
   int jobs = 1;
   double episode_wall_s = 0.0;  ///< Σ of those episodes' worker wall times (0: not reported)
+  double episode_cpu_s = 0.0;   ///< Σ of their worker CPU times (0: not reported)
   /// Merged shards: how many were timed, and Σ of their own rates (episodes/hour the shards
   /// achieve together when they run at the same time). 0: a single campaign directory.
   int shards = 0;

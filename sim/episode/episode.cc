@@ -335,6 +335,7 @@ EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
   double perception_s = prepare_s, decision_s = 0.0;
   planner::Decision decision;
   std::string outcome, reason;
+  std::string reason_kind;  // a stable category of the reason (no numbers): what campaigns group
   for (int k = 0;; ++k) {
     sweep_s += info.duration_s;
     const planner::ViewPose view = world.view();
@@ -415,6 +416,7 @@ EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
     if (!move.ok) {
       outcome = "gave_up";
       reason = "the sim refused the move to " + ViewText(decision.view) + ": " + move.reason;
+      reason_kind = "move_refused";
       break;
     }
     cost_theta += dp.cost.c_theta_per_rad * d_theta;
@@ -430,12 +432,14 @@ EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
     outcome =
         decision.reason == planner::GiveUpReason::kBudgetExhausted ? "budget_exhausted" : "gave_up";
     reason = std::string(planner::ToString(decision.reason)) + ": " + decision.message;
+    reason_kind = std::string(planner::ToString(decision.reason));
   } else if (outcome.empty()) {  // kGrasp
     const bool class_right = decision.class_name == truth.class_name;
     score["class_right"] = class_right;
     if (!class_right) {
       outcome = "wrong_class";
       reason = "chose " + decision.class_name + ", the target is a " + truth.class_name;
+      reason_kind = "wrong_class";
     } else {
       const double translation_m = (decision.X_WO.translation() - truth.X_WO.translation()).norm();
       const double rotation_rad =
@@ -451,6 +455,10 @@ EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
           << "° modulo symmetry (tolerance 2 cm, 15°)";
         outcome = "wrong_pose";
         reason = s.str();
+        const bool off_m = translation_m > tolerances.max_translation_error_m;
+        const bool off_rad = rotation_rad > tolerances.max_yaw_error_rad;
+        reason_kind =
+            off_m && off_rad ? "position_and_rotation" : (off_m ? "position" : "rotation");
       } else {
         const auto grasp_it =
             std::find_if(truth_class.grasps.begin(), truth_class.grasps.end(),
@@ -466,6 +474,9 @@ EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
                           {"right_finger_contact", check.right_finger_contact}};
         outcome = check.feasible ? "success" : "infeasible_grasp";
         reason = check.reason;
+        if (!check.feasible) {
+          reason_kind = check.collisions.empty() ? "no_finger_contact" : "gripper_collision";
+        }
       }
     }
   }
@@ -513,7 +524,8 @@ EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
     d["message"] = decision.message;
   }
   j["decision"] = d;
-  j["result"] = {{"outcome", outcome}, {"reason", reason}, {"score", score}};
+  j["result"] = {
+      {"outcome", outcome}, {"reason", reason}, {"reason_kind", reason_kind}, {"score", score}};
   j["totals"] = {
       {"observations", observations},
       {"cost", {{"total", cost_total}, {"theta", cost_theta}, {"h", cost_h}, {"c0", cost_0}}},

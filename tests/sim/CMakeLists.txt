@@ -16,6 +16,10 @@ vantage_strict(sim_campaign_fake_episode)
 target_compile_definitions(sim_campaign_campaign_test PRIVATE
                            FAKE_EPISODE="$<TARGET_FILE:sim_campaign_fake_episode>")
 add_dependencies(sim_campaign_campaign_test sim_campaign_fake_episode)
+vantage_test(sim/campaign/failures_test.cc vantage_sim)
+target_compile_definitions(sim_campaign_failures_test PRIVATE
+                           FAKE_EPISODE="$<TARGET_FILE:sim_campaign_fake_episode>")
+add_dependencies(sim_campaign_failures_test sim_campaign_fake_episode)
 vantage_test(sim/world/scene_test.cc vantage_sim)
 vantage_test(sim/world/world_test.cc vantage_sim)
 vantage_test(sim/world/scene_generator_test.cc vantage_sim)

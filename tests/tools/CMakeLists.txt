@@ -35,6 +35,10 @@ set_tests_properties(tools.campaign_cli PROPERTIES TIMEOUT 120)
 add_test(NAME tools.campaign_episodes
          COMMAND bash "${tools_dir}/campaign_episodes_test.sh" "$<TARGET_FILE:vantage>")
 set_tests_properties(tools.campaign_episodes PROPERTIES TIMEOUT 600)
+# `vantage report` on real episodes: a failure re-run with --snapshots, its PNGs in report.html.
+add_test(NAME tools.campaign_report
+         COMMAND bash "${tools_dir}/campaign_report_test.sh" "$<TARGET_FILE:vantage>")
+set_tests_properties(tools.campaign_report PROPERTIES TIMEOUT 300)
 add_test(NAME tools.slurm_campaign
          COMMAND bash "${tools_dir}/slurm_campaign_test.sh" "$<TARGET_FILE:vantage>"
                  "$<TARGET_FILE:sim_campaign_fake_episode>")

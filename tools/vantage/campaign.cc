@@ -5,7 +5,6 @@
 // Test-only: VANTAGE_CAMPAIGN_WORKER=PROGRAM replaces `vantage episode` as the worker (the tests
 // use a stand-in that is fast and can crash or hang on request).
 
-#include <sched.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -17,6 +16,7 @@
 #include "planner/decision/policy.h"
 #include "sim/campaign/campaign.h"
 #include "sim/campaign/slurm.h"
+#include "tools/vantage/campaign_worker.h"
 #include "tools/vantage/command.h"
 
 namespace vantage::tools {
@@ -42,44 +42,6 @@ std::vector<std::string> SplitPolicies(const std::string& text) {
   return policies;
 }
 
-std::string SelfExe() {
-  std::error_code ec;
-  const auto path = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (ec) throw std::runtime_error("cannot find the vantage executable: " + ec.message());
-  return path.string();
-}
-
-// The worker program substituted for `vantage episode` (test-only), or empty.
-std::string WorkerOverride() {
-  const char* worker = std::getenv("VANTAGE_CAMPAIGN_WORKER");
-  if (worker == nullptr || *worker == '\0') return "";
-  const std::filesystem::path path = std::filesystem::absolute(worker);
-  if (!std::filesystem::is_regular_file(path) || ::access(path.c_str(), X_OK) != 0) {
-    throw std::runtime_error("VANTAGE_CAMPAIGN_WORKER: " + path.string() +
-                             " is not an executable file");
-  }
-  return path.string();
-}
-
-// `vantage episode ARGV...` inside a forked campaign worker: the very parser and action of that
-// command (tools/vantage/episode.cc), so the episode.json is the one `vantage episode` writes.
-int RunEpisodeCommand(const std::vector<std::string>& argv) {
-  CLI::App app{"vantage"};
-  app.name("vantage");
-  app.require_subcommand(1);
-  Action action;
-  AddEpisodeCommand(app, action);
-  return ParseAndRun(app, action, std::vector<std::string>(argv.rbegin(), argv.rend() - 1));
-}
-
-// The cores this process may run on (its affinity mask: a Slurm task's allocation, say).
-int UsableCores() {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  if (::sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 0) return CPU_COUNT(&set);
-  return std::max(1, static_cast<int>(::sysconf(_SC_NPROCESSORS_ONLN)));
-}
-
 // Seeds in one campaign at most (the plan is held in memory).
 constexpr long long kMaxSeeds = 10'000'000;
 
@@ -89,6 +51,7 @@ struct CampaignArgs {
   std::string objects = "4..10";
   std::string visible;
   int jobs = 0;
+  int threads_per_episode = 0;
   double timeout_s = 600.0;
   std::string out;
   bool resume = false;
@@ -181,6 +144,9 @@ void AddCampaignCommand(CLI::App& app, Action& action) {
       ->capture_default_str();
   cmd->add_option("--visible", args->visible, "target visible-fraction band, e.g. 0.2..0.6");
   cmd->add_option("--jobs", args->jobs, "parallel workers (default: the core count)");
+  cmd->add_option("--threads-per-episode", args->threads_per_episode,
+                  "threads of each episode (default: the usable cores divided by --jobs, at "
+                  "least 1; results do not depend on it)");
   cmd->add_option("--episode-timeout", args->timeout_s, "seconds before a worker is killed")
       ->capture_default_str();
   cmd->add_option("--out", args->out, "campaign directory (default campaigns/seeds-A-B)");
@@ -275,7 +241,12 @@ void AddCampaignCommand(CLI::App& app, Action& action) {
       }
       options.progress_every_s = args->progress_every_s;
       // Threads per episode: the cores shared among the workers (never more threads than cores).
-      options.episode_threads = std::max(1, UsableCores() / options.jobs);
+      if (args->threads_per_episode < 0) {
+        throw std::runtime_error("--threads-per-episode must be at least 1");
+      }
+      options.episode_threads = args->threads_per_episode > 0
+                                    ? args->threads_per_episode
+                                    : std::max(1, UsableCores() / options.jobs);
       if (args->slurm) return RunOnSlurm(*args, spec, options.out_dir, worker);
       options.resume = args->resume;
       options.progress = &std::cerr;

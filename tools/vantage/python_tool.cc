@@ -39,12 +39,4 @@ int RunPythonTool(const std::string& script, const std::vector<std::string>& arg
   return kExitOk;
 }
 
-void AddReportCommand(CLI::App& app, Action& action) {
-  CLI::App* cmd = app.add_subcommand(
-      "report", "write DIR/report.html with plots of a campaign directory (tools/report.py)");
-  auto dir = std::make_shared<std::string>();
-  cmd->add_option("dir", *dir, "campaign directory")->required();
-  cmd->callback([&action, dir] { action = [dir] { return RunPythonTool("report.py", {*dir}); }; });
-}
-
 }  // namespace vantage::tools

@@ -179,6 +179,22 @@ TEST_F(CampaignTest, ResumeRefusesOtherOptionsAndNamesThem) {
   EXPECT_THROW(RunCampaign(Spec(0, 1), options), std::runtime_error);
 }
 
+TEST_F(CampaignTest, RunRecordsTheWorkersCpuTimeApartFromTheirWallTime) {
+  // A worker that sleeps 300 ms and computes almost nothing: wall time, next to no CPU time.
+  RunnerOptions options = Options("sleepy");
+  CampaignSpec spec = Spec(0, 1);
+  spec.episode_args = {"--sleep-ms", "300"};
+  RunCampaign(spec, options);
+  const std::vector<RunRecord> runs = ReadRunRecords(options.out_dir);
+  ASSERT_EQ(runs.size(), 1U);
+  EXPECT_GE(runs[0].episode_wall_s, 4 * 0.3);
+  EXPECT_GT(runs[0].episode_cpu_s, 0.0);
+  EXPECT_LT(runs[0].episode_cpu_s, runs[0].episode_wall_s / 4);
+  std::ifstream in(options.out_dir / "summary.json");
+  const nlohmann::json t = nlohmann::json::parse(in).at("throughput");
+  EXPECT_NEAR(t.at("mean_episode_cpu_s").get<double>(), runs[0].episode_cpu_s / 4, 1e-9);
+}
+
 TEST_F(CampaignTest, ShardsMergeToTheUnshardedRun) {
   const RunnerOptions whole = Options("whole");
   RunCampaign(Spec(0, 7), whole);

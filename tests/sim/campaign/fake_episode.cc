@@ -18,9 +18,17 @@
 int main(int argc, char** argv) {
   long long seed = -1, crash_seed = -1, hang_seed = -1, fail_seed = -1;
   int objects = 0, sleep_ms = 0;
+  bool snapshots = false;
   std::string policy, out;
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--snapshots") snapshots = true;
+  }
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i];
+    if (key == "--snapshots") {
+      --i;  // a flag: the next argument is a key
+      continue;
+    }
     const std::string value = argv[i + 1];
     if (key == "--seed") seed = std::stoll(value);
     if (key == "--policy") policy = value;
@@ -59,5 +67,17 @@ int main(int argc, char** argv) {
   const std::filesystem::path path = std::filesystem::path(out) / "episode.json";
   std::filesystem::create_directories(out);
   std::ofstream(path) << j.dump(2) << "\n";
+  // --snapshots: one step_K.png per observation, a valid 1 x 1 grey PNG each.
+  static const unsigned char kPng[] = {
+      0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0x00, 0x00, 0x00, 0x0d, 0x49, 0x48,
+      0x44, 0x52, 0x00, 0x00, 0x00, 0x01, 0x00, 0x00, 0x00, 0x01, 0x08, 0x00, 0x00, 0x00,
+      0x00, 0x3a, 0x7e, 0x9b, 0x55, 0x00, 0x00, 0x00, 0x0a, 0x49, 0x44, 0x41, 0x54, 0x78,
+      0x9c, 0x63, 0x68, 0x00, 0x00, 0x00, 0x82, 0x00, 0x81, 0x77, 0xcd, 0x72, 0xb6, 0x00,
+      0x00, 0x00, 0x00, 0x49, 0x45, 0x4e, 0x44, 0xae, 0x42, 0x60, 0x82};
+  for (long long k = 0; snapshots && k < j["totals"]["observations"].get<long long>(); ++k) {
+    std::ofstream(std::filesystem::path(out) / ("step_" + std::to_string(k) + ".png"),
+                  std::ios::binary)
+        .write(reinterpret_cast<const char*>(kPng), sizeof kPng);
+  }
   return 0;
 }

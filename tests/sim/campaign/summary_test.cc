@@ -83,5 +83,104 @@ TEST(SummaryJson, CountsPairsAndIgnoresOrder) {
   EXPECT_NE(SummaryMarkdown(results, {}).find("| greedy | 3 |"), std::string::npos);
 }
 
+ResultLine Failure(long long seed, const std::string& policy, const std::string& result,
+                   const std::string& reason, const std::string& kind) {
+  ResultLine r = Line(seed, policy, result, 1.0);
+  r.reason = reason;
+  r.reason_kind = kind;
+  return r;
+}
+
+TEST(DeriveReasonKind, StripsNumbersAndNamesKnownReasons) {
+  EXPECT_EQ(DeriveReasonKind("success", ""), "");
+  EXPECT_EQ(DeriveReasonKind("gave_up", "no_feasible_grasp: f >= Q but no grasp of plate is"),
+            "no_feasible_grasp");
+  EXPECT_EQ(DeriveReasonKind("budget_exhausted",
+                             "budget_exhausted: 10 observations taken, f = 0.307741 < Q"),
+            "budget_exhausted");
+  EXPECT_EQ(DeriveReasonKind("wrong_class", "chose mug, the target is a cup"), "wrong_class");
+  EXPECT_EQ(DeriveReasonKind("wrong_pose", "pose off by 0.332 cm and 123.416° modulo symmetry"),
+            "rotation");
+  EXPECT_EQ(DeriveReasonKind("wrong_pose", "pose off by 6.365 cm and 115.108° modulo symmetry"),
+            "position_and_rotation");
+  EXPECT_EQ(DeriveReasonKind("wrong_pose", "pose off by 3.000 cm and 1.000° modulo symmetry"),
+            "position");
+  EXPECT_EQ(DeriveReasonKind("infeasible_grasp", "the open gripper cuts table, mug_2"),
+            "gripper_collision");
+  EXPECT_EQ(DeriveReasonKind("infeasible_grasp",
+                             "closing the gripper does not touch the target with either finger"),
+            "no_finger_contact");
+  EXPECT_EQ(DeriveReasonKind("error", "worker killed by signal 11 (Segmentation fault)"),
+            "signal_11");
+  EXPECT_EQ(DeriveReasonKind("error", "worker exited with status 1: vantage: error: seed 5"),
+            "exit_status_1");
+  EXPECT_EQ(DeriveReasonKind("timeout", "worker exceeded the episode timeout of 120 s"), "timeout");
+  // Anything else: the text with its numbers (and poses) replaced.
+  EXPECT_EQ(DeriveReasonKind("gave_up", "The move to (θ 1.571, h -0.05) failed after 3 tries"),
+            "The move to (θ #, h #) failed after # tries");
+}
+
+TEST(SummaryJson, GroupsFailuresByKindWithCountsAndAnExample) {
+  const std::vector<ResultLine> results{
+      Failure(4, "greedy", "budget_exhausted", "budget_exhausted: 10 observations, f = 0.93 < Q",
+              "budget_exhausted"),
+      Failure(1, "greedy", "budget_exhausted", "budget_exhausted: 10 observations, f = 0.31 < Q",
+              "budget_exhausted"),
+      Failure(2, "greedy", "gave_up", "no_feasible_grasp: no grasp of plate", "no_feasible_grasp"),
+      Failure(2, "bfs", "gave_up", "no_feasible_grasp: no grasp of plate", "no_feasible_grasp"),
+      Failure(3, "bfs", "gave_up", "no_feasible_grasp: no grasp of saucepan", "no_feasible_grasp"),
+      Failure(5, "bfs", "wrong_pose", "pose off by 0.3 cm and 123.4°", "rotation"),
+      // A line from before reason_kind: derived from the text.
+      Failure(6, "bfs", "wrong_pose", "pose off by 0.2 cm and 155.4° modulo symmetry", ""),
+      Line(7, "greedy", "success", 1.0),
+  };
+  const auto j = nlohmann::json::parse(SummaryJson(results, {}));
+  const auto& greedy = j["policies"]["greedy"]["failure_reasons"];
+  ASSERT_EQ(greedy.size(), 2U) << greedy.dump();
+  const auto& budget = greedy["budget_exhausted"];
+  EXPECT_EQ(budget["count"], 2);
+  EXPECT_EQ(budget["kind"], "budget_exhausted");
+  EXPECT_EQ(budget["example"], "budget_exhausted: 10 observations, f = 0.31 < Q");  // seed 1
+  EXPECT_EQ(budget["seeds"], nlohmann::json::parse("[1, 4]"));
+  const auto& bfs = j["policies"]["bfs"]["failure_reasons"];
+  ASSERT_EQ(bfs.size(), 2U) << bfs.dump();
+  EXPECT_EQ(bfs["gave_up/no_feasible_grasp"]["count"], 2);
+  EXPECT_EQ(bfs["wrong_pose/rotation"]["count"], 2);
+  EXPECT_EQ(bfs["wrong_pose/rotation"]["seeds"], nlohmann::json::parse("[5, 6]"));
+  // Across policies, most frequent first; ties in key order.
+  const auto& kinds = j["failure_kinds"];
+  ASSERT_EQ(kinds.size(), 3U) << kinds.dump();
+  EXPECT_EQ(kinds[0]["kind"], "no_feasible_grasp");
+  EXPECT_EQ(kinds[0]["count"], 3);
+  EXPECT_EQ(kinds[0]["by_policy"]["greedy"], 1);
+  EXPECT_EQ(kinds[0]["by_policy"]["bfs"], 2);
+  EXPECT_EQ(kinds[0]["example"]["seed"], 2);
+  EXPECT_EQ(kinds[0]["example"]["policy"], "bfs");
+  EXPECT_EQ(kinds[1]["outcome"], "budget_exhausted");
+  EXPECT_EQ(kinds[2]["kind"], "rotation");
+  const std::string md = SummaryMarkdown(results, {});
+  EXPECT_NE(md.find("| gave_up/no_feasible_grasp | 3 | 2 | 1 | seed 2 bfs: no_feasible_grasp: "
+                    "no grasp of plate |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| wrong_pose/rotation | 2 | 2 | 0 |"), std::string::npos) << md;
+}
+
+TEST(SummaryJson, BreaksSuccessDownByTargetClass) {
+  std::vector<ResultLine> results{Line(1, "greedy", "success", 1.0),
+                                  Line(2, "greedy", "gave_up", 1.0), Line(2, "bfs", "gave_up", 1.0),
+                                  Line(3, "greedy", "success", 1.0)};
+  results[0].target_class = "mug";
+  results[1].target_class = results[2].target_class = "plate";
+  const auto j = nlohmann::json::parse(SummaryJson(results, {}));
+  EXPECT_EQ(j["by_target_class"]["mug"]["greedy"]["success_rate"], 1.0);
+  EXPECT_EQ(j["by_target_class"]["plate"]["bfs"]["episodes"], 1);
+  EXPECT_EQ(j["by_target_class"]["plate"]["greedy"]["success_rate"], 0.0);
+  EXPECT_EQ(j["by_target_class"]["unknown"]["greedy"]["episodes"], 1);
+  const std::string md = SummaryMarkdown(results, {});
+  EXPECT_NE(md.find("| plate | 0/1 | 0/1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| mug | – | 1/1 |"), std::string::npos) << md;
+}
+
 }  // namespace
 }  // namespace vantage::sim
