@@ -27,6 +27,11 @@ check "progress: periodic plain lines" 0 '' test "$(grep -cE '^[0-9]+/24  ' "$tm
 check "progress: success so far per policy" 0 '^[0-9]+/24  bfs [0-9]+%  greedy [0-9]+%' cat "$tmp/progress.err"
 check "progress: the last line is 24/24" 0 '^24/24 ' tail -n 1 "$tmp/progress.err"
 check "progress: an ETA while running" 0 'ETA [0-9]+ s' cat "$tmp/progress.err"
+check "--threads-per-episode" 0 '1 ran' "$vantage" campaign --seeds 0..0 --policies greedy \
+  --jobs 2 --threads-per-episode 3 --out "$tmp/tpe"
+check "... reaches the episode's --threads" 0 ' --threads 3( |$)' cat "$tmp/tpe/episodes/seed-0-greedy/worker.log"
+check "without it: the cores / --jobs, at least 1" 0 ' --threads [0-9]+( |$)' \
+  cat "$tmp/ref/episodes/seed-0-greedy/worker.log"
 # On a terminal (script(1) from util-linux gives the campaign a pseudo-terminal): a bar redrawn
 # in place.
 if command -v script >/dev/null 2>&1; then
@@ -170,6 +175,8 @@ check "negative seeds" 1 'seeds must be ≥ 0' "${c[@]}" --seeds -3..2 --out "$t
 check "no seeds" 1 '--seeds A..B is required' "${c[@]}" --out "$tmp/x1"
 check "unknown policy" 1 "--policies: unknown policy 'bogus' \(known: " \
   "$vantage" campaign --seeds 0..1 --policies greedy,bogus --out "$tmp/x1"
+check "negative --threads-per-episode" 1 'threads-per-episode must be at least 1' \
+  "${c[@]}" --seeds 0..1 --threads-per-episode -1 --out "$tmp/x1"
 check "policy listed twice" 1 "'greedy' is listed twice" \
   "$vantage" campaign --seeds 0..1 --policies greedy,greedy --out "$tmp/x1"
 check "malformed object range" 1 "--objects: '4-10' is not an integer" "${c[@]}" --seeds 0..1 --objects 4-10 --out "$tmp/x1"

@@ -39,6 +39,9 @@ int main(int argc, char** argv) {
     if (key == "--fail-seed") fail_seed = std::stoll(value);
     if (key == "--sleep-ms") sleep_ms = std::stoi(value);
   }
+  std::cout << "fake_episode";  // its command line, for the worker.log checks
+  for (int i = 1; i < argc; ++i) std::cout << " " << argv[i];
+  std::cout << std::endl;
   if (seed < 0 || policy.empty() || out.empty()) {
     std::cerr << "fake_episode: missing --seed, --policy or --out\n";
     return 2;
