@@ -90,15 +90,27 @@ WeightRecord WeighHypothesis(const Hypothesis& hypothesis, const HypothesisGeome
                              const Observation& observation, const PrimitiveSet& primitives,
                              const decision::PointGrid& target_grid,
                              const decision::PointGrid& explained_grid,
-                             const BeliefParams& params) {
+                             const DirectionIndex& witnesses, const BeliefParams& params,
+                             bool with_fitness) {
   WeightRecord r;
   const Eigen::Vector3d& sensor = observation.sensor_origin_W;
   const double c = params.max_correspondence_m;
   const double tol = params.fitness_tolerance_m;
   int visible_count = 0;
+  const DepthImage image(hypothesis, geometry, sensor);
   const std::vector<std::uint8_t> visible =
-      PredictVisible(hypothesis, geometry, sensor, primitives, params, &visible_count);
+      PredictVisible(hypothesis, image, sensor, primitives, params, &visible_count);
   r.predicted_visible = visible_count;
+  // The predicted-visible points on a grid of their own (a masked search of the whole
+  // template would visit the hidden points too).
+  std::vector<Eigen::Vector3d> visible_points;
+  if (with_fitness) {
+    visible_points.reserve(static_cast<size_t>(visible_count));
+    for (size_t i = 0; i < visible.size(); ++i) {
+      if (visible[i]) visible_points.push_back(hypothesis.cloud_W[i]);
+    }
+  }
+  const decision::PointGrid visible_grid(visible_points, geometry.grid.cell_m());
 
   // Fitness (eq. 13): observed → predicted and predicted → observed.
   double sum_obs = 0.0;
@@ -106,8 +118,10 @@ WeightRecord WeighHypothesis(const Hypothesis& hypothesis, const HypothesisGeome
   int unexplained_target = 0;
   for (const auto& o : observation.target_W) {
     if (!o.allFinite()) continue;
-    const decision::PointGrid::Hit hit = geometry.grid.Nearest(o, c, visible.data());
-    sum_obs += std::max((hit.index >= 0 ? hit.distance_m : c) - tol, 0.0);
+    if (with_fitness) {
+      const decision::PointGrid::Hit hit = visible_grid.Nearest(o, c);
+      sum_obs += std::max((hit.index >= 0 ? hit.distance_m : c) - tol, 0.0);
+    }
     ++n_obs;
     if (geometry.grid.Nearest(o, params.visibility_radius_m).index < 0) ++unexplained_target;
   }
@@ -116,8 +130,10 @@ WeightRecord WeighHypothesis(const Hypothesis& hypothesis, const HypothesisGeome
   int unexplained = 0;
   for (size_t i = 0; i < visible.size(); ++i) {
     if (!visible[i]) continue;
-    const decision::PointGrid::Hit hit = target_grid.Nearest(hypothesis.cloud_W[i], c);
-    sum_pred += std::max((hit.index >= 0 ? hit.distance_m : c) - tol, 0.0);
+    if (with_fitness) {
+      const decision::PointGrid::Hit hit = target_grid.Nearest(hypothesis.cloud_W[i], c);
+      sum_pred += std::max((hit.index >= 0 ? hit.distance_m : c) - tol, 0.0);
+    }
     if (explained_grid.Nearest(hypothesis.cloud_W[i], params.visibility_radius_m).index < 0) {
       ++unexplained;
     }
@@ -158,19 +174,14 @@ WeightRecord WeighHypothesis(const Hypothesis& hypothesis, const HypothesisGeome
     }
     r.collision = r.collision_points >= params.collision_min_points;
 
-    const DepthImage image(hypothesis, geometry, sensor);
     if (image.valid()) {
-      auto check = [&](const std::vector<Eigen::Vector3d>& points) {
-        for (const auto& q : points) {
-          if (!q.allFinite()) continue;
-          const int cell = image.CellOf(q);
-          if (cell < 0) continue;
-          const double range = (q - sensor).norm();
-          if (image.solid(cell) < range - params.free_space_margin_m) ++r.free_space_points;
-        }
-      };
-      check(observation.table_W);
-      check(observation.obstacle_W);
+      // Only the table and obstacle points seen within the image's cone can lie behind φ.
+      witnesses.ForEachNear(image.axis(), image.MaxAngleRad(), [&](const Eigen::Vector3d& q) {
+        const int cell = image.CellOf(q);
+        if (cell < 0) return;
+        const double range = (q - sensor).norm();
+        if (image.solid(cell) < range - params.free_space_margin_m) ++r.free_space_points;
+      });
     }
     r.free_space = r.free_space_points >= params.free_space_min_points;
   }
@@ -182,18 +193,18 @@ WeightRecord WeighHypothesis(const Hypothesis& hypothesis, const HypothesisGeome
 }
 
 BeliefUpdate UpdateBelief(std::vector<Hypothesis> belief, const Observation& observation,
-                          const BeliefParams& params,
-                          const std::vector<HypothesisGeometry>& geometries, int num_threads) {
+                          const BeliefParams& params, BeliefCache* cache, int num_threads) {
   BeliefUpdate out;
   out.mass_before = Mass(belief);
   const int n = static_cast<int>(belief.size());
-  std::vector<HypothesisGeometry> built;
-  const std::vector<HypothesisGeometry>* geo = &geometries;
-  if (static_cast<int>(geometries.size()) != n) {
-    built.resize(belief.size());
-    decision::ParallelFor(n, num_threads,
-                          [&](int i) { built[i] = MakeHypothesisGeometry(belief[i], params); });
-    geo = &built;
+  BeliefCache local;
+  BeliefCache& kept = cache != nullptr ? *cache : local;
+  if (static_cast<int>(kept.geometries.size()) != n) {
+    kept.geometries.assign(belief.size(), HypothesisGeometry());
+    kept.turned.assign(belief.size(), {});
+    decision::ParallelFor(n, num_threads, [&](int i) {
+      kept.geometries[i] = MakeHypothesisGeometry(belief[i], params);
+    });
   }
   const PrimitiveSet primitives(observation.primitives);
   const double cell = std::max(params.visibility_radius_m / 1.5, 1e-3);
@@ -201,19 +212,32 @@ BeliefUpdate UpdateBelief(std::vector<Hypothesis> belief, const Observation& obs
   std::vector<Eigen::Vector3d> explained = observation.target_W;
   explained.insert(explained.end(), observation.obstacle_W.begin(), observation.obstacle_W.end());
   const decision::PointGrid explained_grid(explained, cell);
+  const DirectionIndex witnesses(observation.sensor_origin_W,
+                                 {&observation.table_W, &observation.obstacle_W});
 
   out.weights.resize(belief.size());
   decision::ParallelFor(n, num_threads, [&](int i) {
-    WeightRecord r = WeighHypothesis(belief[i], (*geo)[i], observation, primitives, target_grid,
-                                     explained_grid, params);
+    WeightRecord r = WeighHypothesis(belief[i], kept.geometries[i], observation, primitives,
+                                     target_grid, explained_grid, witnesses, params);
     const Hypothesis& h = belief[i];
     if (params.use_priors && params.sector_priors && h.sector_rad > 0.0 && Violations(r) > 0) {
       // The sector's other rotations: the fewest violated priors count, the fitness stays.
-      for (const double turn : {0.25 * h.sector_rad, -0.25 * h.sector_rad}) {
-        const Hypothesis turned = TurnedAboutSector(h, turn);
-        WeightRecord t =
-            WeighHypothesis(turned, MakeHypothesisGeometry(turned, params), observation, primitives,
-                            target_grid, explained_grid, params);
+      std::vector<BeliefCache::Turned>& turned = kept.turned[i];
+      if (turned.empty()) {
+        for (const double turn : {0.25 * h.sector_rad, -0.25 * h.sector_rad}) {
+          BeliefCache::Turned t;
+          t.turn_rad = turn;
+          t.hypothesis = TurnedAboutSector(h, turn);
+          t.geometry = MakeHypothesisGeometry(t.hypothesis, params);
+          turned.push_back(std::move(t));
+        }
+      }
+      for (const BeliefCache::Turned& copy : turned) {
+        const double turn = copy.turn_rad;
+        // Only the priors are taken from the turned copy: its fitness is not computed.
+        WeightRecord t = WeighHypothesis(copy.hypothesis, copy.geometry, observation, primitives,
+                                         target_grid, explained_grid, witnesses, params,
+                                         /*with_fitness=*/false);
         if (Violations(t) < Violations(r)) {
           const double fitness_weight = r.fitness_weight;
           const double fitness = r.fitness_m;

@@ -72,17 +72,36 @@ double Mass(const std::vector<Hypothesis>& belief);
 double Utility(const std::vector<Hypothesis>& belief);
 
 /// The weight of one hypothesis for one observation (eq. 13–14), without touching p.
+/// `target_grid` indexes observation.target_W, `explained_grid` its target and obstacle points,
+/// `witnesses` its table and obstacle points by direction from the sensor (free-space prior).
+/// `with_fitness` = false leaves the fitness out (fitness_m 0, fitness_weight 1): the priors only.
 WeightRecord WeighHypothesis(const Hypothesis& hypothesis, const HypothesisGeometry& geometry,
                              const Observation& observation, const PrimitiveSet& primitives,
                              const decision::PointGrid& target_grid,
-                             const decision::PointGrid& explained_grid, const BeliefParams& params);
+                             const decision::PointGrid& explained_grid,
+                             const DirectionIndex& witnesses, const BeliefParams& params,
+                             bool with_fitness = true);
+
+/// What UpdateBelief keeps of a belief from one observation to the next. The hypotheses never
+/// move, so their view-independent geometry (and that of the sector-turned copies the prior
+/// checks use) is built once, at the first update that needs it, instead of at every update.
+/// A cache belongs to one belief: it is rebuilt when the number of hypotheses changes.
+struct BeliefCache {
+  struct Turned {
+    double turn_rad = 0.0;
+    Hypothesis hypothesis;
+    HypothesisGeometry geometry;
+  };
+  std::vector<HypothesisGeometry> geometries;  ///< one per hypothesis
+  std::vector<std::vector<Turned>> turned;     ///< per hypothesis, built when first needed
+};
 
 /// Weighs every hypothesis against `observation` (sensor at observation.sensor_origin_W) and
-/// multiplies its p by the weight. `geometries` may be empty (then they are built here) or hold
-/// one entry per hypothesis. `num_threads` splits the hypotheses; results do not depend on it.
+/// multiplies its p by the weight. `cache` may be null (the geometry is then built here and
+/// dropped) or carry what earlier updates of the same belief built. `num_threads` splits the
+/// hypotheses; results do not depend on it, nor on the cache.
 BeliefUpdate UpdateBelief(std::vector<Hypothesis> belief, const Observation& observation,
-                          const BeliefParams& params,
-                          const std::vector<HypothesisGeometry>& geometries = {},
+                          const BeliefParams& params, BeliefCache* cache = nullptr,
                           int num_threads = 1);
 
 }  // namespace vantage::planner

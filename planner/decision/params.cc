@@ -81,6 +81,9 @@ std::optional<std::string> Validate(const DecisionParams& p) {
   if (!(p.agreement_position_m >= 0.0) || !(p.agreement_angle_rad >= 0.0)) {
     return std::string("agreement_position_m and agreement_angle_rad must be >= 0");
   }
+  if (p.utility_query_points < 0) {
+    return Describe("utility_query_points", p.utility_query_points, "must be >= 0");
+  }
   if (p.utility_max_points < 0) {
     return Describe("utility_max_points", p.utility_max_points, "must be >= 0");
   }

@@ -123,6 +123,11 @@ struct DecisionParams {
   /// (the belief update always uses all of them). 0 keeps every point: the default, because
   /// 500 changed which view the mug-vs-cup test chose (the thinned z-buffer is coarser).
   int utility_max_points = 0;
+  /// Δ_f averages the pairwise distances between predicted clouds over every k-th template
+  /// point of a hypothesis, at most this many (the visibility masks, z-buffers and the points
+  /// searched keep all of them): the model's cost falls with it (O(H²·P) neighbour lists).
+  /// 0 averages over every point.
+  int utility_query_points = 600;
   /// Before grasping, refine the most probable hypothesis' pose by ICP (x, y, yaw) against
   /// the target points of every scan (planner/perception/refine.h); kept only when it lowers
   /// the fitness and stays within these bounds (a larger jump is another hypothesis).

@@ -69,6 +69,7 @@ const std::map<std::string, std::map<std::string, Field>>& Fields() {
         {"min_gain", MakeTop(&D::min_gain)},
         {"gain_min_relative_p", MakeTop(&D::gain_min_relative_p)},
         {"utility_max_points", MakeTop(&D::utility_max_points)},
+        {"utility_query_points", MakeTop(&D::utility_query_points)},
         {"seed", MakeTop(&D::seed)},
         {"agreement_position_m", MakeTop(&D::agreement_position_m)},
         {"agreement_angle_rad", MakeTop(&D::agreement_angle_rad)},

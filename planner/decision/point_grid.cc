@@ -9,6 +9,43 @@ namespace {
 
 constexpr double kMaxCells = 2.0e6;
 
+// Chessboard distance transform of a grid's occupancy, in place: d = 0 on occupied cells and
+// the least max(|dx|, |dy|, |dz|) to one elsewhere, capped at 255. Two raster passes over the
+// 26-neighbourhood with unit steps are exact for this metric (every neighbour is one step).
+void ChessboardDistance(std::vector<std::uint8_t>& d, int nx, int ny, int nz) {
+  auto at = [&](int x, int y, int z) -> std::uint8_t& {
+    return d[(static_cast<size_t>(z) * ny + y) * nx + x];
+  };
+  auto relax = [&](int x, int y, int z, int sign) {
+    std::uint8_t& here = at(x, y, z);
+    if (here == 0) return;
+    int best = here;
+    for (int dz = -1; dz <= 1; ++dz) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          // The causal half of the neighbourhood: earlier in this pass' raster order.
+          const int order = (dz * 3 + dy) * 3 + dx;
+          if (sign * order >= 0) continue;
+          const int X = x + dx, Y = y + dy, Z = z + dz;
+          if (X < 0 || Y < 0 || Z < 0 || X >= nx || Y >= ny || Z >= nz) continue;
+          best = std::min(best, at(X, Y, Z) + 1);
+        }
+      }
+    }
+    here = static_cast<std::uint8_t>(best);
+  };
+  for (int z = 0; z < nz; ++z) {
+    for (int y = 0; y < ny; ++y) {
+      for (int x = 0; x < nx; ++x) relax(x, y, z, +1);
+    }
+  }
+  for (int z = nz - 1; z >= 0; --z) {
+    for (int y = ny - 1; y >= 0; --y) {
+      for (int x = nx - 1; x >= 0; --x) relax(x, y, z, -1);
+    }
+  }
+}
+
 }  // namespace
 
 PointGrid::PointGrid(const std::vector<Eigen::Vector3d>& points, double cell_m)
@@ -46,6 +83,11 @@ PointGrid::PointGrid(const std::vector<Eigen::Vector3d>& points, double cell_m)
     cell_of[j] = (z * ny_ + y) * nx_ + x;
     ++cell_start_[cell_of[j] + 1];
   }
+  empty_rings_.assign(cells, 255);
+  for (size_t c = 0; c < cells; ++c) {
+    if (cell_start_[c + 1] > 0) empty_rings_[c] = 0;
+  }
+  ChessboardDistance(empty_rings_, nx_, ny_, nz_);
   for (size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
   std::vector<std::int32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
   sorted_.resize(finite.size());
@@ -80,7 +122,12 @@ void PointGrid::Search(const Eigen::Vector3d& q, double radius_m, Visit&& visit)
   // (ring − 1 + margin) cells from q.
   const Eigen::Vector3d f = r - Eigen::Vector3d(cx, cy, cz);
   const double margin = std::clamp(f.cwiseMin(Eigen::Vector3d::Ones() - f).minCoeff(), 0.0, 0.5);
-  for (int ring = 0; ring <= max_ring; ++ring) {
+  // Inside the grid, the shells nearer than the nearest non-empty cell hold nothing.
+  int first_ring = 0;
+  if (cx >= 0 && cy >= 0 && cz >= 0 && cx < nx_ && cy < ny_ && cz < nz_) {
+    first_ring = empty_rings_[(static_cast<size_t>(cz) * ny_ + cy) * nx_ + cx];
+  }
+  for (int ring = first_ring; ring <= max_ring; ++ring) {
     // Any point in a cell `ring` shells away is at least (ring − 1)·cell from q.
     if (ring >= 1) {
       const double gap = (ring - 1 + margin) * cell_m_;

@@ -3,7 +3,9 @@
 /// A dense uniform grid over a fixed point set's bounding box for exact radius-bounded
 /// nearest-neighbour queries, optionally restricted to a subset (a mask). Cells are searched in
 /// growing cubic shells and the search stops once no unvisited cell can hold a closer point, so
-/// a query costs a few cells when a neighbour is near and never leaves the box. The decision
+/// a query costs a few cells when a neighbour is near and never leaves the box. Each cell also
+/// knows its chessboard distance (in cells) to the nearest non-empty cell, so a query starts at
+/// the first shell that can hold a point and one far from every point ends at once. The decision
 /// step asks millions of such queries per action selection, so this is a small hand-written
 /// structure instead of PCL's precompiled kd-tree (which opens an OpenMP region per query).
 
@@ -44,9 +46,10 @@ class PointGrid {
   double inv_cell_ = 1.0;
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();  ///< corner of cell (0, 0, 0)
   int nx_ = 0, ny_ = 0, nz_ = 0;
-  std::vector<std::int32_t> cell_start_;  ///< CSR: points of cell c are [start[c], start[c+1])
-  std::vector<Eigen::Vector3d> sorted_;   ///< points grouped by cell
-  std::vector<int> index_;                ///< original index of sorted_[i]
+  std::vector<std::int32_t> cell_start_;   ///< CSR: points of cell c are [start[c], start[c+1])
+  std::vector<std::uint8_t> empty_rings_;  ///< per cell: shells around it holding no point (≤ 255)
+  std::vector<Eigen::Vector3d> sorted_;    ///< points grouped by cell
+  std::vector<int> index_;                 ///< original index of sorted_[i]
 };
 
 }  // namespace vantage::planner::decision

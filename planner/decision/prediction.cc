@@ -96,6 +96,86 @@ int DepthImage::CellOf(const Eigen::Vector3d& p_W) const {
   return static_cast<int>(fy) * n_ + static_cast<int>(fx);
 }
 
+double DepthImage::MaxAngleRad() const { return std::atan(std::sqrt(2.0) * half_); }
+
+namespace {
+constexpr double kPiD = 3.14159265358979323846;
+constexpr double kBinRad = kPiD / 180.0;
+}  // namespace
+
+DirectionIndex::DirectionIndex(const Eigen::Vector3d& sensor_W,
+                               const std::vector<const std::vector<Eigen::Vector3d>*>& sets)
+    : sensor_W_(sensor_W) {
+  const size_t bins = static_cast<size_t>(kAzimuthBins) * kElevationBins;
+  start_.assign(bins + 1, 0);
+  std::vector<int> bin_of;
+  std::vector<const Eigen::Vector3d*> kept;
+  for (const auto* set : sets) {
+    for (const auto& p : *set) {
+      if (!p.allFinite()) continue;
+      const int b = Bin(p - sensor_W_);
+      if (b < 0) continue;
+      kept.push_back(&p);
+      bin_of.push_back(b);
+      ++start_[b + 1];
+    }
+  }
+  for (size_t b = 0; b < bins; ++b) start_[b + 1] += start_[b];
+  std::vector<std::int32_t> fill(start_.begin(), start_.end() - 1);
+  points_.resize(kept.size());
+  for (size_t i = 0; i < kept.size(); ++i) points_[fill[bin_of[i]]++] = *kept[i];
+}
+
+int DirectionIndex::Bin(const Eigen::Vector3d& v) const {
+  if (!v.allFinite()) return -1;
+  const double horizontal = std::hypot(v.x(), v.y());
+  if (!(horizontal > 0.0 || v.z() != 0.0)) return -1;      // the sensor itself
+  const double azimuth = std::atan2(v.y(), v.x());         // [−π, π]
+  const double elevation = std::atan2(v.z(), horizontal);  // [−π/2, π/2]
+  const int a =
+      std::clamp(static_cast<int>(std::floor((azimuth + kPiD) / kBinRad)), 0, kAzimuthBins - 1);
+  const int e = std::clamp(static_cast<int>(std::floor((elevation + 0.5 * kPiD) / kBinRad)), 0,
+                           kElevationBins - 1);
+  return e * kAzimuthBins + a;
+}
+
+void DirectionIndex::Window(const Eigen::Vector3d& axis, double half_angle_rad, int& el0, int& el1,
+                            std::vector<std::pair<int, int>>& spans) const {
+  spans.clear();
+  const double horizontal = std::hypot(axis.x(), axis.y());
+  const double elevation = std::atan2(axis.z(), horizontal);
+  const double azimuth = std::atan2(axis.y(), axis.x());
+  // One bin of slack on every side for rounding.
+  const double alpha = std::max(half_angle_rad, 0.0) + kBinRad;
+  el0 = std::clamp(static_cast<int>(std::floor((elevation - alpha + 0.5 * kPiD) / kBinRad)), 0,
+                   kElevationBins - 1);
+  el1 = std::clamp(static_cast<int>(std::floor((elevation + alpha + 0.5 * kPiD) / kBinRad)), 0,
+                   kElevationBins - 1);
+  // Directions within α of the axis differ from it in azimuth by at most
+  // 2·asin(sin(α/2) / cos(|elevation| + α)): the whole circle near the poles.
+  const double top = std::abs(elevation) + alpha;
+  double spread = 2.0 * kPiD;
+  if (top < 0.5 * kPiD) {
+    const double s = std::sin(0.5 * alpha) / std::cos(top);
+    if (s < 1.0) spread = 2.0 * std::asin(s) + kBinRad;
+  }
+  if (spread >= kPiD) {
+    spans.emplace_back(0, kAzimuthBins - 1);
+    return;
+  }
+  const int a0 = static_cast<int>(std::floor((azimuth - spread + kPiD) / kBinRad));
+  const int a1 = static_cast<int>(std::floor((azimuth + spread + kPiD) / kBinRad));
+  if (a0 < 0) {
+    spans.emplace_back(a0 + kAzimuthBins, kAzimuthBins - 1);
+    spans.emplace_back(0, std::min(a1, kAzimuthBins - 1));
+  } else if (a1 >= kAzimuthBins) {
+    spans.emplace_back(a0, kAzimuthBins - 1);
+    spans.emplace_back(0, a1 - kAzimuthBins);
+  } else {
+    spans.emplace_back(a0, a1);
+  }
+}
+
 float DepthImage::solid(int cell) const {
   const int x = cell % n_;
   const int y = cell / n_;
@@ -159,10 +239,17 @@ std::vector<std::uint8_t> PredictVisible(const Hypothesis& hypothesis,
                                          const Eigen::Vector3d& sensor_W,
                                          const PrimitiveSet& primitives, const BeliefParams& params,
                                          int* count) {
+  return PredictVisible(hypothesis, DepthImage(hypothesis, geometry, sensor_W), sensor_W,
+                        primitives, params, count);
+}
+
+std::vector<std::uint8_t> PredictVisible(const Hypothesis& hypothesis, const DepthImage& image,
+                                         const Eigen::Vector3d& sensor_W,
+                                         const PrimitiveSet& primitives, const BeliefParams& params,
+                                         int* count) {
   const auto& cloud = hypothesis.cloud_W;
   const auto& normals = hypothesis.normals_W;
   std::vector<std::uint8_t> mask(cloud.size(), 0);
-  const DepthImage image(hypothesis, geometry, sensor_W);
   const double cos_max = std::cos(params.max_incidence_rad);
   int visible = 0;
   for (size_t i = 0; i < cloud.size(); ++i) {

@@ -44,6 +44,10 @@ class DepthImage {
   int CellOf(const Eigen::Vector3d& p_W) const;
   float splat(int cell) const { return splat_[cell]; }
   float solid(int cell) const;
+  /// The image's optical axis (towards the hypothesis' centre) and the largest angle from it
+  /// of any direction that projects into the image (its corners); valid() images only.
+  const Eigen::Vector3d& axis() const { return u_; }
+  double MaxAngleRad() const;
   /// Width of one cell, m, at range `range_m`.
   double CellWidthAt(double range_m) const { return cell_tan_ * range_m; }
 
@@ -53,6 +57,42 @@ class DepthImage {
   double half_ = 0.0, cell_tan_ = 1.0, inv_cell_tan_ = 1.0;
   int n_ = 0;
   std::vector<float> splat_;
+};
+
+/// Points bucketed by their direction from one sensor position (1° azimuth × elevation bins),
+/// so the points within a cone about some axis are found without visiting all the others.
+/// Non-finite points are left out.
+class DirectionIndex {
+ public:
+  DirectionIndex(const Eigen::Vector3d& sensor_W,
+                 const std::vector<const std::vector<Eigen::Vector3d>*>& sets);
+  /// Calls visit(point) for every point whose direction from the sensor lies within
+  /// `half_angle_rad` of `axis` (and for some a little beyond: a superset, never fewer).
+  template <typename Visit>
+  void ForEachNear(const Eigen::Vector3d& axis, double half_angle_rad, Visit&& visit) const {
+    int el0 = 0, el1 = 0;
+    std::vector<std::pair<int, int>> spans;
+    Window(axis, half_angle_rad, el0, el1, spans);
+    for (int e = el0; e <= el1; ++e) {
+      for (const auto& [a0, a1] : spans) {
+        const size_t first = static_cast<size_t>(e) * kAzimuthBins + a0;
+        const size_t last = static_cast<size_t>(e) * kAzimuthBins + a1;
+        for (std::int32_t i = start_[first]; i < start_[last + 1]; ++i) visit(points_[i]);
+      }
+    }
+  }
+  size_t size() const { return points_.size(); }
+
+ private:
+  static constexpr int kAzimuthBins = 360;
+  static constexpr int kElevationBins = 180;
+  int Bin(const Eigen::Vector3d& v) const;
+  /// Elevation bins [el0, el1] and, per bin, azimuth bin spans [a0, a1] (wrapping split in two).
+  void Window(const Eigen::Vector3d& axis, double half_angle_rad, int& el0, int& el1,
+              std::vector<std::pair<int, int>>& spans) const;
+  Eigen::Vector3d sensor_W_;
+  std::vector<std::int32_t> start_;  ///< CSR over bins (elevation-major)
+  std::vector<Eigen::Vector3d> points_;
 };
 
 /// Precomputed bounds that let ray tests skip primitives a segment cannot reach.
@@ -69,6 +109,11 @@ struct PrimitiveSet {
 /// Writes the number of visible points to `*count` when not null.
 std::vector<std::uint8_t> PredictVisible(const Hypothesis& hypothesis,
                                          const HypothesisGeometry& geometry,
+                                         const Eigen::Vector3d& sensor_W,
+                                         const PrimitiveSet& primitives, const BeliefParams& params,
+                                         int* count = nullptr);
+/// The same, with the hypothesis' depth image from `sensor_W` already built.
+std::vector<std::uint8_t> PredictVisible(const Hypothesis& hypothesis, const DepthImage& image,
                                          const Eigen::Vector3d& sensor_W,
                                          const PrimitiveSet& primitives, const BeliefParams& params,
                                          int* count = nullptr);

@@ -201,7 +201,7 @@ Decision Recognizer::Step(const Scan& scan, const ViewPose& view) {
   std::vector<WeightRecord> weights(belief_.size());
   if (segmented) {
     BeliefUpdate update = UpdateBelief(std::move(belief_), segmentation.observation, params_.belief,
-                                       {}, params_.num_threads);
+                                       &belief_cache_, params_.num_threads);
     belief_ = std::move(update.belief);
     weights = std::move(update.weights);
     last_observation_ = segmentation.observation;
@@ -380,7 +380,8 @@ Decision Recognizer::Step(const Scan& scan, const ViewPose& view) {
           model_members_.push_back(static_cast<int>(i));
         }
       }
-      model_ = std::make_unique<ExpectedUtilityModel>(members, params_.belief, params_.num_threads);
+      model_ = std::make_unique<ExpectedUtilityModel>(members, params_.belief, params_.num_threads,
+                                                      params_.utility_query_points);
     }
     std::vector<double> p_members(model_members_.size(), 0.0);
     for (size_t m = 0; m < model_members_.size(); ++m) {

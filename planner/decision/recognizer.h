@@ -192,6 +192,7 @@ class Recognizer {
   Observation last_observation_;
   bool have_observation_ = false;
   std::vector<Eigen::Vector3d> all_target_W_;    ///< every segmented scan's target points
+  BeliefCache belief_cache_;                     ///< the hypotheses' geometry, kept across updates
   std::unique_ptr<ExpectedUtilityModel> model_;  ///< built once: the hypotheses do not move
   std::vector<int> model_members_;               ///< belief index of each of the model's hypotheses
   std::vector<StepRecord> records_;

@@ -64,7 +64,8 @@ std::vector<double> Probabilities(const std::vector<Hypothesis>& belief) {
 }
 
 ExpectedUtilityModel::ExpectedUtilityModel(const std::vector<Hypothesis>& hypotheses,
-                                           const BeliefParams& params, int num_threads)
+                                           const BeliefParams& params, int num_threads,
+                                           int max_query_points)
     : hypotheses_(hypotheses), params_(params) {
   const int n = static_cast<int>(hypotheses.size());
   geometries_.resize(hypotheses.size());
@@ -72,15 +73,23 @@ ExpectedUtilityModel::ExpectedUtilityModel(const std::vector<Hypothesis>& hypoth
     geometries_[i] = MakeHypothesisGeometry(hypotheses[i], params_);
   });
   for (int i = 0; i < n; ++i) {
-    if (!hypotheses[i].cloud_W.empty()) slots_.push_back(i);
+    const size_t points = hypotheses[i].cloud_W.size();
+    if (points == 0) continue;
+    slots_.push_back(i);
+    const size_t cap = max_query_points > 0 ? static_cast<size_t>(max_query_points) : points;
+    stride_.push_back(static_cast<int>((points + cap - 1) / cap));
   }
   const size_t h = slots_.size();
+  auto queries = [&](size_t x) {
+    const size_t points = hypotheses[slots_[x]].cloud_W.size();
+    return (points + stride_[x] - 1) / stride_[x];
+  };
   pair_offset_.assign(h * h, 0);
   size_t total = 0;
   for (size_t x = 0; x < h; ++x) {
     for (size_t y = 0; y < h; ++y) {
       pair_offset_[x * h + y] = total;
-      if (x != y) total += hypotheses[slots_[x]].cloud_W.size();
+      if (x != y) total += queries(x);
     }
   }
   neighbours_.resize(total * kNeighbours);
@@ -88,6 +97,7 @@ ExpectedUtilityModel::ExpectedUtilityModel(const std::vector<Hypothesis>& hypoth
   const double c = params_.max_correspondence_m;
   decision::ParallelFor(static_cast<int>(h), num_threads, [&](int x) {
     const auto& cloud_x = hypotheses[slots_[x]].cloud_W;
+    const size_t stride = static_cast<size_t>(stride_[x]);
     decision::PointGrid::Hit hits[kNeighbours];
     for (size_t y = 0; y < h; ++y) {
       if (static_cast<size_t>(x) == y) continue;
@@ -95,12 +105,12 @@ ExpectedUtilityModel::ExpectedUtilityModel(const std::vector<Hypothesis>& hypoth
       const size_t base = PairOffset(x, static_cast<int>(y));
       // Bounding boxes farther apart than c: no point of x has a neighbour in y.
       if (geometries_[slots_[x]].box_W.exteriorDistance(gy.box_W) > c) continue;
-      for (size_t i = 0; i < cloud_x.size(); ++i) {
+      for (size_t i = 0, row = 0; i < cloud_x.size(); i += stride, ++row) {
         const int k = gy.grid.KNearest(cloud_x[i], c, kNeighbours, hits);
-        counts_[base + i] = static_cast<std::uint8_t>(k);
+        counts_[base + row] = static_cast<std::uint8_t>(k);
         for (int j = 0; j < k; ++j) {
-          neighbours_[(base + i) * kNeighbours + j] = {hits[j].index,
-                                                       static_cast<float>(hits[j].distance_m)};
+          neighbours_[(base + row) * kNeighbours + j] = {hits[j].index,
+                                                         static_cast<float>(hits[j].distance_m)};
         }
       }
     }
@@ -158,16 +168,21 @@ ActionGain ExpectedUtilityModel::Evaluate(const std::vector<double>& p_all,
     }
     return *visible_grid[y];
   };
+  // Per live hypothesis its visible query points (the rows of its neighbour tables) and
+  // their number, which the averages and prior fractions below are taken over.
   std::vector<std::vector<int>> visible_index(static_cast<size_t>(h));
+  std::vector<int> queries(static_cast<size_t>(h), 0);
   for (int x = 0; x < h; ++x) {
     const int i = slots_[live[x]];
     masks[x] = PredictVisible(belief[i], geometries_[i], sensor_W, primitives, params_, &counts[x]);
     coarse[x].Build(geometries_[i].box_W, c, belief[i].cloud_W, masks[x]);
     if (counts[x] > 0) ++out.hypotheses_seen;
-    visible_index[x].reserve(static_cast<size_t>(counts[x]));
-    for (size_t j = 0; j < masks[x].size(); ++j) {
+    const size_t stride = static_cast<size_t>(stride_[live[x]]);
+    visible_index[x].reserve(static_cast<size_t>(counts[x]) / stride + 1);
+    for (size_t j = 0; j < masks[x].size(); j += stride) {
       if (masks[x][j]) visible_index[x].push_back(static_cast<int>(j));
     }
+    queries[x] = static_cast<int>(visible_index[x].size());
   }
 
   // Directed sums D[x][y] = Σ_{i ∈ V_x} min(d(i, V_y), c) and U[x][y] = #{i ∈ V_x: d > r_vis}.
@@ -177,8 +192,9 @@ ActionGain ExpectedUtilityModel::Evaluate(const std::vector<double>& p_all,
   std::vector<int> unshaped(static_cast<size_t>(h) * h, 0);
   for (int x = 0; x < h; ++x) {
     const auto& cloud_x = belief[slots_[live[x]]].cloud_W;
+    const int stride_x = stride_[live[x]];
     for (int y = 0; y < h; ++y) {
-      if (x == y || counts[x] == 0) continue;
+      if (x == y || queries[x] == 0) continue;
       const auto& my = masks[y];
       const std::uint8_t* visible_y = my.data();
       const size_t base = PairOffset(live[x], live[y]);
@@ -187,8 +203,9 @@ ActionGain ExpectedUtilityModel::Evaluate(const std::vector<double>& p_all,
       int shape = 0;
       for (const int i : visible_index[x]) {
         double d = c;
-        const int k = counts_[base + i];
-        const Neighbour* list = &neighbours_[(base + i) * kNeighbours];
+        const size_t row = static_cast<size_t>(i / stride_x);
+        const int k = counts_[base + row];
+        const Neighbour* list = &neighbours_[(base + row) * kNeighbours];
         if (k == 0 || list[0].distance_m > r_vis) ++shape;
         bool found = false;
         for (int j = 0; j < k; ++j) {
@@ -219,27 +236,32 @@ ActionGain ExpectedUtilityModel::Evaluate(const std::vector<double>& p_all,
       if (x == y) continue;
       double e = 0.0;
       int terms = 0;
-      if (counts[x] > 0) {
-        e += sum[static_cast<size_t>(x) * h + y] / counts[x];
+      if (queries[x] > 0) {
+        e += sum[static_cast<size_t>(x) * h + y] / queries[x];
         ++terms;
       }
-      if (counts[y] > 0) {
-        e += sum[static_cast<size_t>(y) * h + x] / counts[y];
+      if (queries[y] > 0) {
+        e += sum[static_cast<size_t>(y) * h + x] / queries[y];
         ++terms;
       }
       if (terms > 0) e /= terms;
       double w = e_t > 0.0 ? 1.0 - std::min(e / e_t, 1.0) : 0.0;
-      if (params_.use_priors && counts[y] > 0) {
-        const int u = counts[x] > 0 ? unexplained[static_cast<size_t>(y) * h + x] : counts[y];
-        const double fraction = double(u) / counts[y];
-        if (u >= params_.visibility_min_points && fraction >= params_.visibility_max_fraction) {
+      // The priors' point counts are estimated for every visible point from the query points.
+      if (params_.use_priors && queries[y] > 0) {
+        const int u = queries[x] > 0 ? unexplained[static_cast<size_t>(y) * h + x] : queries[y];
+        const double fraction = double(u) / queries[y];
+        const double points = queries[y] == counts[y] ? u : fraction * counts[y];
+        if (points >= params_.visibility_min_points &&
+            fraction >= params_.visibility_max_fraction) {
           w *= params_.prior_penalty;
         }
       }
-      if (params_.use_priors && counts[x] > 0) {
+      if (params_.use_priors && queries[x] > 0) {
         const int s = unshaped[static_cast<size_t>(x) * h + y];
-        if (s >= params_.visibility_min_points &&
-            double(s) / counts[x] >= params_.visibility_max_fraction) {
+        const double fraction = double(s) / queries[x];
+        const double points = queries[x] == counts[x] ? s : fraction * counts[x];
+        if (points >= params_.visibility_min_points &&
+            fraction >= params_.visibility_max_fraction) {
           w *= params_.prior_penalty;
         }
       }

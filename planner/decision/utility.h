@@ -49,8 +49,11 @@ class ExpectedUtilityModel {
   static constexpr int kNeighbours = 4;
 
   /// Precomputes for `hypotheses` (their clouds and poses, copied; p is ignored).
+  /// `max_query_points` > 0 averages the pairwise distances over every k-th template point of
+  /// each hypothesis, at most that many (its predicted-visible ones, for a view); the masks,
+  /// z-buffers and the points searched keep every point. 0 averages over every point.
   ExpectedUtilityModel(const std::vector<Hypothesis>& hypotheses, const BeliefParams& params,
-                       int num_threads = 1);
+                       int num_threads = 1, int max_query_points = 0);
 
   /// Whether the model was built for these hypotheses (same count, poses and cloud sizes).
   bool BuiltFor(const std::vector<Hypothesis>& hypotheses) const;
@@ -82,9 +85,10 @@ class ExpectedUtilityModel {
   BeliefParams params_;
   std::vector<HypothesisGeometry> geometries_;  ///< one per hypothesis
   std::vector<int> slots_;                      ///< hypotheses with a non-empty cloud
+  std::vector<int> stride_;                     ///< per slot: every stride-th point is a query
   std::vector<size_t> pair_offset_;             ///< into neighbours_ / counts_, per slot pair
   std::vector<Neighbour> neighbours_;           ///< kNeighbours per point per pair
-  std::vector<std::uint8_t> counts_;            ///< entries used per point per pair
+  std::vector<std::uint8_t> counts_;            ///< entries used per query point per pair
 };
 
 /// The probabilities of a belief, as ExpectedUtilityModel::Evaluate takes them.

@@ -56,6 +56,45 @@ TEST(PointGrid, MatchesBruteForce) {
   }
 }
 
+// Clumps far apart leave most cells many shells from any point: the searches that start past
+// the empty shells (and give up at once beyond the radius) must still match brute force.
+TEST(PointGrid, SparseClumpsMatchBruteForce) {
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> n(0.0, 0.01);
+  std::uniform_real_distribution<double> u(-0.3, 0.3);
+  const Eigen::Vector3d centres[] = {{-0.25, -0.2, 0.0}, {0.2, 0.25, 0.1}, {0.0, 0.0, -0.2}};
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i < 300; ++i) {
+    points.push_back(centres[i % 3] + Eigen::Vector3d(n(rng), n(rng), n(rng)));
+  }
+  const PointGrid grid(points, 0.005);
+  for (int trial = 0; trial < 3000; ++trial) {
+    const Eigen::Vector3d q(u(rng), u(rng), u(rng));
+    const double r = 0.02 + 0.4 * (trial % 5) / 4.0;
+    int best = -1;
+    double best_d = r;
+    for (size_t i = 0; i < points.size(); ++i) {
+      const double d = (points[i] - q).norm();
+      if (d <= best_d && (best < 0 || d < best_d)) {
+        best = static_cast<int>(i);
+        best_d = d;
+      }
+    }
+    const PointGrid::Hit hit = grid.Nearest(q, r);
+    ASSERT_EQ(hit.index, best) << "trial " << trial;
+    PointGrid::Hit hits[3];
+    std::vector<std::pair<double, int>> all;
+    for (size_t i = 0; i < points.size(); ++i) {
+      const double d = (points[i] - q).norm();
+      if (d <= r) all.emplace_back(d, static_cast<int>(i));
+    }
+    std::sort(all.begin(), all.end());
+    const int k = grid.KNearest(q, r, 3, hits);
+    ASSERT_EQ(k, std::min<int>(3, static_cast<int>(all.size())));
+    for (int j = 0; j < k; ++j) EXPECT_EQ(hits[j].index, all[j].second);
+  }
+}
+
 TEST(PointGrid, EmptyAndNonFinite) {
   const PointGrid empty({}, 0.01);
   EXPECT_EQ(empty.Nearest({0, 0, 0}, 0.01).index, -1);
