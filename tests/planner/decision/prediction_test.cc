@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "tests/planner/decision/decision_fixtures.h"
 
@@ -145,6 +146,46 @@ TEST(PrimitiveSet, BoundsDoNotChangeAnswers) {
     const bool expected = IntersectRay(box, a, b - a, 1.0).has_value() ||
                           IntersectRay(cyl, a, b - a, 1.0).has_value();
     ASSERT_EQ(set.Blocks(a, b), expected);
+  }
+}
+
+// The direction index may visit more points than lie in the cone, never fewer: checked against
+// brute force for cones all around the sensor, near the poles and across azimuth ±π.
+TEST(DirectionIndex, VisitsEveryPointInTheCone) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Eigen::Vector3d sensor(0.2, -0.1, 1.3);
+  std::vector<Eigen::Vector3d> a, b;
+  for (int i = 0; i < 4000; ++i) {
+    (i % 2 ? a : b).push_back(sensor + Eigen::Vector3d(u(rng), u(rng), u(rng)));
+  }
+  a.push_back(Eigen::Vector3d(std::nan(""), 0, 0));  // left out
+  a.push_back(sensor);                               // no direction: left out
+  const DirectionIndex index(sensor, {&a, &b});
+  EXPECT_EQ(index.size(), 4000u);
+  std::vector<Eigen::Vector3d> axes;
+  for (int i = 0; i < 200; ++i) axes.push_back(Eigen::Vector3d(u(rng), u(rng), u(rng)));
+  axes.push_back(Eigen::Vector3d(-1, 1e-9, 0.1));  // azimuth π
+  axes.push_back(Eigen::Vector3d(-1, -1e-9, 0.1));
+  axes.push_back(Eigen::Vector3d(0.01, 0, 1));  // near the zenith
+  axes.push_back(Eigen::Vector3d(0, 0.01, -1));
+  for (size_t t = 0; t < axes.size(); ++t) {
+    const Eigen::Vector3d axis = axes[t].normalized();
+    const double angle = 0.02 + 0.5 * static_cast<double>(t % 7) / 6.0;
+    size_t expected = 0;
+    for (const auto* set : {&a, &b}) {
+      for (const auto& p : *set) {
+        if (!p.allFinite() || p == sensor) continue;
+        if ((p - sensor).normalized().dot(axis) >= std::cos(angle)) ++expected;
+      }
+    }
+    size_t inside = 0, visited = 0;
+    index.ForEachNear(axis, angle, [&](const Eigen::Vector3d& p) {
+      ++visited;
+      if ((p - sensor).normalized().dot(axis) >= std::cos(angle)) ++inside;
+    });
+    ASSERT_EQ(inside, expected) << "axis " << t;
+    EXPECT_LE(visited, index.size());
   }
 }
 
