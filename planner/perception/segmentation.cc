@@ -4,6 +4,8 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <functional>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -11,6 +13,7 @@
 #include <random>
 #include <set>
 #include <stdexcept>
+#include <unordered_map>
 #include <unordered_set>
 
 #include "planner/perception/cloud_ops.h"
@@ -181,6 +184,70 @@ struct UnionFind {
   }
 };
 
+// The sensor's view of the object points as a range image: per angular bin (azimuth and
+// elevation from the sensor origin) the nearest range and its group, and the nearest range of
+// any other group, so that "is q hidden behind a group other than g" is a few look-ups.
+class RangeImage {
+ public:
+  RangeImage(const std::vector<Eigen::Vector3d>& p_W, const std::vector<int>& group,
+             const Eigen::Vector3d& origin_W, double bin_rad)
+      : origin_W_(origin_W), bin_rad_(bin_rad) {
+    for (std::size_t i = 0; i < p_W.size(); ++i) {
+      const Eigen::Vector3d v = p_W[i] - origin_W_;
+      const double r = v.norm();
+      const auto [a, e] = BinOf(v);
+      Bin& b = bins_[Key(a, e)];
+      const int g = group[i];
+      if (g == b.g1) {
+        b.r1 = std::min(b.r1, r);
+      } else if (r < b.r1) {
+        b.r2 = b.r1;
+        b.g2 = b.g1;
+        b.r1 = r;
+        b.g1 = g;
+      } else if (r < b.r2) {
+        b.r2 = r;
+        b.g2 = g;
+      }
+    }
+  }
+
+  // Whether a point of a group other than `group` lies in front of q_W by more than
+  // `margin_m`, within one bin of q's ray.
+  bool HiddenByOther(const Eigen::Vector3d& q_W, int group, double margin_m) const {
+    const Eigen::Vector3d v = q_W - origin_W_;
+    const double limit = v.norm() - margin_m;
+    const auto [a, e] = BinOf(v);
+    for (int da = -1; da <= 1; ++da) {
+      for (int de = -1; de <= 1; ++de) {
+        const auto it = bins_.find(Key(a + da, e + de));
+        if (it == bins_.end()) continue;
+        const Bin& b = it->second;
+        if ((b.g1 != group ? b.r1 : b.r2) < limit) return true;
+      }
+    }
+    return false;
+  }
+
+ private:
+  struct Bin {
+    double r1 = std::numeric_limits<double>::infinity();  // nearest range, of group g1
+    double r2 = std::numeric_limits<double>::infinity();  // nearest range of a group != g1
+    int g1 = -1;
+    int g2 = -1;
+  };
+  std::pair<int, int> BinOf(const Eigen::Vector3d& v) const {
+    return {static_cast<int>(std::floor(std::atan2(v.y(), v.x()) / bin_rad_)),
+            static_cast<int>(std::floor(std::atan2(v.z(), v.head<2>().norm()) / bin_rad_))};
+  }
+  static std::int64_t Key(int a, int e) {
+    return (static_cast<std::int64_t>(a) << 32) ^ static_cast<std::uint32_t>(e);
+  }
+  Eigen::Vector3d origin_W_;
+  double bin_rad_;
+  std::unordered_map<std::int64_t, Bin> bins_;
+};
+
 // Touching objects whose tops meet (two cans side by side) have no concave crease between
 // them, but in the table-plane projection their footprints meet at a neck. The cluster's
 // footprint (occupancy on a 5 mm grid, closed by one cell) gets a distance transform (distance
@@ -188,9 +255,12 @@ struct UnionFind {
 // two basins that meet stay apart when the lower one's peak stands more than
 // footprint_saddle_m above the meeting level (an object's core behind a neck), and merge
 // otherwise (noise on a box's flat ridge, a handle's low spur). Points take their cell's basin.
-std::vector<std::vector<int>> SplitByFootprint(const std::vector<Eigen::Vector2d>& xy,
-                                               const std::vector<int>& cluster,
-                                               const PerceptionParams& params) {
+// `unseen(p_T)`, when given, says whether the sensor could not have seen a point p_T (in the table
+// frame T; `z_T` holds every point's T-frame height) because another cluster hides it.
+std::vector<std::vector<int>> SplitByFootprint(
+    const std::vector<Eigen::Vector2d>& xy, const std::vector<double>& z_T,
+    const std::vector<int>& cluster, const PerceptionParams& params,
+    const std::function<bool(const Eigen::Vector3d&)>& unseen) {
   const double cell = 0.005;
   if (!(params.footprint_saddle_m > 0.0) || cluster.size() < 2) return {cluster};
   Eigen::Vector2d lo = xy[cluster[0]], hi = lo;
@@ -234,8 +304,44 @@ std::vector<std::vector<int>> SplitByFootprint(const std::vector<Eigen::Vector2d
   // between two objects (which opens to the outside).
   // The flood runs on the footprint dilated by two cells (a rim's 5 mm gaps do not let it
   // in), and the outside it reaches is dilated back by two cells.
+  // Nor does it pass through another cluster's shadow: when a cup in front hides part of a
+  // pan's rim, the gap it leaves is unseen, not seen empty, and the pan's inside is still
+  // enclosed (by its walls and the shadow).
   {
     const std::vector<char> sealed = morph(morph(closed, true), true);
+    // An empty cell is in a shadow when the cluster's top nearby (the highest point within
+    // 3 cm: had a wall or a rim gone on there at its neighbours' height, that is where the
+    // sensor would have hit it first) is hidden from the sensor there.
+    std::vector<char> shadow(n_cells, 0);
+    if (unseen) {
+      constexpr double kNone = -std::numeric_limits<double>::infinity();
+      constexpr int kReach = 6;  // cells: 3 cm
+      std::vector<double> top(n_cells, kNone), rows(n_cells, kNone);
+      for (const int i : cluster) top[cell_of(i)] = std::max(top[cell_of(i)], z_T[i]);
+      std::vector<double> zs;
+      for (const int i : cluster) zs.push_back(z_T[i]);
+      std::nth_element(zs.begin(), zs.begin() + zs.size() / 2, zs.end());
+      const double median_z_T = zs[zs.size() / 2];
+      for (int y = 0; y < h; ++y) {  // separable max filter: rows, then columns
+        for (int x = 0; x < w; ++x) {
+          for (int k = std::max(0, x - kReach); k <= std::min(w - 1, x + kReach); ++k) {
+            rows[y * w + x] = std::max(rows[y * w + x], top[y * w + k]);
+          }
+        }
+      }
+      for (int c = 0; c < n_cells; ++c) {
+        if (sealed[c]) continue;
+        const int x = c % w, y = c / w;
+        double local = kNone;
+        for (int k = std::max(0, y - kReach); k <= std::min(h - 1, y + kReach); ++k) {
+          local = std::max(local, rows[k * w + x]);
+        }
+        if (local == kNone) local = median_z_T;
+        const Eigen::Vector3d centre(lo.x() + (x - pad + 0.5) * cell,
+                                     lo.y() + (y - pad + 0.5) * cell, local);
+        shadow[c] = unseen(centre) ? 1 : 0;
+      }
+    }
     std::vector<char> outside(n_cells, 0);
     std::vector<int> stack;
     for (int x = 0; x < w; ++x) {
@@ -247,7 +353,7 @@ std::vector<std::vector<int>> SplitByFootprint(const std::vector<Eigen::Vector2d
     while (!stack.empty()) {
       const int c = stack.back();
       stack.pop_back();
-      if (outside[c] || sealed[c]) continue;
+      if (outside[c] || sealed[c] || shadow[c]) continue;
       outside[c] = 1;
       const int x = c % w, y = c / w;
       if (x > 0) stack.push_back(c - 1);
@@ -259,17 +365,34 @@ std::vector<std::vector<int>> SplitByFootprint(const std::vector<Eigen::Vector2d
     // Only holes of 10 cm² or more: the sealing also encloses the tip of the wedge between
     // two touching round objects (a few cm²), which must stay empty.
     constexpr int kMinHoleCells = 40;
+    // A hole counts its cells seen empty (or hidden by the cluster itself); the shadow cells it
+    // reaches are filled only inside the footprint's convex hull (a bowl's rim notched by a
+    // cup's shadow is still a disc; the shadow beyond the bowl is not the bowl's).
+    std::vector<Eigen::Vector2d> occupied;
+    if (unseen) {
+      for (int c = 0; c < n_cells; ++c) {
+        if (closed[c]) occupied.emplace_back(c % w, c / w);
+      }
+    }
+    const std::vector<Eigen::Vector2d> hull =
+        occupied.size() >= 3 ? perception::ConvexHull(occupied) : std::vector<Eigen::Vector2d>{};
+    const auto in_hull = [&](int c) {
+      return hull.size() >= 3 &&
+             perception::SignedDistanceToConvexPolygon(hull, Eigen::Vector2d(c % w, c / w)) <= 0.5;
+    };
     std::vector<char> seen(n_cells, 0);
     std::vector<int> hole;
     for (int start = 0; start < n_cells; ++start) {
       if (seen[start] || outside[start] || closed[start]) continue;
       hole.clear();
+      int unshadowed = 0;
       stack.push_back(start);
       seen[start] = 1;
       while (!stack.empty()) {
         const int c = stack.back();
         stack.pop_back();
         hole.push_back(c);
+        unshadowed += shadow[c] ? 0 : 1;
         const int x = c % w, y = c / w;
         for (const int next : {x > 0 ? c - 1 : -1, x < w - 1 ? c + 1 : -1, y > 0 ? c - w : -1,
                                y < h - 1 ? c + w : -1}) {
@@ -278,8 +401,10 @@ std::vector<std::vector<int>> SplitByFootprint(const std::vector<Eigen::Vector2d
           stack.push_back(next);
         }
       }
-      if (static_cast<int>(hole.size()) >= kMinHoleCells) {
-        for (const int c : hole) closed[c] = 1;
+      if (unshadowed >= kMinHoleCells) {
+        for (const int c : hole) {
+          if (!shadow[c] || in_hull(c)) closed[c] = 1;
+        }
       }
     }
   }
@@ -411,12 +536,14 @@ std::vector<std::vector<int>> SplitByFootprint(const std::vector<Eigen::Vector2d
 }
 
 // Euclidean clustering with concave creases cut and small fragments merged back, then each
-// cluster split at narrow footprint necks. Returns clusters (point indices, ascending) sorted
-// by their smallest index.
+// cluster split at narrow footprint necks, with the shadows the others cast on it as seen from
+// `origin_W` (the sweep's mean sensor origin) taken as unseen. Returns clusters (point indices,
+// ascending) sorted by their smallest index.
 std::vector<std::vector<int>> ClusterObjects(const std::vector<Eigen::Vector3d>& p,
                                              const std::vector<Eigen::Vector3d>& n,
                                              const std::vector<double>& variation,
                                              const Eigen::Matrix3d& R_TW,
+                                             const Eigen::Vector3d& origin_W,
                                              const PerceptionParams& params) {
   const int count = static_cast<int>(p.size());
   UnionFind uf(count);
@@ -470,9 +597,33 @@ std::vector<std::vector<int>> ClusterObjects(const std::vector<Eigen::Vector3d>&
   std::vector<Eigen::Vector2d> xy;
   xy.reserve(p.size());
   for (const auto& q : p) xy.push_back((R_TW * q).head<2>());
+  // The shadows: a point is unseen by a group when the ray from the sensor to it passes a point
+  // of another group 1 cm or more before it. The one mean origin of the sweep stands for the
+  // per-point origins (the PR2's tilting laser moves by a few cm; a bin and its neighbours span
+  // 1.8 cm at 1 m).
+  std::vector<int> group_of(count, 0);
+  {
+    int g = 0;
+    for (const auto& [root, members] : groups) {
+      for (const int i : members) group_of[i] = g;
+      ++g;
+    }
+  }
+  constexpr double kShadowBinRad = 0.006;
+  constexpr double kShadowMargin_m = 0.01;
+  const RangeImage image(p, group_of, origin_W, kShadowBinRad);
+  std::vector<double> z_T;
+  z_T.reserve(p.size());
+  for (const auto& q : p) z_T.push_back((R_TW * q).z());
   std::vector<std::vector<int>> out;
+  int g = 0;
   for (auto& [root, members] : groups) {
-    for (auto& part : SplitByFootprint(xy, members, params)) out.push_back(std::move(part));
+    const auto unseen = [&, group = g](const Eigen::Vector3d& p_T) {
+      return image.HiddenByOther(R_TW.transpose() * p_T, group, kShadowMargin_m);
+    };
+    for (auto& part : SplitByFootprint(xy, z_T, members, params, unseen))
+      out.push_back(std::move(part));
+    ++g;
   }
   std::sort(out.begin(), out.end());
   return out;
@@ -707,7 +858,8 @@ Segmentation Segment(const Scan& scan, const Eigen::Vector3d& hint_W,
   std::vector<double> variation;
   const std::vector<Eigen::Vector3d> normals =
       perception::EstimateNormals(obj, params.normal_radius_m, {prep.origin}, &variation);
-  std::vector<std::vector<int>> clusters = ClusterObjects(obj, normals, variation, R_TW, params);
+  std::vector<std::vector<int>> clusters =
+      ClusterObjects(obj, normals, variation, R_TW, prep.origin, params);
   return Finish(prep, table, hint_W, object_points, normals, std::move(clusters), -1, &hint_W, scan,
                 params);
 }
@@ -786,7 +938,7 @@ Segmentation SegmentWithLabels(const Scan& scan, const std::vector<int>& object_
     un_n.push_back(normals[k]);
     un_v.push_back(variation[k]);
   }
-  for (const auto& c : ClusterObjects(un_p, un_n, un_v, R_TW, params)) {
+  for (const auto& c : ClusterObjects(un_p, un_n, un_v, R_TW, prep.origin, params)) {
     std::vector<int> members;
     for (const int k : c) members.push_back(unlabelled[k]);
     clusters.push_back(std::move(members));

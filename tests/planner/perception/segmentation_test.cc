@@ -2,8 +2,10 @@
 // objects and every bad-input status.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 #include <numbers>
+#include <random>
 
 #include "planner/perception/perception.h"
 #include "tests/planner/perception/synthetic.h"
@@ -164,6 +166,80 @@ TEST(Segment, ChoosesTheTableNotTheFloorBelowIt) {
   const Segmentation seg = Segment(scan, Eigen::Vector3d(0, 0, 0.76), PerceptionParams{});
   ASSERT_EQ(seg.status, PerceptionStatus::kOk) << seg.message;
   EXPECT_NEAR(seg.observation.table_plane_W(3), -0.7, 1e-4);
+}
+
+// A pan-like ring (a 12 cm wall, 5 cm high, open at the top) behind a can, seen as the laser
+// sees the frying pan behind a cup: the can's shadow hides part of the near wall, and on the
+// other side a 1.7 cm gap (grazing incidence) separates the near wall from the far wall in the
+// footprint (5 mm cells, closed by one: gaps of three cells stay open), which the Euclidean
+// links cross (cluster_tolerance_m 2.5 cm here; the laser's pan links across its 1-1.5 cm
+// grazing gap at the default 1.6 cm, but that margin is too thin to build by hand). The inside is
+// enclosed by the walls and the shadow: unseen, not seen empty, so the ring is one cluster. Without
+// the can the same gap is unexplained (seen empty) and the ring comes apart at it, as before the
+// shadow rule.
+TEST(Segment, AShadowDoesNotOpenAContainersInside) {
+  const Eigen::Vector2d centre(0.15, 0.0), can_xy(-0.029, 0.063);
+  constexpr double kRadius = 0.12, kWall = 0.05, kCanRadius = 0.035, kCanHeight = 0.12;
+  const ObjectClass can = MakeCup("can", kCanRadius, kCanHeight, false);
+  const auto can_pts = PartialView(can, At(can_xy.x(), can_xy.y(), 0), kSensor, 0.0007, 11);
+  // Whether the can (a solid cylinder on the table at z = 0.7) hides p from the sensor.
+  const auto hidden = [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector3d d = p - kSensor;
+    const Eigen::Vector2d s = kSensor.head<2>() - can_xy;
+    const double a = d.head<2>().squaredNorm(), b = 2 * s.dot(d.head<2>());
+    const double disc = b * b - 4 * a * (s.squaredNorm() - kCanRadius * kCanRadius);
+    if (disc < 0) return false;
+    const double t1 = (-b - std::sqrt(disc)) / (2 * a), t2 = (-b + std::sqrt(disc)) / (2 * a);
+    const double t_top = (0.7 + kCanHeight - kSensor.z()) / d.z();  // where z drops to the top
+    return std::max(t1, t_top) <= std::min(t2, 1.0);
+  };
+  std::mt19937_64 rng(12);
+  std::normal_distribution<double> noise(0.0, 0.0007);
+  std::vector<Eigen::Vector3d> ring;
+  const double step = 0.003;
+  for (double phi = 0; phi < 2 * std::numbers::pi; phi += step / kRadius) {
+    // The grazing gap: 1.7 cm of arc about phi = 270°, the ring's side.
+    if (std::abs(phi - 1.5 * std::numbers::pi) * kRadius < 0.0085) continue;
+    for (double z = 0.705; z <= 0.7 + kWall + 1e-9; z += step) {
+      const Eigen::Vector3d p(centre.x() + kRadius * std::cos(phi),
+                              centre.y() + kRadius * std::sin(phi), z);
+      if (!hidden(p)) ring.push_back(p + Eigen::Vector3d(noise(rng), noise(rng), noise(rng)));
+    }
+  }
+  const auto ring_points_in = [&](const std::vector<Eigen::Vector3d>& cloud) {
+    int n = 0;
+    for (const auto& p : cloud) {
+      n += std::abs((p.head<2>() - centre).norm() - kRadius) < 0.005 ? 1 : 0;
+    }
+    return n;
+  };
+  // The hint: the far wall's middle.
+  const Eigen::Vector3d hint(centre.x() + kRadius, centre.y(), 0.73);
+  PerceptionParams params;
+  params.cluster_tolerance_m = 0.025;
+  {
+    std::vector<Eigen::Vector3d> pts = ring;
+    pts.insert(pts.end(), can_pts.begin(), can_pts.end());
+    const Segmentation seg = Segment(MakeScan(pts, kSensor), hint, params);
+    ASSERT_EQ(seg.status, PerceptionStatus::kOk) << seg.message;
+    const Observation& obs = seg.observation;
+    // Measured: every ring point in the target, the can alone in the one obstacle.
+    EXPECT_EQ(obs.obstacle_clusters.size(), 1u);
+    const int in_target = ring_points_in(obs.target_W);
+    const int in_obstacles = ring_points_in(obs.obstacle_W);
+    EXPECT_GT(in_target, 500);
+    EXPECT_EQ(in_obstacles, 0);
+    for (const auto& p : obs.target_W) EXPECT_GT((p.head<2>() - can_xy).norm(), 0.05);
+  }
+  {
+    const Segmentation seg = Segment(MakeScan(ring, kSensor), hint, params);
+    ASSERT_EQ(seg.status, PerceptionStatus::kOk) << seg.message;
+    const int in_target = ring_points_in(seg.observation.target_W);
+    const int in_obstacles = ring_points_in(seg.observation.obstacle_W);
+    EXPECT_EQ(seg.observation.obstacle_clusters.size(), 1u);
+    EXPECT_GT(in_obstacles, 0.2 * (in_target + in_obstacles))
+        << in_target << " in the target, " << in_obstacles << " in obstacles";
+  }
 }
 
 TEST(SegmentWithLabels, OracleLabelsDefineTargetAndObstacles) {

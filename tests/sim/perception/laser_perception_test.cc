@@ -313,16 +313,14 @@ TEST_P(LaserPerception, TrueClassAndPoseAloneAndOccluded) {
     ASSERT_TRUE(r.segmented) << r.line;
     EXPECT_TRUE(r.candidate) << r.line;
     EXPECT_LT(r.best_translation_m, 0.02) << r.line;
-    // Known gap (README, perception): the frying pan behind the cup: the cup's shadow breaks
-    // the pan's rim, so its near wall and handle are a cluster of their own (apart in 3D
-    // across the hidden inside); the body alone leaves the yaw open and the 8 poses about the
-    // axis are 45° apart, the nearest 13.8° off. Held to 20° so it cannot get worse unnoticed;
-    // every other case (the pan alone too, 0.2°) meets the 10°.
-    const bool known_gap = f.db.classes()[c].name == "frying_pan" && occluded;
-    EXPECT_LT(r.best_rotation_rad, (known_gap ? 20 : 10) * kDeg) << r.line;
+    // Every case within the 10°. The frying pan behind the cup was 13.8° off until the
+    // hole fill took the cup's shadow as unseen (README, perception): the shadow breaks the pan's
+    // rim, and its near wall and handle were a cluster of their own; the body alone left the
+    // yaw open.
+    EXPECT_LT(r.best_rotation_rad, 10 * kDeg) << r.line;
     // One object, one cluster: the target cluster holds the target (a container's inside, a
     // handle, a near wall included) and none of the occluder 2.5 cm in front of it.
-    EXPECT_GT(r.target_share, known_gap ? 0.55 : 0.9) << r.line;
+    EXPECT_GT(r.target_share, 0.9) << r.line;
     EXPECT_LT(r.occluder_share, 0.02) << r.line;
   }
 }
