@@ -30,6 +30,13 @@ check "progress: an ETA while running" 0 'ETA [0-9]+ s' cat "$tmp/progress.err"
 check "--threads-per-episode" 0 '1 ran' "$vantage" campaign --seeds 0..0 --policies greedy \
   --jobs 2 --threads-per-episode 3 --out "$tmp/tpe"
 check "... reaches the episode's --threads" 0 ' --threads 3( |$)' cat "$tmp/tpe/episodes/seed-0-greedy/worker.log"
+check "--failure-snapshots at the end of a campaign" 0 're-running seed-3-greedy \(gave_up\) with snapshots' \
+  "$vantage" campaign --seeds 0..3 --policies greedy --jobs 2 --failure-snapshots 1 --out "$tmp/fsnap"
+check "... writes the failure's snapshot" 0 '' test -s "$tmp/fsnap/failures/seed-3-greedy/step_0.png"
+check "... and lists it" 0 '"reproduced": true' cat "$tmp/fsnap/failures/index.json"
+check "... but not its campaign episode" 0 '' test ! -e "$tmp/fsnap/episodes/seed-3-greedy/step_0.png"
+check "--failure-snapshots with --slurm is a usage error" 2 '' "$vantage" campaign --seeds 0..3 \
+  --policies greedy --slurm --no-submit --failure-snapshots 1 --out "$tmp/fsnap-slurm"
 check "without it: the cores / --jobs, at least 1" 0 ' --threads [0-9]+( |$)' \
   cat "$tmp/ref/episodes/seed-0-greedy/worker.log"
 # On a terminal (script(1) from util-linux gives the campaign a pseudo-terminal): a bar redrawn

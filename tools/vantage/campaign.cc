@@ -15,6 +15,7 @@
 
 #include "planner/decision/policy.h"
 #include "sim/campaign/campaign.h"
+#include "sim/campaign/failures.h"
 #include "sim/campaign/slurm.h"
 #include "tools/vantage/campaign_worker.h"
 #include "tools/vantage/command.h"
@@ -52,6 +53,7 @@ struct CampaignArgs {
   std::string visible;
   int jobs = 0;
   int threads_per_episode = 0;
+  int failure_snapshots = 0;
   double timeout_s = 600.0;
   std::string out;
   bool resume = false;
@@ -174,6 +176,10 @@ void AddCampaignCommand(CLI::App& app, Action& action) {
   cmd->add_option("--slurm-arg", args->slurm_args,
                   "an extra #SBATCH option (repeatable), e.g. --slurm-arg=--time=04:00:00")
       ->needs(slurm);
+  cmd->add_option("--failure-snapshots", args->failure_snapshots,
+                  "at the end, re-run N failures with snapshots into DIR/failures (as vantage "
+                  "report does; default 0)")
+      ->excludes(slurm);
   CLI::Option* no_submit =
       cmd->add_flag("--no-submit", args->no_submit, "write the sbatch script only")->needs(slurm);
   cmd->add_flag("--wait", args->wait,
@@ -241,6 +247,9 @@ void AddCampaignCommand(CLI::App& app, Action& action) {
       }
       options.progress_every_s = args->progress_every_s;
       // Threads per episode: the cores shared among the workers (never more threads than cores).
+      if (args->failure_snapshots < 0) {
+        throw std::runtime_error("--failure-snapshots must be ≥ 0");
+      }
       if (args->threads_per_episode < 0) {
         throw std::runtime_error("--threads-per-episode must be at least 1");
       }
@@ -257,6 +266,19 @@ void AddCampaignCommand(CLI::App& app, Action& action) {
                 << report.wall_s << " s\n"
                 << "results: " << (options.out_dir / "results.jsonl").string() << "\n"
                 << "summary: " << (options.out_dir / "summary.md").string() << "\n";
+      if (args->failure_snapshots > 0) {
+        sim::FailureSnapshotOptions o;
+        o.max_episodes = args->failure_snapshots;
+        o.episode_command = options.episode_command;
+        o.in_process = options.in_process;
+        o.threads = UsableCores();
+        o.episode_timeout_s = options.episode_timeout_s;
+        o.log = &std::cout;
+        for (const sim::FailureSnapshot& s : sim::SnapshotFailures(options.out_dir, o)) {
+          std::cout << s.dir << ": " << s.images.size() << " snapshots"
+                    << (s.note.empty() ? "" : "; " + s.note) << "\n";
+        }
+      }
       return kExitOk;
     };
   });
