@@ -185,6 +185,39 @@ double RotationErrorModuloSymmetry(const planner::ObjectClass& object_class,
   return planner::RotationModuloSymmetry(object_class, R_W_true, R_W_chosen);
 }
 
+const planner::PreparedDatabase& PreparationCache::Get(const planner::ObjectDatabase& database,
+                                                       const planner::PerceptionParams& params) {
+  planner::PerceptionParams keyed = params;
+  keyed.threads = 1;
+  std::string key = database.dir().string() + "\n" + planner::ToYaml(keyed);
+  for (const planner::ObjectClass& c : database.classes()) {
+    key += "\n" + c.name + " " + std::to_string(c.cloud.p_O.size());
+  }
+  auto it = entries_.find(key);
+  if (it == entries_.end()) {
+    auto prepared = std::make_unique<const planner::PreparedDatabase>(
+        planner::PrepareDatabase(database, params));
+    it = entries_.emplace(key, std::move(prepared)).first;
+  }
+  return *it->second;
+}
+
+namespace {
+
+// The perception parameters of LoadParams with the episode options applied.
+void ApplyPerceptionOptions(const EpisodeOptions& options, planner::PerceptionParams& pp) {
+  pp.threads = options.threads;
+  if (Has(options.ablations, "no-symmetry")) pp.symmetric_poses = 1;
+}
+
+}  // namespace
+
+planner::PerceptionParams EpisodePerceptionParams(const EpisodeOptions& options) {
+  planner::PerceptionParams pp = LoadParams(options.params_file).perception;
+  ApplyPerceptionOptions(options, pp);
+  return pp;
+}
+
 EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
                           const planner::ObjectDatabase& database, const Pr2Model& pr2,
                           std::ostream* log) {
@@ -212,19 +245,20 @@ EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
   LoadedParams params = LoadParams(options.params_file);
   planner::PerceptionParams& pp = params.perception;
   planner::DecisionParams& dp = params.decision;
-  pp.threads = options.threads;
+  ApplyPerceptionOptions(options, pp);
   dp.num_threads = options.threads;
   dp.seed = scene.seed;
   if (options.max_observations > 0) dp.max_observations = options.max_observations;
   if (Has(options.ablations, "no-priors")) dp.belief.use_priors = false;
-  if (Has(options.ablations, "no-symmetry")) pp.symmetric_poses = 1;
   const bool oracle = Has(options.ablations, "oracle-segmentation");
   const LaserParams laser = LaserPreset(options.laser_preset);
 
   // --- world -----------------------------------------------------------------------------
   Json timings;
   auto t0 = Clock::now();
-  const ObjectCatalog catalog = ObjectCatalog::FromDatabase(database);
+  std::optional<ObjectCatalog> own_catalog;
+  if (options.catalog == nullptr) own_catalog = ObjectCatalog::FromDatabase(database);
+  const ObjectCatalog& catalog = options.catalog != nullptr ? *options.catalog : *own_catalog;
   WorldOptions world_options;
   if (options.settle_timeout_s > 0.0) world_options.settle_timeout_s = options.settle_timeout_s;
   World world = World::Build(scene, catalog, pr2, world_options);
@@ -311,7 +345,10 @@ EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
   const int first_target_points = info.target_points;
 
   t0 = Clock::now();
-  const planner::PreparedDatabase prepared = planner::PrepareDatabase(database, pp);
+  PreparationCache own_preparations;
+  const planner::PreparedDatabase& prepared =
+      (options.preparations != nullptr ? *options.preparations : own_preparations)
+          .Get(database, pp);
   const double prepare_s = Since(t0);
   planner::PerceptionFunctions perception;
   perception.segment = [&](const planner::Scan& scan, const Eigen::Vector3d& hint) {

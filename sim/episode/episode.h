@@ -8,12 +8,16 @@
 
 #include <filesystem>
 #include <iosfwd>
+#include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "planner/objects/object_database.h"
+#include "planner/perception/perception.h"
 #include "sim/robot/pr2.h"
+#include "sim/world/object_catalog.h"
 #include "sim/world/scene.h"
 
 namespace vantage::sim {
@@ -22,6 +26,22 @@ inline constexpr const char* kEpisodeSchema = "vantage.episode/1";
 
 /// The ablations a study may switch on; each is recorded in episode.json's inputs.
 inline constexpr const char* kAblations[] = {"oracle-segmentation", "no-priors", "no-symmetry"};
+
+/// Database preparations (planner::PrepareDatabase: per class and stable pose the features and
+/// lookup tables registration needs) kept for reuse across episodes. A campaign prepares once in
+/// its parent process and every forked worker reads the copy it inherited; without one, each
+/// episode prepares its own (about a fifth of an episode's CPU time). An entry is keyed by the
+/// database's directory and classes and by the perception parameters except `threads` (which
+/// does not change the result), so a mismatched entry is never used.
+class PreparationCache {
+ public:
+  const planner::PreparedDatabase& Get(const planner::ObjectDatabase& database,
+                                       const planner::PerceptionParams& params);
+  size_t size() const { return entries_.size(); }
+
+ private:
+  std::map<std::string, std::unique_ptr<const planner::PreparedDatabase>> entries_;
+};
 
 struct EpisodeOptions {
   std::string scene_name = "scene";  ///< for records and the default output directory
@@ -39,7 +59,18 @@ struct EpisodeOptions {
   /// Simulated seconds the world may take to settle before "did not settle" (0: the world's
   /// default, WorldOptions::settle_timeout_s).
   double settle_timeout_s = 0.0;
+  /// Shared across episodes when set (a campaign's parent fills it before forking workers);
+  /// otherwise the episode prepares the database itself. Never changes the outputs.
+  PreparationCache* preparations = nullptr;
+  /// The catalog built from the episode's database, when the caller already has one (saves
+  /// loading every class's mesh again); must be ObjectCatalog::FromDatabase(database).
+  const ObjectCatalog* catalog = nullptr;
 };
+
+/// The perception parameters an episode with these options uses (the params file's
+/// `perception:` section, threads and ablations applied), e.g. to warm a PreparationCache.
+/// @throws std::runtime_error for a params file that does not load.
+planner::PerceptionParams EpisodePerceptionParams(const EpisodeOptions& options);
 
 /// What the caller prints and a campaign reads (the full story is in episode.json).
 struct EpisodeSummary {

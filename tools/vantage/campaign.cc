@@ -237,7 +237,11 @@ void AddCampaignCommand(CLI::App& app, Action& action) {
       const std::string worker = WorkerOverride();
       options.episode_command = worker.empty() ? std::vector<std::string>{SelfExe(), "episode"}
                                                : std::vector<std::string>{worker};
-      if (worker.empty() && args->worker_mode == "fork") options.in_process = RunEpisodeCommand;
+      if (worker.empty() && args->worker_mode == "fork") {
+        options.in_process = RunEpisodeCommand;
+        // Loaded once here; every forked worker inherits it (database, catalog, preparation).
+        WarmEpisodeResources(spec.episode_args);
+      }
       if (args->jobs < 0) throw std::runtime_error("--jobs must be at least 1");
       options.jobs = args->jobs > 0 ? args->jobs : UsableCores();
       if (!(args->timeout_s > 0.0)) throw std::runtime_error("--episode-timeout must be > 0");

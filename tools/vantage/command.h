@@ -22,6 +22,10 @@ inline constexpr int kExitUsage = 2;  // the command line itself is wrong
 
 void AddInfoCommand(CLI::App& app, Action& action);
 void AddEpisodeCommand(CLI::App& app, Action& action);
+/// Loads what `vantage episode` with these arguments (its --db, --params, --ablate) shares across
+/// the episodes of one process: the database, the PR2, the catalog and the database
+/// preparation. A campaign calls it before forking workers so they inherit it.
+void WarmEpisodeResources(const std::vector<std::string>& episode_args);
 void AddCampaignCommand(CLI::App& app, Action& action);
 void AddReportCommand(CLI::App& app, Action& action);
 

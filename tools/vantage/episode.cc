@@ -1,6 +1,7 @@
 // `vantage episode`: one closed-loop episode (sim/episode/episode.h) from a scene file.
 
 #include <iostream>
+#include <memory>
 
 #include "planner/objects/object_database.h"
 #include "sim/campaign/campaign.h"
@@ -12,6 +13,57 @@
 #include "tools/vantage/command.h"
 
 namespace vantage::tools {
+namespace {
+
+// What the episodes of one process share. A campaign's parent loads it before forking its
+// workers (WarmEpisodeResources), so every worker inherits the database, the PR2 model, the
+// catalog's meshes and the database preparation instead of loading them per episode.
+struct Resources {
+  std::filesystem::path db_dir;
+  std::unique_ptr<const planner::ObjectDatabase> database;
+  std::unique_ptr<const sim::Pr2Model> pr2;
+  std::unique_ptr<const sim::ObjectCatalog> catalog;
+  sim::PreparationCache preparations;
+};
+
+Resources& SharedResources(const std::string& db_arg) {
+  static Resources shared;
+  const std::filesystem::path dir =
+      db_arg.empty() ? planner::DefaultObjectDatabaseDir() : std::filesystem::path(db_arg);
+  if (!shared.database || shared.db_dir != dir) {
+    Resources fresh;
+    fresh.db_dir = dir;
+    fresh.database =
+        std::make_unique<const planner::ObjectDatabase>(planner::ObjectDatabase::Load(dir));
+    fresh.catalog = std::make_unique<const sim::ObjectCatalog>(
+        sim::ObjectCatalog::FromDatabase(*fresh.database));
+    fresh.pr2 = std::make_unique<const sim::Pr2Model>(sim::Pr2Model::LoadDefault());
+    shared = std::move(fresh);
+  }
+  return shared;
+}
+
+// The value after `flag` in `args` ("" when absent), and every value of a repeated flag.
+std::vector<std::string> FlagValues(const std::vector<std::string>& args, const std::string& flag) {
+  std::vector<std::string> values;
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == flag && i + 1 < args.size()) values.push_back(args[i + 1]);
+    if (args[i].rfind(flag + "=", 0) == 0) values.push_back(args[i].substr(flag.size() + 1));
+  }
+  return values;
+}
+
+}  // namespace
+
+void WarmEpisodeResources(const std::vector<std::string>& episode_args) {
+  const std::vector<std::string> db = FlagValues(episode_args, "--db");
+  Resources& shared = SharedResources(db.empty() ? std::string() : db.back());
+  sim::EpisodeOptions options;
+  const std::vector<std::string> params = FlagValues(episode_args, "--params");
+  if (!params.empty()) options.params_file = params.back();
+  options.ablations = FlagValues(episode_args, "--ablate");
+  shared.preparations.Get(*shared.database, sim::EpisodePerceptionParams(options));
+}
 
 void AddEpisodeCommand(CLI::App& app, Action& action) {
   CLI::App* cmd = app.add_subcommand(
@@ -68,10 +120,12 @@ void AddEpisodeCommand(CLI::App& app, Action& action) {
       if (args->scene.empty() && args->seed < 0) {
         throw std::runtime_error("give --scene FILE or --seed N");
       }
-      const planner::ObjectDatabase database = planner::ObjectDatabase::Load(
-          args->db.empty() ? planner::DefaultObjectDatabaseDir() : std::filesystem::path(args->db));
-      const sim::Pr2Model pr2 = sim::Pr2Model::LoadDefault();
+      Resources& shared = SharedResources(args->db);
+      const planner::ObjectDatabase& database = *shared.database;
+      const sim::Pr2Model& pr2 = *shared.pr2;
       sim::EpisodeOptions options;
+      options.preparations = &shared.preparations;
+      options.catalog = shared.catalog.get();
       sim::Scene scene;
       if (!args->scene.empty()) {
         scene = sim::LoadScene(args->scene);
@@ -84,9 +138,8 @@ void AddEpisodeCommand(CLI::App& app, Action& action) {
           const sim::RealRange band = sim::ParseRealRange(args->visible, "--visible");
           spec.visible = std::make_pair(band.lo, band.hi);
         }
-        const sim::GeneratedScene generated =
-            sim::GenerateScene(spec, sim::ObjectCatalog::FromDatabase(database), pr2,
-                               sim::LaserPreset(args->preset), args->threads);
+        const sim::GeneratedScene generated = sim::GenerateScene(
+            spec, *shared.catalog, pr2, sim::LaserPreset(args->preset), args->threads);
         scene = generated.scene;
         options.scene_name = "seed-" + std::to_string(args->seed);
       }
