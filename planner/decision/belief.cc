@@ -228,7 +228,7 @@ BeliefUpdate UpdateBelief(std::vector<Hypothesis> belief, const Observation& obs
           BeliefCache::Turned t;
           t.turn_rad = turn;
           t.hypothesis = TurnedAboutSector(h, turn);
-          t.geometry = MakeHypothesisGeometry(t.hypothesis, params);
+          t.geometry = MakeHypothesisGeometry(t.hypothesis, params, kept.geometries[i].spacing_m);
           turned.push_back(std::move(t));
         }
       }

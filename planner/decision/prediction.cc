@@ -12,8 +12,8 @@ constexpr int kMaxImageCells = 256;  // per side
 
 }  // namespace
 
-HypothesisGeometry MakeHypothesisGeometry(const Hypothesis& hypothesis,
-                                          const BeliefParams& params) {
+HypothesisGeometry MakeHypothesisGeometry(const Hypothesis& hypothesis, const BeliefParams& params,
+                                          double spacing_m) {
   HypothesisGeometry g;
   const auto& cloud = hypothesis.cloud_W;
   // Cells of a third of the correspondence radius: a query usually touches 27 small cells.
@@ -26,18 +26,22 @@ HypothesisGeometry MakeHypothesisGeometry(const Hypothesis& hypothesis,
   }
   g.center_W = g.box_W.center();
   for (const auto& p : cloud) g.radius_m = std::max(g.radius_m, (p - g.center_W).norm());
-  // Median nearest-neighbour spacing (the point itself is the first hit).
-  std::vector<double> spacing;
-  spacing.reserve(cloud.size());
-  decision::PointGrid::Hit hits[2];
-  for (const auto& p : cloud) {
-    if (g.grid.KNearest(p, params.max_correspondence_m, 2, hits) == 2)
-      spacing.push_back(hits[1].distance_m);
-  }
-  if (!spacing.empty()) {
-    auto mid = spacing.begin() + static_cast<std::ptrdiff_t>(spacing.size() / 2);
-    std::nth_element(spacing.begin(), mid, spacing.end());
-    g.spacing_m = *mid;
+  if (spacing_m > 0.0) {
+    g.spacing_m = spacing_m;
+  } else {
+    // Median nearest-neighbour spacing (the point itself is the first hit).
+    std::vector<double> spacing;
+    spacing.reserve(cloud.size());
+    decision::PointGrid::Hit hits[2];
+    for (const auto& p : cloud) {
+      if (g.grid.KNearest(p, params.max_correspondence_m, 2, hits) == 2)
+        spacing.push_back(hits[1].distance_m);
+    }
+    if (!spacing.empty()) {
+      auto mid = spacing.begin() + static_cast<std::ptrdiff_t>(spacing.size() / 2);
+      std::nth_element(spacing.begin(), mid, spacing.end());
+      g.spacing_m = *mid;
+    }
   }
   g.splat_m = std::max(params.min_splat_m, params.splat_spacing_factor * g.spacing_m);
   return g;

@@ -27,7 +27,10 @@ struct HypothesisGeometry {
   Eigen::AlignedBox3d box_W;  ///< axis-aligned bounds of cloud_W
 };
 
-HypothesisGeometry MakeHypothesisGeometry(const Hypothesis& hypothesis, const BeliefParams& params);
+/// `spacing_m` > 0 takes the point spacing as known (a rigid copy of a hypothesis whose
+/// geometry was built has the same) instead of measuring it.
+HypothesisGeometry MakeHypothesisGeometry(const Hypothesis& hypothesis, const BeliefParams& params,
+                                          double spacing_m = 0.0);
 
 /// A depth image of a hypothesis' template points as seen from `sensor_W`, on a gnomonic grid
 /// around the direction to its centre. `splat` holds, per cell, the nearest range of any point

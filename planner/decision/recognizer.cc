@@ -373,15 +373,19 @@ Decision Recognizer::Step(const Scan& scan, const ViewPose& view) {
     const double cut = params_.gain_min_relative_p * p_max;
     if (model_ == nullptr) {
       std::vector<Hypothesis> members;
+      std::vector<const HypothesisGeometry*> geometries;  // the belief update's, when unthinned
+      const bool thinned = params_.utility_max_points > 0;
+      const bool cached = belief_cache_.geometries.size() == belief_.size();
       model_members_.clear();
       for (size_t i = 0; i < belief_.size(); ++i) {
         if (std::isfinite(belief_[i].p) && belief_[i].p > 0.0 && belief_[i].p >= cut) {
           members.push_back(Thinned(belief_[i], params_.utility_max_points));
+          geometries.push_back(!thinned && cached ? &belief_cache_.geometries[i] : nullptr);
           model_members_.push_back(static_cast<int>(i));
         }
       }
       model_ = std::make_unique<ExpectedUtilityModel>(members, params_.belief, params_.num_threads,
-                                                      params_.utility_query_points);
+                                                      params_.utility_query_points, geometries);
     }
     std::vector<double> p_members(model_members_.size(), 0.0);
     for (size_t m = 0; m < model_members_.size(); ++m) {

@@ -65,12 +65,14 @@ std::vector<double> Probabilities(const std::vector<Hypothesis>& belief) {
 
 ExpectedUtilityModel::ExpectedUtilityModel(const std::vector<Hypothesis>& hypotheses,
                                            const BeliefParams& params, int num_threads,
-                                           int max_query_points)
+                                           int max_query_points,
+                                           const std::vector<const HypothesisGeometry*>& geometries)
     : hypotheses_(hypotheses), params_(params) {
   const int n = static_cast<int>(hypotheses.size());
   geometries_.resize(hypotheses.size());
   decision::ParallelFor(n, num_threads, [&](int i) {
-    geometries_[i] = MakeHypothesisGeometry(hypotheses[i], params_);
+    const bool known = geometries.size() == hypotheses.size() && geometries[i] != nullptr;
+    geometries_[i] = known ? *geometries[i] : MakeHypothesisGeometry(hypotheses[i], params_);
   });
   for (int i = 0; i < n; ++i) {
     const size_t points = hypotheses[i].cloud_W.size();

@@ -52,8 +52,11 @@ class ExpectedUtilityModel {
   /// `max_query_points` > 0 averages the pairwise distances over every k-th template point of
   /// each hypothesis, at most that many (its predicted-visible ones, for a view); the masks,
   /// z-buffers and the points searched keep every point. 0 averages over every point.
+  /// `geometries`, when not empty, holds each hypothesis' MakeHypothesisGeometry (built
+  /// already, e.g. by the belief update) and is copied instead of built again.
   ExpectedUtilityModel(const std::vector<Hypothesis>& hypotheses, const BeliefParams& params,
-                       int num_threads = 1, int max_query_points = 0);
+                       int num_threads = 1, int max_query_points = 0,
+                       const std::vector<const HypothesisGeometry*>& geometries = {});
 
   /// Whether the model was built for these hypotheses (same count, poses and cloud sizes).
   bool BuiltFor(const std::vector<Hypothesis>& hypotheses) const;
