@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <iostream>
 
+#include "sim/campaign/campaign.h"
 #include "sim/campaign/failures.h"
 #include "tools/vantage/campaign_worker.h"
 #include "tools/vantage/command.h"
@@ -44,7 +45,11 @@ void AddReportCommand(CLI::App& app, Action& action) {
         const std::string worker = WorkerOverride();
         o.episode_command = worker.empty() ? std::vector<std::string>{SelfExe(), "episode"}
                                            : std::vector<std::string>{worker};
-        if (worker.empty()) o.in_process = RunEpisodeCommand;
+        if (worker.empty()) {
+          o.in_process = RunEpisodeCommand;
+          // As the campaign does: loaded once here, inherited by every forked re-run.
+          WarmEpisodeResources(sim::ReadCampaignSpec(args->dir).episode_args);
+        }
         o.threads = args->threads > 0 ? args->threads : UsableCores();
         o.episode_timeout_s = args->timeout_s;
         o.log = &std::cout;
