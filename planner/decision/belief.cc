@@ -118,23 +118,32 @@ WeightRecord WeighHypothesis(const Hypothesis& hypothesis, const HypothesisGeome
   int unexplained_target = 0;
   for (const auto& o : observation.target_W) {
     if (!o.allFinite()) continue;
+    // A visible point within the visibility radius is a template point within it too.
+    bool explained = false;
     if (with_fitness) {
       const decision::PointGrid::Hit hit = visible_grid.Nearest(o, c);
       sum_obs += std::max((hit.index >= 0 ? hit.distance_m : c) - tol, 0.0);
+      explained = hit.index >= 0 && hit.distance_m <= params.visibility_radius_m;
     }
     ++n_obs;
-    if (geometry.grid.Nearest(o, params.visibility_radius_m).index < 0) ++unexplained_target;
+    if (!explained && geometry.grid.Nearest(o, params.visibility_radius_m).index < 0) {
+      ++unexplained_target;
+    }
   }
   r.observed_points = n_obs;
   double sum_pred = 0.0;
   int unexplained = 0;
   for (size_t i = 0; i < visible.size(); ++i) {
     if (!visible[i]) continue;
+    // A target point within the visibility radius is an explaining point within it too.
+    bool explained = false;
     if (with_fitness) {
       const decision::PointGrid::Hit hit = target_grid.Nearest(hypothesis.cloud_W[i], c);
       sum_pred += std::max((hit.index >= 0 ? hit.distance_m : c) - tol, 0.0);
+      explained = hit.index >= 0 && hit.distance_m <= params.visibility_radius_m;
     }
-    if (explained_grid.Nearest(hypothesis.cloud_W[i], params.visibility_radius_m).index < 0) {
+    if (!explained &&
+        explained_grid.Nearest(hypothesis.cloud_W[i], params.visibility_radius_m).index < 0) {
       ++unexplained;
     }
   }

@@ -1,5 +1,6 @@
 #include "planner/perception/point_grid.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -99,7 +100,18 @@ NearTable::NearTable(const PointGrid& grid, double cell_m, double reach_m) : cel
     const Eigen::Array3i c = ((p - origin_) / cell_m).array().floor().cast<int>();
     for (int z = std::max(c.z() - span, 0); z <= std::min(c.z() + span, dims_.z() - 1); ++z) {
       for (int y = std::max(c.y() - span, 0); y <= std::min(c.y() + span, dims_.y() - 1); ++y) {
-        for (int x = std::max(c.x() - span, 0); x <= std::min(c.x() + span, dims_.x() - 1); ++x) {
+        // Only the cells of this row whose centres can lie within reach (a cell wider on each
+        // side than the exact chord, so rounding never drops one; the test below decides).
+        const double dy = origin_.y() + cell_m * (y + 0.5) - p.y();
+        const double dz = origin_.z() + cell_m * (z + 0.5) - p.z();
+        const double rest = r2 - dy * dy - dz * dz;
+        if (rest < 0.0) continue;
+        const double chord = std::sqrt(rest) / cell_m + 1.0;
+        const double u = (p.x() - origin_.x()) / cell_m - 0.5;
+        const int x_lo = std::max({c.x() - span, 0, static_cast<int>(std::floor(u - chord))});
+        const int x_hi =
+            std::min({c.x() + span, dims_.x() - 1, static_cast<int>(std::ceil(u + chord))});
+        for (int x = x_lo; x <= x_hi; ++x) {
           const Eigen::Vector3d centre =
               origin_ + cell_m * Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5);
           const double d2 = (centre - p).squaredNorm();
