@@ -3,16 +3,21 @@
 // Counters: observations and the result (1 = success) of the last iteration, and the
 // episode's own split of its wall time (settle / scan / perception / decision, seconds).
 //   bench_episode_bench --benchmark_counters_tabular=true
-// The target is a median of at most 2 s per paper scene episode.
+// The target is a median of at most 2 s per paper scene episode. `episode/...` pays
+// everything per episode, as a lone `vantage episode` does (loading the class meshes for the
+// catalog and preparing the database for registration); `episode_warm/...` shares those across
+// iterations (sim::PreparationCache, a prebuilt catalog), as a campaign's forked workers do.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "planner/objects/object_database.h"
 #include "sim/episode/episode.h"
+#include "sim/world/object_catalog.h"
 #include "sim/world/scene.h"
 
 #ifndef VANTAGE_SOURCE_DIR
@@ -23,7 +28,7 @@ namespace vantage::sim {
 namespace {
 
 void BM_PaperSceneEpisode(benchmark::State& state, const std::string& scene_file,
-                          const std::string& policy) {
+                          const std::string& policy, bool warm) {
   const std::filesystem::path path = std::filesystem::path(VANTAGE_SOURCE_DIR) / scene_file;
   if (!std::filesystem::exists(path)) {
     state.SkipWithError((path.string() + " does not exist").c_str());
@@ -39,8 +44,26 @@ void BM_PaperSceneEpisode(benchmark::State& state, const std::string& scene_file
   options.scene_name = path.stem().string();
   options.policy = policy;
   options.out_dir = out;
+  PreparationCache preparations;
+  std::optional<ObjectCatalog> catalog;
+  if (warm) {
+    catalog = ObjectCatalog::FromDatabase(db);
+    options.catalog = &*catalog;
+    options.preparations = &preparations;
+    preparations.Get(db, EpisodePerceptionParams(options));
+  }
   EpisodeSummary summary;
-  for (auto _ : state) summary = RunEpisode(scene, options, db, pr2, nullptr);
+  for (auto _ : state) {
+    if (!warm) {
+      // What a lone episode does before RunEpisode gets to it: the catalog's meshes.
+      const ObjectCatalog own = ObjectCatalog::FromDatabase(db);
+      options.catalog = &own;
+      summary = RunEpisode(scene, options, db, pr2, nullptr);
+      options.catalog = nullptr;
+    } else {
+      summary = RunEpisode(scene, options, db, pr2, nullptr);
+    }
+  }
   state.counters["observations"] = summary.observations;
   state.counters["success"] = summary.outcome == "success" ? 1.0 : 0.0;
   std::ifstream in(summary.episode_json);
@@ -55,18 +78,22 @@ void Register() {
   for (int k = 1; k <= 4; ++k) {
     const std::string file = "assets/scenes/paper_scene_" + std::to_string(k) + ".yaml";
     if (!std::filesystem::exists(std::filesystem::path(VANTAGE_SOURCE_DIR) / file)) continue;
-    for (const std::string policy : {"greedy", "bfs"}) {
-      benchmark::RegisterBenchmark(
-          ("episode/paper_scene_" + std::to_string(k) + "/" + policy).c_str(), BM_PaperSceneEpisode,
-          file, policy)
-          ->Unit(benchmark::kSecond)
-          ->Iterations(3)
-          ->UseRealTime()
-          ->ComputeStatistics("median", [](const std::vector<double>& v) {
-            std::vector<double> s = v;
-            std::sort(s.begin(), s.end());
-            return s[s.size() / 2];
-          });
+    for (const bool warm : {false, true}) {
+      for (const std::string policy : {"greedy", "bfs"}) {
+        benchmark::RegisterBenchmark(
+            ((warm ? "episode_warm/paper_scene_" : "episode/paper_scene_") + std::to_string(k) +
+             "/" + policy)
+                .c_str(),
+            BM_PaperSceneEpisode, file, policy, warm)
+            ->Unit(benchmark::kSecond)
+            ->Iterations(3)
+            ->UseRealTime()
+            ->ComputeStatistics("median", [](const std::vector<double>& v) {
+              std::vector<double> s = v;
+              std::sort(s.begin(), s.end());
+              return s[s.size() / 2];
+            });
+      }
     }
   }
 }
