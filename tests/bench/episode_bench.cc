@@ -1,6 +1,7 @@
 // Wall time of one closed-loop episode per paper scene (assets/scenes/paper_scene_*.yaml),
 // without rendering, snapshots or plots: settle, sweeps, perception, decision, moves, scoring.
-// Counters: observations and the result (1 = success) of the last iteration, and the
+// Counters: cpu_s (CPU seconds of all threads per episode), observations and the result
+// (1 = success) of the last iteration, and the
 // episode's own split of its wall time (settle / scan / perception / decision, seconds).
 //   bench_episode_bench --benchmark_counters_tabular=true
 // The target is a median of at most 2 s per paper scene episode. `episode/...` pays
@@ -8,6 +9,7 @@
 // catalog and preparing the database for registration); `episode_warm/...` shares those across
 // iterations (sim::PreparationCache, a prebuilt catalog), as a campaign's forked workers do.
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -26,6 +28,13 @@
 
 namespace vantage::sim {
 namespace {
+
+double ProcessCpuSeconds() {
+  rusage usage{};
+  ::getrusage(RUSAGE_SELF, &usage);
+  auto seconds = [](const timeval& t) { return t.tv_sec + 1e-6 * t.tv_usec; };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
 
 void BM_PaperSceneEpisode(benchmark::State& state, const std::string& scene_file,
                           const std::string& policy, bool warm) {
@@ -53,6 +62,7 @@ void BM_PaperSceneEpisode(benchmark::State& state, const std::string& scene_file
     preparations.Get(db, EpisodePerceptionParams(options));
   }
   EpisodeSummary summary;
+  const double cpu_before = ProcessCpuSeconds();
   for (auto _ : state) {
     if (!warm) {
       // What a lone episode does before RunEpisode gets to it: the catalog's meshes.
@@ -64,6 +74,8 @@ void BM_PaperSceneEpisode(benchmark::State& state, const std::string& scene_file
       summary = RunEpisode(scene, options, db, pr2, nullptr);
     }
   }
+  // CPU time of every thread per episode: less sensitive than wall time to a busy machine.
+  state.counters["cpu_s"] = (ProcessCpuSeconds() - cpu_before) / state.iterations();
   state.counters["observations"] = summary.observations;
   state.counters["success"] = summary.outcome == "success" ? 1.0 : 0.0;
   std::ifstream in(summary.episode_json);
