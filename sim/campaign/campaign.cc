@@ -490,6 +490,7 @@ CampaignReport RunCampaign(const CampaignSpec& spec, const RunnerOptions& option
   Progress progress(options.progress, options.progress_is_tty, options.progress_every_s,
                     report.planned, done_results);
 
+  if (!todo.empty() && options.before_workers) options.before_workers();
   std::vector<Running> running;
   std::size_t next = 0;
   double episode_wall_s = 0.0, episode_cpu_s = 0.0;

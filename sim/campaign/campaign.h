@@ -90,6 +90,11 @@ struct RunnerOptions {
   /// own process group, killed with the campaign, a crash or hang ends that child only). The
   /// caller must be single-threaded when RunCampaign starts children.
   std::function<int(const std::vector<std::string>& argv)> in_process;
+  /// Called once in this process before the first worker starts, and not at all when nothing is
+  /// left to run (a finished campaign resumed); its time counts in the campaign's wall time. With
+  /// in_process: what it loads, every forked worker inherits (e.g. the episodes' database
+  /// preparation). Must leave the process single-threaded.
+  std::function<void()> before_workers;
   /// `--threads T` added to every episode's argv unless its episode_args set --threads (0: not
   /// added; the episode's own default). Threads never change an episode's results.
   int episode_threads = 0;

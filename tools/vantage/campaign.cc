@@ -239,8 +239,11 @@ void AddCampaignCommand(CLI::App& app, Action& action) {
                                                : std::vector<std::string>{worker};
       if (worker.empty() && args->worker_mode == "fork") {
         options.in_process = RunEpisodeCommand;
-        // Loaded once here; every forked worker inherits it (database, catalog, preparation).
-        WarmEpisodeResources(spec.episode_args);
+        // Loaded once in this process when there is something to run, timed with the campaign;
+        // every forked worker inherits it (database, catalog, preparation).
+        options.before_workers = [episode_args = spec.episode_args] {
+          WarmEpisodeResources(episode_args);
+        };
       }
       if (args->jobs < 0) throw std::runtime_error("--jobs must be at least 1");
       options.jobs = args->jobs > 0 ? args->jobs : UsableCores();
@@ -275,6 +278,7 @@ void AddCampaignCommand(CLI::App& app, Action& action) {
         o.max_episodes = args->failure_snapshots;
         o.episode_command = options.episode_command;
         o.in_process = options.in_process;
+        if (options.before_workers) options.before_workers();  // loaded once: a no-op when warm
         o.threads = UsableCores();
         o.episode_timeout_s = options.episode_timeout_s;
         o.log = &std::cout;

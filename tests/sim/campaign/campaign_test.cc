@@ -263,6 +263,29 @@ int InProcessEpisode(const std::vector<std::string>& argv) {
   return 0;
 }
 
+TEST_F(CampaignTest, BeforeWorkersRunsOnceBeforeTheFirstWorkerAndNotWhenNothingIsLeft) {
+  g_preloaded = "not yet";
+  int calls = 0;
+  RunnerOptions options = Options("before");
+  options.in_process = InProcessEpisode;
+  options.before_workers = [&calls] {
+    ++calls;
+    g_preloaded = "warmed";
+  };
+  RunCampaign(Spec(6, 7), options);
+  EXPECT_EQ(calls, 1);
+  const auto results = ByKey(options.out_dir);
+  ASSERT_EQ(results.size(), 4U);
+  // Every worker, the first included, saw what the hook loaded in the parent.
+  for (const auto& [key, r] : results) {
+    EXPECT_EQ(r.reason.rfind("warmed ", 0), 0U) << key << ": " << r.reason;
+  }
+  // A resume with nothing left to run does not call it.
+  options.resume = true;
+  EXPECT_EQ(RunCampaign(Spec(6, 7), options).ran, 0);
+  EXPECT_EQ(calls, 1);
+}
+
 TEST_F(CampaignTest, InProcessWorkersShareWhatTheParentLoadedAndStayIsolated) {
   g_preloaded = "db-preloaded";
   RunnerOptions options = Options("in_process");
