@@ -136,7 +136,9 @@ struct DecisionParams {
   double refine_max_turn_rad = 0.5;
   int num_threads = 2;     ///< action selection threads; results do not depend on it
   std::uint64_t seed = 0;  ///< the random policy's generator seed
-  bool record_gains_for_all_policies = true;  ///< BFS / random records still carry Δ_f
+  /// BFS and random records also carry Δ_f per action. Off by default: neither policy reads it,
+  /// and computing it costs them as much as greedy's whole decision (BFS episodes ran 2× longer).
+  bool record_gains_for_all_policies = false;
 };
 
 /// The first invalid field ("utility_threshold = 1.5 is outside (0, 1)"), or nullopt.

@@ -70,6 +70,7 @@ const std::map<std::string, std::map<std::string, Field>>& Fields() {
         {"gain_min_relative_p", MakeTop(&D::gain_min_relative_p)},
         {"utility_max_points", MakeTop(&D::utility_max_points)},
         {"utility_query_points", MakeTop(&D::utility_query_points)},
+        {"record_gains_for_all_policies", MakeTop(&D::record_gains_for_all_policies)},
         {"seed", MakeTop(&D::seed)},
         {"agreement_position_m", MakeTop(&D::agreement_position_m)},
         {"agreement_angle_rad", MakeTop(&D::agreement_angle_rad)},
