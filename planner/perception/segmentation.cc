@@ -184,6 +184,13 @@ struct UnionFind {
   }
 };
 
+// Footprint holes (5 mm cells) of fewer cells are not filled.
+constexpr int kMinHoleCells = 40;
+// A point is in another cluster's shadow when the ray to it passes one of that cluster's points
+// kShadowMargin_m or more before it, within a bin (kShadowBinRad of azimuth and elevation) of it.
+constexpr double kShadowBinRad = 0.006;
+constexpr double kShadowMargin_m = 0.01;
+
 // The sensor's view of the object points as a range image: per angular bin (azimuth and
 // elevation from the sensor origin) the nearest range and its group, and the nearest range of
 // any other group, so that "is q hidden behind a group other than g" is a few look-ups.
@@ -260,7 +267,8 @@ class RangeImage {
 std::vector<std::vector<int>> SplitByFootprint(
     const std::vector<Eigen::Vector2d>& xy, const std::vector<double>& z_T,
     const std::vector<int>& cluster, const PerceptionParams& params,
-    const std::function<bool(const Eigen::Vector3d&)>& unseen) {
+    const std::function<bool(const Eigen::Vector3d&)>& unseen, int* filled_cells = nullptr) {
+  if (filled_cells != nullptr) *filled_cells = 0;
   const double cell = 0.005;
   if (!(params.footprint_saddle_m > 0.0) || cluster.size() < 2) return {cluster};
   Eigen::Vector2d lo = xy[cluster[0]], hi = lo;
@@ -362,9 +370,8 @@ std::vector<std::vector<int>> SplitByFootprint(
       if (y < h - 1) stack.push_back(c + w);
     }
     outside = morph(morph(outside, true), true);
-    // Only holes of 10 cm² or more: the sealing also encloses the tip of the wedge between
-    // two touching round objects (a few cm²), which must stay empty.
-    constexpr int kMinHoleCells = 40;
+    // Only holes of 10 cm² or more (kMinHoleCells): the sealing also encloses the tip of the
+    // wedge between two touching round objects (a few cm²), which must stay empty.
     // A hole counts its cells seen empty (or hidden by the cluster itself); the shadow cells it
     // reaches are filled only inside the footprint's convex hull (a bowl's rim notched by a
     // cup's shadow is still a disc; the shadow beyond the bowl is not the bowl's).
@@ -405,6 +412,7 @@ std::vector<std::vector<int>> SplitByFootprint(
         for (const int c : hole) {
           if (!shadow[c] || in_hull(c)) closed[c] = 1;
         }
+        if (filled_cells != nullptr) *filled_cells += unshadowed;
       }
     }
   }
@@ -609,8 +617,6 @@ std::vector<std::vector<int>> ClusterObjects(const std::vector<Eigen::Vector3d>&
       ++g;
     }
   }
-  constexpr double kShadowBinRad = 0.006;
-  constexpr double kShadowMargin_m = 0.01;
   const RangeImage image(p, group_of, origin_W, kShadowBinRad);
   std::vector<double> z_T;
   z_T.reserve(p.size());
@@ -692,6 +698,86 @@ const Plane* ChooseTable(const std::vector<Plane>& planes, const Eigen::Vector3d
   return table;
 }
 
+// At the first scan, before any belief: an obstacle cluster that, with the target, encloses a
+// hidden inside neither encloses alone joins the target. When a cup's shadow breaks a pan's rim
+// and the near wall meets the far wall at a concave crease (cut), the near wall and handle are
+// a cluster of their own; together with the far wall and the shadow they close the pan's
+// outline. Tested on obstacle clusters within 2 × cluster_tolerance_m of the target: their union
+// must be one object by the footprint rules (one basin, SplitByFootprint) and fill at least
+// kMinHoleCells more hole cells than the two alone. Returns the target's new index.
+int JoinAcrossShadows(const std::vector<Eigen::Vector3d>& points_W,
+                      const std::vector<int>& object_points, const Eigen::Vector4d& table_plane,
+                      const Eigen::Vector3d& origin_W, std::vector<std::vector<int>>* clusters,
+                      int target, const PerceptionParams& params) {
+  const Eigen::Matrix3d R_TW = TableRotation(table_plane.head<3>());
+  const int n = static_cast<int>(object_points.size());
+  std::vector<Eigen::Vector3d> p(n);
+  std::vector<Eigen::Vector2d> xy(n);
+  std::vector<double> z_T(n);
+  for (int k = 0; k < n; ++k) {
+    p[k] = points_W[object_points[k]];
+    const Eigen::Vector3d q = R_TW * p[k];
+    xy[k] = q.head<2>();
+    z_T[k] = q.z();
+  }
+  auto& all = *clusters;
+  // Points in no cluster (noise) are one group of their own.
+  std::vector<int> group(n, static_cast<int>(all.size()));
+  for (std::size_t c = 0; c < all.size(); ++c) {
+    for (const int k : all[c]) group[k] = static_cast<int>(c);
+  }
+  // The hole cells `members` fill, with `groups` saying who casts shadows on whom.
+  const auto filled = [&](const std::vector<int>& members, const std::vector<int>& groups,
+                          int* parts) {
+    const RangeImage image(p, groups, origin_W, kShadowBinRad);
+    const int own = groups[members[0]];
+    const auto unseen = [&](const Eigen::Vector3d& p_T) {
+      return image.HiddenByOther(R_TW.transpose() * p_T, own, kShadowMargin_m);
+    };
+    int cells = 0;
+    const std::size_t count = SplitByFootprint(xy, z_T, members, params, unseen, &cells).size();
+    if (parts != nullptr) *parts = static_cast<int>(count);
+    return cells;
+  };
+  const double reach = 2.0 * params.cluster_tolerance_m;
+  for (bool changed = true; changed;) {
+    changed = false;
+    std::vector<Eigen::Vector3d> target_points;
+    for (const int k : all[target]) target_points.push_back(p[k]);
+    const PointGrid grid(target_points, reach);
+    const int target_alone = filled(all[target], group, nullptr);
+    for (std::size_t c = 0; c < all.size() && !changed; ++c) {
+      if (static_cast<int>(c) == target || all[c].empty()) continue;
+      const bool near = std::any_of(all[c].begin(), all[c].end(),
+                                    [&](int k) { return grid.Nearest(p[k], reach) >= 0; });
+      if (!near) continue;
+      const int alone = filled(all[c], group, nullptr);
+      std::vector<int> joined = all[target];
+      joined.insert(joined.end(), all[c].begin(), all[c].end());
+      std::sort(joined.begin(), joined.end());
+      std::vector<int> joined_group = group;
+      for (const int k : all[c]) joined_group[k] = target;
+      int parts = 0;
+      const int together = filled(joined, joined_group, &parts);
+      if (parts == 1 && together >= target_alone + alone + kMinHoleCells) {
+        all[target] = std::move(joined);
+        all[c].clear();
+        group = std::move(joined_group);
+        changed = true;
+      }
+    }
+  }
+  int new_target = target;
+  std::vector<std::vector<int>> kept;
+  for (std::size_t c = 0; c < all.size(); ++c) {
+    if (all[c].empty()) continue;
+    if (static_cast<int>(c) == target) new_target = static_cast<int>(kept.size());
+    kept.push_back(std::move(all[c]));
+  }
+  all = std::move(kept);
+  return new_target;
+}
+
 Segmentation Finish(const Prepared& prep, const Plane& table, const Eigen::Vector3d& probe_W,
                     const std::vector<int>& object_points,
                     const std::vector<Eigen::Vector3d>& normals,
@@ -755,6 +841,10 @@ Segmentation Finish(const Prepared& prep, const Plane& table, const Eigen::Vecto
       seg.message = "no point is labelled as the target above the table";
       return seg;
     }
+  }
+  if (hint_W != nullptr) {
+    target = JoinAcrossShadows(prep.points, object_points, table.coeffs, prep.origin, &kept, target,
+                               params);
   }
   std::vector<bool> in_cluster(object_points.size(), false);
   for (std::size_t c = 0; c < kept.size(); ++c) {

@@ -171,12 +171,12 @@ TEST(Segment, ChoosesTheTableNotTheFloorBelowIt) {
 // A pan-like ring (a 12 cm wall, 5 cm high, open at the top) behind a can, seen as the laser
 // sees the frying pan behind a cup: the can's shadow hides part of the near wall, and on the
 // other side a 1.7 cm gap (grazing incidence) separates the near wall from the far wall in the
-// footprint (5 mm cells, closed by one: gaps of three cells stay open), which the Euclidean
-// links cross (cluster_tolerance_m 2.5 cm here; the laser's pan links across its 1-1.5 cm
-// grazing gap at the default 1.6 cm, but that margin is too thin to build by hand). The inside is
-// enclosed by the walls and the shadow: unseen, not seen empty, so the ring is one cluster. Without
-// the can the same gap is unexplained (seen empty) and the ring comes apart at it, as before the
-// shadow rule.
+// footprint (5 mm cells, closed by one: gaps of three cells stay open). The inside is enclosed
+// by the walls and the shadow: unseen, not seen empty, so the ring is one cluster. Twice: with
+// cluster_tolerance_m 2.5 cm the Euclidean links cross the gap, and the hole fill of the one
+// cluster's footprint keeps it whole; at the default 1.6 cm the near wall is a cluster of its
+// own, which joins the target because together they enclose the inside (JoinAcrossShadows).
+// Without the can the same gap is unexplained (seen empty) and the ring comes apart at it.
 TEST(Segment, AShadowDoesNotOpenAContainersInside) {
   const Eigen::Vector2d centre(0.15, 0.0), can_xy(-0.029, 0.063);
   constexpr double kRadius = 0.12, kWall = 0.05, kCanRadius = 0.035, kCanHeight = 0.12;
@@ -215,9 +215,10 @@ TEST(Segment, AShadowDoesNotOpenAContainersInside) {
   };
   // The hint: the far wall's middle.
   const Eigen::Vector3d hint(centre.x() + kRadius, centre.y(), 0.73);
-  PerceptionParams params;
-  params.cluster_tolerance_m = 0.025;
-  {
+  for (const double tolerance : {0.025, PerceptionParams{}.cluster_tolerance_m}) {
+    SCOPED_TRACE("cluster_tolerance_m " + std::to_string(tolerance));
+    PerceptionParams params;
+    params.cluster_tolerance_m = tolerance;
     std::vector<Eigen::Vector3d> pts = ring;
     pts.insert(pts.end(), can_pts.begin(), can_pts.end());
     const Segmentation seg = Segment(MakeScan(pts, kSensor), hint, params);
@@ -230,15 +231,14 @@ TEST(Segment, AShadowDoesNotOpenAContainersInside) {
     EXPECT_GT(in_target, 500);
     EXPECT_EQ(in_obstacles, 0);
     for (const auto& p : obs.target_W) EXPECT_GT((p.head<2>() - can_xy).norm(), 0.05);
-  }
-  {
-    const Segmentation seg = Segment(MakeScan(ring, kSensor), hint, params);
-    ASSERT_EQ(seg.status, PerceptionStatus::kOk) << seg.message;
-    const int in_target = ring_points_in(seg.observation.target_W);
-    const int in_obstacles = ring_points_in(seg.observation.obstacle_W);
-    EXPECT_EQ(seg.observation.obstacle_clusters.size(), 1u);
-    EXPECT_GT(in_obstacles, 0.2 * (in_target + in_obstacles))
-        << in_target << " in the target, " << in_obstacles << " in obstacles";
+
+    const Segmentation alone = Segment(MakeScan(ring, kSensor), hint, params);
+    ASSERT_EQ(alone.status, PerceptionStatus::kOk) << alone.message;
+    const int alone_in_target = ring_points_in(alone.observation.target_W);
+    const int alone_in_obstacles = ring_points_in(alone.observation.obstacle_W);
+    EXPECT_EQ(alone.observation.obstacle_clusters.size(), 1u);
+    EXPECT_GT(alone_in_obstacles, 0.2 * (alone_in_target + alone_in_obstacles))
+        << alone_in_target << " in the target, " << alone_in_obstacles << " in obstacles";
   }
 }
 
