@@ -173,6 +173,7 @@ ActionGain ExpectedUtilityModel::Evaluate(const std::vector<double>& p_all,
   // Per live hypothesis its visible query points (the rows of its neighbour tables) and
   // their number, which the averages and prior fractions below are taken over.
   std::vector<std::vector<int>> visible_index(static_cast<size_t>(h));
+  std::vector<std::vector<int>> visible_row(static_cast<size_t>(h));  // their table rows
   std::vector<int> queries(static_cast<size_t>(h), 0);
   for (int x = 0; x < h; ++x) {
     const int i = slots_[live[x]];
@@ -181,8 +182,11 @@ ActionGain ExpectedUtilityModel::Evaluate(const std::vector<double>& p_all,
     if (counts[x] > 0) ++out.hypotheses_seen;
     const size_t stride = static_cast<size_t>(stride_[live[x]]);
     visible_index[x].reserve(static_cast<size_t>(counts[x]) / stride + 1);
-    for (size_t j = 0; j < masks[x].size(); j += stride) {
-      if (masks[x][j]) visible_index[x].push_back(static_cast<int>(j));
+    visible_row[x].reserve(static_cast<size_t>(counts[x]) / stride + 1);
+    for (size_t j = 0, row = 0; j < masks[x].size(); j += stride, ++row) {
+      if (!masks[x][j]) continue;
+      visible_index[x].push_back(static_cast<int>(j));
+      visible_row[x].push_back(static_cast<int>(row));
     }
     queries[x] = static_cast<int>(visible_index[x].size());
   }
@@ -194,7 +198,6 @@ ActionGain ExpectedUtilityModel::Evaluate(const std::vector<double>& p_all,
   std::vector<int> unshaped(static_cast<size_t>(h) * h, 0);
   for (int x = 0; x < h; ++x) {
     const auto& cloud_x = belief[slots_[live[x]]].cloud_W;
-    const int stride_x = stride_[live[x]];
     for (int y = 0; y < h; ++y) {
       if (x == y || queries[x] == 0) continue;
       const auto& my = masks[y];
@@ -203,9 +206,11 @@ ActionGain ExpectedUtilityModel::Evaluate(const std::vector<double>& p_all,
       double s = 0.0;
       int u = 0;
       int shape = 0;
-      for (const int i : visible_index[x]) {
+      const std::vector<int>& rows = visible_row[x];
+      for (size_t v = 0; v < rows.size(); ++v) {
+        const int i = visible_index[x][v];
         double d = c;
-        const size_t row = static_cast<size_t>(i / stride_x);
+        const size_t row = static_cast<size_t>(rows[v]);
         const int k = counts_[base + row];
         const Neighbour* list = &neighbours_[(base + row) * kNeighbours];
         if (k == 0 || list[0].distance_m > r_vis) ++shape;
