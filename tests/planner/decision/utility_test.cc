@@ -136,6 +136,37 @@ TEST(ExpectedUtilityModel, IdenticalForOneOrTwoThreads) {
   }
 }
 
+// utility_query_points: averaging over every k-th point is exact when k = 1 (a cap at or above
+// the cloud size) and close to the full average otherwise, with the same best view. Measured
+// here: clouds of up to 519 points, every 3rd one, worst gain error 0.072 of a best gain 0.81.
+TEST(ExpectedUtilityModel, QueryPointsApproximateTheFullAverage) {
+  const BeliefParams params = Eq13Params();
+  const auto belief = testing::CupVsMugBelief();
+  size_t largest = 0;
+  for (const Hypothesis& h : belief) largest = std::max(largest, h.cloud_W.size());
+  ASSERT_GT(largest, 300u);
+  const auto views = MakeActionGrid(ActionGridParams{}, {kPi, 0.0});
+  const auto p = Probabilities(belief);
+  const auto full = ExpectedUtilityModel(belief, params, 2, 0)
+                        .EvaluateAll(p, views, Obstacles(), SensorRigParams{}, 2);
+  const auto capped = ExpectedUtilityModel(belief, params, 2, static_cast<int>(largest))
+                          .EvaluateAll(p, views, Obstacles(), SensorRigParams{}, 2);
+  const auto thinned = ExpectedUtilityModel(belief, params, 2, static_cast<int>(largest / 3))
+                           .EvaluateAll(p, views, Obstacles(), SensorRigParams{}, 2);
+  double best_full = 0.0, best_thinned = 0.0, worst_error = 0.0;
+  size_t arg_full = 0, arg_thinned = 0;
+  for (size_t a = 0; a < views.size(); ++a) {
+    EXPECT_EQ(capped[a].gain, full[a].gain);
+    worst_error = std::max(worst_error, std::abs(thinned[a].gain - full[a].gain));
+    if (full[a].gain > best_full) best_full = full[a].gain, arg_full = a;
+    if (thinned[a].gain > best_thinned) best_thinned = thinned[a].gain, arg_thinned = a;
+  }
+  ASSERT_GT(best_full, 0.0);
+  EXPECT_LT(worst_error, 0.15 * best_full);
+  EXPECT_NE(worst_error, 0.0);  // thinning did change the sums
+  EXPECT_EQ(arg_thinned, arg_full);
+}
+
 TEST(ExpectedUtilityModel, NothingToLearnGivesZero) {
   const BeliefParams params = Eq13Params();
   // One hypothesis: no other to prune.
