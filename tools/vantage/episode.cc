@@ -43,7 +43,7 @@ Resources& SharedResources(const std::string& db_arg) {
   return shared;
 }
 
-// The value after `flag` in `args` ("" when absent), and every value of a repeated flag.
+// Every value given to `flag` in `args` (`--flag V` or `--flag=V`), in order; empty when absent.
 std::vector<std::string> FlagValues(const std::vector<std::string>& args, const std::string& flag) {
   std::vector<std::string> values;
   for (size_t i = 0; i < args.size(); ++i) {
