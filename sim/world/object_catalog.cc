@@ -69,11 +69,12 @@ ObjectCatalog ObjectCatalog::FromDatabase(const planner::ObjectDatabase& databas
     model.com_O = object_class.com_O;
     try {
       model.mesh = std::make_shared<const TriangleMesh>(LoadMesh(object_class.mesh_file));
-      for (const std::filesystem::path& piece : object_class.decomposition_files) {
-        model.convex_pieces.push_back(std::make_shared<const TriangleMesh>(LoadMesh(piece)));
-      }
     } catch (const std::runtime_error& e) {
       throw std::runtime_error("object class '" + object_class.name + "': " + e.what());
+    }
+    if (!object_class.decomposition_files.empty()) {
+      model.piece_files =
+          std::make_shared<const LazyPieces>(object_class.name, object_class.decomposition_files);
     }
     // A stable colour per class, from its position in the (sorted) database.
     const std::size_t i = catalog.models_.size();
@@ -89,6 +90,36 @@ ObjectCatalog ObjectCatalog::FromDatabase(const planner::ObjectDatabase& databas
     catalog.Add(std::move(model));
   }
   return catalog;
+}
+
+LazyPieces::LazyPieces(std::string class_name, std::vector<std::filesystem::path> files)
+    : class_name_(std::move(class_name)), files_(std::move(files)) {}
+
+const std::vector<std::shared_ptr<const TriangleMesh>>& LazyPieces::Get() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (!loaded_) {
+    std::vector<std::shared_ptr<const TriangleMesh>> pieces;
+    pieces.reserve(files_.size());
+    try {
+      for (const std::filesystem::path& file : files_) {
+        pieces.push_back(std::make_shared<const TriangleMesh>(LoadMesh(file)));
+      }
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error("object class '" + class_name_ + "': " + e.what());
+    }
+    pieces_ = std::move(pieces);
+    loaded_ = true;
+  }
+  return pieces_;
+}
+
+bool LazyPieces::loaded() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return loaded_;
+}
+
+void ObjectCatalog::LoadAllPieces() const {
+  for (const CatalogObject& model : models_) model.ConvexPieces();
 }
 
 void ObjectCatalog::Add(CatalogObject model) {

@@ -521,7 +521,10 @@ void World::AddObject(int object, const CatalogObject& model, const Eigen::Isome
   Impl& w = *impl_;
   const SceneObject& spec = scene_.objects[static_cast<std::size_t>(object)];
   std::vector<std::vector<Eigen::Vector3d>> pieces;
-  if (model.convex_pieces.empty() || !options_.use_decomposition) {
+  static const std::vector<std::shared_ptr<const TriangleMesh>> kNone;
+  const std::vector<std::shared_ptr<const TriangleMesh>>& convex_pieces =
+      options_.use_decomposition ? model.ConvexPieces() : kNone;
+  if (convex_pieces.empty()) {
     std::vector<Eigen::Vector3d> resting_faces_O;  // outward normals, in O
     for (const planner::StablePose& pose : model.stable_poses) {
       resting_faces_O.push_back(pose.R_PO.transpose() * -Eigen::Vector3d::UnitZ());
@@ -529,7 +532,7 @@ void World::AddObject(int object, const CatalogObject& model, const Eigen::Isome
     pieces.push_back(
         HullPoints(model.mesh->vertices_M, options_.max_hull_vertices, resting_faces_O));
   } else {
-    for (const auto& piece : model.convex_pieces) {
+    for (const auto& piece : convex_pieces) {
       pieces.push_back(HullPoints(piece->vertices_M, options_.max_hull_vertices));
     }
   }

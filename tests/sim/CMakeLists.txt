@@ -22,6 +22,7 @@ target_compile_definitions(sim_campaign_failures_test PRIVATE
 add_dependencies(sim_campaign_failures_test sim_campaign_fake_episode)
 vantage_test(sim/world/scene_test.cc vantage_sim)
 vantage_test(sim/world/world_test.cc vantage_sim)
+vantage_test(sim/world/object_catalog_test.cc vantage_sim)
 vantage_test(sim/world/scene_generator_test.cc vantage_sim)
 vantage_test(sim/objects/object_database_sim_test.cc vantage_sim)
 vantage_test(sim/objects/importer_test.cc vantage_sim)
