@@ -75,8 +75,9 @@ class ObjectCatalog {
   /// std::runtime_error naming the class and file when a surface mesh cannot be loaded.
   static ObjectCatalog FromDatabase(const planner::ObjectDatabase& database);
 
-  /// Reads every class's convex pieces that are still in files (before forking workers that
-  /// would each read them again). @throws std::runtime_error as LazyPieces::Get.
+  /// Reads every class's convex pieces that are still in files (e.g. before forking workers
+  /// whose worlds use the decomposition, WorldOptions::use_decomposition, and would each read
+  /// them again). @throws std::runtime_error as LazyPieces::Get.
   void LoadAllPieces() const;
 
   /// Adds a model. @throws std::invalid_argument when the class name is taken or the model has

@@ -57,7 +57,6 @@ void BM_PaperSceneEpisode(benchmark::State& state, const std::string& scene_file
   std::optional<ObjectCatalog> catalog;
   if (warm) {
     catalog = ObjectCatalog::FromDatabase(db);
-    catalog->LoadAllPieces();
     options.catalog = &*catalog;
     options.preparations = &preparations;
     preparations.Get(db, EpisodePerceptionParams(options));

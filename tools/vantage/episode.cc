@@ -63,7 +63,6 @@ void WarmEpisodeResources(const std::vector<std::string>& episode_args) {
   if (!params.empty()) options.params_file = params.back();
   options.ablations = FlagValues(episode_args, "--ablate");
   shared.preparations.Get(*shared.database, sim::EpisodePerceptionParams(options));
-  shared.catalog->LoadAllPieces();  // read once here, not once per forked worker
 }
 
 void AddEpisodeCommand(CLI::App& app, Action& action) {
