@@ -226,6 +226,14 @@ BeliefUpdate UpdateBelief(std::vector<Hypothesis> belief, const Observation& obs
 
   out.weights.resize(belief.size());
   decision::ParallelFor(n, num_threads, [&](int i) {
+    if (!(std::isfinite(belief[i].p) && belief[i].p > 0.0)) {
+      WeightRecord dead;
+      dead.weighed = false;
+      dead.fitness_weight = 0.0;
+      dead.weight = 0.0;
+      out.weights[i] = dead;
+      return;
+    }
     WeightRecord r = WeighHypothesis(belief[i], kept.geometries[i], observation, primitives,
                                      target_grid, explained_grid, witnesses, params);
     const Hypothesis& h = belief[i];

@@ -32,6 +32,9 @@ namespace vantage::planner {
 
 /// Why a hypothesis got the weight it got in one update. Every field is finite.
 struct WeightRecord {
+  /// False for a hypothesis whose p was already 0: p never grows again (eq. 15), so it is not
+  /// weighed, and every other field keeps its default but `weight` 0 and `p_before`/`p_after` 0.
+  bool weighed = true;
   double fitness_m = 0.0;       ///< e
   double fitness_weight = 1.0;  ///< 1 − min(e/e_T, 1)
   int predicted_visible = 0;    ///< |o_φ|
@@ -97,9 +100,10 @@ struct BeliefCache {
 };
 
 /// Weighs every hypothesis against `observation` (sensor at observation.sensor_origin_W) and
-/// multiplies its p by the weight. `cache` may be null (the geometry is then built here and
-/// dropped) or carry what earlier updates of the same belief built. `num_threads` splits the
-/// hypotheses; results do not depend on it, nor on the cache.
+/// multiplies its p by the weight; hypotheses at p = 0 (or non-finite) stay at 0 unweighed. `cache`
+/// may be null (the geometry is then built here and dropped) or carry what earlier updates of the
+/// same belief built. `num_threads` splits the hypotheses; results do not depend on it, nor on the
+/// cache.
 BeliefUpdate UpdateBelief(std::vector<Hypothesis> belief, const Observation& observation,
                           const BeliefParams& params, BeliefCache* cache = nullptr,
                           int num_threads = 1);

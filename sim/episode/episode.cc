@@ -112,6 +112,7 @@ LoadedParams LoadParams(const std::optional<std::filesystem::path>& file) {
 }
 
 Json WeightJson(const planner::WeightRecord& w) {
+  if (!w.weighed) return Json{{"weighed", false}, {"weight", 0.0}};
   return Json{{"fitness_m", w.fitness_m},
               {"fitness_weight", w.fitness_weight},
               {"weight", w.weight},

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -254,6 +255,38 @@ TEST(UpdateBelief, NeverRenormalisesAndIgnoresThreadCount) {
   }
   EXPECT_GT(one.weights[0].weight, 0.5);
   EXPECT_GT(one.weights[1].weight, 0.5);
+}
+
+TEST(UpdateBelief, HypothesesAtZeroAreNotWeighedAndChangeNothingElse) {
+  const BeliefParams params = Eq13Params();
+  const auto belief = testing::CupVsMugBelief();
+  const testing::World world = testing::MugWorld(testing::PoseOnTable(0, 0, 0.0), true, {});
+  const Eigen::Vector3d s = SensorOrigin({testing::kPi, 0.0}, SensorRigParams{});
+  const Observation o = testing::Render(world, s, {0, 0, 0.8}, 0.004, 0.12, 0.001, 5);
+  std::vector<Hypothesis> some_dead = belief;
+  some_dead[0].p = 0.0;
+  some_dead[2].p = std::numeric_limits<double>::quiet_NaN();
+  some_dead[3].p = -1.0;
+  const BeliefUpdate all = UpdateBelief(belief, o, params, {}, 2);
+  const BeliefUpdate some = UpdateBelief(some_dead, o, params, {}, 2);
+  for (size_t i = 0; i < belief.size(); ++i) {
+    const WeightRecord& a = all.weights[i];
+    const WeightRecord& b = some.weights[i];
+    if (i == 0 || i == 2 || i == 3) {
+      EXPECT_FALSE(b.weighed) << i;
+      EXPECT_EQ(b.weight, 0.0) << i;
+      EXPECT_EQ(b.p_after, 0.0) << i;
+      EXPECT_EQ(some.belief[i].p, 0.0) << i;
+      EXPECT_TRUE(a.weighed) << i;  // weighed when alive
+      continue;
+    }
+    EXPECT_TRUE(b.weighed) << i;
+    EXPECT_EQ(a.weight, b.weight) << i;
+    EXPECT_EQ(a.fitness_m, b.fitness_m) << i;
+    EXPECT_EQ(a.PenaltyReasons(), b.PenaltyReasons()) << i;
+    EXPECT_EQ(all.belief[i].p, some.belief[i].p) << i;
+  }
+  EXPECT_TRUE(std::isfinite(some.mass_after));
 }
 
 TEST(Mass, IgnoresNonFiniteAndNegative) {
