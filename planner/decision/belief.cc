@@ -84,6 +84,35 @@ Hypothesis TurnedAboutSector(const Hypothesis& h, double turn) {
   return out;
 }
 
+// Prior (d): `unexplained_target` of `observed` target points have no template point near.
+bool ShapeViolated(int unexplained_target, int observed, const BeliefParams& params) {
+  const double fraction = observed > 0 ? double(unexplained_target) / observed : 0.0;
+  return unexplained_target >= params.visibility_min_points &&
+         fraction >= params.visibility_max_fraction;
+}
+
+// Prior (b): `unexplained` of `visible` predicted-visible points have no observed point near.
+bool VisibilityViolated(int unexplained, int visible, const BeliefParams& params) {
+  const double fraction = visible > 0 ? double(unexplained) / visible : 0.0;
+  return unexplained >= params.visibility_min_points && fraction >= params.visibility_max_fraction;
+}
+
+// Table and obstacle points seen through φ's body (prior (c)); counting stops at `stop` > 0.
+int FreeSpacePoints(const DepthImage& image, const DirectionIndex& witnesses,
+                    const Eigen::Vector3d& sensor, const BeliefParams& params, int stop) {
+  if (!image.valid()) return 0;
+  int count = 0;
+  // Only the table and obstacle points seen within the image's cone can lie behind φ.
+  witnesses.ForEachNear(image.axis(), image.MaxAngleRad(), [&](const Eigen::Vector3d& q) {
+    if (stop > 0 && count >= stop) return;
+    const int cell = image.CellOf(q);
+    if (cell < 0) return;
+    const double range = (q - sensor).norm();
+    if (image.solid(cell) < range - params.free_space_margin_m) ++count;
+  });
+  return count;
+}
+
 }  // namespace
 
 WeightRecord WeighHypothesis(const Hypothesis& hypothesis, const HypothesisGeometry& geometry,
@@ -168,11 +197,8 @@ WeightRecord WeighHypothesis(const Hypothesis& hypothesis, const HypothesisGeome
   r.unexplained_target_points = unexplained_target;
   r.unexplained_target_fraction = n_obs > 0 ? double(unexplained_target) / n_obs : 0.0;
   if (params.use_priors) {
-    r.shape = unexplained_target >= params.visibility_min_points &&
-              r.unexplained_target_fraction >= params.visibility_max_fraction;
-    r.visibility = unexplained >= params.visibility_min_points &&
-                   r.unexplained_fraction >= params.visibility_max_fraction;
-
+    r.shape = ShapeViolated(unexplained_target, n_obs, params);
+    r.visibility = VisibilityViolated(unexplained, visible_count, params);
     Eigen::AlignedBox3d box = geometry.box_W;
     for (const auto& q : observation.obstacle_W) {
       if (!q.allFinite() || !box.contains(q)) continue;
@@ -182,16 +208,7 @@ WeightRecord WeighHypothesis(const Hypothesis& hypothesis, const HypothesisGeome
       }
     }
     r.collision = r.collision_points >= params.collision_min_points;
-
-    if (image.valid()) {
-      // Only the table and obstacle points seen within the image's cone can lie behind φ.
-      witnesses.ForEachNear(image.axis(), image.MaxAngleRad(), [&](const Eigen::Vector3d& q) {
-        const int cell = image.CellOf(q);
-        if (cell < 0) return;
-        const double range = (q - sensor).norm();
-        if (image.solid(cell) < range - params.free_space_margin_m) ++r.free_space_points;
-      });
-    }
+    r.free_space_points = FreeSpacePoints(image, witnesses, sensor, params, -1);
     r.free_space = r.free_space_points >= params.free_space_min_points;
   }
   double w = r.fitness_weight;
@@ -199,6 +216,61 @@ WeightRecord WeighHypothesis(const Hypothesis& hypothesis, const HypothesisGeome
   for (int i = 0; i < violations; ++i) w *= params.prior_penalty;
   r.weight = std::clamp(Finite(w), 0.0, 1.0);
   return r;
+}
+
+bool ViolatesFewerPriors(const Hypothesis& hypothesis, const HypothesisGeometry& geometry,
+                         const Observation& observation, const PrimitiveSet& primitives,
+                         const decision::PointGrid& explained_grid, const DirectionIndex& witnesses,
+                         const BeliefParams& params, int limit) {
+  if (!params.use_priors) return 0 < limit;
+  int violations = 0;
+  // (d) shape: observed target points with no template point near.
+  int n_obs = 0;
+  for (const auto& o : observation.target_W) n_obs += o.allFinite() ? 1 : 0;
+  int unexplained_target = 0;
+  for (const auto& o : observation.target_W) {
+    if (!o.allFinite()) continue;
+    if (geometry.grid.Nearest(o, params.visibility_radius_m).index < 0 &&
+        ShapeViolated(++unexplained_target, n_obs, params)) {
+      break;
+    }
+  }
+  if (ShapeViolated(unexplained_target, n_obs, params) && ++violations >= limit) return false;
+  // (a) collision.
+  int collision_points = 0;
+  for (const auto& q : observation.obstacle_W) {
+    if (collision_points >= params.collision_min_points) break;
+    if (!q.allFinite() || !geometry.box_W.contains(q)) continue;
+    if (SignedDistance(hypothesis, geometry, q, params.max_correspondence_m) <
+        -params.collision_margin_m) {
+      ++collision_points;
+    }
+  }
+  if (collision_points >= params.collision_min_points && ++violations >= limit) return false;
+  // (b) visibility.
+  const Eigen::Vector3d& sensor = observation.sensor_origin_W;
+  int visible_count = 0;
+  const DepthImage image(hypothesis, geometry, sensor);
+  const std::vector<std::uint8_t> visible =
+      PredictVisible(hypothesis, image, sensor, primitives, params, &visible_count);
+  int unexplained = 0;
+  for (size_t i = 0; i < visible.size(); ++i) {
+    if (!visible[i]) continue;
+    if (explained_grid.Nearest(hypothesis.cloud_W[i], params.visibility_radius_m).index < 0 &&
+        VisibilityViolated(++unexplained, visible_count, params)) {
+      break;
+    }
+  }
+  if (VisibilityViolated(unexplained, visible_count, params) && ++violations >= limit) {
+    return false;
+  }
+  // (c) free space.
+  if (FreeSpacePoints(image, witnesses, sensor, params, params.free_space_min_points) >=
+          params.free_space_min_points &&
+      ++violations >= limit) {
+    return false;
+  }
+  return violations < limit;
 }
 
 BeliefUpdate UpdateBelief(std::vector<Hypothesis> belief, const Observation& observation,
@@ -251,6 +323,11 @@ BeliefUpdate UpdateBelief(std::vector<Hypothesis> belief, const Observation& obs
       }
       for (const BeliefCache::Turned& copy : turned) {
         const double turn = copy.turn_rad;
+        // Most copies violate as many priors: decide that first, with the least work.
+        if (!ViolatesFewerPriors(copy.hypothesis, copy.geometry, observation, primitives,
+                                 explained_grid, witnesses, params, Violations(r))) {
+          continue;
+        }
         // Only the priors are taken from the turned copy: its fitness is not computed.
         WeightRecord t = WeighHypothesis(copy.hypothesis, copy.geometry, observation, primitives,
                                          target_grid, explained_grid, witnesses, params,

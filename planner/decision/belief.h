@@ -85,6 +85,16 @@ WeightRecord WeighHypothesis(const Hypothesis& hypothesis, const HypothesisGeome
                              const DirectionIndex& witnesses, const BeliefParams& params,
                              bool with_fitness = true);
 
+/// Whether `hypothesis` violates fewer than `limit` of the priors (a)–(d): the same answer as
+/// counting the violations of WeighHypothesis(..., with_fitness = false), for less work (the
+/// cheap priors first, each count stopped once its prior is certainly violated, the whole once
+/// `limit` are). The belief update asks it of the sector-turned copies, which rarely win.
+/// `explained_grid` and `witnesses` as for WeighHypothesis.
+bool ViolatesFewerPriors(const Hypothesis& hypothesis, const HypothesisGeometry& geometry,
+                         const Observation& observation, const PrimitiveSet& primitives,
+                         const decision::PointGrid& explained_grid, const DirectionIndex& witnesses,
+                         const BeliefParams& params, int limit);
+
 /// What UpdateBelief keeps of a belief from one observation to the next. The hypotheses never
 /// move, so their view-independent geometry (and that of the sector-turned copies the prior
 /// checks use) is built once, at the first update that needs it, instead of at every update.

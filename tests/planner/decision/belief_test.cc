@@ -342,5 +342,66 @@ TEST(UpdateBelief, MonotoneAndDiminishingOnRandomScenes) {
   }
 }
 
+// The shortcut the update takes for turned copies gives the answer of counting in full: on
+// seeded scenes, for hypotheses turned anywhere, every limit, and thresholds near the counts.
+TEST(ViolatesFewerPriors, AgreesWithCountingEveryPrior) {
+  std::mt19937_64 rng(77);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int cases = 0, fewer = 0, not_fewer = 0;
+  std::vector<int> seen_violations(5, 0);
+  for (int scene = 0; scene < 5; ++scene) {
+    const double yaw = 2.0 * testing::kPi * u(rng);
+    const std::vector<ObstaclePrimitive> obstacles = {testing::BoxPrimitive(
+        {-0.12 + 0.05 * u(rng), -0.1 + 0.2 * u(rng), 0.8}, u(rng), {0.02, 0.04, 0.05})};
+    const testing::World world =
+        testing::MugWorld(testing::PoseOnTable(0, 0, yaw), u(rng) < 0.5, obstacles);
+    const ViewPose v{testing::kPi + (u(rng) - 0.5) * 2.0, 0.1 * (scene % 3)};
+    const Observation o = testing::Render(world, SensorOrigin(v, SensorRigParams{}), {0, 0, 0.8},
+                                          0.006, 0.1, 0.001, scene);
+    const PrimitiveSet primitives(o.primitives);
+    std::vector<Eigen::Vector3d> explained = o.target_W;
+    explained.insert(explained.end(), o.obstacle_W.begin(), o.obstacle_W.end());
+    BeliefParams params;
+    const decision::PointGrid target_grid(o.target_W, params.visibility_radius_m / 1.5);
+    const decision::PointGrid explained_grid(explained, params.visibility_radius_m / 1.5);
+    const DirectionIndex witnesses(o.sensor_origin_W, {&o.table_W, &o.obstacle_W});
+    for (int variant = 0; variant < 4; ++variant) {
+      // Thresholds from the defaults to ones a few points decide.
+      params.visibility_min_points = 1 + 4 * variant;
+      params.visibility_max_fraction = 0.02 + 0.15 * variant;
+      params.collision_min_points = 1 + 2 * variant;
+      params.free_space_min_points = 1 + 5 * variant;
+      params.use_priors = variant != 3 || scene % 2 == 0;
+      for (Hypothesis h : testing::CupVsMugBelief(0.02 * (u(rng) - 0.5), 0.02 * (u(rng) - 0.5))) {
+        const double turn = 2.0 * testing::kPi * u(rng);
+        Eigen::Isometry3d R = Eigen::Isometry3d::Identity();
+        R.linear() = Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+        for (auto& p : h.cloud_W) p = R * p;
+        for (auto& n : h.normals_W) n = R.linear() * n;
+        const HypothesisGeometry g = MakeHypothesisGeometry(h, params);
+        const WeightRecord full = WeighHypothesis(h, g, o, primitives, target_grid, explained_grid,
+                                                  witnesses, params, /*with_fitness=*/false);
+        const int violations =
+            int(full.collision) + int(full.visibility) + int(full.free_space) + int(full.shape);
+        ++seen_violations[violations];
+        for (int limit = 0; limit <= 5; ++limit) {
+          const bool answer =
+              ViolatesFewerPriors(h, g, o, primitives, explained_grid, witnesses, params, limit);
+          EXPECT_EQ(answer, violations < limit)
+              << "scene " << scene << " variant " << variant << " limit " << limit << " ("
+              << full.PenaltyReasons() << ")";
+          ++cases;
+          (answer ? fewer : not_fewer) += 1;
+        }
+      }
+    }
+  }
+  EXPECT_GT(cases, 500);
+  EXPECT_GT(fewer, 50);
+  EXPECT_GT(not_fewer, 50);
+  // The scenes reach every count from none to three violated priors.
+  for (int k = 0; k <= 3; ++k) EXPECT_GT(seen_violations[k], 0) << k << " violations";
+}
+
 }  // namespace
 }  // namespace vantage::planner
