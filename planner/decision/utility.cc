@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include "planner/decision/actions.h"
@@ -55,6 +56,217 @@ class CoarseOccupancy {
   std::vector<std::uint8_t> occupied_;
 };
 
+constexpr double kMaxCells = 2.0e6;
+
+// Nearest-neighbour lists of every ordered pair of hypotheses, computed block by block. All
+// hypotheses' template points go into one grid of cubic cells; for each cell holding query
+// points, the points of every hypothesis in the cells up to kShells away are gathered once and
+// ordered, per hypothesis, by distance to the cell's centre. A query point q in the cell then
+// scans another hypothesis' list in that order and stops once the centre distance less
+// |q − centre| exceeds its current k-th nearest distance (triangle inequality). When that bound
+// reaches past what the shells hold (a hypothesis with fewer than k points near q, or far ones),
+// the list is the per-pair search's instead. With sparse templates a per-pair grid search spends
+// most of its time walking cells, and the 31 (or 119) per-pair walks around one query point
+// walk the same cells; here one walk serves every query point of the cell and every pair.
+class PairNeighbourBlocks {
+ public:
+  static constexpr int kK = ExpectedUtilityModel::kNeighbours;
+  static constexpr int kShells = 2;  // cells gathered around a block: up to this many away
+
+  // `clouds` per slot; non-finite points are left out (as PointGrid does).
+  PairNeighbourBlocks(const std::vector<const std::vector<Eigen::Vector3d>*>& clouds,
+                      double cell_m);
+
+  int cells() const { return static_cast<int>(start_.empty() ? 0 : start_.size() - 1); }
+
+  // For every query point q of cell `cell` (point i of slot x with i % stride[x] == 0) and
+  // every slot y of near[x], exactly what grids[y]->KNearest(q, r, kK) returns (the up to kK
+  // least (d², index) pairs of y's points with d² ≤ r², nearest first), computed here or by
+  // that call: emit(x, i, y, count, distance, index).
+  template <typename Emit>
+  void Block(int cell, double r, const std::vector<int>& stride,
+             const std::vector<std::vector<int>>& near,
+             const std::vector<const decision::PointGrid*>& grids, Emit&& emit) const;
+
+ private:
+  struct Entry {
+    Eigen::Vector3d p;
+    std::int32_t slot;
+    std::int32_t index;  // into the slot's cloud
+  };
+  struct Candidate {
+    double centre_m;     // distance to the block's centre
+    std::int32_t entry;  // into entries_
+  };
+  int slots_ = 0;
+  double cell_m_ = 1.0, inv_cell_ = 1.0;
+  Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
+  int nx_ = 0, ny_ = 0, nz_ = 0;
+  std::vector<std::int32_t> start_;  // CSR: entries of cell c are [start_[c], start_[c + 1])
+  std::vector<Entry> entries_;       // by cell, then slot, then index
+};
+
+PairNeighbourBlocks::PairNeighbourBlocks(
+    const std::vector<const std::vector<Eigen::Vector3d>*>& clouds, double cell_m)
+    : slots_(static_cast<int>(clouds.size())),
+      cell_m_(cell_m > 0.0 && std::isfinite(cell_m) ? cell_m : 1.0) {
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d hi = -lo;
+  size_t finite = 0;
+  for (const auto* cloud : clouds) {
+    for (const auto& p : *cloud) {
+      if (!p.allFinite()) continue;
+      ++finite;
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+  }
+  if (finite == 0) return;
+  const Eigen::Vector3d extent = hi - lo;
+  auto cells_for = [&](double c) {
+    return (std::floor(extent.x() / c) + 1) * (std::floor(extent.y() / c) + 1) *
+           (std::floor(extent.z() / c) + 1);
+  };
+  while (cells_for(cell_m_) > kMaxCells) cell_m_ *= 1.5;
+  inv_cell_ = 1.0 / cell_m_;
+  origin_ = lo;
+  nx_ = static_cast<int>(std::floor(extent.x() * inv_cell_)) + 1;
+  ny_ = static_cast<int>(std::floor(extent.y() * inv_cell_)) + 1;
+  nz_ = static_cast<int>(std::floor(extent.z() * inv_cell_)) + 1;
+  const size_t cells = static_cast<size_t>(nx_) * ny_ * nz_;
+  std::vector<std::int32_t> cell_of;
+  cell_of.reserve(finite);
+  start_.assign(cells + 1, 0);
+  for (const auto* cloud : clouds) {
+    for (const auto& p : *cloud) {
+      if (!p.allFinite()) continue;
+      const Eigen::Vector3d r = (p - origin_) * inv_cell_;
+      const int x = std::min(static_cast<int>(r.x()), nx_ - 1);
+      const int y = std::min(static_cast<int>(r.y()), ny_ - 1);
+      const int z = std::min(static_cast<int>(r.z()), nz_ - 1);
+      cell_of.push_back((z * ny_ + y) * nx_ + x);
+      ++start_[cell_of.back() + 1];
+    }
+  }
+  for (size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
+  // Counting sort: slots and indices enter in ascending order.
+  std::vector<std::int32_t> fill(start_.begin(), start_.end() - 1);
+  entries_.resize(finite);
+  for (size_t s = 0, j = 0; s < clouds.size(); ++s) {
+    const auto& cloud = *clouds[s];
+    for (size_t i = 0; i < cloud.size(); ++i) {
+      if (!cloud[i].allFinite()) continue;
+      entries_[fill[cell_of[j++]]++] = {cloud[i], static_cast<std::int32_t>(s),
+                                        static_cast<std::int32_t>(i)};
+    }
+  }
+}
+
+template <typename Emit>
+void PairNeighbourBlocks::Block(int cell, double r, const std::vector<int>& stride,
+                                const std::vector<std::vector<int>>& near,
+                                const std::vector<const decision::PointGrid*>& grids,
+                                Emit&& emit) const {
+  const std::int32_t first = start_[cell], last = start_[cell + 1];
+  bool any_query = false;
+  for (std::int32_t e = first; e < last && !any_query; ++e) {
+    const Entry& entry = entries_[e];
+    any_query = entry.index % stride[entry.slot] == 0 && !near[entry.slot].empty();
+  }
+  if (!any_query || !(r >= 0.0)) return;
+  const int cx = cell % nx_, cy = (cell / nx_) % ny_, cz = cell / (nx_ * ny_);
+  const Eigen::Vector3d centre = origin_ + cell_m_ * Eigen::Vector3d(cx + 0.5, cy + 0.5, cz + 0.5);
+  // A nanometre of slack on every bound keeps rounding from dropping a point.
+  constexpr double kSlack = 1e-9;
+  // A point within r of the cell lies at most floor(r / cell) + 1 cells away on each axis
+  // (r / cell rounded up a little, so that a quotient that should be whole is not one less).
+  const int max_ring = static_cast<int>(std::min(std::floor(r * inv_cell_ * (1.0 + 1e-12)) + 1.0,
+                                                 static_cast<double>(std::max({nx_, ny_, nz_}))));
+  // Per slot the points of the cells up to `shells` away. Every point not gathered lies at
+  // least `complete` from the centre, or (all shells that can hold a point within r of the
+  // cell gathered) none is within r of a query point.
+  thread_local std::vector<std::vector<Candidate>> lists;
+  lists.resize(static_cast<size_t>(slots_));
+  for (auto& l : lists) l.clear();
+  const int shells = std::min(kShells, max_ring);
+  const double complete = shells >= max_ring ? std::numeric_limits<double>::infinity()
+                                             : (shells + 0.5) * cell_m_ - kSlack;
+  for (int z = std::max(cz - shells, 0); z <= std::min(cz + shells, nz_ - 1); ++z) {
+    for (int y = std::max(cy - shells, 0); y <= std::min(cy + shells, ny_ - 1); ++y) {
+      const int row = (z * ny_ + y) * nx_;
+      const std::int32_t from = start_[row + std::max(cx - shells, 0)];
+      const std::int32_t to = start_[row + std::min(cx + shells, nx_ - 1) + 1];
+      for (std::int32_t e = from; e < to; ++e) {
+        lists[entries_[e].slot].push_back({(entries_[e].p - centre).norm(), e});
+      }
+    }
+  }
+  // Per slot how many of its list's first entries are in order and no farther from the centre
+  // than any later one: a scan rarely goes far, so a list is ordered a piece at a time.
+  thread_local std::vector<size_t> sorted;
+  sorted.assign(static_cast<size_t>(slots_), 0);
+  const auto nearer = [](const Candidate& a, const Candidate& b) {
+    return a.centre_m < b.centre_m;
+  };
+
+  const double r2 = r * r;
+  double d2[kK], distance[kK];
+  std::int32_t index[kK];
+  decision::PointGrid::Hit hits[kK];
+  for (std::int32_t e = first; e < last; ++e) {
+    const Entry& query = entries_[e];
+    if (query.index % stride[query.slot] != 0) continue;
+    const Eigen::Vector3d& q = query.p;
+    const double offset = (q - centre).norm() + kSlack;
+    for (int y : near[query.slot]) {
+      int count = 0;
+      double bound2 = r2;
+      double stop = offset + r + kSlack;  // candidates farther from the centre are beyond bound
+      std::vector<Candidate>& list = lists[y];
+      for (size_t j = 0; j < list.size(); ++j) {
+        if (j == sorted[y]) {
+          const size_t piece = std::min(list.size() - j, std::max<size_t>(8, j));
+          const auto from = list.begin() + static_cast<std::ptrdiff_t>(j);
+          const auto to = from + static_cast<std::ptrdiff_t>(piece);
+          if (to != list.end()) std::nth_element(from, to - 1, list.end(), nearer);
+          std::sort(from, to, nearer);
+          sorted[y] = j + piece;
+        }
+        if (list[j].centre_m > stop) break;
+        const Entry& cand = entries_[list[j].entry];
+        const double dd = (cand.p - q).squaredNorm();
+        if (dd > bound2) continue;
+        // Full: only a strictly better (d², index) enters (KNearest's rule).
+        if (count == kK && dd == bound2 && cand.index >= index[kK - 1]) continue;
+        int pos = count < kK ? count++ : kK - 1;
+        while (pos > 0 &&
+               (dd < d2[pos - 1] || (dd == d2[pos - 1] && cand.index < index[pos - 1]))) {
+          d2[pos] = d2[pos - 1];
+          index[pos] = index[pos - 1];
+          --pos;
+        }
+        d2[pos] = dd;
+        index[pos] = cand.index;
+        if (count == kK) {
+          bound2 = d2[kK - 1];
+          stop = offset + std::sqrt(bound2) + kSlack;
+        }
+      }
+      if (complete > stop) {
+        // Every point that could still enter (centre distance ≤ stop) was in the list.
+        for (int j = 0; j < count; ++j) distance[j] = std::sqrt(d2[j]);
+      } else {
+        count = grids[y]->KNearest(q, r, kK, hits);
+        for (int j = 0; j < count; ++j) {
+          distance[j] = hits[j].distance_m;
+          index[j] = hits[j].index;
+        }
+      }
+      emit(query.slot, query.index, y, count, distance, index);
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<double> Probabilities(const std::vector<Hypothesis>& belief) {
@@ -74,9 +286,11 @@ ExpectedUtilityModel::ExpectedUtilityModel(const std::vector<Hypothesis>& hypoth
     const bool known = geometries.size() == hypotheses.size() && geometries[i] != nullptr;
     geometries_[i] = known ? *geometries[i] : MakeHypothesisGeometry(hypotheses[i], params_);
   });
+  slot_of_.assign(hypotheses.size(), -1);
   for (int i = 0; i < n; ++i) {
     const size_t points = hypotheses[i].cloud_W.size();
     if (points == 0) continue;
+    slot_of_[i] = static_cast<int>(slots_.size());
     slots_.push_back(i);
     const size_t cap = max_query_points > 0 ? static_cast<size_t>(max_query_points) : points;
     stride_.push_back(static_cast<int>((points + cap - 1) / cap));
@@ -97,26 +311,48 @@ ExpectedUtilityModel::ExpectedUtilityModel(const std::vector<Hypothesis>& hypoth
   neighbours_.resize(total * kNeighbours);
   counts_.assign(total, 0);
   const double c = params_.max_correspondence_m;
-  decision::ParallelFor(static_cast<int>(h), num_threads, [&](int x) {
-    const auto& cloud_x = hypotheses[slots_[x]].cloud_W;
-    const size_t stride = static_cast<size_t>(stride_[x]);
-    decision::PointGrid::Hit hits[kNeighbours];
+  std::vector<const std::vector<Eigen::Vector3d>*> clouds(h);
+  for (size_t x = 0; x < h; ++x) clouds[x] = &hypotheses[slots_[x]].cloud_W;
+  // Per slot the others whose bounding boxes are within c: no point of x has a neighbour in
+  // a hypothesis farther away.
+  std::vector<std::vector<int>> near(h);
+  for (size_t x = 0; x < h; ++x) {
     for (size_t y = 0; y < h; ++y) {
-      if (static_cast<size_t>(x) == y) continue;
-      const HypothesisGeometry& gy = geometries_[slots_[y]];
-      const size_t base = PairOffset(x, static_cast<int>(y));
-      // Bounding boxes farther apart than c: no point of x has a neighbour in y.
-      if (geometries_[slots_[x]].box_W.exteriorDistance(gy.box_W) > c) continue;
-      for (size_t i = 0, row = 0; i < cloud_x.size(); i += stride, ++row) {
-        const int k = gy.grid.KNearest(cloud_x[i], c, kNeighbours, hits);
-        counts_[base + row] = static_cast<std::uint8_t>(k);
-        for (int j = 0; j < k; ++j) {
-          neighbours_[(base + row) * kNeighbours + j] = {hits[j].index,
-                                                         static_cast<float>(hits[j].distance_m)};
-        }
-      }
+      if (x == y) continue;
+      if (geometries_[slots_[x]].box_W.exteriorDistance(geometries_[slots_[y]].box_W) > c) continue;
+      near[x].push_back(static_cast<int>(y));
     }
+  }
+  std::vector<const decision::PointGrid*> grids(h);
+  for (size_t y = 0; y < h; ++y) grids[y] = &geometries_[slots_[y]].grid;
+  const PairNeighbourBlocks blocks(clouds, std::max(c / 3.0, 1e-4));
+  decision::ParallelFor(blocks.cells(), num_threads, [&](int cell) {
+    blocks.Block(
+        cell, c, stride_, near, grids,
+        [&](int x, int i, int y, int count, const double* distance, const std::int32_t* index) {
+          const size_t at = PairOffset(x, y) + static_cast<size_t>(i / stride_[x]);
+          counts_[at] = static_cast<std::uint8_t>(count);
+          for (int j = 0; j < count; ++j) {
+            neighbours_[at * kNeighbours + j] = {index[j], static_cast<float>(distance[j])};
+          }
+        });
   });
+}
+
+int ExpectedUtilityModel::QueryStride(int x) const {
+  if (x < 0 || static_cast<size_t>(x) >= slot_of_.size() || slot_of_[x] < 0) return 0;
+  return stride_[slot_of_[x]];
+}
+
+std::vector<ExpectedUtilityModel::Neighbour> ExpectedUtilityModel::Neighbours(int x, int y,
+                                                                              int row) const {
+  const int stride = QueryStride(x);
+  if (x == y || stride == 0 || QueryStride(y) == 0 || row < 0) return {};
+  const size_t points = hypotheses_[x].cloud_W.size();
+  if (static_cast<size_t>(row) >= (points + stride - 1) / stride) return {};
+  const size_t at = PairOffset(slot_of_[x], slot_of_[y]) + static_cast<size_t>(row);
+  return {neighbours_.begin() + static_cast<std::ptrdiff_t>(at * kNeighbours),
+          neighbours_.begin() + static_cast<std::ptrdiff_t>(at * kNeighbours + counts_[at])};
 }
 
 bool ExpectedUtilityModel::BuiltFor(const std::vector<Hypothesis>& hypotheses) const {

@@ -75,11 +75,20 @@ class ExpectedUtilityModel {
 
   const std::vector<HypothesisGeometry>& geometries() const { return geometries_; }
 
- private:
+  /// One entry of a neighbour list.
   struct Neighbour {
-    std::int32_t index;
+    std::int32_t index;  ///< into the other hypothesis' cloud_W
     float distance_m;
   };
+  /// Every how many template points of hypothesis `x` one is a query point (0: empty cloud).
+  int QueryStride(int x) const;
+  /// The up to kNeighbours nearest template points of hypothesis `y` within
+  /// max_correspondence_m of the `row`-th query point of hypothesis `x` (its template point
+  /// row · QueryStride(x)), nearest first, ties lower index first, as PointGrid::KNearest over
+  /// y's cloud gives them; empty for x == y, an empty cloud or a row out of range.
+  std::vector<Neighbour> Neighbours(int x, int y, int row) const;
+
+ private:
   size_t PairOffset(int x, int y) const {
     return pair_offset_[static_cast<size_t>(x) * slots_.size() + y];
   }
@@ -88,6 +97,7 @@ class ExpectedUtilityModel {
   BeliefParams params_;
   std::vector<HypothesisGeometry> geometries_;  ///< one per hypothesis
   std::vector<int> slots_;                      ///< hypotheses with a non-empty cloud
+  std::vector<int> slot_of_;                    ///< per hypothesis its slot, −1 for none
   std::vector<int> stride_;                     ///< per slot: every stride-th point is a query
   std::vector<size_t> pair_offset_;             ///< into neighbours_ / counts_, per slot pair
   std::vector<Neighbour> neighbours_;           ///< kNeighbours per point per pair

@@ -144,6 +144,18 @@ void BM_ActionEvaluationOnly(benchmark::State& state) {
 }
 BENCHMARK(BM_ActionEvaluationOnly)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The view-independent model alone (the first Step of an episode builds it once).
+void BM_ModelBuild(benchmark::State& state) {
+  const int threads = static_cast<int>(state.range(0));
+  const auto belief = Belief();
+  const BeliefParams params;
+  for (auto _ : state) {
+    const ExpectedUtilityModel model(belief, params, threads);
+    benchmark::DoNotOptimize(&model);
+  }
+}
+BENCHMARK(BM_ModelBuild)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 void BM_BeliefUpdate(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
   const auto belief = Belief();

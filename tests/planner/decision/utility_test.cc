@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <limits>
+#include <random>
 
 #include "planner/decision/actions.h"
 #include "tests/planner/decision/decision_fixtures.h"
@@ -165,6 +168,115 @@ TEST(ExpectedUtilityModel, QueryPointsApproximateTheFullAverage) {
   EXPECT_LT(worst_error, 0.15 * best_full);
   EXPECT_NE(worst_error, 0.0);  // thinning did change the sums
   EXPECT_EQ(arg_thinned, arg_full);
+}
+
+// Seeded random hypotheses for the neighbour-list test: clouds on a dyadic lattice (1/256 m, so
+// differences and squared distances are exact and equal distances really tie), with duplicated
+// points, a non-finite point, an empty cloud, one- and few-point clouds, and two hypotheses far
+// from the rest (their boxes more than max_correspondence_m away).
+std::vector<Hypothesis> RandomLatticeBelief(std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<int> cell(-20, 20);
+  const int sizes[] = {60, 0, 1, 3, 150, 37, 90, 200, 12, 75, 130, 5};
+  std::vector<Hypothesis> belief;
+  for (size_t h = 0; h < std::size(sizes); ++h) {
+    Hypothesis hyp;
+    hyp.p = 1.0 / std::size(sizes);
+    const Eigen::Vector3d shift = h == 3   ? Eigen::Vector3d(1.0, 0.0, 0.0)
+                                  : h == 8 ? Eigen::Vector3d(0.0, 0.0, -0.5)
+                                           : Eigen::Vector3d::Zero();
+    for (int i = 0; i < sizes[h]; ++i) {
+      Eigen::Vector3d p(cell(rng), cell(rng), cell(rng) / 4);
+      p /= 256.0;
+      hyp.cloud_W.push_back(p + shift);
+      hyp.normals_W.push_back(Eigen::Vector3d::UnitZ());
+      if (i % 7 == 3) {  // an exact duplicate: a tie broken by index
+        hyp.cloud_W.push_back(p + shift);
+        hyp.normals_W.push_back(Eigen::Vector3d::UnitZ());
+      }
+    }
+    if (h == 6) hyp.cloud_W[10].x() = std::numeric_limits<double>::quiet_NaN();
+    belief.push_back(std::move(hyp));
+  }
+  return belief;
+}
+
+// The model's neighbour lists are exactly those of the straightforward per-pair search (each
+// query point of x against y's own PointGrid, pairs with boxes farther apart than c skipped),
+// which is checked against brute force too; for any thread count and query stride.
+TEST(ExpectedUtilityModel, NeighbourListsMatchThePerPairSearch) {
+  const BeliefParams params = Eq13Params();
+  const double c = params.max_correspondence_m;
+  const int k = ExpectedUtilityModel::kNeighbours;
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    const auto belief = RandomLatticeBelief(seed);
+    const int n = static_cast<int>(belief.size());
+    for (int max_query_points : {0, 7}) {
+      int ties = 0, full = 0, partial = 0, far = 0, lists = 0;
+      for (int threads : {1, 2, 3, 5}) {
+        const ExpectedUtilityModel model(belief, params, threads, max_query_points);
+        for (int x = 0; x < n; ++x) {
+          const auto& cloud_x = belief[x].cloud_W;
+          const int stride = model.QueryStride(x);
+          ASSERT_EQ(stride == 0, cloud_x.empty());
+          if (stride == 0) continue;
+          const int rows = static_cast<int>((cloud_x.size() + stride - 1) / stride);
+          for (int y = 0; y < n; ++y) {
+            const HypothesisGeometry& gy = model.geometries()[y];
+            const bool skipped = x == y || belief[y].cloud_W.empty() ||
+                                 model.geometries()[x].box_W.exteriorDistance(gy.box_W) > c;
+            if (x != y && !belief[y].cloud_W.empty() && skipped) ++far;
+            EXPECT_TRUE(model.Neighbours(x, y, rows).empty());
+            for (int row = 0; row < rows; ++row) {
+              const Eigen::Vector3d& q = cloud_x[static_cast<size_t>(row) * stride];
+              const auto got = model.Neighbours(x, y, row);
+              decision::PointGrid::Hit hits[ExpectedUtilityModel::kNeighbours];
+              const int expected = skipped ? 0 : gy.grid.KNearest(q, c, k, hits);
+              ASSERT_EQ(static_cast<int>(got.size()), expected)
+                  << "seed " << seed << " x " << x << " y " << y << " row " << row;
+              for (int j = 0; j < expected; ++j) {
+                ASSERT_EQ(got[j].index, hits[j].index) << x << " " << y << " " << row << " " << j;
+                ASSERT_EQ(got[j].distance_m, static_cast<float>(hits[j].distance_m));
+              }
+              ++lists;
+              if (expected == k) ++full;
+              if (expected > 0 && expected < k) ++partial;
+              // Brute force: the least (d², index) within c.
+              if (skipped) continue;
+              std::vector<std::pair<double, int>> all;
+              const auto& cloud_y = belief[y].cloud_W;
+              for (size_t j = 0; j < cloud_y.size(); ++j) {
+                if (!cloud_y[j].allFinite() || !q.allFinite()) continue;
+                const double d2 = (cloud_y[j] - q).squaredNorm();
+                if (d2 <= c * c) all.emplace_back(d2, static_cast<int>(j));
+              }
+              std::sort(all.begin(), all.end());
+              ASSERT_EQ(expected, std::min<int>(k, static_cast<int>(all.size())));
+              for (int j = 0; j < expected; ++j) {
+                ASSERT_EQ(hits[j].index, all[j].second);
+                if (j > 0 && all[j].first == all[j - 1].first) ++ties;
+              }
+            }
+          }
+        }
+      }
+      // The instances do exercise what the comparison is about.
+      EXPECT_GT(ties, 100) << seed;
+      EXPECT_GT(full, 500) << seed;
+      EXPECT_GT(partial, 20) << seed;
+      EXPECT_GT(far, 0) << seed;
+      EXPECT_GT(lists, 2000) << seed;
+    }
+    // Δ_f is the same bit for bit for any thread count.
+    const auto views = MakeActionGrid(ActionGridParams{}, {kPi, 0.0});
+    const ExpectedUtilityModel one(belief, params, 1);
+    const auto a = one.EvaluateAll(Probabilities(belief), views, {}, SensorRigParams{}, 1);
+    for (int threads : {2, 3}) {
+      const ExpectedUtilityModel m(belief, params, threads);
+      const auto b = m.EvaluateAll(Probabilities(belief), views, {}, SensorRigParams{}, threads);
+      for (size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].gain, b[i].gain);
+    }
+  }
 }
 
 TEST(ExpectedUtilityModel, NothingToLearnGivesZero) {
