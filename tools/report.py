@@ -140,6 +140,18 @@ def main():
     class_html = ("<h2>Success by target class</h2><table><tr><th>target class</th>"
                   + "".join(f"<th>{html.escape(p)}</th>" for p in policies)
                   + f"</tr>{class_rows}</table>") if by_class else ""
+    by_oracle = {k: v for k, v in summary.get("by_oracle_graspable", {}).items() if k != "unknown"}
+    oracle_rows = "".join(
+        f"<tr><td>{html.escape(k)}</td>"
+        + "".join(f"<td>{round(cells[p]['success_rate'] * cells[p]['episodes'])}/{cells[p]['episodes']}</td>"
+                  if p in cells else "<td>–</td>" for p in policies) + "</tr>"
+        for k, cells in sorted(by_oracle.items()))
+    oracle_html = ("<h2>Success by whether the target could be grasped at all</h2>"
+                   "<p>An oracle that knew the target's pose: a grasp passing the planner's filter "
+                   "and the Bullet check (episode.json <code>truth.oracle_graspable</code>).</p>"
+                   "<table><tr><th>target</th>"
+                   + "".join(f"<th>{html.escape(p)}</th>" for p in policies)
+                   + f"</tr>{oracle_rows}</table>") if by_oracle else ""
     snapshots_html = ""
     try:
         with open(os.path.join(d, "failures", "index.json")) as f:
@@ -183,7 +195,7 @@ img{{border:1px solid #ccc}}</style></head><body>
 <th>mean cost</th><th>mean observations</th></tr>{rows}</table>{paired_html}
 <p><img src="report/success.png"> <img src="report/cost.png"></p>
 <p><img src="report/cost_vs_visible.png"> <img src="report/observations.png"></p>
-{kinds_html}{class_html}{snapshots_html}
+{kinds_html}{class_html}{oracle_html}{snapshots_html}
 <h2>Failures (first six)</h2><ul>{failure_html or '<li>none</li>'}</ul>
 </body></html>
 """

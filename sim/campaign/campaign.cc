@@ -248,6 +248,7 @@ std::string CampaignSpec::ToJson() const {
   j["objects"] = {objects.first, objects.last};
   j["visible"] =
       visible ? nlohmann::ordered_json{visible->lo, visible->hi} : nlohmann::ordered_json(nullptr);
+  if (graspable) j["graspable"] = true;
   j["shard"] = {shard_index, shard_count};
   j["episode_args"] = episode_args;
   return j.dump(2) + "\n";
@@ -273,6 +274,8 @@ CampaignSpec CampaignSpec::FromJson(const std::string& text, const std::string& 
       s.visible =
           RealRange{j.at("visible").at(0).get<double>(), j.at("visible").at(1).get<double>()};
     }
+    field = "graspable";
+    s.graspable = j.contains("graspable") && j.at("graspable").get<bool>();
     field = "shard";
     s.shard_index = j.at("shard").at(0).get<int>();
     s.shard_count = j.at("shard").at(1).get<int>();
@@ -308,6 +311,10 @@ std::string CampaignSpec::FirstDifference(const CampaignSpec& o) const {
   }
   if (band(visible) != band(o.visible))
     return "--visible: " + band(visible) + " vs " + band(o.visible);
+  if (graspable != o.graspable) {
+    return std::string("--graspable: ") + (graspable ? "on" : "off") + " vs " +
+           (o.graspable ? "on" : "off");
+  }
   if (shard_index != o.shard_index || shard_count != o.shard_count) {
     return "--shard: " + std::to_string(shard_index) + "/" + std::to_string(shard_count) + " vs " +
            std::to_string(o.shard_index) + "/" + std::to_string(o.shard_count);
@@ -342,6 +349,7 @@ std::vector<std::string> EpisodeArgv(const CampaignSpec& spec, const RunnerOptio
     band << spec.visible->lo << ".." << spec.visible->hi;
     argv.insert(argv.end(), {"--visible", band.str()});
   }
+  if (spec.graspable) argv.push_back("--graspable");
   argv.insert(argv.end(), {"--out", EpisodeDir(options.out_dir, item).string()});
   const bool threads_given = std::any_of(
       spec.episode_args.begin(), spec.episode_args.end(),
@@ -378,6 +386,9 @@ ResultLine ReadEpisodeResult(const std::filesystem::path& episode_dir, const Wor
     }
     if (j.contains("truth") && j["truth"].contains("class")) {
       r.target_class = j["truth"]["class"].get<std::string>();
+    }
+    if (j.contains("truth") && j["truth"].contains("oracle_graspable")) {
+      r.oracle_graspable = j["truth"]["oracle_graspable"].get<bool>() ? 1 : 0;
     }
     if (j.contains("inputs") && j["inputs"].contains("objects")) {
       r.objects = j["inputs"]["objects"].get<int>();

@@ -40,6 +40,9 @@ struct CampaignSpec {
   std::vector<std::string> policies;
   IntRange objects{4, 10};
   std::optional<RealRange> visible;  ///< target visible-fraction band, if requested
+  /// Only targets an oracle knowing the pose could grasp (`vantage episode --graspable`);
+  /// written to campaign.json only when set, so older campaigns read as false.
+  bool graspable = false;
   int shard_index = 0;
   int shard_count = 1;
   std::vector<std::string> episode_args;  ///< passed to every episode verbatim
@@ -114,6 +117,7 @@ struct CampaignReport {
 };
 
 /// The argv of one episode: the command prefix, then --seed, --policy, --objects, --visible,
+/// --graspable,
 /// --out, --threads (RunnerOptions::episode_threads), then the spec's episode_args.
 std::vector<std::string> EpisodeArgv(const CampaignSpec& spec, const RunnerOptions& options,
                                      const WorkItem& item);

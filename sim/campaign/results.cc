@@ -61,6 +61,7 @@ std::string ResultLine::ToJsonLine() const {
   j["objects"] = objects;
   j["visible_fraction"] = visible_fraction;
   j["target_class"] = target_class;
+  if (oracle_graspable >= 0) j["oracle_graspable"] = oracle_graspable == 1;
   j["wall_s"] = wall_s;
   return j.dump();
 }
@@ -89,6 +90,9 @@ ResultLine ResultLine::FromJson(const std::string& line) {
     r.objects = j.value("objects", 0);
     r.visible_fraction = j.value("visible_fraction", -1.0);
     r.target_class = j.value("target_class", "");
+    if (j.contains("oracle_graspable") && !j.at("oracle_graspable").is_null()) {
+      r.oracle_graspable = j.at("oracle_graspable").get<bool>() ? 1 : 0;
+    }
     r.wall_s = j.value("wall_s", 0.0);
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(std::string("result line has a field of the wrong type: ") + e.what());
@@ -100,7 +104,8 @@ bool ResultLine::SameResult(const ResultLine& o) const {
   return seed == o.seed && policy == o.policy && result == o.result && reason == o.reason &&
          reason_kind == o.reason_kind && observations == o.observations && cost == o.cost &&
          robot_time_s == o.robot_time_s && objects == o.objects &&
-         visible_fraction == o.visible_fraction && target_class == o.target_class;
+         visible_fraction == o.visible_fraction && target_class == o.target_class &&
+         oracle_graspable == o.oracle_graspable;
 }
 
 std::vector<ResultLine> ReadResults(const std::filesystem::path& path, int* bad_lines,

@@ -35,7 +35,10 @@ struct ResultLine {
   int objects = 0;                 ///< objects in the scene
   double visible_fraction = -1.0;  ///< target's visible fraction from the start view; -1 unknown
   std::string target_class;  ///< the target's true class (episode.json truth.class); "" unknown
-  double wall_s = 0.0;       ///< the worker's wall time (not part of result comparisons)
+  /// Whether an oracle knowing the pose could grasp the target (episode.json
+  /// truth.oracle_graspable): 1 yes, 0 no, −1 unknown (results from before it was recorded).
+  int oracle_graspable = -1;
+  double wall_s = 0.0;  ///< the worker's wall time (not part of result comparisons)
 
   /// Everything but wall_s, as one compact JSON object (keys in a fixed order).
   std::string ToJsonLine() const;

@@ -323,6 +323,12 @@ std::string SummaryJson(std::vector<ResultLine> results, const SummaryOptions& o
   j["by_target_class"] = Breakdown(results, [](const ResultLine& r) {
     return r.target_class.empty() ? std::string("unknown") : r.target_class;
   });
+  // Whether the episode could be won at all: policies differ only on the graspable scenes.
+  j["by_oracle_graspable"] = Breakdown(results, [](const ResultLine& r) {
+    return std::string(r.oracle_graspable < 0    ? "unknown"
+                       : r.oracle_graspable == 1 ? "graspable"
+                                                 : "ungraspable");
+  });
   return j.dump(2) + "\n";
 }
 
@@ -396,28 +402,43 @@ std::string SummaryMarkdown(std::vector<ResultLine> results, const SummaryOption
     }
     md << ".\n";
   }
-  // Success by the target's true class (results from before target_class: "unknown").
-  std::map<std::string, std::map<std::string, std::pair<int, int>>> by_class;
-  for (const ResultLine& r : results) {
-    auto& cell = by_class[r.target_class.empty() ? "unknown" : r.target_class][r.policy];
-    ++cell.second;
-    if (r.result == "success") ++cell.first;
-  }
-  md << "\n## Success by target class\n\n| target class";
-  for (const std::string& policy : Policies(results)) md << " | " << policy;
-  md << " |\n|---";
-  for (std::size_t i = 0; i < Policies(results).size(); ++i) md << "|---";
-  md << "|\n";
-  for (const auto& [name, per_policy] : by_class) {
-    md << "| " << name;
-    for (const std::string& policy : Policies(results)) {
-      const auto it = per_policy.find(policy);
-      md << " | "
-         << (it == per_policy.end()
-                 ? std::string("–")
-                 : std::to_string(it->second.first) + "/" + std::to_string(it->second.second));
+  // Success per value of a key: successes/episodes per policy.
+  auto success_table = [&](const std::string& title, const std::string& column, auto key) {
+    std::map<std::string, std::map<std::string, std::pair<int, int>>> cells;
+    for (const ResultLine& r : results) {
+      auto& cell = cells[key(r)][r.policy];
+      ++cell.second;
+      if (r.result == "success") ++cell.first;
     }
-    md << " |\n";
+    md << "\n## " << title << "\n\n| " << column;
+    for (const std::string& policy : Policies(results)) md << " | " << policy;
+    md << " |\n|---";
+    for (std::size_t i = 0; i < Policies(results).size(); ++i) md << "|---";
+    md << "|\n";
+    for (const auto& [name, per_policy] : cells) {
+      md << "| " << name;
+      for (const std::string& policy : Policies(results)) {
+        const auto it = per_policy.find(policy);
+        md << " | "
+           << (it == per_policy.end()
+                   ? std::string("–")
+                   : std::to_string(it->second.first) + "/" + std::to_string(it->second.second));
+      }
+      md << " |\n";
+    }
+  };
+  // Results from before target_class / oracle_graspable were recorded: "unknown".
+  success_table("Success by target class", "target class", [](const ResultLine& r) {
+    return r.target_class.empty() ? std::string("unknown") : r.target_class;
+  });
+  if (std::any_of(results.begin(), results.end(),
+                  [](const ResultLine& r) { return r.oracle_graspable >= 0; })) {
+    success_table("Success by whether the target could be grasped at all",
+                  "oracle knowing the pose", [](const ResultLine& r) {
+                    return std::string(r.oracle_graspable < 0    ? "unknown"
+                                       : r.oracle_graspable == 1 ? "could grasp it"
+                                                                 : "could not");
+                  });
   }
   return md.str();
 }

@@ -219,6 +219,26 @@ planner::PerceptionParams EpisodePerceptionParams(const EpisodeOptions& options)
   return pp;
 }
 
+std::function<std::string(const World&, const std::string&)> GraspableTargetCondition(
+    const planner::ObjectDatabase& database, const Pr2Model& pr2, const EpisodeOptions& options) {
+  const planner::GraspParams filter = LoadParams(options.params_file).decision.grasp;
+  return [&database, &pr2, filter](const World& world, const std::string& target) -> std::string {
+    for (const ObjectState& o : world.Objects()) {
+      if (o.name != target) continue;
+      const planner::ObjectClass& object_class = database.Find(o.class_name);
+      const GraspChecker checker(world.Geometry(), pr2);
+      if (!FeasibleTrueGrasps(checker, object_class, o.X_WO, target, world.scene().table.height_m,
+                              filter, /*max_count=*/1)
+               .empty()) {
+        return "";
+      }
+      return "no grasp of " + target + " (" + o.class_name +
+             ") is feasible at its resting pose, even knowing it";
+    }
+    return "no object named '" + target + "'";
+  };
+}
+
 EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
                           const planner::ObjectDatabase& database, const Pr2Model& pr2,
                           std::ostream* log) {
@@ -276,6 +296,12 @@ EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
   const double visible_fraction =
       alone_hits > 0 ? static_cast<double>(visible_hits) / alone_hits : 0.0;
   const planner::ObjectClass& truth_class = database.Find(truth.class_name);
+  // Whether the episode can be won at all: a grasp an oracle knowing the pose could take.
+  const auto t_scoring = Clock::now();
+  const std::vector<std::string> oracle_grasp =
+      FeasibleTrueGrasps(GraspChecker(world.Geometry(), pr2), truth_class, truth.X_WO, scene.target,
+                         scene.table.height_m, dp.grasp, /*max_count=*/1);
+  double scoring_s = Since(t_scoring);
 
   // The planner's sensor rig, from the robot model (the planner never reads the URDF).
   const Eigen::Vector3d p_BL = pr2.X_BL(0.0, 0.0).translation();
@@ -502,8 +528,10 @@ EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
             std::find_if(truth_class.grasps.begin(), truth_class.grasps.end(),
                          [&](const planner::Grasp& g) { return g.name == decision.grasp_name; });
         const double opening = grasp_it != truth_class.grasps.end() ? grasp_it->opening_m : 0.09;
+        const auto t_check = Clock::now();
         const GraspChecker checker(world.Geometry(), pr2);
         const GraspCheck check = checker.Check(decision.X_WG, opening, scene.target);
+        scoring_s += Since(t_check);
         score["grasp"] = {{"name", decision.grasp_name},
                           {"opening_m", opening},
                           {"feasible", check.feasible},
@@ -545,6 +573,8 @@ EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
                 {"X_WO", PoseJson(truth.X_WO)},
                 {"first_scan_target_points", first_target_points},
                 {"visible_fraction", visible_fraction},
+                {"oracle_graspable", !oracle_grasp.empty()},
+                {"oracle_grasp", oracle_grasp.empty() ? Json(nullptr) : Json(oracle_grasp.front())},
                 {"objects", Json::array()}};
   for (const ObjectState& o : objects) {
     j["truth"]["objects"].push_back(
@@ -574,6 +604,7 @@ EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
   timings["perception_s"] = perception_s;
   timings["decision_s"] = decision_s;
   timings["render_s"] = render_s;
+  timings["scoring_s"] = scoring_s;
   timings["total_s"] = Since(t_start);
   timings["threads"] = options.threads;
   timings["steps"] = step_timings;

@@ -7,6 +7,7 @@
 /// oracle-segmentation ablation); ground truth stays here.
 
 #include <filesystem>
+#include <functional>
 #include <iosfwd>
 #include <map>
 #include <memory>
@@ -19,6 +20,7 @@
 #include "sim/robot/pr2.h"
 #include "sim/world/object_catalog.h"
 #include "sim/world/scene.h"
+#include "sim/world/world.h"
 
 namespace vantage::sim {
 
@@ -71,6 +73,14 @@ struct EpisodeOptions {
 /// `perception:` section, threads and ablations applied), e.g. to warm a PreparationCache.
 /// @throws std::runtime_error for a params file that does not load.
 planner::PerceptionParams EpisodePerceptionParams(const EpisodeOptions& options);
+
+/// A RandomSceneSpec::target_condition for fair campaigns: a target is accepted only when an
+/// oracle that knew its pose could grasp it (FeasibleTrueGrasps at its settled pose, with the
+/// reach band of the decision parameters in `options.params_file`, is not empty); otherwise the
+/// answer names the class and why. @throws std::runtime_error for a params file that does not
+/// load; the condition itself throws for a target of a class the database lacks.
+std::function<std::string(const World&, const std::string&)> GraspableTargetCondition(
+    const planner::ObjectDatabase& database, const Pr2Model& pr2, const EpisodeOptions& options);
 
 /// What the caller prints and a campaign reads (the full story is in episode.json).
 struct EpisodeSummary {

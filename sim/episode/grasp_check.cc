@@ -8,6 +8,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "planner/decision/grasp.h"
 #include "sim/core/convert.h"
 
 namespace vantage::sim {
@@ -142,6 +143,30 @@ GraspCheck GraspChecker::Check(const Eigen::Isometry3d& X_WG, double opening_m,
                       ? "either finger"
                       : (check.left_finger_contact ? "the right finger" : "the left finger"));
   return check;
+}
+
+std::vector<std::string> FeasibleTrueGrasps(const GraspChecker& checker,
+                                            const planner::ObjectClass& object_class,
+                                            const Eigen::Isometry3d& X_WO,
+                                            const std::string& target_name, double table_top_z_m,
+                                            const planner::GraspParams& filter, int max_count) {
+  planner::Hypothesis truth;
+  truth.class_name = object_class.name;
+  truth.X_WO = X_WO;
+  planner::Observation table_only;
+  table_only.table_plane_W = Eigen::Vector4d(0.0, 0.0, 1.0, -table_top_z_m);
+  std::vector<std::string> feasible;
+  for (const planner::GraspCandidate& candidate :
+       planner::EvaluateGrasps(truth, object_class, table_only, filter)) {
+    if (max_count > 0 && static_cast<int>(feasible.size()) >= max_count) break;
+    if (!candidate.feasible) continue;
+    const double opening =
+        object_class.grasps[static_cast<std::size_t>(candidate.grasp_index)].opening_m;
+    if (checker.Check(candidate.X_WG, opening, target_name).feasible) {
+      feasible.push_back(candidate.name);
+    }
+  }
+  return feasible;
 }
 
 }  // namespace vantage::sim

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "planner/decision/params.h"
+#include "planner/objects/object_database.h"
 #include "sim/core/world_geometry.h"
 #include "sim/robot/pr2.h"
 
@@ -48,5 +50,18 @@ class GraspChecker {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+/// Ground truth for "could this target be grasped at all": the grasps of `object_class` at the
+/// object's true pose X_WO that the planner's own grasp filter would pass there (reach band,
+/// approach, clearance above the table plane z = table_top_z_m: planner::EvaluateGrasps with
+/// `filter`, no obstacle points) and that `checker` then finds feasible, by name in the class's
+/// order, at most `max_count` of them (0: all; each Bullet check costs ~15 ms). What a policy
+/// that knew the pose could take; empty for a pan resting upside down, a plate flat on the
+/// table, or a target boxed in by clutter.
+std::vector<std::string> FeasibleTrueGrasps(const GraspChecker& checker,
+                                            const planner::ObjectClass& object_class,
+                                            const Eigen::Isometry3d& X_WO,
+                                            const std::string& target_name, double table_top_z_m,
+                                            const planner::GraspParams& filter, int max_count = 0);
 
 }  // namespace vantage::sim

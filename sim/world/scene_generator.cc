@@ -105,22 +105,38 @@ GeneratedScene GenerateScene(const RandomSceneSpec& spec, const ObjectCatalog& c
     std::vector<std::size_t> order(scene.objects.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[Pick(rng, i)]);
+    std::string refusal;  // the condition's last answer
+    auto refused = [&](const std::string& name) {
+      if (!spec.target_condition) return false;
+      refusal = spec.target_condition(*world, name);
+      return !refusal.empty();
+    };
     if (spec.target_choice == RandomSceneSpec::TargetChoice::kAny) {
-      return accept(scene.objects[order.front()].name, 0, 0);
-    }
-    for (std::size_t index : order) {
-      const std::string& name = scene.objects[index].name;
-      const auto [hits, alone] = TargetVisibility(*world, name, laser, threads);
-      if (hits == 0 || alone == 0) continue;
-      const double fraction = static_cast<double>(hits) / alone;
-      if (spec.visible && (fraction < spec.visible->first || fraction > spec.visible->second)) {
-        continue;
+      for (std::size_t index : order) {
+        if (!refused(scene.objects[index].name)) return accept(scene.objects[index].name, 0, 0);
       }
-      return accept(name, hits, alone);
+    } else {
+      for (std::size_t index : order) {
+        const std::string& name = scene.objects[index].name;
+        const auto [hits, alone] = TargetVisibility(*world, name, laser, threads);
+        if (hits == 0 || alone == 0) continue;
+        const double fraction = static_cast<double>(hits) / alone;
+        if (spec.visible && (fraction < spec.visible->first || fraction > spec.visible->second)) {
+          continue;
+        }
+        if (refused(name)) continue;
+        return accept(name, hits, alone);
+      }
     }
-    ++rejections.target_out_of_band;
     std::ostringstream message;
     message << "no object of draw " << draw << " (seed " << seed << ") ";
+    if (!refusal.empty()) {
+      ++rejections.target_refused;
+      message << "was accepted as the target; last refusal: " << refusal;
+      rejections.last_error = message.str();
+      continue;
+    }
+    ++rejections.target_out_of_band;
     if (spec.visible) {
       message << "had a visible fraction in [" << spec.visible->first << ", "
               << spec.visible->second << "]";
@@ -132,7 +148,8 @@ GeneratedScene GenerateScene(const RandomSceneSpec& spec, const ObjectCatalog& c
   std::ostringstream message;
   message << "seed " << spec.seed << ": no scene in " << rejections.draws << " draws was accepted ("
           << rejections.did_not_settle << " did not settle, " << rejections.target_out_of_band
-          << " had no object in the visible band); last: " << rejections.last_error;
+          << " had no object in the visible band, " << rejections.target_refused
+          << " had no object the target condition accepted); last: " << rejections.last_error;
   throw std::runtime_error(message.str());
 }
 

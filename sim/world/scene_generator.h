@@ -5,6 +5,7 @@
 /// against ground truth. Every scene is a function of its spec alone.
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,12 +40,18 @@ struct RandomSceneSpec {
   /// least one visible point.
   std::optional<std::pair<double, double>> visible;
   int max_draws = 12;  ///< scenes drawn (seed, then derived seeds) before giving up
+  /// A further condition on the target, asked of each candidate that passed the band (in the
+  /// same seeded order; with kAny, of each object in that order): "" accepts it, anything else
+  /// says why not. None: every candidate is accepted. The episode layer offers one that asks
+  /// for a grasp an oracle could take (sim::GraspableTargetCondition, `--graspable`).
+  std::function<std::string(const World& world, const std::string& target)> target_condition;
 };
 
 /// Why draws were rejected, for the generator's statistics.
 struct SceneRejections {
   int did_not_settle = 0;      ///< World::Build threw SettleError (time-out, objects off table)
   int target_out_of_band = 0;  ///< every object tried as the target fell outside the band
+  int target_refused = 0;      ///< some were in the band, but target_condition refused them all
   int draws = 0;               ///< scenes drawn in all (accepted one included)
   std::string last_error;      ///< the message of the last rejected draw
 };
@@ -67,10 +74,10 @@ std::pair<int, int> TargetVisibility(const World& world, const std::string& targ
 
 /// Draws objects and classes with a generator seeded from the spec's seed, drops and settles
 /// them (World::Build, seeded by the draw's seed), then picks the target: objects are tried in
-/// a seeded order and the first whose visible fraction lies in the band wins (or, kAny, a
-/// seeded pick; or the base scene's target). A draw with no such object, or that does not
-/// settle (SettleError), is redrawn from a seed derived from (seed, draw); the scene records
-/// the seed of the draw that was kept.
+/// a seeded order and the first whose visible fraction lies in the band (and that
+/// target_condition accepts) wins (or, kAny, a seeded pick; or the base scene's target). A draw
+/// with no such object, or that does not settle (SettleError), is redrawn from a seed derived from
+/// (seed, draw); the scene records the seed of the draw that was kept.
 /// @throws std::runtime_error naming the seed, the rejection counts and the last rejection's
 ///         message when max_draws draws fail; at once for unknown classes, a drop region too
 ///         small for the objects and other bad input.

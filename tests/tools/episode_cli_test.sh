@@ -56,6 +56,24 @@ expect_in_output "the parameter is named" "bad_params.yaml.*fitness_threshold_m"
 expect_no_json "invalid parameter writes no episode.json" "$tmp/g"
 
 check "no scene and no seed is an error" 1 "$vantage" episode --out "$tmp/h"
+check "--graspable without --seed is an error" 1 "$vantage" episode --scene "$scene1" \
+  --graspable --out "$tmp/i"
+expect_in_output "--graspable names --seed" "give it with --seed"
+expect_no_json "--graspable with --scene writes no episode.json" "$tmp/i"
+
+# --- --graspable: seed 4's first target (a bowl) cannot be grasped even knowing its pose ----
+check "seed 4" 0 "$vantage" episode --seed 4 --policy bfs --max-observations 1 --out "$tmp/s4"
+check "seed 4 --graspable" 0 "$vantage" episode --seed 4 --graspable --policy bfs \
+  --max-observations 1 --out "$tmp/s4g"
+check "--graspable picks another target of the same scene" 0 python3 - "$tmp/s4/episode.json" \
+  "$tmp/s4g/episode.json" <<'PY'
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:3])
+assert a["truth"]["oracle_graspable"] is False and a["truth"]["oracle_grasp"] is None, a["truth"]
+assert b["truth"]["oracle_graspable"] is True and b["truth"]["oracle_grasp"], b["truth"]
+assert a["truth"]["target"] != b["truth"]["target"]
+assert a["inputs"]["scene"] == "seed-4" and b["inputs"]["scene"] == "seed-4-graspable"
+PY
 
 # --- a finished episode, twice: 1 and 2 threads ----------------------------------------------
 check "episode, 1 thread" 0 "$vantage" episode --scene "$scene1" --max-observations 2 \

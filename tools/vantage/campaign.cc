@@ -51,6 +51,7 @@ struct CampaignArgs {
   std::string policies = "greedy,bfs";
   std::string objects = "4..10";
   std::string visible;
+  bool graspable = false;
   int jobs = 0;
   int threads_per_episode = 0;
   int failure_snapshots = 0;
@@ -145,6 +146,8 @@ void AddCampaignCommand(CLI::App& app, Action& action) {
   cmd->add_option("--objects", args->objects, "object count range per scene")
       ->capture_default_str();
   cmd->add_option("--visible", args->visible, "target visible-fraction band, e.g. 0.2..0.6");
+  cmd->add_flag("--graspable", args->graspable,
+                "only targets an oracle knowing the pose could grasp (fair comparisons)");
   cmd->add_option("--jobs", args->jobs, "parallel workers (default: the core count)");
   cmd->add_option("--threads-per-episode", args->threads_per_episode,
                   "threads of each episode (default: the usable cores divided by --jobs, at "
@@ -221,6 +224,7 @@ void AddCampaignCommand(CLI::App& app, Action& action) {
       spec.policies = SplitPolicies(args->policies);
       spec.objects = sim::ParseIntRange(args->objects, "--objects");
       if (spec.objects.first < 1) throw std::runtime_error("--objects: at least 1 object");
+      spec.graspable = args->graspable;
       if (!args->visible.empty()) {
         spec.visible = sim::ParseRealRange(args->visible, "--visible");
         if (spec.visible->lo < 0.0 || spec.visible->hi > 1.0) {

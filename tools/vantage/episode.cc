@@ -74,6 +74,7 @@ void AddEpisodeCommand(CLI::App& app, Action& action) {
     long long seed = -1;
     int objects = 5;
     std::string visible;
+    bool graspable = false;
     std::string policy = "greedy";
     std::string params;
     std::string out;
@@ -97,6 +98,8 @@ void AddEpisodeCommand(CLI::App& app, Action& action) {
       ->capture_default_str();
   cmd->add_option("--visible", args->visible,
                   "with --seed: the target's visible-fraction band from the start view, A..B");
+  cmd->add_flag("--graspable", args->graspable,
+                "with --seed: only a target an oracle knowing its pose could grasp");
   cmd->add_option("--policy", args->policy, "greedy | bfs | random")->capture_default_str();
   cmd->add_option("--params", args->params, "YAML with perception: and decision: parameters");
   cmd->add_option("--out", args->out, "output directory (default runs/<scene>-<policy>-<seed>)");
@@ -120,6 +123,10 @@ void AddEpisodeCommand(CLI::App& app, Action& action) {
       if (args->scene.empty() && args->seed < 0) {
         throw std::runtime_error("give --scene FILE or --seed N");
       }
+      if (args->graspable && !args->scene.empty()) {
+        throw std::runtime_error(
+            "--graspable chooses a random scene's target: give it with --seed");
+      }
       Resources& shared = SharedResources(args->db);
       const planner::ObjectDatabase& database = *shared.database;
       const sim::Pr2Model& pr2 = *shared.pr2;
@@ -138,10 +145,16 @@ void AddEpisodeCommand(CLI::App& app, Action& action) {
           const sim::RealRange band = sim::ParseRealRange(args->visible, "--visible");
           spec.visible = std::make_pair(band.lo, band.hi);
         }
+        sim::EpisodeOptions condition_options;
+        if (!args->params.empty()) condition_options.params_file = args->params;
+        if (args->graspable) {
+          spec.target_condition = sim::GraspableTargetCondition(database, pr2, condition_options);
+        }
         const sim::GeneratedScene generated = sim::GenerateScene(
             spec, *shared.catalog, pr2, sim::LaserPreset(args->preset), args->threads);
         scene = generated.scene;
-        options.scene_name = "seed-" + std::to_string(args->seed);
+        options.scene_name =
+            "seed-" + std::to_string(args->seed) + (args->graspable ? "-graspable" : "");
       }
       options.policy = args->policy;
       if (!args->params.empty()) options.params_file = args->params;

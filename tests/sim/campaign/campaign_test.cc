@@ -325,6 +325,25 @@ TEST(EpisodeArgv, PassesThreadsUnlessTheEpisodeArgsSetThem) {
   options.episode_threads = 0;
   spec.episode_args.clear();
   EXPECT_EQ(EpisodeArgv(spec, options, item).size(), 10U);
+  spec.graspable = true;
+  const std::vector<std::string> graspable = EpisodeArgv(spec, options, item);
+  EXPECT_EQ(std::count(graspable.begin(), graspable.end(), "--graspable"), 1);
+}
+
+TEST(CampaignSpec, GraspableRoundTripsAndOlderSpecsReadWithoutIt) {
+  CampaignSpec spec;
+  spec.seeds = {0, 3};
+  spec.policies = {"greedy"};
+  const std::string old_json = spec.ToJson();
+  EXPECT_EQ(old_json.find("graspable"), std::string::npos);  // unchanged for older campaigns
+  EXPECT_FALSE(CampaignSpec::FromJson(old_json, "old").graspable);
+  spec.graspable = true;
+  const CampaignSpec back = CampaignSpec::FromJson(spec.ToJson(), "new");
+  EXPECT_TRUE(back.graspable);
+  CampaignSpec plain = back;
+  plain.graspable = false;
+  EXPECT_EQ(back.FirstDifference(plain), "--graspable: on vs off");
+  EXPECT_EQ(back.FirstDifference(back), "");
 }
 
 TEST_F(CampaignTest, UnwritableDirectoryIsAnError) {

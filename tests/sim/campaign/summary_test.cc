@@ -180,6 +180,30 @@ TEST(SummaryJson, BreaksSuccessDownByTargetClass) {
   const std::string md = SummaryMarkdown(results, {});
   EXPECT_NE(md.find("| plate | 0/1 | 0/1 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| mug | – | 1/1 |"), std::string::npos) << md;
+  // Without oracle_graspable in the results, no such table.
+  EXPECT_EQ(md.find("could be grasped"), std::string::npos) << md;
+}
+
+TEST(SummaryJson, SeparatesScenesAnOracleCouldNotWin) {
+  std::vector<ResultLine> results{Line(1, "greedy", "success", 1.0),
+                                  Line(2, "greedy", "gave_up", 1.0), Line(2, "bfs", "gave_up", 1.0),
+                                  Line(3, "greedy", "budget_exhausted", 1.0)};
+  results[0].oracle_graspable = 1;
+  results[1].oracle_graspable = results[2].oracle_graspable = 0;
+  const auto j = nlohmann::json::parse(SummaryJson(results, {}));
+  EXPECT_EQ(j["by_oracle_graspable"]["graspable"]["greedy"]["success_rate"], 1.0);
+  EXPECT_EQ(j["by_oracle_graspable"]["ungraspable"]["bfs"]["episodes"], 1);
+  EXPECT_EQ(j["by_oracle_graspable"]["ungraspable"]["greedy"]["episodes"], 1);
+  EXPECT_EQ(j["by_oracle_graspable"]["unknown"]["greedy"]["episodes"], 1);
+  const std::string md = SummaryMarkdown(results, {});
+  EXPECT_NE(md.find("| could grasp it | – | 1/1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| could not | 0/1 | 0/1 |"), std::string::npos) << md;
+  // results.jsonl keeps it, and lines without it read as unknown.
+  const ResultLine back = ResultLine::FromJson(results[1].ToJsonLine());
+  EXPECT_EQ(back.oracle_graspable, 0);
+  EXPECT_TRUE(back.SameResult(results[1]));
+  EXPECT_EQ(results[3].ToJsonLine().find("oracle_graspable"), std::string::npos);
+  EXPECT_EQ(ResultLine::FromJson(results[3].ToJsonLine()).oracle_graspable, -1);
 }
 
 }  // namespace

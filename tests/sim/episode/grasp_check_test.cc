@@ -2,9 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <memory>
 
+#include "planner/decision/grasp.h"
 #include "sim/core/triangle_mesh.h"
+#include "sim/world/object_catalog.h"
+#include "sim/world/world.h"
 
 namespace vantage::sim {
 namespace {
@@ -80,6 +85,66 @@ TEST(GraspChecker, GripperBesideTheBoxClosesOnNothing) {
 TEST(GraspChecker, UnknownTargetIsAnError) {
   const GraspChecker checker(TableAndBox(), Pr2());
   EXPECT_THROW(checker.Check(SideGrasp(0.8), 0.08, "nope"), std::invalid_argument);
+}
+
+// The oracle on the database's classes, each resting on the table in each stable pose: where
+// the table blocks every grasp (no usable grasp in that pose) it finds none, and it finds one
+// for an upright mug; max_count bounds what it returns.
+TEST(FeasibleTrueGrasps, FindsNoneWhereTheTableBlocksEveryGraspAndOnlyWhatThePlannerWouldTake) {
+  const std::filesystem::path dir = planner::DefaultObjectDatabaseDir();
+  if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << "no object database at " << dir;
+  const planner::ObjectDatabase database = planner::ObjectDatabase::Load(dir);
+  const ObjectCatalog catalog = ObjectCatalog::FromDatabase(database);
+  const planner::GraspParams filter;
+  int blocked_poses = 0, graspable_poses = 0;
+  for (const planner::ObjectClass& object_class : database.classes()) {
+    for (std::size_t s = 0; s < object_class.stable_poses.size(); ++s) {
+      Scene scene;
+      Eigen::Isometry3d X_WO = object_class.stable_poses[s].X_PO();
+      X_WO.translation().z() += scene.table.height_m;
+      scene.objects.push_back({"it", object_class.name, X_WO, std::nullopt});
+      const World world = World::Build(scene, catalog, Pr2());
+      const GraspChecker checker(world.Geometry(), Pr2());
+      const std::vector<std::string> all =
+          FeasibleTrueGrasps(checker, object_class, X_WO, "it", scene.table.height_m, filter);
+      const std::vector<std::string> one =
+          FeasibleTrueGrasps(checker, object_class, X_WO, "it", scene.table.height_m, filter, 1);
+      ASSERT_LE(one.size(), 1U);
+      EXPECT_EQ(one.empty(), all.empty()) << object_class.name << " pose " << s;
+      if (!one.empty()) {
+        EXPECT_EQ(one.front(), all.front());
+      }
+      // Out of reach: nothing.
+      planner::GraspParams too_high = filter;
+      too_high.reach_z_min_m = 2.0;
+      too_high.reach_z_max_m = 3.0;
+      EXPECT_TRUE(
+          FeasibleTrueGrasps(checker, object_class, X_WO, "it", scene.table.height_m, too_high)
+              .empty());
+      if (object_class.stable_poses[s].grasp_indices.empty()) {
+        EXPECT_TRUE(all.empty()) << object_class.name << " pose " << s << ": " << all.size();
+        ++blocked_poses;
+      }
+      // Every grasp found is one the planner's filter passes at the true pose.
+      planner::Hypothesis truth;
+      truth.X_WO = X_WO;
+      planner::Observation table_only;
+      table_only.table_plane_W = Eigen::Vector4d(0, 0, 1, -scene.table.height_m);
+      const auto candidates = planner::EvaluateGrasps(truth, object_class, table_only, filter);
+      for (const std::string& name : all) {
+        const auto it = std::find_if(candidates.begin(), candidates.end(),
+                                     [&](const auto& c) { return c.name == name; });
+        ASSERT_NE(it, candidates.end());
+        EXPECT_TRUE(it->feasible) << object_class.name << " pose " << s << " grasp " << name;
+      }
+      if (object_class.name == "mug" && object_class.stable_poses[s].R_PO.isIdentity(1e-9)) {
+        EXPECT_FALSE(all.empty()) << "the upright mug";
+      }
+      graspable_poses += all.empty() ? 0 : 1;
+    }
+  }
+  EXPECT_GT(blocked_poses, 0);  // e.g. the plate flat, pans upside down
+  EXPECT_GT(graspable_poses, 5);
 }
 
 }  // namespace

@@ -77,6 +77,38 @@ TEST(SceneGeneratorTest, UnsettledDrawsAreRedrawnThenReported) {
   EXPECT_THAT(error, HasSubstr("last: scene did not settle within 0.01 s"));
 }
 
+TEST(SceneGeneratorTest, ATargetConditionSkipsRefusedTargetsAndNamesWhyWhenNoneIsLeft) {
+  RandomSceneSpec spec;
+  spec.seed = 5;
+  spec.objects = 4;
+  const GeneratedScene plain = GenerateScene(spec, Shapes(), Pr2(), LaserPreset("pr2"), 1);
+  // Refusing the target the plain draw picked: another visible object of the same draw wins.
+  std::vector<std::string> asked;
+  spec.target_condition = [&](const World& world, const std::string& target) {
+    EXPECT_FALSE(world.Objects().empty());
+    asked.push_back(target);
+    return target == plain.scene.target ? std::string("refused for the test") : std::string();
+  };
+  const GeneratedScene other = GenerateScene(spec, Shapes(), Pr2(), LaserPreset("pr2"), 1);
+  EXPECT_EQ(other.scene.seed, plain.scene.seed);
+  EXPECT_NE(other.scene.target, plain.scene.target);
+  EXPECT_FALSE(other.scene.target.empty());
+  ASSERT_EQ(asked.size(), 2U);
+  EXPECT_EQ(asked.front(), plain.scene.target);
+  EXPECT_EQ(asked.back(), other.scene.target);
+  // Refusing every object redraws, then reports the refusal.
+  spec.max_draws = 2;
+  spec.target_condition = [](const World&, const std::string& target) {
+    return "no grasp of " + target;
+  };
+  const std::string error = GenerateError(spec);
+  EXPECT_THAT(error, HasSubstr("2 had no object the target condition accepted"));
+  EXPECT_THAT(error, HasSubstr("last refusal: no grasp of"));
+  // kAny asks the condition too.
+  spec.target_choice = RandomSceneSpec::TargetChoice::kAny;
+  EXPECT_THAT(GenerateError(spec), HasSubstr("2 had no object the target condition accepted"));
+}
+
 TEST(SceneGeneratorTest, BadInputFailsAtOnce) {
   RandomSceneSpec spec;
   spec.objects = 2;
