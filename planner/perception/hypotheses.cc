@@ -3,11 +3,10 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <numbers>
-#include <thread>
 
+#include "planner/perception/parallel.h"
 #include "planner/perception/perception.h"
 
 namespace vantage::planner {
@@ -18,24 +17,6 @@ std::uint64_t Mix(std::uint64_t a, std::uint64_t b) {
   x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
   x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
   return x ^ (x >> 31);
-}
-
-// Runs f(k) for k in [0, count) on up to `threads` workers; each k writes only its own slot.
-template <typename F>
-void ParallelFor(int count, int threads, F f) {
-  const int workers = std::clamp(threads, 1, std::max(count, 1));
-  if (workers == 1) {
-    for (int k = 0; k < count; ++k) f(k);
-    return;
-  }
-  std::atomic<int> next{0};
-  std::vector<std::thread> pool;
-  for (int w = 0; w < workers; ++w) {
-    pool.emplace_back([&] {
-      for (int k = next++; k < count; k = next++) f(k);
-    });
-  }
-  for (auto& t : pool) t.join();
 }
 
 const SymmetryDef* FindSymmetry(const ObjectClass& c, int label) {
@@ -51,8 +32,8 @@ PreparedDatabase PrepareDatabase(const std::vector<ObjectClass>& classes,
                                  const PerceptionParams& params) {
   PreparedDatabase prepared;
   prepared.models.resize(classes.size());
-  ParallelFor(static_cast<int>(classes.size()), params.threads,
-              [&](int c) { prepared.models[c] = PrepareModel(classes[c], c, params); });
+  perception::ParallelFor(static_cast<int>(classes.size()), params.threads,
+                          [&](int c) { prepared.models[c] = PrepareModel(classes[c], c, params); });
   return prepared;
 }
 
@@ -88,7 +69,7 @@ HypothesisSet GenerateHypotheses(const Observation& observation,
   }
   out.registrations.resize(tasks.size());
   const std::uint64_t view_seed = Mix(params.seed, target.p_T.size());
-  ParallelFor(static_cast<int>(tasks.size()), params.threads, [&](int k) {
+  perception::ParallelFor(static_cast<int>(tasks.size()), params.threads, [&](int k) {
     const auto [c, s] = tasks[k];
     out.registrations[k] =
         RegisterPlanar(target, prepared.models[c], s, params, Mix(Mix(view_seed, c), s));

@@ -3,6 +3,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -17,6 +18,7 @@
 #include <unordered_set>
 
 #include "planner/perception/cloud_ops.h"
+#include "planner/perception/parallel.h"
 #include "planner/perception/perception.h"
 #include "planner/perception/point_grid.h"
 #include "planner/perception/primitives.h"
@@ -61,27 +63,40 @@ std::vector<Plane> FindPlanes(const std::vector<Eigen::Vector3d>& points, const 
       std::shuffle(subset.begin(), subset.end(), rng);
       subset.resize(4000);
     }
-    Eigen::Vector4d best = Eigen::Vector4d::Zero();
-    std::size_t best_count = 0;
-    for (int it = 0; it < params.table_ransac_iterations; ++it) {
-      const Eigen::Vector3d& a = points[pool[rng() % pool.size()]];
-      const Eigen::Vector3d& b = points[pool[rng() % pool.size()]];
-      const Eigen::Vector3d& c = points[pool[rng() % pool.size()]];
+    // The samples are drawn in sequence, scored in parallel, and the first best one wins:
+    // the same plane for any thread count.
+    const int iterations = std::max(params.table_ransac_iterations, 0);
+    std::vector<std::array<int, 3>> samples(static_cast<std::size_t>(iterations));
+    for (auto& sample : samples) {
+      for (int& k : sample) k = pool[rng() % pool.size()];
+    }
+    std::vector<Eigen::Vector4d> candidate(samples.size(), Eigen::Vector4d::Zero());
+    std::vector<std::size_t> support(samples.size(), 0);
+    perception::ParallelFor(iterations, params.threads, [&](int it) {
+      const Eigen::Vector3d& a = points[samples[it][0]];
+      const Eigen::Vector3d& b = points[samples[it][1]];
+      const Eigen::Vector3d& c = points[samples[it][2]];
       Eigen::Vector3d n = (b - a).cross(c - a);
-      if (n.norm() < 1e-9) continue;
+      if (n.norm() < 1e-9) return;
       n.normalize();
       if (constrained) {
         if (n.dot(up) < 0.0) n = -n;
-        if (n.dot(up) < cos_tilt) continue;
+        if (n.dot(up) < cos_tilt) return;
       } else if (n.dot(viewpoint - a) < 0.0) {
         n = -n;
       }
       const double d = -n.dot(a);
       std::size_t count = 0;
       for (const int i : subset) count += std::abs(n.dot(points[i]) + d) < dist ? 1 : 0;
-      if (count > best_count) {
-        best_count = count;
-        best << n, d;
+      support[it] = count;
+      candidate[it] << n, d;
+    });
+    Eigen::Vector4d best = Eigen::Vector4d::Zero();
+    std::size_t best_count = 0;
+    for (int it = 0; it < iterations; ++it) {
+      if (support[it] > best_count) {
+        best_count = support[it];
+        best = candidate[it];
       }
     }
     if (best_count == 0) break;
@@ -133,36 +148,56 @@ std::vector<int> ConnectedTablePart(const std::vector<Eigen::Vector3d>& points,
                                     const std::vector<int>& inliers, const Eigen::Matrix3d& R_TW,
                                     const Eigen::Vector2d& seed_xy) {
   constexpr double kCell = 0.02;
-  std::map<std::pair<int, int>, std::vector<int>> cells;
+  // Inliers sorted by cell (x, then y), so each cell is one run; `keys` holds the cells in order.
+  using Cell = std::pair<int, int>;
+  std::vector<std::pair<Cell, int>> by_cell;
+  by_cell.reserve(inliers.size());
   for (const int i : inliers) {
     const Eigen::Vector2d q = (R_TW * points[i]).head<2>();
-    cells[{static_cast<int>(std::floor(q.x() / kCell)),
-           static_cast<int>(std::floor(q.y() / kCell))}]
-        .push_back(i);
+    by_cell.push_back(
+        {{static_cast<int>(std::floor(q.x() / kCell)), static_cast<int>(std::floor(q.y() / kCell))},
+         i});
   }
-  if (cells.empty()) return {};
-  std::pair<int, int> start = cells.begin()->first;
+  if (by_cell.empty()) return {};
+  std::sort(by_cell.begin(), by_cell.end());
+  std::vector<Cell> keys;
+  std::vector<std::size_t> run_start;
+  for (std::size_t k = 0; k < by_cell.size(); ++k) {
+    if (keys.empty() || by_cell[k].first != keys.back()) {
+      keys.push_back(by_cell[k].first);
+      run_start.push_back(k);
+    }
+  }
+  run_start.push_back(by_cell.size());
+  // The start: the cell whose centre is nearest the seed (ties: the first in cell order).
+  std::size_t start = 0;
   double best = std::numeric_limits<double>::infinity();
-  for (const auto& [key, members] : cells) {
-    const Eigen::Vector2d centre((key.first + 0.5) * kCell, (key.second + 0.5) * kCell);
+  for (std::size_t c = 0; c < keys.size(); ++c) {
+    const Eigen::Vector2d centre((keys[c].first + 0.5) * kCell, (keys[c].second + 0.5) * kCell);
     const double d = (centre - seed_xy).squaredNorm();
     if (d < best) {
       best = d;
-      start = key;
+      start = c;
     }
   }
-  std::set<std::pair<int, int>> seen{start};
-  std::vector<std::pair<int, int>> stack{start};
+  std::vector<char> seen(keys.size(), 0);
+  seen[start] = 1;
+  std::vector<std::size_t> stack{start};
   std::vector<int> out;
   while (!stack.empty()) {
-    const auto key = stack.back();
+    const std::size_t c = stack.back();
     stack.pop_back();
-    const auto& members = cells.at(key);
-    out.insert(out.end(), members.begin(), members.end());
+    for (std::size_t k = run_start[c]; k < run_start[c + 1]; ++k) out.push_back(by_cell[k].second);
     for (int dx = -2; dx <= 2; ++dx) {
       for (int dy = -2; dy <= 2; ++dy) {
-        const std::pair<int, int> next{key.first + dx, key.second + dy};
-        if (cells.count(next) && seen.insert(next).second) stack.push_back(next);
+        const Cell next{keys[c].first + dx, keys[c].second + dy};
+        const auto it = std::lower_bound(keys.begin(), keys.end(), next);
+        if (it == keys.end() || *it != next) continue;
+        const auto n = static_cast<std::size_t>(it - keys.begin());
+        if (!seen[n]) {
+          seen[n] = 1;
+          stack.push_back(n);
+        }
       }
     }
   }

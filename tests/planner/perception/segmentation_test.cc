@@ -58,6 +58,30 @@ TEST(Segment, TableTargetAndObstacleWithPrimitive) {
   EXPECT_NEAR(obs.sensor_origin_W.x(), kSensor.x(), 1e-12);
 }
 
+// The table's RANSAC scores its samples on `threads` workers: the same segmentation for any
+// count, to the last bit.
+TEST(Segment, IdenticalForAnyThreadCount) {
+  const ObjectClass cup = MakeCup("cup", 0.04, 0.1, true);
+  const ObjectClass box = MakeBox("box", 0.12, 0.08, 0.15);
+  auto pts = PartialView(cup, At(0.05, 0.0, 1.0), kSensor, 0.001, 3);
+  const auto box_pts = PartialView(box, At(0.05, 0.2, 0.3), kSensor, 0.001, 4);
+  pts.insert(pts.end(), box_pts.begin(), box_pts.end());
+  const Scan scan = MakeScan(pts, kSensor);
+  PerceptionParams params;
+  params.threads = 1;
+  const Segmentation one = Segment(scan, Eigen::Vector3d(0.05, 0.0, 0.75), params);
+  ASSERT_EQ(one.status, PerceptionStatus::kOk) << one.message;
+  for (const int threads : {2, 3, 7}) {
+    params.threads = threads;
+    const Segmentation many = Segment(scan, Eigen::Vector3d(0.05, 0.0, 0.75), params);
+    ASSERT_EQ(many.status, PerceptionStatus::kOk) << many.message;
+    EXPECT_EQ(many.observation.table_plane_W, one.observation.table_plane_W) << threads;
+    EXPECT_EQ(many.observation.table_W, one.observation.table_W) << threads;
+    EXPECT_EQ(many.observation.target_W, one.observation.target_W) << threads;
+    EXPECT_EQ(many.observation.obstacle_W, one.observation.obstacle_W) << threads;
+  }
+}
+
 // Touching objects: two upright cans side by side in contact. Their tops are coplanar and
 // adjacent, so Euclidean clustering alone joins them; the footprint split parts them.
 // (Known limit, see README: boxes touching face to face with coplanar visible faces stay one.)
