@@ -5,8 +5,10 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <vector>
 
 #include "planner/perception/cloud_ops.h"
+#include "planner/perception/parallel.h"
 
 namespace vantage::planner {
 namespace {
@@ -177,21 +179,36 @@ Best Ransac(const Context& ctx, const PerceptionParams& params, std::mt19937_64&
   Best best;
   const std::size_t n = ctx.p.size();
   if (n < 6) return best;
-  std::size_t best_count = 0;
-  for (int it = 0; it < params.primitive_iterations; ++it) {
-    const std::size_t i = rng() % n;
-    const std::size_t j = rng() % n;
-    if (i == j) continue;
+  // The samples are drawn in sequence, scored in parallel, and the first best one wins: the
+  // same model for any thread count.
+  const int iterations = std::max(params.primitive_iterations, 0);
+  std::vector<std::pair<std::size_t, std::size_t>> samples(static_cast<std::size_t>(iterations));
+  for (auto& [i, j] : samples) {
+    i = rng() % n;
+    j = rng() % n;
+  }
+  std::vector<Model> models(samples.size());
+  std::vector<std::size_t> support(samples.size(), 0);
+  std::vector<char> valid(samples.size(), 0);
+  perception::ParallelFor(iterations, params.threads, [&](int it) {
+    const auto [i, j] = samples[it];
+    if (i == j) return;
     Model m;
-    if (!sample(i, j, &m)) continue;
+    if (!sample(i, j, &m)) return;
     if (m.radius < params.primitive_min_radius_m || m.radius > params.primitive_max_radius_m) {
-      continue;
+      return;
     }
     std::size_t count = 0;
     for (std::size_t k = 0; k < n; ++k) count += inlier(ctx, m, k) ? 1 : 0;
-    if (count > best_count) {
-      best_count = count;
-      best.model = m;
+    models[it] = m;
+    support[it] = count;
+    valid[it] = 1;
+  });
+  std::size_t best_count = 0;
+  for (int it = 0; it < iterations; ++it) {
+    if (valid[it] && support[it] > best_count) {
+      best_count = support[it];
+      best.model = models[it];
       best.found = true;
     }
   }

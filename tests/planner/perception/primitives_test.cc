@@ -140,6 +140,24 @@ TEST(FitObstaclePrimitive, DeterministicAndSafeOnTinyInput) {
   const PrimitiveFit b = FitObstaclePrimitive(p, n, 0.0, PerceptionParams{}, 11);
   EXPECT_EQ(a.primitive.radius_m, b.primitive.radius_m);
   EXPECT_EQ(a.primitive.center_W, b.primitive.center_W);
+  // The samples are scored on `threads` workers: the same fit, to the bit, for any count.
+  for (const int threads : {1, 2, 5}) {
+    for (const auto& [name, shape] : {std::pair{"can", MakeCup("can", 0.035, 0.12, false)},
+                                      std::pair{"box", MakeBox("box", 0.1, 0.06, 0.08)}}) {
+      std::vector<Eigen::Vector3d> q, m;
+      View(shape, Eigen::Isometry3d::Identity(), Eigen::Vector3d(-1, 0.3, 1.4), 0.001, &q, &m);
+      PerceptionParams one_thread, many;
+      one_thread.threads = 1;
+      many.threads = threads;
+      const PrimitiveFit x = FitObstaclePrimitive(q, m, 0.0, one_thread, 5);
+      const PrimitiveFit y = FitObstaclePrimitive(q, m, 0.0, many, 5);
+      EXPECT_EQ(x.primitive.kind, y.primitive.kind) << name << " " << threads;
+      EXPECT_EQ(x.primitive.center_W, y.primitive.center_W) << name << " " << threads;
+      EXPECT_EQ(x.primitive.radius_m, y.primitive.radius_m) << name << " " << threads;
+      EXPECT_EQ(x.sphere_inlier_fraction, y.sphere_inlier_fraction) << name << " " << threads;
+      EXPECT_EQ(x.cylinder_inlier_fraction, y.cylinder_inlier_fraction) << name << " " << threads;
+    }
+  }
   const PrimitiveFit empty = FitObstaclePrimitive({}, {}, 0.0, PerceptionParams{}, 1);
   EXPECT_EQ(empty.primitive.kind, ObstaclePrimitive::Kind::kBox);
   const PrimitiveFit one =
