@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <future>
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -273,6 +274,16 @@ EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
   if (Has(options.ablations, "no-priors")) dp.belief.use_priors = false;
   const bool oracle = Has(options.ablations, "oracle-segmentation");
   const LaserParams laser = LaserPreset(options.laser_preset);
+  // The database preparation (registration's features and tables, ~0.3 s on 2 threads) runs
+  // while the world is built, the first scan swept and segmented; the first registration waits
+  // for it. A shared cache that holds the entry already answers at once.
+  PreparationCache own_preparations;
+  PreparationCache& preparations =
+      options.preparations != nullptr ? *options.preparations : own_preparations;
+  const std::shared_future<const planner::PreparedDatabase*> preparing =
+      std::async(std::launch::async, [&preparations, &database, pp] {
+        return &preparations.Get(database, pp);
+      }).share();
 
   // --- world -----------------------------------------------------------------------------
   Json timings;
@@ -371,23 +382,17 @@ EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
   hint_W /= info.target_points;
   const int first_target_points = info.target_points;
 
-  t0 = Clock::now();
-  PreparationCache own_preparations;
-  const planner::PreparedDatabase& prepared =
-      (options.preparations != nullptr ? *options.preparations : own_preparations)
-          .Get(database, pp);
-  const double prepare_s = Since(t0);
   planner::PerceptionFunctions perception;
   perception.segment = [&](const planner::Scan& scan, const Eigen::Vector3d& hint) {
     return oracle ? planner::SegmentWithLabels(scan, labels, pp) : planner::Segment(scan, hint, pp);
   };
   perception.hypothesize = [&](const planner::Observation& observation) {
-    return planner::GenerateHypotheses(observation, database, prepared, pp);
+    return planner::GenerateHypotheses(observation, database, *preparing.get(), pp);
   };
   perception.refine = [&](const planner::Hypothesis& h, const planner::Observation& observation,
                           double max_move_m, double max_turn_rad) {
-    return planner::RefineHypothesis(h, observation, database.classes(), prepared, pp, max_move_m,
-                                     max_turn_rad);
+    return planner::RefineHypothesis(h, observation, database.classes(), *preparing.get(), pp,
+                                     max_move_m, max_turn_rad);
   };
   const std::string policy_name = policy->name();
   planner::Recognizer recognizer(database.classes(), hint_W, dp, std::move(policy), perception);
@@ -396,7 +401,7 @@ EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
   Json steps = Json::array();
   Json step_timings = Json::array();  // wall times per step: kept out of `steps` (determinism)
   double cost_theta = 0.0, cost_h = 0.0, cost_0 = 0.0, motion_s = 0.0, sweep_s = 0.0;
-  double perception_s = prepare_s, decision_s = 0.0;
+  double perception_s = 0.0, decision_s = 0.0;  // step 0's perception waits for the preparation
   planner::Decision decision;
   std::string outcome, reason;
   std::string reason_kind;  // a stable category of the reason (no numbers): what campaigns group

@@ -34,7 +34,8 @@ inline constexpr const char* kAblations[] = {"oracle-segmentation", "no-priors",
 /// its parent process and every forked worker reads the copy it inherited; without one, each
 /// episode prepares its own (about a fifth of an episode's CPU time). An entry is keyed by the
 /// database's directory and classes and by the perception parameters except `threads` (which
-/// does not change the result), so a mismatched entry is never used.
+/// does not change the result), so a mismatched entry is never used. Not thread-safe: an episode
+/// asks it from one thread (its background preparation), a campaign before forking.
 class PreparationCache {
  public:
   const planner::PreparedDatabase& Get(const planner::ObjectDatabase& database,
