@@ -283,8 +283,28 @@ BeliefUpdate UpdateBelief(std::vector<Hypothesis> belief, const Observation& obs
   if (static_cast<int>(kept.geometries.size()) != n) {
     kept.geometries.assign(belief.size(), HypothesisGeometry());
     kept.turned.assign(belief.size(), {});
+    // Hypotheses of one class hold the same template points, moved: the point spacing is
+    // measured once per class (on its first hypothesis) and shared.
+    std::vector<int> measured;  // per hypothesis: the one whose spacing it takes
+    measured.reserve(belief.size());
+    for (int i = 0; i < n; ++i) {
+      int first = i;
+      for (int j = 0; j < i; ++j) {
+        if (measured[j] == j && belief[j].class_index == belief[i].class_index &&
+            belief[i].class_index >= 0 && belief[j].cloud_W.size() == belief[i].cloud_W.size()) {
+          first = j;
+          break;
+        }
+      }
+      measured.push_back(first);
+    }
     decision::ParallelFor(n, num_threads, [&](int i) {
-      kept.geometries[i] = MakeHypothesisGeometry(belief[i], params);
+      if (measured[i] == i) kept.geometries[i] = MakeHypothesisGeometry(belief[i], params);
+    });
+    decision::ParallelFor(n, num_threads, [&](int i) {
+      if (measured[i] == i) return;
+      kept.geometries[i] =
+          MakeHypothesisGeometry(belief[i], params, kept.geometries[measured[i]].spacing_m);
     });
   }
   const PrimitiveSet primitives(observation.primitives);
