@@ -402,7 +402,7 @@ ActionGain ExpectedUtilityModel::Evaluate(const std::vector<double>& p_all,
       for (size_t j = 0; j < cloud.size(); ++j) {
         if (masks[y][j]) points.push_back(cloud[j]);
       }
-      visible_grid[y] = std::make_unique<decision::PointGrid>(points, c / 2.0);
+      visible_grid[y] = std::make_unique<decision::PointGrid>(points, c);
     }
     return *visible_grid[y];
   };

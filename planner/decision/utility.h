@@ -17,6 +17,19 @@
 /// list is full is a masked grid query made, and not even that when a coarse occupancy grid of
 /// the visible points (cells of max_correspondence_m) shows none within reach. Actions are
 /// evaluated in parallel, each by one thread, so results are identical for any thread count.
+/// The lists keep 4 neighbours with float distances: a different count would change which
+/// distances come from a list (float) and which from the grid query (double), so Δ_f would move
+/// in the 12th digit.
+///
+/// The lists are built block by block rather than by one grid search per point and pair: all
+/// hypotheses' points go into one grid (cells of max_correspondence_m / 3); for each cell, the
+/// points of every hypothesis up to two cells away are gathered once, per hypothesis ordered by
+/// distance to the cell's centre, and each query point of the cell scans them in that order until
+/// the triangle inequality rules out the rest. Where the gathered cells cannot settle a list
+/// (fewer than kNeighbours points near, or the bound reaches beyond them) that list comes from
+/// the per-pair search (the other hypothesis' PointGrid). The lists are exactly the per-pair
+/// search's (nearest first, ties to the lower index) for any thread count: the blocks are split
+/// over the threads and each list is written by one.
 
 #include <Eigen/Core>
 #include <cstdint>

@@ -97,6 +97,95 @@ double ReferenceGain(const std::vector<Hypothesis>& belief, const Eigen::Vector3
   return gain;
 }
 
+// Δ_f as the model defines it bit for bit, from the straightforward per-pair lists (brute
+// force): a visible point of x takes the first visible of y's four nearest template points
+// (least (d², index) within c) at its distance rounded to float; when all four are hidden, the
+// nearest visible point of y within c (double); otherwise c. Every sum is taken in the model's
+// order, so a build whose lists differ in any entry, or keep another number of neighbours,
+// changes the result.
+double ListGain(const std::vector<Hypothesis>& belief, const Eigen::Vector3d& sensor,
+                const std::vector<ObstaclePrimitive>& primitives, const BeliefParams& params) {
+  const PrimitiveSet set(primitives);
+  std::vector<int> live;
+  double mass = 0.0;
+  for (size_t i = 0; i < belief.size(); ++i) {
+    if (belief[i].p > 0.0 && !belief[i].cloud_W.empty()) {
+      live.push_back(static_cast<int>(i));
+      mass += belief[i].p;
+    }
+  }
+  std::vector<std::vector<std::uint8_t>> masks;
+  std::vector<int> counts;
+  for (int i : live) {
+    int n = 0;
+    masks.push_back(PredictVisible(belief[i], MakeHypothesisGeometry(belief[i], params), sensor,
+                                   set, params, &n));
+    counts.push_back(n);
+  }
+  const double c = params.max_correspondence_m;
+  const int h = static_cast<int>(live.size());
+  std::vector<double> sum(h * h, 0.0);
+  std::vector<int> unexplained(h * h, 0), unshaped(h * h, 0);
+  for (int x = 0; x < h; ++x) {
+    for (int y = 0; y < h; ++y) {
+      if (x == y) continue;
+      const auto& cx = belief[live[x]].cloud_W;
+      const auto& cy = belief[live[y]].cloud_W;
+      for (size_t i = 0; i < cx.size(); ++i) {
+        if (!masks[x][i]) continue;
+        std::vector<std::pair<double, int>> near;
+        double nearest_visible2 = -1.0;
+        for (size_t j = 0; j < cy.size(); ++j) {
+          const double d2 = (cy[j] - cx[i]).squaredNorm();
+          if (!(d2 <= c * c)) continue;
+          near.emplace_back(d2, static_cast<int>(j));
+          if (masks[y][j] && (nearest_visible2 < 0.0 || d2 < nearest_visible2))
+            nearest_visible2 = d2;
+        }
+        std::sort(near.begin(), near.end());
+        const size_t listed = std::min<size_t>(near.size(), 4);
+        double d = c;
+        bool found = false;
+        for (size_t j = 0; j < listed && !found; ++j) {
+          if (masks[y][near[j].second]) {
+            d = static_cast<float>(std::sqrt(near[j].first));
+            found = true;
+          }
+        }
+        if (!found && listed == 4 && nearest_visible2 >= 0.0) d = std::sqrt(nearest_visible2);
+        sum[x * h + y] += std::max(d - params.fitness_tolerance_m, 0.0);
+        if (d > params.visibility_radius_m) ++unexplained[x * h + y];
+        if (listed == 0 ||
+            static_cast<float>(std::sqrt(near[0].first)) > params.visibility_radius_m)
+          ++unshaped[x * h + y];
+      }
+    }
+  }
+  auto penalised = [&](int bad, int of) {
+    return bad >= params.visibility_min_points &&
+           double(bad) / of >= params.visibility_max_fraction;
+  };
+  double gain = 0.0;
+  for (int x = 0; x < h; ++x) {
+    double loss = 0.0;
+    for (int y = 0; y < h; ++y) {
+      if (x == y) continue;
+      double e = 0.0;
+      int terms = 0;
+      if (counts[x] > 0) e += sum[x * h + y] / counts[x], ++terms;
+      if (counts[y] > 0) e += sum[y * h + x] / counts[y], ++terms;
+      if (terms > 0) e /= terms;
+      double w = 1.0 - std::min(e / params.fitness_threshold_m, 1.0);
+      if (counts[y] > 0 && penalised(counts[x] > 0 ? unexplained[y * h + x] : counts[y], counts[y]))
+        w *= params.prior_penalty;
+      if (counts[x] > 0 && penalised(unshaped[x * h + y], counts[x])) w *= params.prior_penalty;
+      loss += (1.0 - w) * belief[live[y]].p;
+    }
+    gain += belief[live[x]].p / mass * loss;
+  }
+  return std::isfinite(gain) ? std::max(gain, 0.0) : 0.0;
+}
+
 std::vector<ObstaclePrimitive> Obstacles() {
   return {testing::BoxPrimitive({-0.02, 0.13, 0.8}, 0.2, {0.03, 0.03, 0.05})};
 }
@@ -120,6 +209,31 @@ TEST(ExpectedUtilityModel, MatchesTheDefinition) {
     EXPECT_NEAR(got.gain, expected, 2e-7) << v.base_angle_rad;
     EXPECT_GT(got.gain, 0.0);
   }
+}
+
+// Bit for bit the gain of the four-nearest lists, on the mug-vs-cup belief (with and without
+// the per-point dead band) from several views, for 1 and 3 threads.
+TEST(ExpectedUtilityModel, GainIsThatOfTheFourNearestListsExactly) {
+  ASSERT_EQ(ExpectedUtilityModel::kNeighbours, 4);
+  auto belief = testing::CupVsMugBelief();
+  for (size_t i = 0; i < belief.size(); ++i) belief[i].p = 0.02 * (i + 1);
+  belief[6].p = 0.0;
+  const SensorRigParams rig;
+  int compared = 0;
+  for (const BeliefParams& params : {Eq13Params(), BeliefParams{}}) {
+    for (int threads : {1, 3}) {
+      const ExpectedUtilityModel model(belief, params, threads);
+      for (const ViewPose v : {ViewPose{kPi, 0.0}, ViewPose{kPi - 0.8, 0.1},
+                               ViewPose{kPi + 1.2, 0.3}, ViewPose{kPi / 2, 0.2}}) {
+        const Eigen::Vector3d s = SensorOrigin(v, rig);
+        const double got = model.Evaluate(Probabilities(belief), s, PrimitiveSet(Obstacles())).gain;
+        EXPECT_EQ(got, ListGain(belief, s, Obstacles(), params)) << v.base_angle_rad;
+        EXPECT_GT(got, 0.0);
+        ++compared;
+      }
+    }
+  }
+  EXPECT_EQ(compared, 16);
 }
 
 TEST(ExpectedUtilityModel, IdenticalForOneOrTwoThreads) {
