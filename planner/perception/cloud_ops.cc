@@ -7,6 +7,7 @@
 #include <limits>
 #include <numeric>
 
+#include "planner/perception/parallel.h"
 #include "planner/perception/point_grid.h"
 
 namespace vantage::planner::perception {
@@ -77,40 +78,46 @@ std::vector<int> VoxelRepresentatives(const std::vector<Eigen::Vector3d>& points
 std::vector<Eigen::Vector3d> EstimateNormals(const std::vector<Eigen::Vector3d>& points,
                                              double radius_m,
                                              const std::vector<Eigen::Vector3d>& viewpoints,
-                                             std::vector<double>* surface_variation) {
+                                             std::vector<double>* surface_variation, int threads) {
   std::vector<Eigen::Vector3d> normals(points.size(), Eigen::Vector3d::UnitZ());
   if (surface_variation != nullptr) surface_variation->assign(points.size(), 0.0);
   if (points.empty()) return normals;
   const PointGrid grid(points, radius_m);
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const Eigen::Vector3d& view = viewpoints.size() == 1 ? viewpoints[0] : viewpoints[i];
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
-    int count = 0;
-    grid.ForEachWithin(points[i], radius_m, [&](int j, double) {
-      const Eigen::Vector3d d = points[j] - points[i];  // centred on p_i for precision
-      sum += d;
-      outer += d * d.transpose();
-      ++count;
-    });
-    Eigen::Vector3d n;
-    if (count < 3) {
-      n = (view - points[i]).normalized();
-    } else {
-      const Eigen::Vector3d mean = sum / count;
-      const Eigen::Matrix3d cov = outer / count - mean * mean.transpose();
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
-      eig.computeDirect(cov);
-      n = eig.eigenvectors().col(0).normalized();
-      const double total = eig.eigenvalues().sum();
-      if (surface_variation != nullptr && total > 0.0) {
-        (*surface_variation)[i] = std::max(0.0, eig.eigenvalues()(0)) / total;
+  // Blocks of points per task: one point is too little work to hand out alone.
+  constexpr std::size_t kBlock = 256;
+  const int blocks = static_cast<int>((points.size() + kBlock - 1) / kBlock);
+  ParallelFor(blocks, threads, [&](int block) {
+    const std::size_t end = std::min(points.size(), (static_cast<std::size_t>(block) + 1) * kBlock);
+    for (std::size_t i = static_cast<std::size_t>(block) * kBlock; i < end; ++i) {
+      const Eigen::Vector3d& view = viewpoints.size() == 1 ? viewpoints[0] : viewpoints[i];
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
+      int count = 0;
+      grid.ForEachWithin(points[i], radius_m, [&](int j, double) {
+        const Eigen::Vector3d d = points[j] - points[i];  // centred on p_i for precision
+        sum += d;
+        outer += d * d.transpose();
+        ++count;
+      });
+      Eigen::Vector3d n;
+      if (count < 3) {
+        n = (view - points[i]).normalized();
+      } else {
+        const Eigen::Vector3d mean = sum / count;
+        const Eigen::Matrix3d cov = outer / count - mean * mean.transpose();
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+        eig.computeDirect(cov);
+        n = eig.eigenvectors().col(0).normalized();
+        const double total = eig.eigenvalues().sum();
+        if (surface_variation != nullptr && total > 0.0) {
+          (*surface_variation)[i] = std::max(0.0, eig.eigenvalues()(0)) / total;
+        }
       }
+      if (n.dot(view - points[i]) < 0.0) n = -n;
+      if (!n.allFinite()) n = Eigen::Vector3d::UnitZ();
+      normals[i] = n;
     }
-    if (n.dot(view - points[i]) < 0.0) n = -n;
-    if (!n.allFinite()) n = Eigen::Vector3d::UnitZ();
-    normals[i] = n;
-  }
+  });
   return normals;
 }
 

@@ -21,11 +21,13 @@ std::vector<int> VoxelRepresentatives(const std::vector<Eigen::Vector3d>& points
 /// eigenvalue), flipped to face `viewpoints[i]` (or viewpoints[0] when it has one entry). A
 /// point with fewer than 3 neighbours gets the direction towards its viewpoint. When
 /// `surface_variation` is given it receives λ0 / (λ0 + λ1 + λ2) per point (0 on a plane, up to
-/// 1/3; high on creases), 0 for points with fewer than 3 neighbours.
+/// 1/3; high on creases), 0 for points with fewer than 3 neighbours. `threads` workers share
+/// the points; the result does not depend on their number.
 std::vector<Eigen::Vector3d> EstimateNormals(const std::vector<Eigen::Vector3d>& points,
                                              double radius_m,
                                              const std::vector<Eigen::Vector3d>& viewpoints,
-                                             std::vector<double>* surface_variation = nullptr);
+                                             std::vector<double>* surface_variation = nullptr,
+                                             int threads = 1);
 
 /// Least-squares plane (n, d), n·p + d = 0, |n| = 1, through the given points (PCA).
 Eigen::Vector4d FitPlane(const std::vector<Eigen::Vector3d>& points);

@@ -981,8 +981,8 @@ Segmentation Segment(const Scan& scan, const Eigen::Vector3d& hint_W,
   std::vector<Eigen::Vector3d> obj;
   for (const int i : object_points) obj.push_back(prep.points[i]);
   std::vector<double> variation;
-  const std::vector<Eigen::Vector3d> normals =
-      perception::EstimateNormals(obj, params.normal_radius_m, {prep.origin}, &variation);
+  const std::vector<Eigen::Vector3d> normals = perception::EstimateNormals(
+      obj, params.normal_radius_m, {prep.origin}, &variation, params.threads);
   std::vector<std::vector<int>> clusters =
       ClusterObjects(obj, normals, variation, R_TW, prep.origin, params);
   return Finish(prep, table, hint_W, object_points, normals, std::move(clusters), -1, &hint_W, scan,
@@ -1041,8 +1041,8 @@ Segmentation SegmentWithLabels(const Scan& scan, const std::vector<int>& object_
   std::vector<Eigen::Vector3d> obj;
   for (const int i : object_points) obj.push_back(prep.points[i]);
   std::vector<double> variation;
-  const std::vector<Eigen::Vector3d> normals =
-      perception::EstimateNormals(obj, params.normal_radius_m, {prep.origin}, &variation);
+  const std::vector<Eigen::Vector3d> normals = perception::EstimateNormals(
+      obj, params.normal_radius_m, {prep.origin}, &variation, params.threads);
   // Clusters: one per label ≥ 1 (target first), then the unlabelled points clustered.
   std::map<int, std::vector<int>> by_label;
   std::vector<int> unlabelled;

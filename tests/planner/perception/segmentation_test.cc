@@ -7,6 +7,7 @@
 #include <numbers>
 #include <random>
 
+#include "planner/perception/cloud_ops.h"
 #include "planner/perception/perception.h"
 #include "tests/planner/perception/synthetic.h"
 
@@ -58,7 +59,7 @@ TEST(Segment, TableTargetAndObstacleWithPrimitive) {
   EXPECT_NEAR(obs.sensor_origin_W.x(), kSensor.x(), 1e-12);
 }
 
-// The table's RANSAC scores its samples on `threads` workers: the same segmentation for any
+// The table's RANSAC and the normals run on `threads` workers: the same segmentation for any
 // count, to the last bit.
 TEST(Segment, IdenticalForAnyThreadCount) {
   const ObjectClass cup = MakeCup("cup", 0.04, 0.1, true);
@@ -71,7 +72,13 @@ TEST(Segment, IdenticalForAnyThreadCount) {
   params.threads = 1;
   const Segmentation one = Segment(scan, Eigen::Vector3d(0.05, 0.0, 0.75), params);
   ASSERT_EQ(one.status, PerceptionStatus::kOk) << one.message;
+  std::vector<double> variation_one, variation_many;
+  const auto normals_one = perception::EstimateNormals(scan.p_W, 0.01, {kSensor}, &variation_one);
   for (const int threads : {2, 3, 7}) {
+    EXPECT_EQ(perception::EstimateNormals(scan.p_W, 0.01, {kSensor}, &variation_many, threads),
+              normals_one)
+        << threads;
+    EXPECT_EQ(variation_many, variation_one) << threads;
     params.threads = threads;
     const Segmentation many = Segment(scan, Eigen::Vector3d(0.05, 0.0, 0.75), params);
     ASSERT_EQ(many.status, PerceptionStatus::kOk) << many.message;
