@@ -71,13 +71,18 @@ DepthImage::DepthImage(const Hypothesis& hypothesis, const HypothesisGeometry& g
   }
   inv_cell_tan_ = 1.0 / cell_tan_;
   splat_.assign(static_cast<size_t>(n_) * n_, kFar);
-  for (const auto& p : hypothesis.cloud_W) {
-    const Eigen::Vector3d v = p - sensor_W_;
+  point_cell_.assign(hypothesis.cloud_W.size(), -1);
+  for (size_t i = 0; i < hypothesis.cloud_W.size(); ++i) {
+    // The same arithmetic as CellOf, so point_cell_[i] is CellOf(cloud_W[i]).
+    const Eigen::Vector3d v = hypothesis.cloud_W[i] - sensor_W_;
     const double z = v.dot(u_);
-    if (z <= 1e-9) continue;
-    const int ix = static_cast<int>(std::floor((v.dot(e1_) / z + half_) * inv_cell_tan_));
-    const int iy = static_cast<int>(std::floor((v.dot(e2_) / z + half_) * inv_cell_tan_));
-    if (ix < 0 || iy < 0 || ix >= n_ || iy >= n_) continue;
+    if (!(z > 1e-9)) continue;
+    const double fx = (v.dot(e1_) / z + half_) * inv_cell_tan_;
+    const double fy = (v.dot(e2_) / z + half_) * inv_cell_tan_;
+    if (!(fx >= 0.0 && fy >= 0.0 && fx < n_ && fy < n_)) continue;
+    const int ix = static_cast<int>(fx);
+    const int iy = static_cast<int>(fy);
+    point_cell_[i] = iy * n_ + ix;
     const float range = static_cast<float>(v.norm());
     for (int y = std::max(iy - 1, 0); y <= std::min(iy + 1, n_ - 1); ++y) {
       for (int x = std::max(ix - 1, 0); x <= std::min(ix + 1, n_ - 1); ++x) {
@@ -264,7 +269,7 @@ std::vector<std::uint8_t> PredictVisible(const Hypothesis& hypothesis, const Dep
     const double cos_inc = i < normals.size() ? normals[i].dot(dir) : 1.0;
     if (!(cos_inc >= cos_max) || cos_inc <= 0.0) continue;
     if (image.valid()) {
-      const int cell = image.CellOf(cloud[i]);
+      const int cell = image.PointCell(i);
       if (cell >= 0) {
         const double tan_inc = std::sqrt(std::max(1.0 - cos_inc * cos_inc, 0.0)) / cos_inc;
         const double tolerance =

@@ -45,6 +45,9 @@ class DepthImage {
   bool valid() const { return valid_; }
   /// Cell of `p_W` or −1 when it projects outside the image or behind the sensor.
   int CellOf(const Eigen::Vector3d& p_W) const;
+  /// CellOf(hypothesis.cloud_W[i]) of the hypothesis the image was built from, kept from the
+  /// splatting (−1 for an invalid image).
+  int PointCell(size_t i) const { return i < point_cell_.size() ? point_cell_[i] : -1; }
   float splat(int cell) const { return splat_[cell]; }
   float solid(int cell) const;
   /// The image's optical axis (towards the hypothesis' centre) and the largest angle from it
@@ -60,6 +63,7 @@ class DepthImage {
   double half_ = 0.0, cell_tan_ = 1.0, inv_cell_tan_ = 1.0;
   int n_ = 0;
   std::vector<float> splat_;
+  std::vector<std::int32_t> point_cell_;
 };
 
 /// Points bucketed by their direction from one sensor position (1° azimuth × elevation bins),
@@ -115,7 +119,8 @@ std::vector<std::uint8_t> PredictVisible(const Hypothesis& hypothesis,
                                          const Eigen::Vector3d& sensor_W,
                                          const PrimitiveSet& primitives, const BeliefParams& params,
                                          int* count = nullptr);
-/// The same, with the hypothesis' depth image from `sensor_W` already built.
+/// The same, with the hypothesis' depth image from `sensor_W` already built (from this
+/// hypothesis: its point cells are used).
 std::vector<std::uint8_t> PredictVisible(const Hypothesis& hypothesis, const DepthImage& image,
                                          const Eigen::Vector3d& sensor_W,
                                          const PrimitiveSet& primitives, const BeliefParams& params,

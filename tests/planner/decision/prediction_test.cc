@@ -189,5 +189,32 @@ TEST(DirectionIndex, VisitsEveryPointInTheCone) {
   }
 }
 
+// The cells the depth image keeps per template point are the cells CellOf gives them.
+TEST(DepthImage, PointCellsAreCellOfTheTemplatePoints) {
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const BeliefParams params;
+  int inside = 0, outside = 0;
+  for (const Hypothesis& h : testing::CupVsMugBelief()) {
+    const HypothesisGeometry g = MakeHypothesisGeometry(h, params);
+    for (int k = 0; k < 6; ++k) {
+      // Sensors far and near (inside the bounding sphere: an invalid image).
+      const double reach = k == 5 ? 0.02 : 0.5 + 0.5 * std::abs(u(rng));
+      const Eigen::Vector3d sensor =
+          g.center_W +
+          reach * Eigen::Vector3d(u(rng), u(rng), 0.5 + 0.5 * std::abs(u(rng))).normalized();
+      const DepthImage image(h, g, sensor);
+      EXPECT_EQ(image.valid(), k != 5);
+      for (size_t i = 0; i < h.cloud_W.size(); ++i) {
+        ASSERT_EQ(image.PointCell(i), image.CellOf(h.cloud_W[i])) << "point " << i;
+        (image.PointCell(i) >= 0 ? inside : outside) += 1;
+      }
+      EXPECT_EQ(image.PointCell(h.cloud_W.size()), -1);
+    }
+  }
+  EXPECT_GT(inside, 1000);
+  EXPECT_GT(outside, 100);
+}
+
 }  // namespace
 }  // namespace vantage::planner
