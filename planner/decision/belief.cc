@@ -155,7 +155,7 @@ WeightRecord WeighHypothesis(const Hypothesis& hypothesis, const HypothesisGeome
       explained = hit.index >= 0 && hit.distance_m <= params.visibility_radius_m;
     }
     ++n_obs;
-    if (!explained && geometry.grid.Nearest(o, params.visibility_radius_m).index < 0) {
+    if (!explained && !geometry.grid.AnyWithin(o, params.visibility_radius_m)) {
       ++unexplained_target;
     }
   }
@@ -172,7 +172,7 @@ WeightRecord WeighHypothesis(const Hypothesis& hypothesis, const HypothesisGeome
       explained = hit.index >= 0 && hit.distance_m <= params.visibility_radius_m;
     }
     if (!explained &&
-        explained_grid.Nearest(hypothesis.cloud_W[i], params.visibility_radius_m).index < 0) {
+        !explained_grid.AnyWithin(hypothesis.cloud_W[i], params.visibility_radius_m)) {
       ++unexplained;
     }
   }
@@ -230,7 +230,7 @@ bool ViolatesFewerPriors(const Hypothesis& hypothesis, const HypothesisGeometry&
   int unexplained_target = 0;
   for (const auto& o : observation.target_W) {
     if (!o.allFinite()) continue;
-    if (geometry.grid.Nearest(o, params.visibility_radius_m).index < 0 &&
+    if (!geometry.grid.AnyWithin(o, params.visibility_radius_m) &&
         ShapeViolated(++unexplained_target, n_obs, params)) {
       break;
     }
@@ -256,7 +256,7 @@ bool ViolatesFewerPriors(const Hypothesis& hypothesis, const HypothesisGeometry&
   int unexplained = 0;
   for (size_t i = 0; i < visible.size(); ++i) {
     if (!visible[i]) continue;
-    if (explained_grid.Nearest(hypothesis.cloud_W[i], params.visibility_radius_m).index < 0 &&
+    if (!explained_grid.AnyWithin(hypothesis.cloud_W[i], params.visibility_radius_m) &&
         VisibilityViolated(++unexplained, visible_count, params)) {
       break;
     }

@@ -176,6 +176,16 @@ PointGrid::Hit PointGrid::Nearest(const Eigen::Vector3d& q, double radius_m,
   return {best, std::sqrt(best_d2)};
 }
 
+bool PointGrid::AnyWithin(const Eigen::Vector3d& q, double radius_m) const {
+  bool found = false;
+  // A negative bound ends the search: no later point passes d² ≤ bound, no later shell the gap.
+  Search(q, radius_m, [&](std::int32_t, double) {
+    found = true;
+    return -1.0;
+  });
+  return found;
+}
+
 int PointGrid::KNearest(const Eigen::Vector3d& q, double radius_m, int k, Hit* out) const {
   if (k <= 0) return 0;
   const double r2 = radius_m * radius_m;

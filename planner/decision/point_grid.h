@@ -31,6 +31,10 @@ class PointGrid {
   /// when `mask` is not null. Ties go to the lower index.
   Hit Nearest(const Eigen::Vector3d& q, double radius_m, const std::uint8_t* mask = nullptr) const;
 
+  /// Whether any point lies within `radius_m` of `q` (Nearest(q, radius_m).index >= 0, but the
+  /// search stops at the first such point).
+  bool AnyWithin(const Eigen::Vector3d& q, double radius_m) const;
+
   /// Up to `k` nearest points within `radius_m`, nearest first (ties: lower index first),
   /// written to `out`; returns how many.
   int KNearest(const Eigen::Vector3d& q, double radius_m, int k, Hit* out) const;

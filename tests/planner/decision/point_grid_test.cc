@@ -82,6 +82,12 @@ TEST(PointGrid, SparseClumpsMatchBruteForce) {
     }
     const PointGrid::Hit hit = grid.Nearest(q, r);
     ASSERT_EQ(hit.index, best) << "trial " << trial;
+    ASSERT_EQ(grid.AnyWithin(q, r), best >= 0) << "trial " << trial;
+    // Radii that end just short of and just past the nearest point.
+    if (best >= 0 && best_d > 1e-6) {
+      EXPECT_FALSE(grid.AnyWithin(q, best_d * (1.0 - 1e-9))) << "trial " << trial;
+      EXPECT_TRUE(grid.AnyWithin(q, best_d * (1.0 + 1e-9))) << "trial " << trial;
+    }
     PointGrid::Hit hits[3];
     std::vector<std::pair<double, int>> all;
     for (size_t i = 0; i < points.size(); ++i) {
@@ -98,6 +104,7 @@ TEST(PointGrid, SparseClumpsMatchBruteForce) {
 TEST(PointGrid, EmptyAndNonFinite) {
   const PointGrid empty({}, 0.01);
   EXPECT_EQ(empty.Nearest({0, 0, 0}, 0.01).index, -1);
+  EXPECT_FALSE(empty.AnyWithin({0, 0, 0}, 1.0));
   const PointGrid one({Eigen::Vector3d(0, 0, 0)}, 0.01);
   EXPECT_EQ(one.Nearest({0.005, 0, 0}, 0.01).index, 0);
   EXPECT_EQ(one.Nearest({0.02, 0, 0}, 0.01).index, -1);
