@@ -142,6 +142,11 @@ WeightRecord WeighHypothesis(const Hypothesis& hypothesis, const HypothesisGeome
   const decision::PointGrid visible_grid(visible_points, geometry.grid.cell_m());
 
   // Fitness (eq. 13): observed → predicted and predicted → observed.
+  // A neighbour nearer than the dead band adds exactly 0 to a sum and, the band lying inside
+  // the visibility radius, explains the point: an early-exit search for one comes first (a
+  // hair inside the band, so that sqrt's rounding can never put it outside).
+  const double near_m = tol * (1.0 - 1e-9);
+  const bool near_first = with_fitness && near_m > 0.0 && near_m <= params.visibility_radius_m;
   double sum_obs = 0.0;
   int n_obs = 0;
   int unexplained_target = 0;
@@ -149,7 +154,9 @@ WeightRecord WeighHypothesis(const Hypothesis& hypothesis, const HypothesisGeome
     if (!o.allFinite()) continue;
     // A visible point within the visibility radius is a template point within it too.
     bool explained = false;
-    if (with_fitness) {
+    if (near_first && visible_grid.AnyWithin(o, near_m)) {
+      explained = true;
+    } else if (with_fitness) {
       const decision::PointGrid::Hit hit = visible_grid.Nearest(o, c);
       sum_obs += std::max((hit.index >= 0 ? hit.distance_m : c) - tol, 0.0);
       explained = hit.index >= 0 && hit.distance_m <= params.visibility_radius_m;
@@ -166,7 +173,9 @@ WeightRecord WeighHypothesis(const Hypothesis& hypothesis, const HypothesisGeome
     if (!visible[i]) continue;
     // A target point within the visibility radius is an explaining point within it too.
     bool explained = false;
-    if (with_fitness) {
+    if (near_first && target_grid.AnyWithin(hypothesis.cloud_W[i], near_m)) {
+      explained = true;
+    } else if (with_fitness) {
       const decision::PointGrid::Hit hit = target_grid.Nearest(hypothesis.cloud_W[i], c);
       sum_pred += std::max((hit.index >= 0 ? hit.distance_m : c) - tol, 0.0);
       explained = hit.index >= 0 && hit.distance_m <= params.visibility_radius_m;

@@ -86,6 +86,60 @@ TEST(WeighHypothesis, FitnessToleranceIsAPerPointDeadBand) {
   EXPECT_NEAR(b.fitness_weight, 1.0 - 0.004 / 0.015, 1e-9);
 }
 
+// The fitness error against the formula evaluated by brute force, on observations whose
+// points straddle the dead band (a first search for a neighbour inside the band skips the full
+// nearest-neighbour search; it must not change a bit).
+TEST(WeighHypothesis, FitnessEqualsTheBruteForceFormula) {
+  BeliefParams params;  // tolerance 8 mm, clamp 30 mm
+  std::mt19937_64 rng(99);
+  std::normal_distribution<double> noise(0.0, 0.008);
+  for (const Hypothesis& h : testing::CupVsMugBelief()) {
+    const Eigen::Vector3d sensor(-0.8, 0.2, 1.2);
+    Observation o = SensorAt(sensor);
+    for (size_t i = 0; i < h.cloud_W.size(); i += 3) {
+      o.target_W.push_back(h.cloud_W[i] +
+                           Eigen::Vector3d(noise(rng), noise(rng), noise(rng)) * (i % 2 ? 1 : 3));
+    }
+    const HypothesisGeometry g = MakeHypothesisGeometry(h, params);
+    const PrimitiveSet primitives(o.primitives);
+    const decision::PointGrid target_grid(o.target_W, params.visibility_radius_m / 1.5);
+    const decision::PointGrid explained_grid(o.target_W, params.visibility_radius_m / 1.5);
+    const DirectionIndex witnesses(sensor, {&o.table_W, &o.obstacle_W});
+    const WeightRecord r =
+        WeighHypothesis(h, g, o, primitives, target_grid, explained_grid, witnesses, params);
+    const std::vector<std::uint8_t> visible = PredictVisible(h, g, sensor, primitives, params);
+    auto nearest = [&](const Eigen::Vector3d& q, const std::vector<Eigen::Vector3d>& set,
+                       const std::vector<std::uint8_t>* mask) {
+      double best2 = params.max_correspondence_m * params.max_correspondence_m;
+      bool found = false;
+      for (size_t j = 0; j < set.size(); ++j) {
+        if (mask != nullptr && !(*mask)[j]) continue;
+        const double d2 = (set[j] - q).squaredNorm();
+        if (d2 <= best2) {
+          best2 = d2;
+          found = true;
+        }
+      }
+      return found ? std::sqrt(best2) : params.max_correspondence_m;
+    };
+    const double tol = params.fitness_tolerance_m;
+    double sum_obs = 0.0, sum_pred = 0.0;
+    int n_visible = 0;
+    for (const auto& q : o.target_W) {
+      sum_obs += std::max(nearest(q, h.cloud_W, &visible) - tol, 0.0);
+    }
+    for (size_t i = 0; i < h.cloud_W.size(); ++i) {
+      if (!visible[i]) continue;
+      ++n_visible;
+      sum_pred += std::max(nearest(h.cloud_W[i], o.target_W, nullptr) - tol, 0.0);
+    }
+    ASSERT_GT(n_visible, 50);
+    const double e = (sum_obs / o.target_W.size() + sum_pred / n_visible) / 2.0;
+    EXPECT_EQ(r.fitness_m, e) << h.class_name;
+    EXPECT_GT(r.fitness_m, 0.0);
+  }
+}
+
 TEST(WeighHypothesis, FitnessWeightIsEquation13) {
   const BeliefParams params = Eq13Params();  // e_T = 0.015
   Observation o = SensorAt({-1.0, 0.045, 0.045});
