@@ -12,19 +12,14 @@ namespace {
 double Finite(double v) { return std::isfinite(v) ? v : 0.0; }
 
 // Signed distance of q from the template surface along the nearest point's outward normal
-// (negative inside). Falls back to a full scan when no template point is within the grid cell.
+// (negative inside). When no template point is within `radius_m`, the search goes on to the
+// whole box (q lies inside it), which finds the same nearest point a full scan would.
 double SignedDistance(const Hypothesis& h, const HypothesisGeometry& g, const Eigen::Vector3d& q,
                       double radius_m) {
   decision::PointGrid::Hit hit = g.grid.Nearest(q, radius_m);
   if (hit.index < 0) {
-    double best = std::numeric_limits<double>::infinity();
-    for (size_t i = 0; i < h.cloud_W.size(); ++i) {
-      const double d2 = (h.cloud_W[i] - q).squaredNorm();
-      if (d2 < best) {
-        best = d2;
-        hit.index = static_cast<int>(i);
-      }
-    }
+    const double everything = (g.box_W.max() - g.box_W.min()).norm() + (q - g.center_W).norm();
+    hit = g.grid.Nearest(q, 2.0 * everything + radius_m);
     if (hit.index < 0) return std::numeric_limits<double>::infinity();
   }
   if (static_cast<size_t>(hit.index) >= h.normals_W.size()) {
