@@ -57,6 +57,7 @@ class CoarseOccupancy {
 };
 
 constexpr double kMaxCells = 2.0e6;
+constexpr size_t kPrefetchRows = 8;  // how far ahead Evaluate prefetches neighbour lists
 
 // Nearest-neighbour lists of every ordered pair of hypotheses, computed block by block. All
 // hypotheses' template points go into one grid of cubic cells; for each cell holding query
@@ -447,6 +448,10 @@ ActionGain ExpectedUtilityModel::Evaluate(const std::vector<double>& p_all,
         const int i = visible_index[x][v];
         double d = c;
         const size_t row = static_cast<size_t>(rows[v]);
+        if (v + kPrefetchRows < rows.size()) {
+          // Visible rows skip hidden ones, which defeats the hardware's stride prefetch.
+          __builtin_prefetch(&neighbours_[(base + rows[v + kPrefetchRows]) * kNeighbours]);
+        }
         const int k = counts_[base + row];
         const Neighbour* list = &neighbours_[(base + row) * kNeighbours];
         if (k == 0 || list[0].distance_m > r_vis) ++shape;
