@@ -10,6 +10,7 @@
 // iterations (sim::PreparationCache, a prebuilt catalog), as a campaign's forked workers do.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -47,8 +48,10 @@ void BM_PaperSceneEpisode(benchmark::State& state, const std::string& scene_file
       std::filesystem::path(VANTAGE_SOURCE_DIR) / "assets" / "objects");
   const Pr2Model pr2 = Pr2Model::LoadDefault();
   const Scene scene = LoadScene(path);
+  // Per process: two benches running at once must not remove each other's directory.
   const std::filesystem::path out =
-      std::filesystem::temp_directory_path() / ("vantage_episode_bench_" + policy);
+      std::filesystem::temp_directory_path() /
+      ("vantage_episode_bench_" + std::to_string(::getpid()) + "_" + policy);
   EpisodeOptions options;
   options.scene_name = path.stem().string();
   options.policy = policy;
