@@ -131,27 +131,25 @@ def main():
     kinds_html = ("<h2>Failures by kind</h2><table><tr><th>kind</th><th>all</th>"
                   + "".join(f"<th>{html.escape(p)}</th>" for p in policies)
                   + f"<th>first example</th></tr>{kind_rows}</table>") if kinds else ""
-    by_class = summary.get("by_target_class", {})
-    class_rows = "".join(
-        f"<tr><td>{html.escape(c)}</td>"
-        + "".join(f"<td>{round(cells[p]['success_rate'] * cells[p]['episodes'])}/{cells[p]['episodes']}</td>"
-                  if p in cells else "<td>–</td>" for p in policies) + "</tr>"
-        for c, cells in sorted(by_class.items()))
-    class_html = ("<h2>Success by target class</h2><table><tr><th>target class</th>"
-                  + "".join(f"<th>{html.escape(p)}</th>" for p in policies)
-                  + f"</tr>{class_rows}</table>") if by_class else ""
-    by_oracle = {k: v for k, v in summary.get("by_oracle_graspable", {}).items() if k != "unknown"}
-    oracle_rows = "".join(
-        f"<tr><td>{html.escape(k)}</td>"
-        + "".join(f"<td>{round(cells[p]['success_rate'] * cells[p]['episodes'])}/{cells[p]['episodes']}</td>"
-                  if p in cells else "<td>–</td>" for p in policies) + "</tr>"
-        for k, cells in sorted(by_oracle.items()))
-    oracle_html = ("<h2>Success by whether the target could be grasped at all</h2>"
-                   "<p>An oracle that knew the target's pose: a grasp passing the planner's filter "
-                   "and the Bullet check (episode.json <code>truth.oracle_graspable</code>).</p>"
-                   "<table><tr><th>target</th>"
-                   + "".join(f"<th>{html.escape(p)}</th>" for p in policies)
-                   + f"</tr>{oracle_rows}</table>") if by_oracle else ""
+    def success_table(title, column, breakdown, note=""):
+        """successes/episodes per policy for each key of a summary breakdown."""
+        rows = "".join(
+            f"<tr><td>{html.escape(key)}</td>"
+            + "".join(f"<td>{round(cells[p]['success_rate'] * cells[p]['episodes'])}/"
+                      f"{cells[p]['episodes']}</td>" if p in cells else "<td>–</td>"
+                      for p in policies) + "</tr>"
+            for key, cells in sorted(breakdown.items()))
+        return (f"<h2>{title}</h2>{note}<table><tr><th>{column}</th>"
+                + "".join(f"<th>{html.escape(p)}</th>" for p in policies)
+                + f"</tr>{rows}</table>") if breakdown else ""
+
+    class_html = success_table("Success by target class", "target class",
+                               summary.get("by_target_class", {}))
+    oracle_html = success_table(
+        "Success by whether the target could be grasped at all", "target",
+        {k: v for k, v in summary.get("by_oracle_graspable", {}).items() if k != "unknown"},
+        "<p>An oracle that knew the target's pose: a grasp passing the planner's filter and the "
+        "Bullet check (episode.json <code>truth.oracle_graspable</code>).</p>")
     snapshots_html = ""
     try:
         with open(os.path.join(d, "failures", "index.json")) as f:
