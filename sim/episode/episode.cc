@@ -309,9 +309,12 @@ EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
   const planner::ObjectClass& truth_class = database.Find(truth.class_name);
   // Whether the episode can be won at all: a grasp an oracle knowing the pose could take.
   const auto t_scoring = Clock::now();
+  // The static bodies as the episode starts; the final grasp check reuses them while no object
+  // has moved (the robot never touches them, but that is checked, not assumed).
+  const GraspChecker start_checker(world.Geometry(), pr2);
   const std::vector<std::string> oracle_grasp =
-      FeasibleTrueGrasps(GraspChecker(world.Geometry(), pr2), truth_class, truth.X_WO, scene.target,
-                         scene.table.height_m, dp.grasp, /*max_count=*/1);
+      FeasibleTrueGrasps(start_checker, truth_class, truth.X_WO, scene.target, scene.table.height_m,
+                         dp.grasp, /*max_count=*/1);
   double scoring_s = Since(t_scoring);
 
   // The planner's sensor rig, from the robot model (the planner never reads the URDF).
@@ -534,8 +537,16 @@ EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
                          [&](const planner::Grasp& g) { return g.name == decision.grasp_name; });
         const double opening = grasp_it != truth_class.grasps.end() ? grasp_it->opening_m : 0.09;
         const auto t_check = Clock::now();
-        const GraspChecker checker(world.Geometry(), pr2);
-        const GraspCheck check = checker.Check(decision.X_WG, opening, scene.target);
+        const std::vector<ObjectState> now = world.Objects();
+        const bool unmoved =
+            std::equal(now.begin(), now.end(), objects.begin(), objects.end(),
+                       [](const ObjectState& a, const ObjectState& b) {
+                         return a.name == b.name && a.X_WO.matrix() == b.X_WO.matrix();
+                       });
+        std::optional<GraspChecker> moved_checker;
+        if (!unmoved) moved_checker.emplace(world.Geometry(), pr2);
+        const GraspCheck check =
+            (unmoved ? start_checker : *moved_checker).Check(decision.X_WG, opening, scene.target);
         scoring_s += Since(t_check);
         score["grasp"] = {{"name", decision.grasp_name},
                           {"opening_m", opening},
