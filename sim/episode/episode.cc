@@ -187,21 +187,41 @@ double RotationErrorModuloSymmetry(const planner::ObjectClass& object_class,
   return planner::RotationModuloSymmetry(object_class, R_W_true, R_W_chosen);
 }
 
-const planner::PreparedDatabase& PreparationCache::Get(const planner::ObjectDatabase& database,
-                                                       const planner::PerceptionParams& params) {
+PreparationCache::Entry PreparationCache::Find(const planner::ObjectDatabase& database,
+                                               const planner::PerceptionParams& params,
+                                               std::launch launch) {
   planner::PerceptionParams keyed = params;
   keyed.threads = 1;
   std::string key = database.dir().string() + "\n" + planner::ToYaml(keyed);
   for (const planner::ObjectClass& c : database.classes()) {
     key += "\n" + c.name + " " + std::to_string(c.cloud.p_O.size());
   }
+  const std::lock_guard<std::mutex> lock(*mutex_);
   auto it = entries_.find(key);
   if (it == entries_.end()) {
-    auto prepared = std::make_unique<const planner::PreparedDatabase>(
-        planner::PrepareDatabase(database, params));
-    it = entries_.emplace(key, std::move(prepared)).first;
+    // Deferred: the caller of Get prepares it on its own thread (no second thread to wait on).
+    Entry entry = std::async(launch, [&database, params] {
+                    return std::make_shared<const planner::PreparedDatabase>(
+                        planner::PrepareDatabase(database, params));
+                  }).share();
+    it = entries_.emplace(key, std::move(entry)).first;
   }
-  return *it->second;
+  return it->second;
+}
+
+void PreparationCache::Start(const planner::ObjectDatabase& database,
+                             const planner::PerceptionParams& params) {
+  Find(database, params, std::launch::async);
+}
+
+const planner::PreparedDatabase& PreparationCache::Get(const planner::ObjectDatabase& database,
+                                                       const planner::PerceptionParams& params) {
+  return *Find(database, params, std::launch::deferred).get();
+}
+
+size_t PreparationCache::size() const {
+  const std::lock_guard<std::mutex> lock(*mutex_);
+  return entries_.size();
 }
 
 namespace {
@@ -280,10 +300,7 @@ EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
   PreparationCache own_preparations;
   PreparationCache& preparations =
       options.preparations != nullptr ? *options.preparations : own_preparations;
-  const std::shared_future<const planner::PreparedDatabase*> preparing =
-      std::async(std::launch::async, [&preparations, &database, pp] {
-        return &preparations.Get(database, pp);
-      }).share();
+  preparations.Start(database, pp);
 
   // --- world -----------------------------------------------------------------------------
   Json timings;
@@ -390,12 +407,12 @@ EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
     return oracle ? planner::SegmentWithLabels(scan, labels, pp) : planner::Segment(scan, hint, pp);
   };
   perception.hypothesize = [&](const planner::Observation& observation) {
-    return planner::GenerateHypotheses(observation, database, *preparing.get(), pp);
+    return planner::GenerateHypotheses(observation, database, preparations.Get(database, pp), pp);
   };
   perception.refine = [&](const planner::Hypothesis& h, const planner::Observation& observation,
                           double max_move_m, double max_turn_rad) {
-    return planner::RefineHypothesis(h, observation, database.classes(), *preparing.get(), pp,
-                                     max_move_m, max_turn_rad);
+    return planner::RefineHypothesis(h, observation, database.classes(),
+                                     preparations.Get(database, pp), pp, max_move_m, max_turn_rad);
   };
   const std::string policy_name = policy->name();
   planner::Recognizer recognizer(database.classes(), hint_W, dp, std::move(policy), perception);

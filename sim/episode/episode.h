@@ -8,9 +8,11 @@
 
 #include <filesystem>
 #include <functional>
+#include <future>
 #include <iosfwd>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,16 +36,24 @@ inline constexpr const char* kAblations[] = {"oracle-segmentation", "no-priors",
 /// its parent process and every forked worker reads the copy it inherited; without one, each
 /// episode prepares its own (about a fifth of an episode's CPU time). An entry is keyed by the
 /// database's directory and classes and by the perception parameters except `threads` (which
-/// does not change the result), so a mismatched entry is never used. Not thread-safe: an episode
-/// asks it from one thread (its background preparation), a campaign before forking.
+/// does not change the result), so a mismatched entry is never used.
 class PreparationCache {
  public:
+  /// Starts preparing the entry in the background and returns at once (nothing when it is
+  /// there or under way already): a lone episode overlaps it with loading meshes and scanning.
+  void Start(const planner::ObjectDatabase& database, const planner::PerceptionParams& params);
+  /// The entry: prepared now when it was not, waited for when it is under way. Thread-safe.
+  /// @throws what PrepareDatabase throws (a failed background preparation rethrows here).
   const planner::PreparedDatabase& Get(const planner::ObjectDatabase& database,
                                        const planner::PerceptionParams& params);
-  size_t size() const { return entries_.size(); }
+  size_t size() const;
 
  private:
-  std::map<std::string, std::unique_ptr<const planner::PreparedDatabase>> entries_;
+  using Entry = std::shared_future<std::shared_ptr<const planner::PreparedDatabase>>;
+  Entry Find(const planner::ObjectDatabase& database, const planner::PerceptionParams& params,
+             std::launch launch);
+  std::unique_ptr<std::mutex> mutex_ = std::make_unique<std::mutex>();
+  std::map<std::string, Entry> entries_;
 };
 
 struct EpisodeOptions {

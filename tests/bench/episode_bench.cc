@@ -68,11 +68,16 @@ void BM_PaperSceneEpisode(benchmark::State& state, const std::string& scene_file
   const double cpu_before = ProcessCpuSeconds();
   for (auto _ : state) {
     if (!warm) {
-      // What a lone episode does before RunEpisode gets to it: the catalog's meshes.
+      // What a lone `vantage episode` does: start the database preparation, load the catalog's
+      // meshes meanwhile, run the episode (whose first registration waits for the preparation).
+      PreparationCache own_preparations;
+      own_preparations.Start(db, EpisodePerceptionParams(options));
       const ObjectCatalog own = ObjectCatalog::FromDatabase(db);
       options.catalog = &own;
+      options.preparations = &own_preparations;
       summary = RunEpisode(scene, options, db, pr2, nullptr);
       options.catalog = nullptr;
+      options.preparations = nullptr;
     } else {
       summary = RunEpisode(scene, options, db, pr2, nullptr);
     }

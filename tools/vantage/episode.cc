@@ -26,7 +26,10 @@ struct Resources {
   sim::PreparationCache preparations;
 };
 
-Resources& SharedResources(const std::string& db_arg) {
+// `start_for`, when given, starts the database preparation for those parameters as soon as the
+// database is loaded, so that it runs while the meshes load and the episode starts.
+Resources& SharedResources(const std::string& db_arg,
+                           const planner::PerceptionParams* start_for = nullptr) {
   static Resources shared;
   const std::filesystem::path dir =
       db_arg.empty() ? planner::DefaultObjectDatabaseDir() : std::filesystem::path(db_arg);
@@ -35,11 +38,13 @@ Resources& SharedResources(const std::string& db_arg) {
     fresh.db_dir = dir;
     fresh.database =
         std::make_unique<const planner::ObjectDatabase>(planner::ObjectDatabase::Load(dir));
+    if (start_for != nullptr) fresh.preparations.Start(*fresh.database, *start_for);
     fresh.catalog = std::make_unique<const sim::ObjectCatalog>(
         sim::ObjectCatalog::FromDatabase(*fresh.database));
     fresh.pr2 = std::make_unique<const sim::Pr2Model>(sim::Pr2Model::LoadDefault());
     shared = std::move(fresh);
   }
+  if (start_for != nullptr) shared.preparations.Start(*shared.database, *start_for);
   return shared;
 }
 
@@ -127,7 +132,13 @@ void AddEpisodeCommand(CLI::App& app, Action& action) {
         throw std::runtime_error(
             "--graspable chooses a random scene's target: give it with --seed");
       }
-      Resources& shared = SharedResources(args->db);
+      // What the database preparation depends on is known before anything is loaded.
+      sim::EpisodeOptions early;
+      if (!args->params.empty()) early.params_file = args->params;
+      early.ablations = args->ablations;
+      early.threads = args->threads;
+      const planner::PerceptionParams perception = sim::EpisodePerceptionParams(early);
+      Resources& shared = SharedResources(args->db, &perception);
       const planner::ObjectDatabase& database = *shared.database;
       const sim::Pr2Model& pr2 = *shared.pr2;
       sim::EpisodeOptions options;

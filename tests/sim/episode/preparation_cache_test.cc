@@ -2,6 +2,8 @@
 
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <thread>
+#include <vector>
 
 #include "planner/objects/object_database.h"
 #include "planner/perception/params.h"
@@ -48,6 +50,38 @@ TEST(PreparationCache, KeysOnDatabaseAndParametersButNotThreads) {
       EXPECT_EQ(fresh.models[m].poses[p].feature_p_P, c.models[m].poses[p].feature_p_P);
     }
   }
+}
+
+// Start prepares in the background; Get (from several threads at once) waits for that one
+// preparation instead of starting another, and it equals a fresh one.
+TEST(PreparationCache, StartRunsInTheBackgroundAndGetWaitsForIt) {
+  PreparationCache cache;
+  planner::PerceptionParams params;
+  params.threads = 2;
+  cache.Start(Database(), params);
+  cache.Start(Database(), params);  // under way already: nothing more
+  EXPECT_EQ(cache.size(), 1u);
+  const planner::PreparedDatabase* seen[3] = {nullptr, nullptr, nullptr};
+  std::vector<std::thread> askers;
+  for (int t = 0; t < 3; ++t) {
+    askers.emplace_back([&, t] { seen[t] = &cache.Get(Database(), params); });
+  }
+  for (auto& a : askers) a.join();
+  EXPECT_EQ(seen[0], seen[1]);
+  EXPECT_EQ(seen[1], seen[2]);
+  EXPECT_EQ(cache.size(), 1u);
+  const planner::PreparedDatabase fresh = planner::PrepareDatabase(Database(), params);
+  ASSERT_EQ(fresh.models.size(), seen[0]->models.size());
+  for (size_t m = 0; m < fresh.models.size(); ++m) {
+    EXPECT_EQ(fresh.models[m].features.size(), seen[0]->models[m].features.size());
+    for (size_t p = 0; p < fresh.models[m].poses.size(); ++p) {
+      EXPECT_EQ(fresh.models[m].poses[p].feature_p_P, seen[0]->models[m].poses[p].feature_p_P);
+      EXPECT_EQ(fresh.models[m].poses[p].sorted_height, seen[0]->models[m].poses[p].sorted_height);
+    }
+  }
+  // Get without Start prepares on the caller's thread.
+  PreparationCache lazy;
+  EXPECT_EQ(lazy.Get(Database(), params).models.size(), fresh.models.size());
 }
 
 nlohmann::json WithoutTimings(const std::filesystem::path& file) {
