@@ -100,27 +100,29 @@ NearTable::NearTable(const PointGrid& grid, double cell_m, double reach_m) : cel
     const Eigen::Array3i c = ((p - origin_) / cell_m).array().floor().cast<int>();
     for (int z = std::max(c.z() - span, 0); z <= std::min(c.z() + span, dims_.z() - 1); ++z) {
       for (int y = std::max(c.y() - span, 0); y <= std::min(c.y() + span, dims_.y() - 1); ++y) {
-        // Only the cells of this row whose centres can lie within reach (a cell wider on each
-        // side than the exact chord, so rounding never drops one; the test below decides).
         const double dy = origin_.y() + cell_m * (y + 0.5) - p.y();
         const double dz = origin_.z() + cell_m * (z + 0.5) - p.z();
-        const double rest = r2 - dy * dy - dz * dz;
-        if (rest < 0.0) continue;
-        const double chord = std::sqrt(rest) / cell_m + 1.0;
-        const double u = (p.x() - origin_.x()) / cell_m - 0.5;
-        const int x_lo = std::max({c.x() - span, 0, static_cast<int>(std::floor(u - chord))});
-        const int x_hi =
-            std::min({c.x() + span, dims_.x() - 1, static_cast<int>(std::ceil(u + chord))});
+        if (r2 - dy * dy - dz * dz < 0.0) continue;  // the row misses the sphere
+        // The whole span: the test below decides, and a short branch-free row costs less
+        // than finding its chord.
+        const int x_lo = std::max(c.x() - span, 0);
+        const int x_hi = std::min(c.x() + span, dims_.x() - 1);
+        // (centre − p).squaredNorm() term by term in Eigen's order, (x² + y²) + z², with the
+        // row's y and z terms computed once; the update without branches (which point a cell
+        // keeps is noise to a branch predictor).
+        const double dy2 = dy * dy;
+        const double dz2 = dz * dz;
+        const std::size_t row = (static_cast<std::size_t>(z) * dims_.y() + y) * dims_.x();
+        float* const best_row = best.data() + row;
+        std::int32_t* const index_row = index_.data() + row;
         for (int x = x_lo; x <= x_hi; ++x) {
-          const Eigen::Vector3d centre =
-              origin_ + cell_m * Eigen::Vector3d(x + 0.5, y + 0.5, z + 0.5);
-          const double d2 = (centre - p).squaredNorm();
-          if (d2 > r2) continue;
-          const std::size_t key = (static_cast<std::size_t>(z) * dims_.y() + y) * dims_.x() + x;
-          if (static_cast<float>(d2) < best[key]) {
-            best[key] = static_cast<float>(d2);
-            index_[key] = i;
-          }
+          const double dx = origin_.x() + cell_m * (x + 0.5) - p.x();
+          const double d2 = (dx * dx + dy2) + dz2;
+          const float f2 =
+              d2 <= r2 ? static_cast<float>(d2) : std::numeric_limits<float>::infinity();
+          const bool nearer = f2 < best_row[x];
+          best_row[x] = nearer ? f2 : best_row[x];
+          index_row[x] = nearer ? i : index_row[x];
         }
       }
     }

@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -51,6 +52,52 @@ TEST(PointGrid, NearestAndRadiusSearchEqualBruteForce) {
         EXPECT_EQ(found, within);
       }
     }
+  }
+}
+
+// The near table by its definition: per cell within reach of some point, the point nearest the
+// cell's centre (squared distances compared as floats, ties to the lower index); the table's
+// origin is the points' lower corner less the reach.
+TEST(NearTable, HoldsTheNearestPointToEachCellCentre) {
+  for (const std::uint64_t seed : {3u, 4u}) {
+    // Clumped points (a template's surface is far from uniform), some exactly duplicated.
+    std::vector<Eigen::Vector3d> points = RandomPoints(150, 0.03, seed);
+    for (int i = 0; i < 40; ++i) points.push_back(points[static_cast<size_t>(i) * 3]);
+    const double cell = 0.004, reach = 0.02;
+    const PointGrid grid(points, cell, reach);
+    const NearTable table(grid, cell, reach);
+    Eigen::Vector3d lo = grid.points().front();
+    for (const auto& p : grid.points()) lo = lo.cwiseMin(p);
+    const Eigen::Vector3d origin = lo - Eigen::Vector3d::Constant(reach);
+    std::mt19937_64 rng(seed + 10);
+    std::uniform_real_distribution<double> u(-0.06, 0.06);
+    int found = 0, empty = 0;
+    for (int trial = 0; trial < 4000; ++trial) {
+      const Eigen::Vector3d q(u(rng), u(rng), 0.4 * u(rng));
+      const Eigen::Array3d f = ((q - origin) / cell).array().floor();
+      if ((f < 0.0).any()) continue;
+      const Eigen::Vector3d centre = origin + cell * (f + 0.5).matrix();
+      int best = -1;
+      float best_d2 = std::numeric_limits<float>::infinity();
+      for (int i = 0; i < grid.size(); ++i) {
+        const double d2 = (centre - grid.points()[i]).squaredNorm();
+        if (d2 <= reach * reach && static_cast<float>(d2) < best_d2) {
+          best_d2 = static_cast<float>(d2);
+          best = i;
+        }
+      }
+      const int got = table.Lookup(q);
+      if (got < 0 && best >= 0) {
+        ADD_FAILURE() << "trial " << trial << ": the table has no point for a cell in reach";
+        continue;
+      }
+      if (got >= 0) {
+        EXPECT_EQ(got, best) << "trial " << trial;
+      }
+      (best >= 0 ? found : empty) += 1;
+    }
+    EXPECT_GT(found, 500);
+    EXPECT_GT(empty, 100);
   }
 }
 
