@@ -341,9 +341,19 @@ Decision Recognizer::Step(const Scan& scan, const ViewPose& view) {
     if (best >= 0 && best_share >= q) return finish(grasp_decision(record.grasps[best]));
   }
   if (static_cast<int>(visited_.size()) >= params_.max_observations) {
+    // Why the termination rule did not fire: f below Q, or (f reached Q) the hypotheses
+    // holding the mass did not agree on one pose, or no grasp was shared enough.
+    std::string why = "f = " + std::to_string(record.utility) + " < Q";
+    if (record.utility >= q) {
+      why = params_.termination == TerminationRule::kGraspShare
+                ? "f = " + std::to_string(record.utility) +
+                      " but the best grasp's share = " + std::to_string(record.grasp_share) + " < Q"
+                : "f = " + std::to_string(record.utility) +
+                      " >= Q but the pose agreement = " + std::to_string(record.pose_agreement) +
+                      " < Q";
+    }
     return finish(GiveUp(GiveUpReason::kBudgetExhausted,
-                         std::to_string(visited_.size()) + " observations taken, f = " +
-                             std::to_string(record.utility) + " < Q"));
+                         std::to_string(visited_.size()) + " observations taken, " + why));
   }
 
   // 4. Action selection.
