@@ -48,6 +48,21 @@ void ChessboardDistance(std::vector<std::uint8_t>& d, int nx, int ny, int nz) {
 
 }  // namespace
 
+GridShape ShapeGrid(const Eigen::Vector3d& extent, double cell_m, double max_cells) {
+  GridShape shape;
+  shape.cell_m = cell_m;
+  auto cells_for = [&](double c) {
+    return (std::floor(extent.x() / c) + 1) * (std::floor(extent.y() / c) + 1) *
+           (std::floor(extent.z() / c) + 1);
+  };
+  while (cells_for(shape.cell_m) > max_cells) shape.cell_m *= 1.5;
+  shape.inv_cell = 1.0 / shape.cell_m;
+  shape.nx = static_cast<int>(std::floor(extent.x() * shape.inv_cell)) + 1;
+  shape.ny = static_cast<int>(std::floor(extent.y() * shape.inv_cell)) + 1;
+  shape.nz = static_cast<int>(std::floor(extent.z() * shape.inv_cell)) + 1;
+  return shape;
+}
+
 PointGrid::PointGrid(const std::vector<Eigen::Vector3d>& points, double cell_m)
     : cell_m_(cell_m > 0.0 && std::isfinite(cell_m) ? cell_m : 1.0) {
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
@@ -61,18 +76,14 @@ PointGrid::PointGrid(const std::vector<Eigen::Vector3d>& points, double cell_m)
     hi = hi.cwiseMax(points[i]);
   }
   if (finite.empty()) return;
-  Eigen::Vector3d extent = hi - lo;
-  auto cells_for = [&](double c) {
-    return (std::floor(extent.x() / c) + 1) * (std::floor(extent.y() / c) + 1) *
-           (std::floor(extent.z() / c) + 1);
-  };
-  while (cells_for(cell_m_) > kMaxCells) cell_m_ *= 1.5;
-  inv_cell_ = 1.0 / cell_m_;
+  const GridShape shape = ShapeGrid(hi - lo, cell_m_, kMaxCells);
+  cell_m_ = shape.cell_m;
+  inv_cell_ = shape.inv_cell;
   origin_ = lo;
-  nx_ = static_cast<int>(std::floor(extent.x() * inv_cell_)) + 1;
-  ny_ = static_cast<int>(std::floor(extent.y() * inv_cell_)) + 1;
-  nz_ = static_cast<int>(std::floor(extent.z() * inv_cell_)) + 1;
-  const size_t cells = static_cast<size_t>(nx_) * ny_ * nz_;
+  nx_ = shape.nx;
+  ny_ = shape.ny;
+  nz_ = shape.nz;
+  const size_t cells = shape.cells();
   std::vector<std::int32_t> cell_of(finite.size());
   cell_start_.assign(cells + 1, 0);
   for (size_t j = 0; j < finite.size(); ++j) {

@@ -15,6 +15,17 @@
 
 namespace vantage::planner::decision {
 
+/// The cells of a uniform grid over a box with lower corner at its origin and the given
+/// extent: the cell size (`cell_m`, grown by 1.5× until at most `max_cells` cells are needed)
+/// and the cell counts per axis (floor(extent / cell) + 1).
+struct GridShape {
+  double cell_m = 1.0;
+  double inv_cell = 1.0;
+  int nx = 0, ny = 0, nz = 0;
+  size_t cells() const { return static_cast<size_t>(nx) * ny * nz; }
+};
+GridShape ShapeGrid(const Eigen::Vector3d& extent, double cell_m, double max_cells = 2.0e6);
+
 class PointGrid {
  public:
   struct Hit {

@@ -123,18 +123,14 @@ PairNeighbourBlocks::PairNeighbourBlocks(
     }
   }
   if (finite == 0) return;
-  const Eigen::Vector3d extent = hi - lo;
-  auto cells_for = [&](double c) {
-    return (std::floor(extent.x() / c) + 1) * (std::floor(extent.y() / c) + 1) *
-           (std::floor(extent.z() / c) + 1);
-  };
-  while (cells_for(cell_m_) > kMaxCells) cell_m_ *= 1.5;
-  inv_cell_ = 1.0 / cell_m_;
+  const decision::GridShape shape = decision::ShapeGrid(hi - lo, cell_m_, kMaxCells);
+  cell_m_ = shape.cell_m;
+  inv_cell_ = shape.inv_cell;
   origin_ = lo;
-  nx_ = static_cast<int>(std::floor(extent.x() * inv_cell_)) + 1;
-  ny_ = static_cast<int>(std::floor(extent.y() * inv_cell_)) + 1;
-  nz_ = static_cast<int>(std::floor(extent.z() * inv_cell_)) + 1;
-  const size_t cells = static_cast<size_t>(nx_) * ny_ * nz_;
+  nx_ = shape.nx;
+  ny_ = shape.ny;
+  nz_ = shape.nz;
+  const size_t cells = shape.cells();
   std::vector<std::int32_t> cell_of;
   cell_of.reserve(finite);
   start_.assign(cells + 1, 0);
