@@ -92,6 +92,22 @@ bool VisibilityViolated(int unexplained, int visible, const BeliefParams& params
   return unexplained >= params.visibility_min_points && fraction >= params.visibility_max_fraction;
 }
 
+// Observed obstacle points deeper than the margin inside φ (prior (a)); counting stops at
+// `stop` > 0.
+int CollisionPoints(const Hypothesis& hypothesis, const HypothesisGeometry& geometry,
+                    const Observation& observation, const BeliefParams& params, int stop) {
+  int count = 0;
+  for (const auto& q : observation.obstacle_W) {
+    if (stop > 0 && count >= stop) break;
+    if (!q.allFinite() || !geometry.box_W.contains(q)) continue;
+    if (SignedDistance(hypothesis, geometry, q, params.max_correspondence_m) <
+        -params.collision_margin_m) {
+      ++count;
+    }
+  }
+  return count;
+}
+
 // Table and obstacle points seen through φ's body (prior (c)); counting stops at `stop` > 0.
 int FreeSpacePoints(const DepthImage& image, const DirectionIndex& witnesses,
                     const Eigen::Vector3d& sensor, const BeliefParams& params, int stop) {
@@ -203,14 +219,7 @@ WeightRecord WeighHypothesis(const Hypothesis& hypothesis, const HypothesisGeome
   if (params.use_priors) {
     r.shape = ShapeViolated(unexplained_target, n_obs, params);
     r.visibility = VisibilityViolated(unexplained, visible_count, params);
-    Eigen::AlignedBox3d box = geometry.box_W;
-    for (const auto& q : observation.obstacle_W) {
-      if (!q.allFinite() || !box.contains(q)) continue;
-      if (SignedDistance(hypothesis, geometry, q, params.max_correspondence_m) <
-          -params.collision_margin_m) {
-        ++r.collision_points;
-      }
-    }
+    r.collision_points = CollisionPoints(hypothesis, geometry, observation, params, -1);
     r.collision = r.collision_points >= params.collision_min_points;
     r.free_space_points = FreeSpacePoints(image, witnesses, sensor, params, -1);
     r.free_space = r.free_space_points >= params.free_space_min_points;
@@ -241,16 +250,11 @@ bool ViolatesFewerPriors(const Hypothesis& hypothesis, const HypothesisGeometry&
   }
   if (ShapeViolated(unexplained_target, n_obs, params) && ++violations >= limit) return false;
   // (a) collision.
-  int collision_points = 0;
-  for (const auto& q : observation.obstacle_W) {
-    if (collision_points >= params.collision_min_points) break;
-    if (!q.allFinite() || !geometry.box_W.contains(q)) continue;
-    if (SignedDistance(hypothesis, geometry, q, params.max_correspondence_m) <
-        -params.collision_margin_m) {
-      ++collision_points;
-    }
+  if (CollisionPoints(hypothesis, geometry, observation, params, params.collision_min_points) >=
+          params.collision_min_points &&
+      ++violations >= limit) {
+    return false;
   }
-  if (collision_points >= params.collision_min_points && ++violations >= limit) return false;
   // (b) visibility.
   const Eigen::Vector3d& sensor = observation.sensor_origin_W;
   int visible_count = 0;
