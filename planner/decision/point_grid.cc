@@ -187,6 +187,35 @@ PointGrid::Hit PointGrid::Nearest(const Eigen::Vector3d& q, double radius_m,
   return {best, std::sqrt(best_d2)};
 }
 
+std::uint64_t PointGrid::NearestPerBit(const Eigen::Vector3d& q, double radius_m,
+                                       const std::uint64_t* bits, std::uint64_t want,
+                                       double* best_d2) const {
+  std::uint64_t found = 0;
+  double bound2 = radius_m * radius_m;
+  Search(q, radius_m, [&](std::int32_t s, double d2) {
+    std::uint64_t b = bits[index_[s]] & want;
+    bool better = false;
+    for (; b != 0; b &= b - 1) {
+      const int k = __builtin_ctzll(b);
+      const std::uint64_t bit = std::uint64_t{1} << k;
+      if ((found & bit) == 0 || d2 < best_d2[k]) {
+        best_d2[k] = d2;
+        found |= bit;
+        better = true;
+      }
+    }
+    // Once every mask has a point, a point farther than the worst of them improves none.
+    if (better && found == want) {
+      bound2 = 0.0;
+      for (std::uint64_t f = found; f != 0; f &= f - 1) {
+        bound2 = std::max(bound2, best_d2[__builtin_ctzll(f)]);
+      }
+    }
+    return bound2;
+  });
+  return found;
+}
+
 bool PointGrid::AnyWithin(const Eigen::Vector3d& q, double radius_m) const {
   bool found = false;
   // A negative bound ends the search: no later point passes d² ≤ bound, no later shell the gap.

@@ -42,6 +42,13 @@ class PointGrid {
   /// when `mask` is not null. Ties go to the lower index.
   Hit Nearest(const Eigen::Vector3d& q, double radius_m, const std::uint8_t* mask = nullptr) const;
 
+  /// Nearest for many masks at once: for every bit b set in `want`, the least squared distance
+  /// within `radius_m` of `q` of a point i with bit b set in `bits[i]`, written to best_d2[b]
+  /// (exactly Nearest(q, radius_m, mask_b).distance_m squared before the root). Returns the bits
+  /// of `want` for which a point was found; best_d2 of the others is left unchanged.
+  std::uint64_t NearestPerBit(const Eigen::Vector3d& q, double radius_m, const std::uint64_t* bits,
+                              std::uint64_t want, double* best_d2) const;
+
   /// Whether any point lies within `radius_m` of `q` (Nearest(q, radius_m).index >= 0, but the
   /// search stops at the first such point).
   bool AnyWithin(const Eigen::Vector3d& q, double radius_m) const;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <memory>
 
 #include "planner/decision/actions.h"
 #include "planner/decision/parallel.h"
@@ -12,11 +11,12 @@ namespace vantage::planner {
 
 namespace {
 
-// Which cells of max_correspondence_m size, over a hypothesis' box, hold a visible point.
+// Per cell of max_correspondence_m size over a hypothesis' box, the views (one bit each) from
+// which the cell holds a predicted-visible point.
 class CoarseOccupancy {
  public:
   void Build(const Eigen::AlignedBox3d& box, double cell_m, const std::vector<Eigen::Vector3d>& p,
-             const std::vector<std::uint8_t>& mask) {
+             const std::vector<std::uint64_t>& bits) {
     lo_ = box.min();
     inv_ = 1.0 / cell_m;
     const Eigen::Vector3d extent = box.max() - box.min();
@@ -25,39 +25,48 @@ class CoarseOccupancy {
     nz_ = static_cast<int>(extent.z() * inv_) + 1;
     occupied_.assign(static_cast<size_t>(nx_) * ny_ * nz_, 0);
     for (size_t i = 0; i < p.size(); ++i) {
-      if (!mask[i]) continue;
+      if (bits[i] == 0) continue;
       const Eigen::Vector3d r = (p[i] - lo_) * inv_;
       const int x = std::clamp(static_cast<int>(r.x()), 0, nx_ - 1);
       const int y = std::clamp(static_cast<int>(r.y()), 0, ny_ - 1);
       const int z = std::clamp(static_cast<int>(r.z()), 0, nz_ - 1);
-      occupied_[(static_cast<size_t>(z) * ny_ + y) * nx_ + x] = 1;
+      occupied_[(static_cast<size_t>(z) * ny_ + y) * nx_ + x] |= bits[i];
     }
   }
-  // False only when no visible point lies within one cell size of q.
-  bool AnyNear(const Eigen::Vector3d& q) const {
+  // The views from which some visible point may lie within one cell size of q (a view left
+  // out has none there).
+  std::uint64_t AnyNear(const Eigen::Vector3d& q) const {
     const Eigen::Vector3d r = (q - lo_) * inv_;
     const int cx = static_cast<int>(std::floor(r.x()));
     const int cy = static_cast<int>(std::floor(r.y()));
     const int cz = static_cast<int>(std::floor(r.z()));
+    std::uint64_t any = 0;
     for (int z = std::max(cz - 1, 0); z <= std::min(cz + 1, nz_ - 1); ++z) {
       for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, ny_ - 1); ++y) {
         for (int x = std::max(cx - 1, 0); x <= std::min(cx + 1, nx_ - 1); ++x) {
-          if (occupied_[(static_cast<size_t>(z) * ny_ + y) * nx_ + x]) return true;
+          any |= occupied_[(static_cast<size_t>(z) * ny_ + y) * nx_ + x];
         }
       }
     }
-    return false;
+    return any;
   }
 
  private:
   Eigen::Vector3d lo_ = Eigen::Vector3d::Zero();
   double inv_ = 1.0;
   int nx_ = 0, ny_ = 0, nz_ = 0;
-  std::vector<std::uint8_t> occupied_;
+  std::vector<std::uint64_t> occupied_;
 };
 
+// Calls fn(k) for every set bit k of `bits`, lowest first.
+template <typename Fn>
+void ForEachBit(std::uint64_t bits, Fn&& fn) {
+  for (; bits != 0; bits &= bits - 1) fn(__builtin_ctzll(bits));
+}
+
+constexpr int kViewsPerPass = 64;  // views evaluated together: one bit of a word each
+
 constexpr double kMaxCells = 2.0e6;
-constexpr size_t kPrefetchRows = 8;  // how far ahead Evaluate prefetches neighbour lists
 
 // Nearest-neighbour lists of every ordered pair of hypotheses, computed block by block. All
 // hypotheses' template points go into one grid of cubic cells; for each cell holding query
@@ -365,7 +374,13 @@ bool ExpectedUtilityModel::BuiltFor(const std::vector<Hypothesis>& hypotheses) c
 ActionGain ExpectedUtilityModel::Evaluate(const std::vector<double>& p_all,
                                           const Eigen::Vector3d& sensor_W,
                                           const PrimitiveSet& primitives) const {
-  ActionGain out;
+  return EvaluateSensors(p_all, {sensor_W}, primitives, 1).front();
+}
+
+std::vector<ActionGain> ExpectedUtilityModel::EvaluateSensors(
+    const std::vector<double>& p_all, const std::vector<Eigen::Vector3d>& sensors_W,
+    const PrimitiveSet& primitives, int num_threads) const {
+  std::vector<ActionGain> out(sensors_W.size());
   const auto& belief = hypotheses_;
   // Live slots (p > 0) and their probabilities.
   std::vector<int> live;  // slot indices
@@ -385,135 +400,160 @@ ActionGain ExpectedUtilityModel::Evaluate(const std::vector<double>& p_all,
   const double c = params_.max_correspondence_m;
   const double r_vis = params_.visibility_radius_m;
   const double tol = params_.fitness_tolerance_m;
+  const size_t hh = static_cast<size_t>(h) * h;
 
-  std::vector<std::vector<std::uint8_t>> masks(static_cast<size_t>(h));
-  std::vector<int> counts(static_cast<size_t>(h), 0);
-  std::vector<CoarseOccupancy> coarse(static_cast<size_t>(h));
-  // Grids over the visible points only, built the first time a search needs one.
-  std::vector<std::unique_ptr<decision::PointGrid>> visible_grid(static_cast<size_t>(h));
-  auto visible_grid_of = [&](int y) -> const decision::PointGrid& {
-    if (!visible_grid[y]) {
-      const auto& cloud = belief[slots_[live[y]]].cloud_W;
-      std::vector<Eigen::Vector3d> points;
-      points.reserve(static_cast<size_t>(counts[y]));
-      for (size_t j = 0; j < cloud.size(); ++j) {
-        if (masks[y][j]) points.push_back(cloud[j]);
-      }
-      visible_grid[y] = std::make_unique<decision::PointGrid>(points, c);
-    }
-    return *visible_grid[y];
-  };
-  // Per live hypothesis its visible query points (the rows of its neighbour tables) and
-  // their number, which the averages and prior fractions below are taken over.
-  std::vector<std::vector<int>> visible_index(static_cast<size_t>(h));
-  std::vector<std::vector<int>> visible_row(static_cast<size_t>(h));  // their table rows
-  std::vector<int> queries(static_cast<size_t>(h), 0);
-  for (int x = 0; x < h; ++x) {
-    const int i = slots_[live[x]];
-    masks[x] = PredictVisible(belief[i], geometries_[i], sensor_W, primitives, params_, &counts[x]);
-    coarse[x].Build(geometries_[i].box_W, c, belief[i].cloud_W, masks[x]);
-    if (counts[x] > 0) ++out.hypotheses_seen;
-    const size_t stride = static_cast<size_t>(stride_[live[x]]);
-    visible_index[x].reserve(static_cast<size_t>(counts[x]) / stride + 1);
-    visible_row[x].reserve(static_cast<size_t>(counts[x]) / stride + 1);
-    for (size_t j = 0, row = 0; j < masks[x].size(); j += stride, ++row) {
-      if (!masks[x][j]) continue;
-      visible_index[x].push_back(static_cast<int>(j));
-      visible_row[x].push_back(static_cast<int>(row));
-    }
-    queries[x] = static_cast<int>(visible_index[x].size());
-  }
-
-  // Directed sums D[x][y] = Σ_{i ∈ V_x} min(d(i, V_y), c) and U[x][y] = #{i ∈ V_x: d > r_vis}.
-  std::vector<double> sum(static_cast<size_t>(h) * h, 0.0);
-  std::vector<int> unexplained(static_cast<size_t>(h) * h, 0);
-  // S[x][y] = #{i ∈ V_x: no template point of y within r_vis} (the shape prior).
-  std::vector<int> unshaped(static_cast<size_t>(h) * h, 0);
-  for (int x = 0; x < h; ++x) {
-    const auto& cloud_x = belief[slots_[live[x]]].cloud_W;
-    for (int y = 0; y < h; ++y) {
-      if (x == y || queries[x] == 0) continue;
-      const auto& my = masks[y];
-      const std::uint8_t* visible_y = my.data();
-      const size_t base = PairOffset(live[x], live[y]);
-      double s = 0.0;
-      int u = 0;
-      int shape = 0;
-      const std::vector<int>& rows = visible_row[x];
-      for (size_t v = 0; v < rows.size(); ++v) {
-        const int i = visible_index[x][v];
-        double d = c;
-        const size_t row = static_cast<size_t>(rows[v]);
-        if (v + kPrefetchRows < rows.size()) {
-          // Visible rows skip hidden ones, which defeats the hardware's stride prefetch.
-          __builtin_prefetch(&neighbours_[(base + rows[v + kPrefetchRows]) * kNeighbours]);
+  for (size_t first = 0; first < sensors_W.size(); first += kViewsPerPass) {
+    const int views = static_cast<int>(std::min<size_t>(kViewsPerPass, sensors_W.size() - first));
+    // Per view and live hypothesis: the prediction's mask and its visible point count.
+    std::vector<std::vector<std::uint8_t>> masks(static_cast<size_t>(views) * h);
+    std::vector<int> counts(static_cast<size_t>(views) * h, 0);
+    decision::ParallelFor(views * h, num_threads, [&](int item) {
+      const int a = item / h, x = item % h;
+      const int i = slots_[live[x]];
+      masks[item] = PredictVisible(belief[i], geometries_[i], sensors_W[first + a], primitives,
+                                   params_, &counts[item]);
+    });
+    // Per live hypothesis and template point the views that see it (bit a: view first + a),
+    // which cells near it hold a seen point per view, and per view the number of its seen
+    // query points (the rows of its neighbour tables), which the averages and prior fractions
+    // below are taken over.
+    std::vector<std::vector<std::uint64_t>> seen(static_cast<size_t>(h));
+    std::vector<CoarseOccupancy> coarse(static_cast<size_t>(h));
+    std::vector<int> queries(static_cast<size_t>(views) * h, 0);
+    decision::ParallelFor(h, num_threads, [&](int x) {
+      const int i = slots_[live[x]];
+      const size_t n = belief[i].cloud_W.size();
+      seen[x].assign(n, 0);
+      for (int a = 0; a < views; ++a) {
+        const std::uint8_t* mask = masks[static_cast<size_t>(a) * h + x].data();
+        const std::uint64_t bit = std::uint64_t{1} << a;
+        for (size_t j = 0; j < n; ++j) {
+          if (mask[j]) seen[x][j] |= bit;
         }
+      }
+      coarse[x].Build(geometries_[i].box_W, c, belief[i].cloud_W, seen[x]);
+      const size_t stride = static_cast<size_t>(stride_[live[x]]);
+      for (size_t j = 0; j < n; j += stride) {
+        ForEachBit(seen[x][j], [&](int a) { ++queries[static_cast<size_t>(a) * h + x]; });
+      }
+    });
+    masks.clear();
+
+    // Directed sums, per view: D[x][y] = Σ_{i ∈ V_x} min(d(i, V_y), c) and
+    // U[x][y] = #{i ∈ V_x: d > r_vis}; S[x][y] = #{i ∈ V_x: no template point of y within
+    // r_vis} (the shape prior). A pair's neighbour lists are read once for all the views; each
+    // view's sum still adds its rows in order, so it is the same number as one view alone.
+    std::vector<double> sum(hh * views, 0.0);
+    std::vector<int> unexplained(hh * views, 0);
+    std::vector<int> unshaped(hh * views, 0);
+    decision::ParallelFor(static_cast<int>(hh), num_threads, [&](int pair) {
+      const int x = pair / h, y = pair % h;
+      if (x == y) return;
+      const auto& cloud_x = belief[slots_[live[x]]].cloud_W;
+      const std::uint64_t* seen_x = seen[x].data();
+      const std::uint64_t* seen_y = seen[y].data();
+      const decision::PointGrid& grid_y = geometries_[slots_[live[y]]].grid;
+      const size_t base = PairOffset(live[x], live[y]);
+      const size_t stride = static_cast<size_t>(stride_[live[x]]);
+      double s[kViewsPerPass] = {};
+      int u[kViewsPerPass] = {};
+      int shape[kViewsPerPass] = {};
+      double best_d2[kViewsPerPass];
+      const auto add = [&](std::uint64_t bits, double d) {
+        const double term = std::max(d - tol, 0.0);
+        const int far = d > r_vis ? 1 : 0;
+        ForEachBit(bits, [&](int a) {
+          s[a] += term;
+          u[a] += far;
+        });
+      };
+      for (size_t j = 0, row = 0; j < cloud_x.size(); j += stride, ++row) {
+        const std::uint64_t views_x = seen_x[j];
+        if (views_x == 0) continue;
         const int k = counts_[base + row];
         const Neighbour* list = &neighbours_[(base + row) * kNeighbours];
-        if (k == 0 || list[0].distance_m > r_vis) ++shape;
-        bool found = false;
-        for (int j = 0; j < k; ++j) {
-          if (visible_y[list[j].index]) {
-            d = list[j].distance_m;
-            found = true;
-            break;
-          }
+        if (k == 0 || list[0].distance_m > r_vis) ForEachBit(views_x, [&](int a) { ++shape[a]; });
+        // Per view the nearest seen neighbour is the first seen entry of the sorted list.
+        std::uint64_t open = views_x;
+        for (int e = 0; e < k && open != 0; ++e) {
+          const std::uint64_t hit = open & seen_y[list[e].index];
+          if (hit == 0) continue;
+          add(hit, list[e].distance_m);
+          open &= ~hit;
         }
-        if (!found && k == kNeighbours && counts[y] > 0 && coarse[y].AnyNear(cloud_x[i])) {
-          const decision::PointGrid::Hit hit = visible_grid_of(y).Nearest(cloud_x[i], c);
-          if (hit.index >= 0) d = hit.distance_m;
+        if (open == 0) continue;
+        // Every listed point hidden: a full list may have missed a seen one within c.
+        std::uint64_t found = 0;
+        if (k == kNeighbours) {
+          const std::uint64_t look = open & coarse[y].AnyNear(cloud_x[j]);
+          if (look != 0) found = grid_y.NearestPerBit(cloud_x[j], c, seen_y, look, best_d2);
         }
-        s += std::max(d - tol, 0.0);
-        if (d > r_vis) ++u;
+        ForEachBit(found, [&](int a) { add(std::uint64_t{1} << a, std::sqrt(best_d2[a])); });
+        add(open & ~found, c);
       }
-      sum[static_cast<size_t>(x) * h + y] = s;
-      unexplained[static_cast<size_t>(x) * h + y] = u;
-      unshaped[static_cast<size_t>(x) * h + y] = shape;
-    }
-  }
+      for (int a = 0; a < views; ++a) {
+        const size_t at = static_cast<size_t>(a) * hh + pair;
+        sum[at] = s[a];
+        unexplained[at] = u[a];
+        unshaped[at] = shape[a];
+      }
+    });
 
-  const double e_t = params_.fitness_threshold_m;
-  double gain = 0.0;
-  for (int x = 0; x < h; ++x) {  // x: the hypothesis that would be true
-    double loss = 0.0;
-    for (int y = 0; y < h; ++y) {  // y: the hypothesis being weighed against o_x(a)
-      if (x == y) continue;
-      double e = 0.0;
-      int terms = 0;
-      if (queries[x] > 0) {
-        e += sum[static_cast<size_t>(x) * h + y] / queries[x];
-        ++terms;
+    const double e_t = params_.fitness_threshold_m;
+    for (int a = 0; a < views; ++a) {
+      ActionGain& g = out[first + a];
+      const int* count = &counts[static_cast<size_t>(a) * h];
+      const int* query = &queries[static_cast<size_t>(a) * h];
+      const size_t at = static_cast<size_t>(a) * hh;
+      for (int x = 0; x < h; ++x) {
+        if (count[x] > 0) ++g.hypotheses_seen;
       }
-      if (queries[y] > 0) {
-        e += sum[static_cast<size_t>(y) * h + x] / queries[y];
-        ++terms;
-      }
-      if (terms > 0) e /= terms;
-      double w = e_t > 0.0 ? 1.0 - std::min(e / e_t, 1.0) : 0.0;
-      // The priors' point counts are estimated for every visible point from the query points.
-      if (params_.use_priors && queries[y] > 0) {
-        const int u = queries[x] > 0 ? unexplained[static_cast<size_t>(y) * h + x] : queries[y];
-        const double fraction = double(u) / queries[y];
-        const double points = queries[y] == counts[y] ? u : fraction * counts[y];
-        if (points >= params_.visibility_min_points &&
-            fraction >= params_.visibility_max_fraction) {
-          w *= params_.prior_penalty;
+      double gain = 0.0;
+      for (int x = 0; x < h; ++x) {  // x: the hypothesis that would be true
+        double loss = 0.0;
+        for (int y = 0; y < h; ++y) {  // y: the hypothesis being weighed against o_x(a)
+          if (x == y) continue;
+          const size_t xy = at + static_cast<size_t>(x) * h + y;
+          const size_t yx = at + static_cast<size_t>(y) * h + x;
+          double e = 0.0;
+          int terms = 0;
+          if (query[x] > 0) {
+            e += sum[xy] / query[x];
+            ++terms;
+          }
+          if (query[y] > 0) {
+            e += sum[yx] / query[y];
+            ++terms;
+          }
+          if (terms > 0) e /= terms;
+          double w = e_t > 0.0 ? 1.0 - std::min(e / e_t, 1.0) : 0.0;
+          // The priors' point counts are estimated for every visible point from the query
+          // points.
+          if (params_.use_priors && query[y] > 0) {
+            const int un = query[x] > 0 ? unexplained[yx] : query[y];
+            const double fraction = double(un) / query[y];
+            const double points = query[y] == count[y] ? un : fraction * count[y];
+            if (points >= params_.visibility_min_points &&
+                fraction >= params_.visibility_max_fraction) {
+              w *= params_.prior_penalty;
+            }
+          }
+          if (params_.use_priors && query[x] > 0) {
+            const int sh = unshaped[xy];
+            const double fraction = double(sh) / query[x];
+            const double points = query[x] == count[x] ? sh : fraction * count[x];
+            if (points >= params_.visibility_min_points &&
+                fraction >= params_.visibility_max_fraction) {
+              w *= params_.prior_penalty;
+            }
+          }
+          loss += (1.0 - w) * p_live[y];
         }
+        gain += p_live[x] / mass * loss;
       }
-      if (params_.use_priors && queries[x] > 0) {
-        const int s = unshaped[static_cast<size_t>(x) * h + y];
-        const double fraction = double(s) / queries[x];
-        const double points = queries[x] == counts[x] ? s : fraction * counts[x];
-        if (points >= params_.visibility_min_points &&
-            fraction >= params_.visibility_max_fraction) {
-          w *= params_.prior_penalty;
-        }
-      }
-      loss += (1.0 - w) * p_live[y];
+      g.gain = std::isfinite(gain) ? std::max(gain, 0.0) : 0.0;
     }
-    gain += p_live[x] / mass * loss;
   }
-  out.gain = std::isfinite(gain) ? std::max(gain, 0.0) : 0.0;
   return out;
 }
 
@@ -521,12 +561,10 @@ std::vector<ActionGain> ExpectedUtilityModel::EvaluateAll(
     const std::vector<double>& p, const std::vector<ViewPose>& views,
     const std::vector<ObstaclePrimitive>& primitives, const SensorRigParams& rig,
     int num_threads) const {
-  const PrimitiveSet set(primitives);
-  std::vector<ActionGain> out(views.size());
-  decision::ParallelFor(static_cast<int>(views.size()), num_threads, [&](int a) {
-    out[a] = Evaluate(p, SensorOrigin(views[a], rig), set);
-    out[a].view = views[a];
-  });
+  std::vector<Eigen::Vector3d> sensors(views.size());
+  for (size_t a = 0; a < views.size(); ++a) sensors[a] = SensorOrigin(views[a], rig);
+  std::vector<ActionGain> out = EvaluateSensors(p, sensors, PrimitiveSet(primitives), num_threads);
+  for (size_t a = 0; a < views.size(); ++a) out[a].view = views[a];
   return out;
 }
 

@@ -15,8 +15,15 @@
 /// within max_correspondence_m. For a view, the nearest *visible* one is then the first visible
 /// entry of that list (exact: the list is sorted); only when all listed points are hidden and the
 /// list is full is a masked grid query made, and not even that when a coarse occupancy grid of
-/// the visible points (cells of max_correspondence_m) shows none within reach. Actions are
-/// evaluated in parallel, each by one thread, so results are identical for any thread count.
+/// the visible points (cells of max_correspondence_m) shows none within reach.
+///
+/// Views are evaluated up to 64 at once, one bit of a word each: per template point a word says
+/// from which views it is predicted visible, so a pair's neighbour lists are read once for all
+/// the views (one list entry tested against 64 masks by an AND) and the masked grid queries of
+/// all views that need one for a point are one search. Each view's sums still add their terms in
+/// the same order as alone, so a view's Δ_f does not depend on which views share its pass. The
+/// predictions are split over the threads by (view, hypothesis), the sums by pair of hypotheses,
+/// each output written by one thread: results are identical for any thread count.
 /// The lists keep 4 neighbours with float distances: a different count would change which
 /// distances come from a list (float) and which from the grid query (double), so Δ_f would move
 /// in the 12th digit.
@@ -85,6 +92,12 @@ class ExpectedUtilityModel {
                                       const std::vector<ViewPose>& views,
                                       const std::vector<ObstaclePrimitive>& primitives,
                                       const SensorRigParams& rig, int num_threads) const;
+
+  /// Δ_f for each sensor position (views left default), the views split over the threads in
+  /// stages; identical results for any `num_threads`.
+  std::vector<ActionGain> EvaluateSensors(const std::vector<double>& p,
+                                          const std::vector<Eigen::Vector3d>& sensors_W,
+                                          const PrimitiveSet& primitives, int num_threads) const;
 
   const std::vector<HypothesisGeometry>& geometries() const { return geometries_; }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 namespace vantage::planner::decision {
@@ -99,6 +100,56 @@ TEST(PointGrid, SparseClumpsMatchBruteForce) {
     ASSERT_EQ(k, std::min<int>(3, static_cast<int>(all.size())));
     for (int j = 0; j < k; ++j) EXPECT_EQ(hits[j].index, all[j].second);
   }
+}
+
+// Many masks in one search: for each bit, the same squared distance as Nearest with that mask
+// alone (bit-identical), and nothing for a bit whose points are all out of range.
+TEST(PointGrid, NearestPerBitIsNearestPerMask) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-0.1, 0.1);
+  std::vector<Eigen::Vector3d> points(600);
+  for (auto& p : points) p = Eigen::Vector3d(u(rng), u(rng), u(rng));
+  constexpr int kBits = 64;
+  std::vector<std::uint64_t> bits(points.size(), 0);
+  std::vector<std::vector<std::uint8_t>> masks(kBits, std::vector<std::uint8_t>(points.size(), 0));
+  for (size_t i = 0; i < points.size(); ++i) {
+    for (int b = 0; b < kBits; ++b) {
+      // Sparser masks for higher bits, down to a handful of points.
+      if (rng() % (2 + b) == 0) {
+        bits[i] |= std::uint64_t{1} << b;
+        masks[b][i] = 1;
+      }
+    }
+  }
+  const PointGrid grid(points, 0.004);
+  int found = 0, missing = 0, all_found = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const double spread = trial % 4 == 0 ? 1.3 : 0.9;  // some queries outside the box
+    const Eigen::Vector3d q(spread * u(rng), spread * u(rng), spread * u(rng));
+    const double r = 0.012 * (trial % 3 + 1);
+    // All bits, random ones, or a few dense ones (which are all found, so the search narrows).
+    const std::uint64_t want =
+        trial % 5 == 0 ? ~std::uint64_t{0} : trial % 5 == 1 ? rng() : (rng() & 0xff) | 1;
+    double best_d2[kBits];
+    const std::uint64_t got = grid.NearestPerBit(q, r, bits.data(), want, best_d2);
+    EXPECT_EQ(got & ~want, 0u);
+    if (got == want) ++all_found;
+    for (int b = 0; b < kBits; ++b) {
+      if (!((want >> b) & 1)) continue;
+      const PointGrid::Hit hit = grid.Nearest(q, r, masks[b].data());
+      ASSERT_EQ((got >> b) & 1, hit.index >= 0 ? 1u : 0u) << trial << " bit " << b;
+      if (hit.index >= 0) {
+        EXPECT_EQ(std::sqrt(best_d2[b]), hit.distance_m);
+        ++found;
+      } else {
+        ++missing;
+      }
+    }
+  }
+  // Both outcomes occur often.
+  EXPECT_GT(found, 1000) << missing;
+  EXPECT_GT(missing, 1000) << found;
+  EXPECT_GT(all_found, 50);
 }
 
 TEST(PointGrid, EmptyAndNonFinite) {

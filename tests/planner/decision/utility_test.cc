@@ -253,6 +253,42 @@ TEST(ExpectedUtilityModel, IdenticalForOneOrTwoThreads) {
   }
 }
 
+// Views are evaluated 64 at a time, each view one bit of a word; every view's gain must be the
+// one it gets alone (Evaluate, which the tests above hold to the definition), bit for bit, also
+// past the first 64 and for a view repeated within a pass.
+TEST(ExpectedUtilityModel, ManyViewsAtOnceGiveEachViewsOwnGain) {
+  const BeliefParams params = Eq13Params();
+  auto belief = testing::CupVsMugBelief();
+  for (size_t i = 0; i < belief.size(); ++i) belief[i].p = 0.02 * (i + 1);
+  belief[2].p = 0.0;
+  ActionGridParams grid;
+  grid.base_steps_each_side = 12;  // 25 angles × 4 torso levels
+  grid.base_step_rad = 0.25;
+  auto views = MakeActionGrid(grid, {kPi, 0.0});
+  ASSERT_EQ(views.size(), 100u);
+  views.push_back(views[3]);
+  const SensorRigParams rig;
+  const ExpectedUtilityModel model(belief, params, 2);
+  const PrimitiveSet primitives(Obstacles());
+  std::vector<ActionGain> alone;
+  for (const ViewPose& v : views) {
+    alone.push_back(model.Evaluate(Probabilities(belief), SensorOrigin(v, rig), primitives));
+  }
+  int positive = 0;
+  for (int threads : {1, 2}) {
+    const auto all = model.EvaluateAll(Probabilities(belief), views, Obstacles(), rig, threads);
+    ASSERT_EQ(all.size(), views.size());
+    for (size_t a = 0; a < views.size(); ++a) {
+      EXPECT_EQ(all[a].gain, alone[a].gain) << a;
+      EXPECT_EQ(all[a].hypotheses_seen, alone[a].hypotheses_seen) << a;
+      EXPECT_TRUE(SameView(all[a].view, views[a]));
+      if (all[a].gain > 0.0) ++positive;
+    }
+  }
+  EXPECT_GT(positive, 150);
+  EXPECT_EQ(model.EvaluateAll(Probabilities(belief), {}, Obstacles(), rig, 2).size(), 0u);
+}
+
 // utility_query_points: averaging over every k-th point is exact when k = 1 (a cap at or above
 // the cloud size) and close to the full average otherwise, with the same best view. Measured
 // here: clouds of up to 519 points, every 3rd one, worst gain error 0.072 of a best gain 0.81.
