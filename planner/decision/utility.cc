@@ -329,6 +329,10 @@ ExpectedUtilityModel::ExpectedUtilityModel(const std::vector<Hypothesis>& hypoth
       near[x].push_back(static_cast<int>(y));
     }
   }
+  wide_grids_.resize(h);
+  decision::ParallelFor(static_cast<int>(h), num_threads, [&](int x) {
+    wide_grids_[x] = decision::PointGrid(*clouds[x], std::max(c, 1e-4));
+  });
   std::vector<const decision::PointGrid*> grids(h);
   for (size_t y = 0; y < h; ++y) grids[y] = &geometries_[slots_[y]].grid;
   const PairNeighbourBlocks blocks(clouds, std::max(c / 3.0, 1e-4));
@@ -452,7 +456,7 @@ std::vector<ActionGain> ExpectedUtilityModel::EvaluateSensors(
       const auto& cloud_x = belief[slots_[live[x]]].cloud_W;
       const std::uint64_t* seen_x = seen[x].data();
       const std::uint64_t* seen_y = seen[y].data();
-      const decision::PointGrid& grid_y = geometries_[slots_[live[y]]].grid;
+      const decision::PointGrid& grid_y = wide_grids_[live[y]];
       const size_t base = PairOffset(live[x], live[y]);
       const size_t stride = static_cast<size_t>(stride_[live[x]]);
       double s[kViewsPerPass] = {};
