@@ -10,10 +10,11 @@
 
 namespace vantage::planner {
 
-/// Rotation angle (rad) between R_W_true and R_W_chosen modulo the class's symmetry: for a
-/// class whose every label is a body of revolution about O's z axis only the tilt between the
-/// z axes counts; when every label is n-fold symmetric the best of the n rotations counts;
-/// otherwise the full rotation angle.
+/// Rotation angle (rad) between R_W_true and R_W_chosen modulo the symmetry of the whole shape
+/// about O's z axis: when every label is a body of revolution only the tilt between the z axes
+/// counts; when the labels other than those of revolution are all n-fold, the best of the turns
+/// by 2π/g counts, g the gcd of their orders (a revolution body with two opposite handles: 180°);
+/// otherwise (a label without symmetry, or no labels) the full rotation angle.
 double RotationModuloSymmetry(const ObjectClass& object_class, const Eigen::Matrix3d& R_W_true,
                               const Eigen::Matrix3d& R_W_chosen);
 

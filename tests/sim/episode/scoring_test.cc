@@ -53,5 +53,39 @@ TEST(RotationErrorModuloSymmetry, NFoldTakesTheNearestSymmetricPose) {
   EXPECT_NEAR(RotationErrorModuloSymmetry(pot, Yaw(0.0), Yaw(std::numbers::pi + 0.1)), 0.1, 1e-12);
 }
 
+// A body of revolution with two opposite handles (the cooking pot) looks the same turned by
+// 180°: the revolution label allows every turn, so the handles' 2-fold symmetry is the shape's.
+TEST(RotationErrorModuloSymmetry, RevolutionBodyWithNFoldHandlesTakesTheirSymmetry) {
+  planner::SymmetryDef revolution, two_fold, four_fold, six_fold, none;
+  revolution.label = 0;
+  revolution.type = planner::SymmetryType::kRevolution;
+  two_fold.label = 1;
+  two_fold.type = planner::SymmetryType::kNFold;
+  two_fold.order = 2;
+  four_fold.label = 2;
+  four_fold.type = planner::SymmetryType::kNFold;
+  four_fold.order = 4;
+  six_fold.label = 3;
+  six_fold.type = planner::SymmetryType::kNFold;
+  six_fold.order = 6;
+  none.label = 4;
+  none.type = planner::SymmetryType::kNone;
+  const double pi = std::numbers::pi;
+  const auto pot = ClassWithLabels({revolution, two_fold}, {0, 0, 0, 1, 1});
+  EXPECT_NEAR(RotationErrorModuloSymmetry(pot, Yaw(0.3), Yaw(0.3 + pi)), 0.0, 1e-12);
+  EXPECT_NEAR(RotationErrorModuloSymmetry(pot, Yaw(0.3), Yaw(0.3 + pi - 0.1)), 0.1, 1e-12);
+  EXPECT_NEAR(RotationErrorModuloSymmetry(pot, Yaw(0.0), Yaw(pi / 2)), pi / 2, 1e-12);
+  // Tilt still counts.
+  const Eigen::Matrix3d tilted = Yaw(pi) * Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitX());
+  EXPECT_NEAR(RotationErrorModuloSymmetry(pot, Yaw(0.0), tilted), 0.2, 1e-12);
+  // 4-fold and 6-fold parts share only the 2-fold turns.
+  const auto mixed = ClassWithLabels({revolution, four_fold, six_fold}, {0, 2, 3});
+  EXPECT_NEAR(RotationErrorModuloSymmetry(mixed, Yaw(0.0), Yaw(pi)), 0.0, 1e-12);
+  EXPECT_NEAR(RotationErrorModuloSymmetry(mixed, Yaw(0.0), Yaw(pi / 2)), pi / 2, 1e-12);
+  // A part without symmetry pins the pose down, whatever else the shape has.
+  const auto pinned = ClassWithLabels({revolution, two_fold, none}, {0, 1, 4});
+  EXPECT_NEAR(RotationErrorModuloSymmetry(pinned, Yaw(0.0), Yaw(pi)), pi, 1e-12);
+}
+
 }  // namespace
 }  // namespace vantage::sim

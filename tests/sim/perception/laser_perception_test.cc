@@ -13,11 +13,11 @@
 #include <iomanip>
 #include <iostream>
 #include <numbers>
-#include <numeric>
 #include <random>
 #include <sstream>
 
 #include "planner/objects/object_database.h"
+#include "planner/objects/pose_distance.h"
 #include "planner/perception/perception.h"
 #include "planner/perception/point_grid.h"
 #include "sim/laser/laser.h"
@@ -62,34 +62,6 @@ Eigen::Vector2d HandleDirection_O(const planner::ObjectClass& c) {
   }
   if (count == 0 || sum.norm() < 1e-9) return Eigen::Vector2d::Zero();
   return sum.normalized();
-}
-
-// Rotation error modulo the symmetry of the whole shape about O's z axis: a body of
-// revolution allows any turn, n-fold parts (the pot's two handles) turns by 2π/n, so the shape
-// allows turns by 2π/gcd of the n-fold orders, and any turn when every part is of revolution.
-// (sim/episode's RotationErrorModuloSymmetry ignores n-fold parts on a revolution body, and so
-// counts the pot turned by 180° as wrong.)
-double RotationError(const planner::ObjectClass& c, const Eigen::Matrix3d& R_true,
-                     const Eigen::Matrix3d& R) {
-  int order = 0;  // 0: any turn
-  for (const int label : c.cloud.label) {
-    const planner::SymmetryDef& def = c.Symmetry(label);
-    if (def.type == planner::SymmetryType::kRevolution) continue;
-    order = def.type == planner::SymmetryType::kNFold ? std::gcd(order, def.order) : 1;
-  }
-  const Eigen::Matrix3d R_rel = R_true.transpose() * R;
-  if (order == 0) {
-    const Eigen::Vector3d z = R_rel.col(2);
-    return std::atan2(z.cross(Eigen::Vector3d::UnitZ()).norm(), z.z());
-  }
-  double best = std::numbers::pi;
-  for (int k = 0; k < order; ++k) {
-    const Eigen::Matrix3d S =
-        Eigen::AngleAxisd(2.0 * std::numbers::pi * k / order, Eigen::Vector3d::UnitZ())
-            .toRotationMatrix();
-    best = std::min(best, Eigen::AngleAxisd(R_rel * S.transpose()).angle());
-  }
-  return best;
 }
 
 struct Sweep1 {
@@ -269,7 +241,7 @@ CaseResult RunCase(int c, bool occluded, std::uint64_t seed) {
     if (h.class_index != c) continue;
     ++of_class;
     const double t = (h.X_WO.translation() - X_WO.translation()).norm();
-    const double a = RotationError(cls, X_WO.linear(), h.X_WO.linear());
+    const double a = planner::RotationModuloSymmetry(cls, X_WO.linear(), h.X_WO.linear());
     if (t / 0.02 + a / (10 * kDeg) < best_score) {
       best_score = t / 0.02 + a / (10 * kDeg);
       r.best_translation_m = t;
