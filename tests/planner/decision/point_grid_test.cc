@@ -128,8 +128,9 @@ TEST(PointGrid, NearestPerBitIsNearestPerMask) {
     const Eigen::Vector3d q(spread * u(rng), spread * u(rng), spread * u(rng));
     const double r = 0.012 * (trial % 3 + 1);
     // All bits, random ones, or a few dense ones (which are all found, so the search narrows).
-    const std::uint64_t want =
-        trial % 5 == 0 ? ~std::uint64_t{0} : trial % 5 == 1 ? rng() : (rng() & 0xff) | 1;
+    const std::uint64_t want = trial % 5 == 0   ? ~std::uint64_t{0}
+                               : trial % 5 == 1 ? rng()
+                                                : (rng() & 0xff) | 1;
     double best_d2[kBits];
     const std::uint64_t got = grid.NearestPerBit(q, r, bits.data(), want, best_d2);
     EXPECT_EQ(got & ~want, 0u);
