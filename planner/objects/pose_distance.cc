@@ -10,20 +10,34 @@
 
 namespace vantage::planner {
 
-double RotationModuloSymmetry(const ObjectClass& object_class, const Eigen::Matrix3d& R_W_true,
-                              const Eigen::Matrix3d& R_W_chosen) {
-  // The turns about O's z axis that map the whole shape onto itself: a body of revolution
-  // allows any, an n-fold part those by 2π/n, a part without symmetry none. So the shape allows
-  // the turns by 2π/g, g the gcd of its n-fold parts' orders (the pot: a revolution body and two
-  // handles, 180°), and any turn when every part is of revolution (order 0 below).
+int TurnSymmetryOrder(const ObjectClass& object_class, const Eigen::Vector3d& axis_O,
+                      const Eigen::Vector3d& point_O) {
+  if (object_class.cloud.label.empty() || !(axis_O.norm() > 0.0)) return 1;
+  const Eigen::Vector3d axis = axis_O.normalized();
+  // Same line: parallel axes, and the point of one on the other (to a micrometre).
+  const auto on_line = [&](const SymmetryDef& def) {
+    if (!(def.axis_O.norm() > 0.0)) return false;
+    const Eigen::Vector3d a = def.axis_O.normalized();
+    const Eigen::Vector3d offset = def.point_O - point_O;
+    return std::abs(a.dot(axis)) > 1.0 - 1e-9 && (offset - offset.dot(axis) * axis).norm() < 1e-6;
+  };
+  // A body of revolution allows every turn, an n-fold part those by 2π/n, any other part none.
   int order = 0;
   for (int label : object_class.cloud.label) {
     const SymmetryDef& def = object_class.Symmetry(label);
-    if (def.type == SymmetryType::kRevolution) continue;
-    order = def.type == SymmetryType::kNFold && def.order > 0 ? std::gcd(order, def.order) : 1;
+    if (def.type == SymmetryType::kRevolution && on_line(def)) continue;
+    order = def.type == SymmetryType::kNFold && def.order > 0 && on_line(def)
+                ? std::gcd(order, def.order)
+                : 1;
     if (order == 1) break;
   }
-  if (object_class.cloud.label.empty()) order = 1;
+  return order;
+}
+
+double RotationModuloSymmetry(const ObjectClass& object_class, const Eigen::Matrix3d& R_W_true,
+                              const Eigen::Matrix3d& R_W_chosen) {
+  const int order =
+      TurnSymmetryOrder(object_class, Eigen::Vector3d::UnitZ(), Eigen::Vector3d::Zero());
   const Eigen::Matrix3d R_rel = R_W_true.transpose() * R_W_chosen;  // in the true O frame
   if (order == 0) {
     // Only the tilt between the z axes counts; by atan2 (acos loses half the digits near 0).

@@ -2,6 +2,7 @@
 
 #include <numbers>
 
+#include "planner/objects/pose_distance.h"
 #include "sim/episode/episode.h"
 
 namespace vantage::sim {
@@ -85,6 +86,31 @@ TEST(RotationErrorModuloSymmetry, RevolutionBodyWithNFoldHandlesTakesTheirSymmet
   // A part without symmetry pins the pose down, whatever else the shape has.
   const auto pinned = ClassWithLabels({revolution, two_fold, none}, {0, 1, 4});
   EXPECT_NEAR(RotationErrorModuloSymmetry(pinned, Yaw(0.0), Yaw(pi)), pi, 1e-12);
+}
+
+// Symmetry about another line does not count as symmetry about O's z axis.
+TEST(TurnSymmetryOrder, OnlyPartsAboutTheSameLineCount) {
+  planner::SymmetryDef revolution, two_fold;
+  revolution.label = 0;
+  revolution.type = planner::SymmetryType::kRevolution;
+  two_fold.label = 1;
+  two_fold.type = planner::SymmetryType::kNFold;
+  two_fold.order = 2;
+  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ(), o = Eigen::Vector3d::Zero();
+  EXPECT_EQ(planner::TurnSymmetryOrder(ClassWithLabels({revolution}, {0, 0}), z, o), 0);
+  EXPECT_EQ(planner::TurnSymmetryOrder(ClassWithLabels({revolution, two_fold}, {0, 1}), z, o), 2);
+  // The same axis given reversed, and through another point of the line.
+  EXPECT_EQ(planner::TurnSymmetryOrder(ClassWithLabels({revolution, two_fold}, {0, 1}), -z,
+                                       Eigen::Vector3d(0, 0, 0.05)),
+            2);
+  // The handles' symmetry about a parallel line 1 cm away, or about x: none about z.
+  planner::SymmetryDef shifted = two_fold;
+  shifted.point_O = Eigen::Vector3d(0.01, 0, 0);
+  EXPECT_EQ(planner::TurnSymmetryOrder(ClassWithLabels({revolution, shifted}, {0, 1}), z, o), 1);
+  planner::SymmetryDef about_x = revolution;
+  about_x.axis_O = Eigen::Vector3d::UnitX();
+  EXPECT_EQ(planner::TurnSymmetryOrder(ClassWithLabels({about_x}, {0}), z, o), 1);
+  EXPECT_EQ(planner::TurnSymmetryOrder(ClassWithLabels({}, {}), z, o), 1);
 }
 
 }  // namespace
