@@ -420,17 +420,36 @@ Decision Recognizer::Step(const Scan& scan, const ViewPose& view) {
       record.actions.push_back(g);
     }
   }
-  const PolicyContext context{grid_, candidates, gains, visited_, start_, view, params_, rng_};
-  const PolicyChoice choice = policy_->Choose(context);
-  record.policy_reason = choice.reason;
-  if (choice.candidate < 0 || choice.candidate >= static_cast<int>(candidates.size())) {
-    return finish(GiveUp(GiveUpReason::kNothingInformative, choice.reason));
+  // Per remaining candidate its index into record.actions (refused views are taken out).
+  std::vector<int> action_of(candidates.size());
+  for (size_t i = 0; i < action_of.size(); ++i) action_of[i] = static_cast<int>(i);
+  while (true) {
+    const PolicyContext context{grid_, candidates, gains, visited_, start_, view, params_, rng_};
+    const PolicyChoice choice = policy_->Choose(context);
+    record.policy_reason = choice.reason;
+    if (choice.candidate < 0 || choice.candidate >= static_cast<int>(candidates.size())) {
+      return finish(GiveUp(GiveUpReason::kNothingInformative, choice.reason));
+    }
+    const ViewPose target = grid_[candidates[choice.candidate]];
+    std::string refused = move_check_ ? move_check_(target) : std::string();
+    if (refused.empty()) {
+      record.chosen_action = action_of[choice.candidate];
+      Decision move;
+      move.kind = DecisionKind::kMoveTo;
+      move.view = target;
+      return finish(move);
+    }
+    record.refused_moves.emplace_back(target, std::move(refused));
+    candidates.erase(candidates.begin() + choice.candidate);
+    action_of.erase(action_of.begin() + choice.candidate);
+    if (!gains.empty()) gains.erase(gains.begin() + choice.candidate);
+    if (candidates.empty()) {
+      return finish(GiveUp(GiveUpReason::kNoFeasibleAction,
+                           "the robot cannot reach any view left to observe (" +
+                               std::to_string(record.refused_moves.size()) +
+                               " refused; last: " + record.refused_moves.back().second + ")"));
+    }
   }
-  record.chosen_action = choice.candidate;
-  Decision move;
-  move.kind = DecisionKind::kMoveTo;
-  move.view = grid_[candidates[choice.candidate]];
-  return finish(move);
 }
 
 }  // namespace vantage::planner

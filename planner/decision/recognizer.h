@@ -64,7 +64,7 @@ enum class GiveUpReason {
   kNoHypotheses,        ///< perception found no candidate class
   kBeliefEmpty,         ///< every hypothesis has p = 0
   kNoFeasibleGrasp,     ///< confident, but the chosen hypothesis has no feasible grasp
-  kNoFeasibleAction,    ///< the action grid is empty or every view was visited
+  kNoFeasibleAction,    ///< the action grid is empty, or every view was visited or refused
   kNothingInformative,  ///< no action is expected to gain anything (or the policy declined)
   kBudgetExhausted,     ///< max_observations scans taken without reaching the threshold
 };
@@ -135,6 +135,9 @@ struct StepRecord {
   std::vector<ActionGain> actions;  ///< the candidates with Δ_f, cost and Δ_f / cost
   int chosen_action = -1;           ///< index into actions for kMoveTo, else −1
   std::string policy_reason;
+  /// Views the policy chose first that the move check refused, in order, with the reason; the
+  /// policy then chose again among the rest (chosen_action is the one it settled on).
+  std::vector<std::pair<ViewPose, std::string>> refused_moves;
   std::vector<GraspCandidate> grasps;  ///< the MAP hypothesis' grasps, when checked
   double grasp_share = 0.0;  ///< grasp-share rule: normalised mass served by the chosen grasp
   /// utility+agreement rule, once f ≥ Q: normalised mass of the hypotheses agreeing with the MAP
@@ -159,6 +162,14 @@ class Recognizer {
   /// One iteration of Algorithm 1 for the scan taken from `view`.
   Decision Step(const Scan& scan, const ViewPose& view);
 
+  /// Why the robot cannot move from where it is to a view (empty: it can). Set by whoever
+  /// drives the robot (the sim: World::CheckMove); without one every view is reachable.
+  using MoveCheck = std::function<std::string(const ViewPose& to)>;
+  /// A view the policy picks that the check refuses is left out and the policy asks again
+  /// (recorded in StepRecord::refused_moves); when every remaining view is refused, Step gives up
+  /// with kNoFeasibleAction.
+  void SetMoveCheck(MoveCheck check) { move_check_ = std::move(check); }
+
   const std::vector<StepRecord>& records() const { return records_; }
   const std::vector<Hypothesis>& belief() const { return belief_; }
   /// The latest successfully segmented observation (primitives, target and obstacle points), or
@@ -181,6 +192,7 @@ class Recognizer {
   DecisionParams params_;
   std::unique_ptr<Policy> policy_;
   PerceptionFunctions perception_;
+  MoveCheck move_check_;
   std::mt19937_64 rng_;
 
   bool started_ = false;

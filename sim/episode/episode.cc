@@ -144,6 +144,10 @@ Json StepJson(const planner::StepRecord& r) {
   }
   Json fitness = Json::object();  // -1: the class was not registered (no stable pose fits)
   for (const auto& [name, e] : r.class_fitness_m) fitness[name] = e;
+  Json refused = Json::array();
+  for (const auto& [view, reason] : r.refused_moves) {
+    refused.push_back(Json{{"view", ViewJson(view)}, {"reason", reason}});
+  }
   Json grasps = Json::array();
   for (const planner::GraspCandidate& g : r.grasps) {
     grasps.push_back(Json{{"name", g.name}, {"feasible", g.feasible}, {"reason", g.reason}});
@@ -176,6 +180,7 @@ Json StepJson(const planner::StepRecord& r) {
               {"actions", actions},
               {"chosen_action", r.chosen_action},
               {"policy_reason", r.policy_reason},
+              {"refused_moves", refused},
               {"grasps", grasps}};
 }
 
@@ -416,6 +421,12 @@ EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
   };
   const std::string policy_name = policy->name();
   planner::Recognizer recognizer(database.classes(), hint_W, dp, std::move(policy), perception);
+  // A view the robot cannot drive to (it would hit an object on the way) is not chosen: the
+  // policy picks again among the others (the step records the refused ones).
+  recognizer.SetMoveCheck([&world](const planner::ViewPose& to) {
+    const MoveResult check = world.CheckMove(to);
+    return check.ok ? std::string() : check.reason;
+  });
 
   std::unique_ptr<SnapshotRenderer> renderer;
   Json steps = Json::array();

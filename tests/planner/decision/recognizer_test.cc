@@ -225,6 +225,88 @@ TEST(Recognizer, SameRecordForOneOrTwoThreads) {
   }
 }
 
+// A view the robot cannot reach is not chosen: greedy takes the next best gain per cost, BFS
+// the next view in its order; the refused views are recorded; when none is reachable, Step
+// gives up with kNoFeasibleAction.
+TEST(Recognizer, RefusedMovesAreChosenAgain) {
+  // Greedy, free to move: the view it picks first.
+  Scene free_scene;
+  Recognizer free_run(free_scene.classes, {0, 0, 0.8}, Params(), MakeGreedyPolicy(),
+                      free_scene.Perception());
+  const Decision best = free_run.Step(ScanAt(kStart), kStart);
+  ASSERT_EQ(best.kind, DecisionKind::kMoveTo);
+  const StepRecord& free_record = free_run.records()[0];
+  EXPECT_TRUE(free_record.refused_moves.empty());
+
+  // The same with that view and one more refused.
+  Scene scene;
+  Recognizer r(scene.classes, {0, 0, 0.8}, Params(), MakeGreedyPolicy(), scene.Perception());
+  std::vector<ViewPose> asked;
+  int refusals = 0;
+  r.SetMoveCheck([&](const ViewPose& to) {
+    asked.push_back(to);
+    if (refusals < 2) {
+      ++refusals;
+      return std::string("blocked on the way");
+    }
+    return std::string();
+  });
+  const Decision d = r.Step(ScanAt(kStart), kStart);
+  ASSERT_EQ(d.kind, DecisionKind::kMoveTo) << d.message;
+  const StepRecord& rec = r.records()[0];
+  ASSERT_EQ(rec.refused_moves.size(), 2u);
+  ASSERT_EQ(asked.size(), 3u);
+  EXPECT_TRUE(SameView(rec.refused_moves[0].first, best.view));
+  EXPECT_EQ(rec.refused_moves[0].second, "blocked on the way");
+  EXPECT_TRUE(SameView(rec.refused_moves[1].first, asked[1]));
+  EXPECT_TRUE(SameView(d.view, asked[2]));
+  // The record's actions are all the candidates, gains unchanged; the chosen one indexes them
+  // and is the best gain per cost among those not refused.
+  ASSERT_EQ(rec.actions.size(), free_record.actions.size());
+  for (size_t a = 0; a < rec.actions.size(); ++a) {
+    EXPECT_EQ(rec.actions[a].gain, free_record.actions[a].gain);
+  }
+  ASSERT_GE(rec.chosen_action, 0);
+  EXPECT_TRUE(SameView(rec.actions[rec.chosen_action].view, d.view));
+  for (const auto& a : rec.actions) {
+    const bool refused = SameView(a.view, asked[0]) || SameView(a.view, asked[1]);
+    if (!refused) {
+      EXPECT_LE(a.gain_per_cost, rec.actions[rec.chosen_action].gain_per_cost);
+    }
+  }
+  EXPECT_GE(rec.actions[rec.chosen_action].gain_per_cost, 0.0);
+
+  // BFS: the next view in breadth-first order after the refused one.
+  {
+    Scene bfs_scene;
+    DecisionParams p = Params();
+    p.grid.base_steps_each_side = 2;
+    p.grid.torso_levels_m = {0.0, 0.2};
+    Recognizer b(bfs_scene.classes, {0, 0, 0.8}, p, MakeBfsPolicy(), bfs_scene.Perception());
+    const auto grid = MakeActionGrid(p.grid, kStart);
+    const auto order = BreadthFirstOrder(p.grid, kStart);
+    b.SetMoveCheck([&](const ViewPose& to) {
+      return SameView(to, grid[order[1]]) ? std::string("no") : std::string();
+    });
+    const Decision next = b.Step(ScanAt(kStart), kStart);
+    ASSERT_EQ(next.kind, DecisionKind::kMoveTo) << next.message;
+    EXPECT_TRUE(SameView(next.view, grid[order[2]]));
+    ASSERT_EQ(b.records()[0].refused_moves.size(), 1u);
+  }
+
+  // Nothing reachable.
+  Scene stuck_scene;
+  Recognizer stuck(stuck_scene.classes, {0, 0, 0.8}, Params(), MakeBfsPolicy(),
+                   stuck_scene.Perception());
+  stuck.SetMoveCheck([](const ViewPose&) { return std::string("walled in"); });
+  const Decision none = stuck.Step(ScanAt(kStart), kStart);
+  ASSERT_EQ(none.kind, DecisionKind::kGiveUp);
+  EXPECT_EQ(none.reason, GiveUpReason::kNoFeasibleAction);
+  EXPECT_NE(none.message.find("walled in"), std::string::npos) << none.message;
+  EXPECT_EQ(stuck.records()[0].refused_moves.size(), stuck.records()[0].actions.size());
+  EXPECT_EQ(stuck.records()[0].chosen_action, -1);
+}
+
 TEST(Recognizer, BfsVisitsViewsInTheDocumentedOrder) {
   Scene scene;
   DecisionParams p = Params();
