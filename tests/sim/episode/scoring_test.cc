@@ -19,14 +19,20 @@ planner::ObjectClass ClassWithLabels(std::vector<planner::SymmetryDef> defs,
   return c;
 }
 
+planner::SymmetryDef Def(int label, planner::SymmetryType type, int order = 0) {
+  planner::SymmetryDef d;
+  d.label = label;
+  d.type = type;
+  d.order = order;
+  return d;
+}
+
 Eigen::Matrix3d Yaw(double a) {
   return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix();
 }
 
 TEST(RotationErrorModuloSymmetry, BodyOfRevolutionIgnoresYawButNotTilt) {
-  planner::SymmetryDef revolution;
-  revolution.label = 1;
-  revolution.type = planner::SymmetryType::kRevolution;
+  const auto revolution = Def(1, planner::SymmetryType::kRevolution);
   const auto bowl = ClassWithLabels({revolution}, {1, 1, 1});
   EXPECT_NEAR(RotationErrorModuloSymmetry(bowl, Yaw(0.3), Yaw(2.5)), 0.0, 1e-12);
   const Eigen::Matrix3d tilted = Yaw(0.3) * Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitX());
@@ -34,11 +40,8 @@ TEST(RotationErrorModuloSymmetry, BodyOfRevolutionIgnoresYawButNotTilt) {
 }
 
 TEST(RotationErrorModuloSymmetry, AHandleMakesYawCount) {
-  planner::SymmetryDef revolution, none;
-  revolution.label = 1;
-  revolution.type = planner::SymmetryType::kRevolution;
-  none.label = 0;
-  none.type = planner::SymmetryType::kNone;
+  const auto revolution = Def(1, planner::SymmetryType::kRevolution);
+  const auto none = Def(0, planner::SymmetryType::kNone);
   const auto mug = ClassWithLabels({none, revolution}, {1, 1, 0});
   EXPECT_NEAR(RotationErrorModuloSymmetry(mug, Yaw(0.3), Yaw(0.5)), 0.2, 1e-12);
   EXPECT_NEAR(RotationErrorModuloSymmetry(mug, Yaw(3.0), Yaw(-3.0)), 2.0 * std::numbers::pi - 6.0,
@@ -46,10 +49,7 @@ TEST(RotationErrorModuloSymmetry, AHandleMakesYawCount) {
 }
 
 TEST(RotationErrorModuloSymmetry, NFoldTakesTheNearestSymmetricPose) {
-  planner::SymmetryDef two_fold;
-  two_fold.label = 2;
-  two_fold.type = planner::SymmetryType::kNFold;
-  two_fold.order = 2;
+  const auto two_fold = Def(2, planner::SymmetryType::kNFold, 2);
   const auto pot = ClassWithLabels({two_fold}, {2, 2});
   EXPECT_NEAR(RotationErrorModuloSymmetry(pot, Yaw(0.0), Yaw(std::numbers::pi + 0.1)), 0.1, 1e-12);
 }
@@ -57,20 +57,11 @@ TEST(RotationErrorModuloSymmetry, NFoldTakesTheNearestSymmetricPose) {
 // A body of revolution with two opposite handles (the cooking pot) looks the same turned by
 // 180°: the revolution label allows every turn, so the handles' 2-fold symmetry is the shape's.
 TEST(RotationErrorModuloSymmetry, RevolutionBodyWithNFoldHandlesTakesTheirSymmetry) {
-  planner::SymmetryDef revolution, two_fold, four_fold, six_fold, none;
-  revolution.label = 0;
-  revolution.type = planner::SymmetryType::kRevolution;
-  two_fold.label = 1;
-  two_fold.type = planner::SymmetryType::kNFold;
-  two_fold.order = 2;
-  four_fold.label = 2;
-  four_fold.type = planner::SymmetryType::kNFold;
-  four_fold.order = 4;
-  six_fold.label = 3;
-  six_fold.type = planner::SymmetryType::kNFold;
-  six_fold.order = 6;
-  none.label = 4;
-  none.type = planner::SymmetryType::kNone;
+  const auto revolution = Def(0, planner::SymmetryType::kRevolution);
+  const auto two_fold = Def(1, planner::SymmetryType::kNFold, 2);
+  const auto four_fold = Def(2, planner::SymmetryType::kNFold, 4);
+  const auto six_fold = Def(3, planner::SymmetryType::kNFold, 6);
+  const auto none = Def(4, planner::SymmetryType::kNone);
   const double pi = std::numbers::pi;
   const auto pot = ClassWithLabels({revolution, two_fold}, {0, 0, 0, 1, 1});
   EXPECT_NEAR(RotationErrorModuloSymmetry(pot, Yaw(0.3), Yaw(0.3 + pi)), 0.0, 1e-12);
@@ -90,12 +81,8 @@ TEST(RotationErrorModuloSymmetry, RevolutionBodyWithNFoldHandlesTakesTheirSymmet
 
 // Symmetry about another line does not count as symmetry about O's z axis.
 TEST(TurnSymmetryOrder, OnlyPartsAboutTheSameLineCount) {
-  planner::SymmetryDef revolution, two_fold;
-  revolution.label = 0;
-  revolution.type = planner::SymmetryType::kRevolution;
-  two_fold.label = 1;
-  two_fold.type = planner::SymmetryType::kNFold;
-  two_fold.order = 2;
+  const auto revolution = Def(0, planner::SymmetryType::kRevolution);
+  const auto two_fold = Def(1, planner::SymmetryType::kNFold, 2);
   const Eigen::Vector3d z = Eigen::Vector3d::UnitZ(), o = Eigen::Vector3d::Zero();
   EXPECT_EQ(planner::TurnSymmetryOrder(ClassWithLabels({revolution}, {0, 0}), z, o), 0);
   EXPECT_EQ(planner::TurnSymmetryOrder(ClassWithLabels({revolution, two_fold}, {0, 1}), z, o), 2);
