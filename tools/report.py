@@ -117,9 +117,20 @@ def main():
     paired_html = ""
     if paired:
         lo, hi = paired["cost_ratio_bootstrap95"]
-        paired_html = (f"<p>Greedy vs BFS on {paired['paired_seeds']} paired seeds: cost ratio "
+        paired_html = (f"<p>Greedy vs BFS on {paired['paired_seeds']} seeds both finished: cost ratio "
                        f"{paired['cost_ratio']} (95 % bootstrap [{lo}, {hi}]); wins "
                        f"{paired['wins']}, ties {paired['ties']}, losses {paired['losses']}.</p>")
+        success = paired.get("success")
+        if success:
+            paired_html += (f"<p>Success on {success['paired_seeds']} paired seeds: both "
+                            f"{success['both']}, greedy only {success['greedy_only']}, BFS only "
+                            f"{success['bfs_only']}, neither {success['neither']}; exact McNemar "
+                            f"p = {success['mcnemar_exact_p']:.3g}.</p>")
+        won = paired.get("both_succeeded")
+        if won and won["seeds"]:
+            wlo, whi = won["cost_ratio_bootstrap95"]
+            paired_html += (f"<p>On the {won['seeds']} seeds both succeeded on: cost ratio "
+                            f"{won['cost_ratio']} (95 % bootstrap [{wlo}, {whi}]).</p>")
     kinds = summary.get("failure_kinds", [])
     kind_rows = "".join(
         f"<tr><td>{html.escape(k['outcome'] if k['kind'] == k['outcome'] else k['outcome'] + '/' + k['kind'])}</td>"

@@ -5,6 +5,7 @@
 #include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <numeric>
 #include <random>
 #include <set>
 #include <sstream>
@@ -122,17 +123,24 @@ PolicyStats StatsOf(const std::vector<ResultLine>& results, const std::string& p
 }
 
 struct Paired {
+  // Cost: seeds on which both policies finished; a win is a strictly lower greedy cost.
   std::vector<double> greedy_cost, bfs_cost;
   int wins = 0, ties = 0, losses = 0;
   double greedy_sum = 0.0, bfs_sum = 0.0;
   double ratio_lo = kNan, ratio_hi = kNan;  // bootstrap interval of greedy_sum / bfs_sum
+  // Success: seeds with a result for both (a timeout or error is not a success).
+  int both = 0, greedy_only = 0, bfs_only = 0, neither = 0;
+  // Cost on the seeds both policies succeeded on.
+  std::vector<double> greedy_won_cost, bfs_won_cost;
+  double won_lo = kNan, won_hi = kNan;
+  int success_pairs() const { return both + greedy_only + bfs_only + neither; }
 };
 
-// Seeds on which both policies finished; a win is a strictly lower greedy cost.
+double Sum(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); }
+
 Paired PairGreedyBfs(const std::vector<ResultLine>& results, const SummaryOptions& options) {
   std::map<long long, const ResultLine*> greedy, bfs;
   for (const ResultLine& r : results) {
-    if (!Finished(r)) continue;
     if (r.policy == "greedy") greedy[r.seed] = &r;
     if (r.policy == "bfs") bfs[r.seed] = &r;
   }
@@ -140,9 +148,17 @@ Paired PairGreedyBfs(const std::vector<ResultLine>& results, const SummaryOption
   for (const auto& [seed, g] : greedy) {
     const auto it = bfs.find(seed);
     if (it == bfs.end()) continue;
+    const ResultLine* b = it->second;
+    const bool g_won = g->result == "success", b_won = b->result == "success";
+    ++(g_won ? (b_won ? p.both : p.greedy_only) : (b_won ? p.bfs_only : p.neither));
+    if (g_won && b_won) {
+      p.greedy_won_cost.push_back(g->cost);
+      p.bfs_won_cost.push_back(b->cost);
+    }
+    if (!Finished(*g) || !Finished(*b)) continue;
     p.greedy_cost.push_back(g->cost);
-    p.bfs_cost.push_back(it->second->cost);
-    const double diff = g->cost - it->second->cost;
+    p.bfs_cost.push_back(b->cost);
+    const double diff = g->cost - b->cost;
     if (std::abs(diff) <= 1e-9) {
       ++p.ties;
     } else if (diff < 0) {
@@ -151,10 +167,12 @@ Paired PairGreedyBfs(const std::vector<ResultLine>& results, const SummaryOption
       ++p.losses;
     }
     p.greedy_sum += g->cost;
-    p.bfs_sum += it->second->cost;
+    p.bfs_sum += b->cost;
   }
   std::tie(p.ratio_lo, p.ratio_hi) = BootstrapRatioInterval(
       p.greedy_cost, p.bfs_cost, options.bootstrap_resamples, options.bootstrap_seed);
+  std::tie(p.won_lo, p.won_hi) = BootstrapRatioInterval(
+      p.greedy_won_cost, p.bfs_won_cost, options.bootstrap_resamples, options.bootstrap_seed);
   return p;
 }
 
@@ -232,6 +250,30 @@ std::pair<double, double> BootstrapRatioInterval(const std::vector<double>& a,
   return {at(tail), at(1.0 - tail)};
 }
 
+double McNemarExactP(int b, int c) {
+  if (b < 0 || c < 0) return kNan;
+  const int n = b + c;
+  if (n == 0) return 1.0;
+  // 2 · P(X ≤ min(b, c)) for X ~ Binomial(n, 1/2). Up to n = 1000 the terms C(n, k) / 2^n by
+  // their recurrence (exact while C(n, k) < 2^53, so small tables give exact p), beyond by
+  // log-binomials (2^-n would underflow).
+  const int k_max = std::min(b, c);
+  double tail = 0.0;
+  if (n <= 1000) {
+    double term = std::ldexp(1.0, -n);
+    for (int k = 0; k <= k_max; ++k) {
+      tail += term;
+      term = term * (n - k) / (k + 1);
+    }
+  } else {
+    for (int k = 0; k <= k_max; ++k) {
+      tail += std::exp(std::lgamma(n + 1.0) - std::lgamma(k + 1.0) - std::lgamma(n - k + 1.0) -
+                       n * std::log(2.0));
+    }
+  }
+  return std::min(1.0, 2.0 * tail);
+}
+
 double Median(std::vector<double> values) {
   if (values.empty()) return kNan;
   std::sort(values.begin(), values.end());
@@ -287,15 +329,28 @@ std::string SummaryJson(std::vector<ResultLine> results, const SummaryOptions& o
   }
   j["failure_kinds"] = kinds;
   const Paired paired = PairGreedyBfs(results, options);
-  if (!paired.greedy_cost.empty()) {
+  if (paired.success_pairs() > 0) {
     const double sg = paired.greedy_sum, sb = paired.bfs_sum;
     const double lo = paired.ratio_lo, hi = paired.ratio_hi;
-    j["greedy_vs_bfs"] = {{"paired_seeds", paired.greedy_cost.size()},
-                          {"cost_ratio", Num(sb > 0 ? sg / sb : kNan)},
-                          {"cost_ratio_bootstrap95", {Num(lo), Num(hi)}},
-                          {"wins", paired.wins},
-                          {"ties", paired.ties},
-                          {"losses", paired.losses}};
+    const double wg = Sum(paired.greedy_won_cost), wb = Sum(paired.bfs_won_cost);
+    j["greedy_vs_bfs"] = {
+        {"paired_seeds", paired.greedy_cost.size()},
+        {"cost_ratio", Num(sb > 0 ? sg / sb : kNan)},
+        {"cost_ratio_bootstrap95", {Num(lo), Num(hi)}},
+        {"wins", paired.wins},
+        {"ties", paired.ties},
+        {"losses", paired.losses},
+        {"success",
+         {{"paired_seeds", paired.success_pairs()},
+          {"both", paired.both},
+          {"greedy_only", paired.greedy_only},
+          {"bfs_only", paired.bfs_only},
+          {"neither", paired.neither},
+          {"mcnemar_exact_p", Num(McNemarExactP(paired.greedy_only, paired.bfs_only))}}},
+        {"both_succeeded",
+         {{"seeds", paired.greedy_won_cost.size()},
+          {"cost_ratio", Num(wb > 0 ? wg / wb : kNan)},
+          {"cost_ratio_bootstrap95", {Num(paired.won_lo), Num(paired.won_hi)}}}}};
   }
   if (options.wall_hours > 0.0) {
     const double episodes = TimedEpisodes(results, options);
@@ -371,13 +426,28 @@ std::string SummaryMarkdown(std::vector<ResultLine> results, const SummaryOption
     }
   }
   const Paired paired = PairGreedyBfs(results, options);
-  if (!paired.greedy_cost.empty()) {
-    const double sg = paired.greedy_sum, sb = paired.bfs_sum;
-    const double lo = paired.ratio_lo, hi = paired.ratio_hi;
-    md << "\n## Greedy vs BFS on the same seeds\n\n"
-       << paired.greedy_cost.size() << " paired seeds; cost ratio greedy/BFS " << sg / sb
-       << " (95 % bootstrap [" << lo << ", " << hi << "]); greedy cheaper on " << paired.wins
-       << ", tied on " << paired.ties << ", dearer on " << paired.losses << ".\n";
+  if (paired.success_pairs() > 0) {
+    md << "\n## Greedy vs BFS on the same seeds\n\n";
+    md << "Success on " << paired.success_pairs() << " paired seeds: both " << paired.both
+       << ", greedy only " << paired.greedy_only << ", BFS only " << paired.bfs_only << ", neither "
+       << paired.neither
+       << "; exact McNemar p = " << McNemarExactP(paired.greedy_only, paired.bfs_only)
+       << " (two-sided: the chance of a split of the discordant seeds at least this uneven if "
+          "the policies were equally good).\n\n";
+    if (!paired.greedy_won_cost.empty()) {
+      const double wg = Sum(paired.greedy_won_cost), wb = Sum(paired.bfs_won_cost);
+      md << "On the " << paired.greedy_won_cost.size()
+         << " seeds both succeeded on: cost ratio greedy/BFS " << (wb > 0 ? wg / wb : kNan)
+         << " (95 % bootstrap [" << paired.won_lo << ", " << paired.won_hi << "]).\n\n";
+    }
+    if (!paired.greedy_cost.empty()) {
+      const double sg = paired.greedy_sum, sb = paired.bfs_sum;
+      md << paired.greedy_cost.size()
+         << " seeds both finished (any outcome); cost ratio greedy/BFS " << sg / sb
+         << " (95 % bootstrap [" << paired.ratio_lo << ", " << paired.ratio_hi
+         << "]); greedy cheaper on " << paired.wins << ", tied on " << paired.ties << ", dearer on "
+         << paired.losses << ".\n";
+    }
   }
   if (options.wall_hours > 0.0) {
     const double episodes = TimedEpisodes(results, options);

@@ -23,6 +23,10 @@ std::pair<double, double> BootstrapRatioInterval(const std::vector<double>& a,
                                                  const std::vector<double>& b, int resamples,
                                                  std::uint64_t seed, double confidence = 0.95);
 
+/// Two-sided exact McNemar test for paired successes: `b` seeds only the first policy won, `c`
+/// only the second. 2 · P(X ≤ min(b, c)), X ~ Binomial(b + c, 1/2), at most 1; 1 when b + c = 0.
+double McNemarExactP(int b, int c);
+
 /// The failure kind summaries group by: "outcome/reason_kind" (e.g. "gave_up/no_feasible_grasp"),
 /// the outcome alone when the kind is empty or repeats it ("budget_exhausted"); a line without
 /// reason_kind gets DeriveReasonKind's.

@@ -43,6 +43,24 @@ TEST(BootstrapRatioInterval, IsSeededAndBracketsTheRatio) {
   EXPECT_TRUE(std::isnan(BootstrapRatioInterval({}, {}, 10, 1).first));
 }
 
+TEST(McNemarExactP, IsTheTwoSidedBinomialTail) {
+  EXPECT_DOUBLE_EQ(McNemarExactP(0, 0), 1.0);
+  EXPECT_DOUBLE_EQ(McNemarExactP(3, 3), 1.0);
+  EXPECT_NEAR(McNemarExactP(0, 6), 2.0 / 64.0, 1e-12);
+  EXPECT_NEAR(McNemarExactP(6, 0), 2.0 / 64.0, 1e-12);
+  EXPECT_NEAR(McNemarExactP(1, 9), 2.0 * 11.0 / 1024.0, 1e-12);  // (C(10,0) + C(10,1)) / 2^10
+  EXPECT_EQ(McNemarExactP(8, 5), 2.0 * (1 + 13 + 78 + 286 + 715 + 1287) / 8192.0);  // exact
+  // Either side of the switch to log-binomials (n = 1000 and 1001), against exact big-integer
+  // sums: 2 · Σ_{k ≤ 480} C(n, k) / 2^n.
+  EXPECT_NEAR(McNemarExactP(480, 520), 0.21744829320414094, 1e-12);
+  EXPECT_NEAR(McNemarExactP(480, 521), 0.20610731083295322, 1e-9);
+  EXPECT_NEAR(McNemarExactP(500, 501), 1.0, 1e-12);  // n = 1001: the log path
+  const double big = McNemarExactP(1000, 1200);      // no overflow; clearly uneven
+  EXPECT_GT(big, 0.0);
+  EXPECT_LT(big, 1e-4);
+  EXPECT_TRUE(std::isnan(McNemarExactP(-1, 2)));
+}
+
 TEST(Median, OddEvenAndEmpty) {
   EXPECT_EQ(Median({3, 1, 2}), 2.0);
   EXPECT_EQ(Median({4, 1, 3, 2}), 2.5);
@@ -79,6 +97,18 @@ TEST(SummaryJson, CountsPairsAndIgnoresOrder) {
   EXPECT_EQ(j["greedy_vs_bfs"]["wins"], 1);
   EXPECT_EQ(j["greedy_vs_bfs"]["ties"], 1);
   EXPECT_DOUBLE_EQ(j["greedy_vs_bfs"]["cost_ratio"].get<double>(), 4.0 / 5.0);
+  // Success pairs every seed with both results (a timeout is a failure): seed 1 both, seed 2
+  // BFS only, seed 3 greedy only; the cost on seeds both won is seed 1's.
+  const auto& success = j["greedy_vs_bfs"]["success"];
+  EXPECT_EQ(success["paired_seeds"], 3);
+  EXPECT_EQ(success["both"], 1);
+  EXPECT_EQ(success["greedy_only"], 1);
+  EXPECT_EQ(success["bfs_only"], 1);
+  EXPECT_EQ(success["neither"], 0);
+  EXPECT_DOUBLE_EQ(success["mcnemar_exact_p"].get<double>(), 1.0);
+  EXPECT_EQ(j["greedy_vs_bfs"]["both_succeeded"]["seeds"], 1);
+  EXPECT_DOUBLE_EQ(j["greedy_vs_bfs"]["both_succeeded"]["cost_ratio"].get<double>(), 0.5);
+  EXPECT_NE(SummaryMarkdown(results, {}).find("greedy only 1, BFS only 1"), std::string::npos);
   EXPECT_EQ(j["by_occlusion"]["0.3-0.4"]["greedy"]["episodes"], 3);
   EXPECT_NE(SummaryMarkdown(results, {}).find("| greedy | 3 |"), std::string::npos);
 }
