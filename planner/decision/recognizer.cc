@@ -189,6 +189,17 @@ Decision Recognizer::Step(const Scan& scan, const ViewPose& view) {
       return Finish(record, GiveUp(GiveUpReason::kNoHypotheses, "first scan: " + why));
     }
     belief_ = std::move(set.hypotheses);
+    // The first scan too: the hint's cluster may be only part of the target (a bowl's near wall
+    // and its far inside can part), and the rest, filed as obstacles, would veto every
+    // hypothesis through the priors. The new hypotheses say where the target is.
+    const TrackingRecord tracked = AbsorbTargetFragments(
+        segmentation.observation, belief_, NormalisedBelief(belief_), params_.tracking);
+    record.absorbed_clusters = tracked.absorbed_clusters;
+    record.absorbed_points = tracked.absorbed_points;
+    const Observation& o = segmentation.observation;
+    record.target_points = static_cast<int>(o.target_W.size());
+    record.obstacle_points = static_cast<int>(o.obstacle_W.size());
+    record.primitives = static_cast<int>(o.primitives.size());
     started_ = true;
     start_ = view;
     grid_ = MakeActionGrid(params_.grid, start_);

@@ -307,6 +307,61 @@ TEST(Recognizer, RefusedMovesAreChosenAgain) {
   EXPECT_EQ(stuck.records()[0].chosen_action, -1);
 }
 
+// The first scan's target cluster may be only part of the target; the rest, segmented as an
+// obstacle, lies inside the footprint of the hypotheses just generated and joins the target
+// before the first belief update (as on later scans), unless tracking is off.
+TEST(Recognizer, FirstScanFragmentsOfTheTargetJoinIt) {
+  for (const bool tracking : {true, false}) {
+    Scene scene;
+    PerceptionFunctions perception = scene.Perception();
+    const auto render = perception.segment;
+    int moved = 0;
+    perception.segment = [&, render](const Scan& scan, const Eigen::Vector3d& hint) {
+      Segmentation s = render(scan, hint);
+      // The target's points with y > 0.01 become one obstacle cluster with a sphere.
+      Observation& o = s.observation;
+      std::vector<Eigen::Vector3d> kept;
+      std::vector<int> cluster;
+      for (const auto& q : o.target_W) {
+        if (q.y() > 0.01) {
+          cluster.push_back(static_cast<int>(o.obstacle_W.size()));
+          o.obstacle_W.push_back(q);
+        } else {
+          kept.push_back(q);
+        }
+      }
+      moved = static_cast<int>(cluster.size());
+      o.target_W = kept;
+      // The fragment is the one cluster, with its primitive (the render's box stays as
+      // unclustered obstacle points).
+      o.obstacle_clusters = {cluster};
+      ObstaclePrimitive sphere;
+      sphere.kind = ObstaclePrimitive::Kind::kSphere;
+      sphere.center_W = Eigen::Vector3d(0.0, 0.03, 0.8);
+      sphere.radius_m = 0.03;
+      o.primitives = {sphere};
+      return s;
+    };
+    DecisionParams p = Params();
+    p.tracking.enabled = tracking;
+    Recognizer r(scene.classes, {0, 0, 0.8}, p, MakeGreedyPolicy(), perception);
+    r.Step(ScanAt(kStart), kStart);
+    const StepRecord& rec = r.records()[0];
+    ASSERT_GT(moved, 20);
+    if (tracking) {
+      EXPECT_EQ(rec.absorbed_clusters, 1);
+      EXPECT_EQ(rec.absorbed_points, moved);
+      ASSERT_NE(r.last_observation(), nullptr);
+      EXPECT_EQ(rec.target_points, static_cast<int>(r.last_observation()->target_W.size()));
+      EXPECT_TRUE(r.last_observation()->primitives.empty());  // the fragment's sphere went too
+    } else {
+      EXPECT_EQ(rec.absorbed_clusters, 0);
+      ASSERT_EQ(r.last_observation()->primitives.size(), 1u);
+      EXPECT_EQ(r.last_observation()->obstacle_clusters[0].size(), static_cast<size_t>(moved));
+    }
+  }
+}
+
 TEST(Recognizer, BfsVisitsViewsInTheDocumentedOrder) {
   Scene scene;
   DecisionParams p = Params();
