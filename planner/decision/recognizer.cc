@@ -157,14 +157,15 @@ Decision Recognizer::Step(const Scan& scan, const ViewPose& view) {
     record.absorbed_clusters = tracked.absorbed_clusters;
     record.absorbed_points = tracked.absorbed_points;
   }
-  if (segmented) {
+  const auto record_observation = [&] {
     const Observation& o = segmentation.observation;
     record.sensor_origin_W =
         o.sensor_origin_W.allFinite() ? o.sensor_origin_W : Eigen::Vector3d::Zero();
     record.target_points = static_cast<int>(o.target_W.size());
     record.obstacle_points = static_cast<int>(o.obstacle_W.size());
     record.primitives = static_cast<int>(o.primitives.size());
-  }
+  };
+  if (segmented) record_observation();
   if (!started_) {
     if (!segmented) {
       record.timings.total_s = record.timings.perception_s = Seconds(t0, Clock::now());
@@ -196,10 +197,7 @@ Decision Recognizer::Step(const Scan& scan, const ViewPose& view) {
         segmentation.observation, belief_, NormalisedBelief(belief_), params_.tracking);
     record.absorbed_clusters = tracked.absorbed_clusters;
     record.absorbed_points = tracked.absorbed_points;
-    const Observation& o = segmentation.observation;
-    record.target_points = static_cast<int>(o.target_W.size());
-    record.obstacle_points = static_cast<int>(o.obstacle_W.size());
-    record.primitives = static_cast<int>(o.primitives.size());
+    record_observation();
     started_ = true;
     start_ = view;
     grid_ = MakeActionGrid(params_.grid, start_);
