@@ -37,8 +37,11 @@ build() {
   if [ ! -f "$build/CMakeCache.txt" ]; then
     local sanitize=OFF
     [ "${VANTAGE_SANITIZE:-0}" = 1 ] && sanitize=ON
+    # ccache, when the machine has it, lets several work trees share one object cache.
+    local launcher=()
+    command -v ccache >/dev/null 2>&1 && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
     cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE="${VANTAGE_BUILD_TYPE:-Release}" \
-      -DVANTAGE_SANITIZE="$sanitize" >/dev/null
+      -DVANTAGE_SANITIZE="$sanitize" "${launcher[@]}" >/dev/null
   fi
   cmake --build "$build" -j "$jobs"
 }
