@@ -2,11 +2,22 @@
 file(GLOB_RECURSE sim_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cc")
 file(GLOB_RECURSE sim_headers CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.h")
 
+# vantage_campaign: the campaign runner, results, summaries and Slurm arrays (sim/campaign/). It
+# needs no physics, so its tests (and the CI's sanitizer run of them) build without the rest.
+file(GLOB campaign_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/campaign/*.cc")
+file(GLOB campaign_headers CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/campaign/*.h")
+list(REMOVE_ITEM sim_sources ${campaign_sources})
+list(REMOVE_ITEM sim_headers ${campaign_headers})
+add_library(vantage_campaign ${campaign_sources} ${campaign_headers})
+target_include_directories(vantage_campaign PUBLIC "${PROJECT_SOURCE_DIR}")
+target_link_libraries(vantage_campaign PUBLIC vantage_planner nlohmann_json::nlohmann_json)
+vantage_strict(vantage_campaign)
+
 add_library(vantage_sim ${sim_sources} ${sim_headers})
 target_include_directories(vantage_sim PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(
   vantage_sim
-  PUBLIC vantage_planner PkgConfig::BULLET
+  PUBLIC vantage_planner vantage_campaign PkgConfig::BULLET
   PRIVATE urdfdom::urdfdom_model assimp::assimp PkgConfig::OSMESA PNG::PNG)
 target_compile_definitions(vantage_sim PRIVATE VANTAGE_URDFDOM_VERSION="${URDFDOM_PC_VERSION}"
                                                VANTAGE_VERSION_STRING="${PROJECT_VERSION}")

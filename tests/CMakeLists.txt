@@ -11,8 +11,25 @@ function(vantage_test source)
   add_executable(${name} "${PROJECT_SOURCE_DIR}/tests/${source}")
   target_link_libraries(${name} PRIVATE ${ARGN} vantage_test_support GTest::gmock GTest::gtest_main)
   vantage_strict(${name})
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST TEST_PREFIX "${name}." PROPERTIES TIMEOUT 600)
+  set(labels "")
+  if(name MATCHES "${vantage_sanitizer_ci_tests}")
+    set(labels sanitizer_ci)
+    add_dependencies(sanitizer_ci_tests ${name})
+  endif()
+  # DISCOVERY_TIMEOUT: listing the tests of the largest binaries takes over the default 5 s under
+  # ASan on a loaded machine.
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 120 TEST_PREFIX "${name}."
+                       PROPERTIES TIMEOUT 600 LABELS "${labels}")
 endfunction()
+
+# The tests CI also runs under ASan + UBSan (tools/run.sh test with CI=true; the label
+# sanitizer_ci, built by the target sanitizer_ci_tests): the planner's (its readers of parameter
+# files, the object database and PCD files, and perception and decision on them) and the campaign
+# runner's (results.jsonl, campaign.json, the Slurm script, child processes and signals). Their
+# libraries build without Bullet, urdfdom, assimp and OSMesa, which keeps that build short; the
+# simulator's tests run sanitized with VANTAGE_SANITIZE=1 tools/run.sh test.
+set(vantage_sanitizer_ci_tests "^(planner_|sim_campaign_)")
+add_custom_target(sanitizer_ci_tests)
 
 # vantage_bench(SOURCE LIBS...): a Google Benchmark binary, built by default, not run by ctest.
 # `tools/run.sh bench` runs them all.

@@ -26,7 +26,9 @@ usage: tools/run.sh COMMAND [ARGS...]
   SUBCOMMAND [ARGS]  any other 'vantage' subcommand, e.g. 'tools/run.sh info'
 
 environment: VANTAGE_BUILD_DIR (default build/), VANTAGE_BUILD_TYPE (default Release),
-             VANTAGE_SANITIZE=1 (ASan+UBSan build in build-asan/), VANTAGE_JOBS (default nproc)
+             VANTAGE_SANITIZE=1 (ASan+UBSan build in build-asan/), VANTAGE_JOBS (default nproc),
+             CI=true or VANTAGE_CI_SANITIZE=1: 'test' also runs the planner's and campaign
+             runner's tests under ASan+UBSan in build-asan/ (VANTAGE_CI_SANITIZE=0: not)
 USAGE
 }
 
@@ -48,6 +50,21 @@ build() {
 
 vantage_bin() { echo "$build/tools/vantage"; }
 
+sanitizer_ci_tests() {
+  local asan=${VANTAGE_ASAN_BUILD_DIR:-$root/build-asan}
+  local start=$SECONDS
+  echo "== ASan + UBSan: the planner's and the campaign runner's tests ($asan)"
+  if [ ! -f "$asan/CMakeCache.txt" ]; then
+    local launcher=()
+    command -v ccache >/dev/null 2>&1 && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+    cmake -S "$root" -B "$asan" -G Ninja -DCMAKE_BUILD_TYPE="${VANTAGE_BUILD_TYPE:-Release}" \
+      -DVANTAGE_SANITIZE=ON "${launcher[@]}" >/dev/null
+  fi
+  cmake --build "$asan" -j "$jobs" --target sanitizer_ci_tests
+  ctest --test-dir "$asan" --output-on-failure -j "$jobs" -L sanitizer_ci
+  echo "== ASan + UBSan tests took $((SECONDS - start)) s"
+}
+
 cmd=${1:-}
 [ $# -gt 0 ] && shift
 case "$cmd" in
@@ -67,6 +84,13 @@ case "$cmd" in
   test)
     build
     ctest --test-dir "$build" --output-on-failure -j "$jobs" "$@"
+    # On CI (CI=true, as CI services set it), also the planner's and the campaign runner's tests
+    # under ASan + UBSan, in build-asan/: only their targets are built (tests/CMakeLists.txt,
+    # label sanitizer_ci). VANTAGE_CI_SANITIZE=0 skips it, =1 forces it.
+    if [ "${VANTAGE_SANITIZE:-0}" != 1 ] && { [ "${VANTAGE_CI_SANITIZE:-${CI:-false}}" = true ] ||
+      [ "${VANTAGE_CI_SANITIZE:-}" = 1 ]; }; then
+      sanitizer_ci_tests
+    fi
     ;;
   bench)
     build

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 
 namespace vantage {
 
@@ -21,15 +22,19 @@ void WriteFileAtomically(const std::filesystem::path& path, std::string_view con
   // Built piecewise: GCC 12 at -O3 raises a false -Wrestrict on `"." + std::string`.
   std::string temp = dir.string();
   temp.append("/.").append(path.filename().string()).append(".tmpXXXXXX");
+  // mkstemp: a random name, created with O_CREAT | O_EXCL, so neither an existing file nor a
+  // symlink planted at a guessable name is ever opened; rename(2) then replaces `path` itself
+  // (a symlink there is replaced, not followed).
   const int fd = ::mkstemp(temp.data());
   if (fd < 0) {
-    throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(errno));
+    throw std::system_error(errno, std::generic_category(), "cannot write " + path.string());
   }
   auto fail = [&](const char* what) {
-    const std::string reason = std::strerror(errno);
+    const int error = errno;
     ::close(fd);
     ::unlink(temp.c_str());
-    throw std::runtime_error("cannot write " + path.string() + ": " + what + ": " + reason);
+    throw std::system_error(error, std::generic_category(),
+                            "cannot write " + path.string() + ": " + what);
   };
   std::size_t written = 0;
   while (written < contents.size()) {
@@ -43,14 +48,16 @@ void WriteFileAtomically(const std::filesystem::path& path, std::string_view con
   if (::fchmod(fd, 0644) != 0) fail("chmod");
   if (::fsync(fd) != 0) fail("fsync");
   if (::close(fd) != 0) {
-    const std::string reason = std::strerror(errno);
+    const int error = errno;
     ::unlink(temp.c_str());
-    throw std::runtime_error("cannot write " + path.string() + ": close: " + reason);
+    throw std::system_error(error, std::generic_category(),
+                            "cannot write " + path.string() + ": close");
   }
   if (::rename(temp.c_str(), path.c_str()) != 0) {
-    const std::string reason = std::strerror(errno);
+    const int error = errno;
     ::unlink(temp.c_str());
-    throw std::runtime_error("cannot write " + path.string() + ": rename: " + reason);
+    throw std::system_error(error, std::generic_category(),
+                            "cannot write " + path.string() + ": rename");
   }
 }
 

@@ -10,8 +10,11 @@ namespace vantage {
 
 /// Writes `contents` to `path` atomically (temp file + fsync + rename in the same directory).
 /// The parent directory must exist.
-/// @throws std::runtime_error naming the path when the directory is missing or not writable, or
-///         the write fails; the target is then left as it was and no temporary remains.
+/// The temporary has a random name (mkstemp: O_CREAT | O_EXCL, so no symlink is followed); a
+/// symlink at `path` is replaced by the file, its target left alone.
+/// @throws std::system_error (a std::runtime_error) naming the path, with the errno, when the
+///         directory is not writable or the write fails (e.g. ENOSPC); std::runtime_error when the
+///         directory is missing. The target is then left as it was and no temporary remains.
 void WriteFileAtomically(const std::filesystem::path& path, std::string_view contents);
 
 }  // namespace vantage

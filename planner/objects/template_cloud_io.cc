@@ -14,6 +14,7 @@
 #include <string>
 
 #include "planner/objects/object_database.h"
+#include "planner/perception/pcd_write.h"
 
 namespace vantage::planner {
 
@@ -56,7 +57,8 @@ TemplateCloud ReadTemplateCloud(const std::filesystem::path& pcd_file) {
     if (!found) throw std::runtime_error(name + ": PCD field '" + field + "' missing");
   }
   pcl::PointCloud<pcl::PointXYZLNormal> points;
-  pcl::fromPCLPointCloud2(blob, points);
+  // PCL's conversion takes &data[0] even of no data (undefined behaviour): no points, no call.
+  if (!blob.data.empty()) pcl::fromPCLPointCloud2(blob, points);
   if (points.empty()) throw std::runtime_error(name + ": the cloud holds no points");
 
   TemplateCloud cloud;
@@ -100,12 +102,9 @@ void WriteTemplateCloud(const TemplateCloud& cloud, const std::filesystem::path&
   points.width = static_cast<std::uint32_t>(points.size());
   points.height = 1;
   points.is_dense = true;
-  const std::filesystem::path tmp = pcd_file.string() + ".tmp";
-  pcl::PCDWriter writer;
-  if (writer.writeBinary(tmp.string(), points) != 0) {
-    throw std::runtime_error(pcd_file.string() + ": cannot write PCD");
-  }
-  std::filesystem::rename(tmp, pcd_file);
+  // Not PCL's writer, which opens `pcd_file.tmp` following a symlink there: the same bytes
+  // through a random O_EXCL temporary.
+  WritePcdAtomically(pcd_file, points);
 }
 
 }  // namespace vantage::planner

@@ -27,7 +27,8 @@ std::vector<Eigen::Vector3d> LoadPcdPoints(const std::filesystem::path& path) {
     throw std::runtime_error(path.string() + ": field 'x', 'y' or 'z' is missing");
   }
   pcl::PointCloud<pcl::PointXYZ> cloud;
-  pcl::fromPCLPointCloud2(blob, cloud);
+  // PCL's conversion takes &data[0] even of no data (undefined behaviour): no points, no call.
+  if (!blob.data.empty()) pcl::fromPCLPointCloud2(blob, cloud);
   std::vector<Eigen::Vector3d> out;
   out.reserve(cloud.size());
   for (const auto& p : cloud) out.emplace_back(p.x, p.y, p.z);

@@ -168,6 +168,164 @@ class Progress {
   }
 };
 
+// The exit status a worker uses for a failure outside the episode (sysexits.h EX_TEMPFAIL: the
+// disk full, ...): `vantage episode` exits with it, and the campaign redoes such an episode.
+constexpr int kExitEnvironmental = 75;
+
+// The result line of a worker that has ended with `status` (killed for being over time when
+// `over_time`).
+ResultLine WorkerResult(const Running& worker, int status, bool over_time, double timeout_s) {
+  ResultLine line;
+  line.seed = worker.item.seed;
+  line.policy = worker.item.policy;
+  line.objects = worker.item.objects;
+  if (over_time) {
+    line.result = "timeout";
+    std::ostringstream reason;
+    reason << "worker exceeded the episode timeout of " << timeout_s << " s";
+    line.reason = reason.str();
+    line.reason_kind = "timeout";
+  } else if (WIFSIGNALED(status)) {
+    line.result = "error";
+    line.reason = std::string("worker killed by signal ") + std::to_string(WTERMSIG(status)) +
+                  " (" + ::strsignal(WTERMSIG(status)) + ")";
+    line.reason_kind = "signal_" + std::to_string(WTERMSIG(status));
+    line.environmental = IsEnvironmentalSignal(WTERMSIG(status));
+  } else if (WIFEXITED(status) && WEXITSTATUS(status) != 0) {
+    const std::string last = LastLine(worker.dir / "worker.log");
+    line.result = "error";
+    line.reason = "worker exited with status " + std::to_string(WEXITSTATUS(status)) + ": " + last;
+    line.reason_kind = "exit_status_" + std::to_string(WEXITSTATUS(status));
+    line.environmental = WEXITSTATUS(status) == kExitEnvironmental || IsEnvironmentalMessage(last);
+  } else {
+    try {
+      line = ReadEpisodeResult(worker.dir, worker.item);
+    } catch (const std::runtime_error& e) {
+      line.result = "error";
+      line.reason = std::string("worker finished but its result is unreadable: ") + e.what();
+      line.reason_kind = "unreadable_result";
+    }
+  }
+  return line;
+}
+
+// SIGINT, SIGTERM and SIGHUP, while an object lives, set a flag the runner polls instead of
+// ending the process (one that was ignored when the run started stays ignored); the previous
+// handlers come back with its destructor. Forked workers set theirs back to the default
+// (StartChild).
+class StopSignals {
+ public:
+  StopSignals() {
+    received_ = 0;
+    for (std::size_t i = 0; i < std::size(kSignals); ++i) {
+      struct sigaction now {};
+      ::sigaction(kSignals[i], nullptr, &previous_[i]);
+      if (previous_[i].sa_handler == SIG_IGN) continue;
+      now.sa_handler = [](int signal_number) { received_ = signal_number; };
+      ::sigemptyset(&now.sa_mask);
+      ::sigaction(kSignals[i], &now, nullptr);
+    }
+  }
+  ~StopSignals() {
+    for (std::size_t i = 0; i < std::size(kSignals); ++i) {
+      ::sigaction(kSignals[i], &previous_[i], nullptr);
+    }
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+  /// The last stop signal received since construction, or 0.
+  static int Received() { return received_; }
+
+ private:
+  static constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
+  static inline volatile std::sig_atomic_t received_ = 0;
+  struct sigaction previous_[std::size(kSignals)]{};
+};
+
+// Sends SIGTERM to every running worker's process group, waits up to 3 s for them to end, then
+// SIGKILLs the groups still there. Leaves them to be reaped.
+void StopWorkers(const std::vector<Running>& running, std::ostream* log) {
+  if (running.empty()) return;
+  if (log != nullptr) {
+    *log << "stopping " << running.size() << " running worker(s); their episodes are left to "
+         << "--resume\n"
+         << std::flush;
+  }
+  for (const Running& r : running) ::kill(-r.pid, SIGTERM);
+  const auto deadline = Clock::now() + std::chrono::seconds(3);
+  for (const Running& r : running) {
+    for (;;) {
+      siginfo_t info{};
+      const int got = ::waitid(P_PID, static_cast<id_t>(r.pid), &info, WEXITED | WNOHANG | WNOWAIT);
+      if (got != 0 || info.si_pid == r.pid || Clock::now() > deadline) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  }
+  for (const Running& r : running) ::kill(-r.pid, SIGKILL);
+}
+
+// Appends `line` and '\n' to `path` in one write(2) (O_APPEND, no symlink followed).
+void AppendLine(const std::filesystem::path& path, const std::string& line) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC | O_NOFOLLOW, 0644);
+  if (fd < 0) {
+    throw std::runtime_error("cannot append to " + path.string() + ": " + std::strerror(errno));
+  }
+  const std::string text = line + "\n";
+  const ssize_t n = ::write(fd, text.data(), text.size());
+  const int error = errno;
+  ::close(fd);
+  if (n != static_cast<ssize_t>(text.size())) {
+    throw std::runtime_error("cannot append to " + path.string() + ": " +
+                             (n < 0 ? std::strerror(error) : "short write"));
+  }
+}
+
+// Carries out what AuditResults found in DIR/results.jsonl, each with a note to `log`: the lines
+// refused or redone go to DIR/results.rejected.jsonl ({"line", "reason", "text"}), the rest are
+// rewritten in place (atomically) when any went; a torn last line is dropped. Returns the length
+// of results.jsonl to keep.
+std::size_t ApplyAudit(const std::filesystem::path& dir, const ResultsAudit& audit,
+                       std::ostream* log) {
+  const std::filesystem::path results_path = dir / "results.jsonl";
+  std::vector<BadResultLine> removed = audit.refused;
+  for (const BadResultLine& b : audit.redo) removed.push_back(b);
+  std::sort(removed.begin(), removed.end(),
+            [](const BadResultLine& a, const BadResultLine& b) { return a.line < b.line; });
+  if (audit.torn_line > 0) {
+    removed.push_back(
+        {audit.torn_line, "a torn last line (no newline) left by a killed run", audit.torn_text});
+  }
+  int noted = 0;
+  for (const BadResultLine& b : removed) {
+    if (log != nullptr && noted < 10) {
+      *log << "vantage: note: " << results_path.string() << ": line " << b.line << ": " << b.reason
+           << ": moved to results.rejected.jsonl, its episode is redone\n";
+    }
+    ++noted;
+    nlohmann::ordered_json j;
+    j["line"] = b.line;
+    j["reason"] = b.reason;
+    j["text"] = b.text;
+    AppendLine(dir / "results.rejected.jsonl",
+               j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace));
+  }
+  if (log != nullptr && noted > 10) {
+    *log << "vantage: note: " << results_path.string() << ": " << noted - 10
+         << " more lines moved to results.rejected.jsonl\n";
+  }
+  if (log != nullptr) *log << std::flush;
+  std::string kept;
+  for (const std::string& text : audit.done_texts) kept += text + "\n";
+  if (audit.refused.empty() && audit.redo.empty()) {
+    // Only a torn tail (or nothing) to drop: truncating keeps every byte of the whole lines.
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(results_path, ec);
+    return ec ? 0 : static_cast<std::size_t>(size) - audit.torn_text.size();
+  }
+  WriteFileAtomically(results_path, kept);
+  return kept.size();
+}
+
 }  // namespace
 
 CampaignLock::CampaignLock(const std::filesystem::path& dir) {
@@ -240,6 +398,27 @@ std::pair<int, int> ParseShard(const std::string& text) {
   return {static_cast<int>(i), static_cast<int>(n)};
 }
 
+namespace {
+
+// The first field of a campaign.json whose value no `vantage campaign` command line gives (a file
+// edited by hand or damaged), or "".
+std::string CheckSpecValues(const CampaignSpec& s) {
+  if (s.seeds.first < 0 || s.seeds.last < s.seeds.first) return "seeds";
+  std::set<std::string> policies(s.policies.begin(), s.policies.end());
+  if (s.policies.empty() || policies.size() != s.policies.size() || policies.count("") != 0) {
+    return "policies";
+  }
+  if (s.objects.first < 1 || s.objects.last < s.objects.first) return "objects";
+  if (s.visible &&
+      !(0.0 <= s.visible->lo && s.visible->lo <= s.visible->hi && s.visible->hi <= 1.0)) {
+    return "visible";
+  }
+  if (s.shard_count < 1 || s.shard_index < 0 || s.shard_index >= s.shard_count) return "shard";
+  return "";
+}
+
+}  // namespace
+
 std::string CampaignSpec::ToJson() const {
   nlohmann::ordered_json j;
   j["schema"] = "vantage.campaign/1";
@@ -281,6 +460,8 @@ CampaignSpec CampaignSpec::FromJson(const std::string& text, const std::string& 
     s.shard_count = j.at("shard").at(1).get<int>();
     field = "episode_args";
     s.episode_args = j.at("episode_args").get<std::vector<std::string>>();
+    field = CheckSpecValues(s);
+    if (!field.empty()) throw std::runtime_error("out of range");
   } catch (const std::exception& e) {
     throw std::runtime_error(source + ": field '" + field + "': " + e.what());
   }
@@ -373,14 +554,20 @@ ResultLine ReadEpisodeResult(const std::filesystem::path& episode_dir, const Wor
   r.seed = item.seed;
   r.policy = item.policy;
   r.objects = item.objects;
+  std::string field = "result.outcome";
   try {
     r.result = j.at("result").at("outcome").get<std::string>();
+    field = "result.reason";
     r.reason = j.at("result").value("reason", "");
     r.reason_kind = j.at("result").value("reason_kind", "");
     if (r.reason_kind.empty()) r.reason_kind = DeriveReasonKind(r.result, r.reason);
+    field = "totals.observations";
     r.observations = j.at("totals").at("observations").get<int>();
+    field = "totals.cost.total";
     r.cost = j.at("totals").at("cost").at("total").get<double>();
+    field = "totals.robot_time_s";
     r.robot_time_s = j.at("totals").value("robot_time_s", 0.0);
+    field = "truth";
     if (j.contains("truth") && j["truth"].contains("visible_fraction")) {
       r.visible_fraction = j["truth"]["visible_fraction"].get<double>();
     }
@@ -390,11 +577,12 @@ ResultLine ReadEpisodeResult(const std::filesystem::path& episode_dir, const Wor
     if (j.contains("truth") && j["truth"].contains("oracle_graspable")) {
       r.oracle_graspable = j["truth"]["oracle_graspable"].get<bool>() ? 1 : 0;
     }
+    field = "inputs.objects";
     if (j.contains("inputs") && j["inputs"].contains("objects")) {
       r.objects = j["inputs"]["objects"].get<int>();
     }
   } catch (const std::exception& e) {
-    throw std::runtime_error(path.string() + ": " + e.what());
+    throw std::runtime_error(path.string() + ": field '" + field + "': " + e.what());
   }
   return r;
 }
@@ -416,8 +604,11 @@ std::vector<RunRecord> ReadRunRecords(const std::filesystem::path& dir) {
 
 void WriteSummary(const std::filesystem::path& dir,
                   const std::vector<std::filesystem::path>& timed_dirs) {
-  const std::vector<ResultLine> results = ReadResults(dir / "results.jsonl");
+  std::vector<ResultLine> results = ReadResults(dir / "results.jsonl");
   SummaryOptions options;
+  const auto redo = std::remove_if(results.begin(), results.end(), NeedsRedo);
+  options.to_redo = static_cast<int>(results.end() - redo);
+  results.erase(redo, results.end());
   options.jobs = 0;
   double wall_s = 0.0;
   int episodes = 0, timed = 0;
@@ -445,68 +636,197 @@ void WriteSummary(const std::filesystem::path& dir,
   WriteFileAtomically(dir / "summary.md", SummaryMarkdown(results, options));
 }
 
+ResultsAudit AuditResults(const CampaignSpec& spec, const std::filesystem::path& results_path) {
+  const ResultsFile file = ReadResultsFile(results_path);
+  ResultsAudit audit;
+  audit.refused = file.bad;
+  audit.torn_line = file.torn_line;
+  audit.torn_text = file.torn_text;
+  std::string policies;
+  for (const std::string& p : spec.policies) policies += (policies.empty() ? "" : ",") + p;
+  std::set<std::string> planned;  // this shard's (seed, policy) keys
+  for (const WorkItem& item : PlanItems(spec)) planned.insert(ItemKey(item.seed, item.policy));
+  // Per planned (seed, policy): the indices of its lines in the file.
+  std::map<std::string, std::vector<std::size_t>> copies;
+  for (std::size_t i = 0; i < file.results.size(); ++i) {
+    const ResultLine& r = file.results[i];
+    const int number = file.line_numbers[i];
+    std::string outside;
+    if (r.seed < spec.seeds.first || r.seed > spec.seeds.last) {
+      outside = "seed " + std::to_string(r.seed) + " is outside the campaign's seeds " +
+                std::to_string(spec.seeds.first) + ".." + std::to_string(spec.seeds.last);
+    } else if (std::find(spec.policies.begin(), spec.policies.end(), r.policy) ==
+               spec.policies.end()) {
+      outside = "policy '" + r.policy + "' is not one of the campaign's (" + policies + ")";
+    } else if (planned.count(ItemKey(r.seed, r.policy)) == 0) {
+      outside = "seed " + std::to_string(r.seed) + " is not in shard " +
+                std::to_string(spec.shard_index) + "/" + std::to_string(spec.shard_count);
+    }
+    if (!outside.empty()) {
+      audit.refused.push_back({number, outside, file.texts[i]});
+      continue;
+    }
+    copies[ItemKey(r.seed, r.policy)].push_back(i);
+  }
+  // Lines in file order: the first copy of each (seed, policy) counts, unless the copies
+  // disagree; a later identical copy is refused as a repeat.
+  std::vector<std::pair<int, std::size_t>> kept;  // (line number, index)
+  for (const auto& [key, indices] : copies) {
+    const ResultLine& first = file.results[indices.front()];
+    bool agree = true;
+    for (std::size_t k = 1; k < indices.size(); ++k) {
+      agree = agree && file.results[indices[k]].SameResult(first);
+    }
+    for (std::size_t k = 0; k < indices.size(); ++k) {
+      const std::size_t i = indices[k];
+      const std::string seed_policy = "seed " + std::to_string(first.seed) + " " + first.policy;
+      if (!agree) {
+        std::string others;
+        for (std::size_t o = 0; o < indices.size(); ++o) {
+          if (o != k) {
+            others += (others.empty() ? "" : ", ") + std::to_string(file.line_numbers[indices[o]]);
+          }
+        }
+        audit.refused.push_back({file.line_numbers[i],
+                                 seed_policy + " has another result on line " + others,
+                                 file.texts[i]});
+      } else if (k > 0) {
+        audit.refused.push_back({file.line_numbers[i],
+                                 "repeats line " +
+                                     std::to_string(file.line_numbers[indices.front()]) + " (" +
+                                     seed_policy + ")",
+                                 file.texts[i]});
+      } else {
+        kept.emplace_back(file.line_numbers[i], i);
+      }
+    }
+  }
+  std::sort(kept.begin(), kept.end());
+  for (const auto& [number, i] : kept) {
+    const ResultLine& r = file.results[i];
+    if (NeedsRedo(r)) {
+      audit.redo.push_back({number, "an environmental failure (" + r.reason + ")", file.texts[i]});
+    } else {
+      audit.done.push_back(r);
+      audit.done_texts.push_back(file.texts[i]);
+    }
+  }
+  std::sort(audit.refused.begin(), audit.refused.end(),
+            [](const BadResultLine& a, const BadResultLine& b) { return a.line < b.line; });
+  return audit;
+}
+
+std::string DescribeRefusedLines(const std::filesystem::path& results_path,
+                                 const std::vector<BadResultLine>& refused) {
+  if (refused.empty()) return "";
+  std::string text = results_path.string() + ": line " + std::to_string(refused[0].line) + ": " +
+                     refused[0].reason;
+  if (refused.size() > 1) {
+    text += " (and " + std::to_string(refused.size() - 1) + " more bad line" +
+            (refused.size() > 2 ? "s" : "") + ": ";
+    for (std::size_t i = 1; i < refused.size() && i <= 10; ++i) {
+      text += (i > 1 ? ", " : "") + std::to_string(refused[i].line);
+    }
+    text += refused.size() > 11 ? ", ...)" : ")";
+  }
+  return text;
+}
+
 CampaignReport RunCampaign(const CampaignSpec& spec, const RunnerOptions& options) {
   const auto t0 = Clock::now();
   if (options.episode_command.empty()) throw std::runtime_error("no episode command");
   if (options.jobs < 1) throw std::runtime_error("--jobs must be at least 1");
   const std::filesystem::path& out = options.out_dir;
   const CampaignLock lock(out);
-  std::filesystem::create_directories(out / "episodes");
   const std::filesystem::path spec_path = out / "campaign.json";
   const std::filesystem::path results_path = out / "results.jsonl";
-  if (std::filesystem::exists(spec_path)) {
+  const bool stored = std::filesystem::exists(spec_path);
+  if (stored) {
     if (!options.resume) {
       throw std::runtime_error(out.string() +
                                " already holds a campaign; pass --resume to continue it or "
                                "choose another --out");
     }
-    const CampaignSpec stored = CampaignSpec::FromJson(ReadTextFile(spec_path), spec_path.string());
-    const std::string diff = spec.FirstDifference(stored);
+    const CampaignSpec on_disk =
+        CampaignSpec::FromJson(ReadTextFile(spec_path), spec_path.string());
+    const std::string diff = spec.FirstDifference(on_disk);
     if (!diff.empty()) {
       throw std::runtime_error("--resume: " + out.string() + " was made with other options; " +
                                diff + " (this run vs the stored campaign.json)");
     }
-  } else {
-    WriteFileAtomically(spec_path, spec.ToJson());
   }
 
-  // What is done already. Lines that do not parse (a torn write) are rewritten away.
-  int bad_lines = 0;
-  std::size_t valid_bytes = 0;
-  std::vector<ResultLine> existing = ReadResults(results_path, &bad_lines, &valid_bytes);
-  std::set<std::string> done;
-  for (const ResultLine& r : existing) done.insert(ItemKey(r.seed, r.policy));
-  if (bad_lines > 0) {
-    std::string text;
-    for (const ResultLine& r : existing) text += r.ToJsonLine() + "\n";
-    WriteFileAtomically(results_path, text);
-    valid_bytes = text.size();
+  // What is done already: every line checked before anything is written.
+  const ResultsAudit audit = AuditResults(spec, results_path);
+  if (!audit.refused.empty() && !options.repair) {
+    throw std::runtime_error(
+        DescribeRefusedLines(results_path, audit.refused) +
+        "; nothing was run: correct or delete those lines, or resume with --repair to move them "
+        "to results.rejected.jsonl and redo their episodes");
   }
+  std::filesystem::create_directories(out / "episodes");
+  if (!stored) WriteFileAtomically(spec_path, spec.ToJson());
+  std::size_t valid_bytes = ApplyAudit(out, audit, options.progress);
   ResultAppender appender(results_path, valid_bytes);
 
+  std::set<std::string> done;
+  for (const ResultLine& r : audit.done) done.insert(ItemKey(r.seed, r.policy));
   const std::vector<WorkItem> items = PlanItems(spec);
   std::vector<WorkItem> todo;
-  std::set<std::string> planned;
   for (const WorkItem& item : items) {
-    planned.insert(ItemKey(item.seed, item.policy));
     if (done.count(ItemKey(item.seed, item.policy)) == 0) todo.push_back(item);
-  }
-  std::vector<ResultLine> done_results;
-  for (const ResultLine& r : existing) {
-    if (planned.erase(ItemKey(r.seed, r.policy)) != 0) done_results.push_back(r);
   }
   CampaignReport report;
   report.planned = static_cast<int>(items.size());
   report.skipped = report.planned - static_cast<int>(todo.size());
+  report.redone = static_cast<int>(audit.redo.size());
   Progress progress(options.progress, options.progress_is_tty, options.progress_every_s,
-                    report.planned, done_results);
+                    report.planned, audit.done);
 
-  if (!todo.empty() && options.before_workers) options.before_workers();
+  const StopSignals stop_signals;
+  if (!todo.empty() && options.before_workers && StopSignals::Received() == 0) {
+    options.before_workers();
+  }
   std::vector<Running> running;
   std::size_t next = 0;
   double episode_wall_s = 0.0, episode_cpu_s = 0.0;
-  while (next < todo.size() || !running.empty()) {
-    while (next < todo.size() && static_cast<int>(running.size()) < options.jobs) {
+  // Reaps the workers that have ended (all of them with `block`); records each unless `discard`.
+  auto reap = [&](bool block, bool discard) {
+    bool reaped = false;
+    for (auto it = running.begin(); it != running.end();) {
+      int status = 0;
+      struct rusage usage {};
+      const pid_t got = ::wait4(it->pid, &status, block ? 0 : WNOHANG, &usage);
+      const double elapsed = std::chrono::duration<double>(Clock::now() - it->start).count();
+      const bool over_time = got == 0 && elapsed > options.episode_timeout_s;
+      if (got == 0 && !over_time) {
+        ++it;
+        continue;
+      }
+      if (over_time) {  // kill the worker's whole process group
+        ::kill(-it->pid, SIGKILL);
+        ::wait4(it->pid, &status, 0, &usage);
+      }
+      if (!discard) {
+        episode_wall_s += elapsed;
+        episode_cpu_s +=
+            static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+            1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+        ResultLine line = WorkerResult(*it, status, over_time, options.episode_timeout_s);
+        line.wall_s = elapsed;
+        if (line.environmental) ++report.to_redo;
+        appender.Append(line);
+        progress.Record(line);
+        ++report.ran;
+      }
+      it = running.erase(it);
+      reaped = true;
+    }
+    return reaped;
+  };
+  while (StopSignals::Received() == 0 && (next < todo.size() || !running.empty())) {
+    while (next < todo.size() && static_cast<int>(running.size()) < options.jobs &&
+           StopSignals::Received() == 0) {
       Running r;
       r.item = todo[next++];
       r.dir = EpisodeDir(out, r.item);
@@ -522,63 +842,16 @@ CampaignReport RunCampaign(const CampaignSpec& spec, const RunnerOptions& option
                   : SpawnProcess(argv, child);
       running.push_back(std::move(r));
     }
-    bool reaped = false;
-    for (auto it = running.begin(); it != running.end();) {
-      int status = 0;
-      struct rusage usage {};
-      const pid_t got = ::wait4(it->pid, &status, WNOHANG, &usage);
-      const double elapsed = std::chrono::duration<double>(Clock::now() - it->start).count();
-      ResultLine line;
-      line.seed = it->item.seed;
-      line.policy = it->item.policy;
-      line.objects = it->item.objects;
-      if (got == 0 && elapsed <= options.episode_timeout_s) {
-        ++it;
-        continue;
-      }
-      if (got == 0) {  // over time: kill the worker's whole process group
-        ::kill(-it->pid, SIGKILL);
-        ::wait4(it->pid, &status, 0, &usage);
-        line.result = "timeout";
-        std::ostringstream reason;
-        reason << "worker exceeded the episode timeout of " << options.episode_timeout_s << " s";
-        line.reason = reason.str();
-        line.reason_kind = "timeout";
-      } else if (WIFSIGNALED(status)) {
-        line.result = "error";
-        line.reason = std::string("worker killed by signal ") + std::to_string(WTERMSIG(status)) +
-                      " (" + ::strsignal(WTERMSIG(status)) + ")";
-        line.reason_kind = "signal_" + std::to_string(WTERMSIG(status));
-      } else if (WIFEXITED(status) && WEXITSTATUS(status) != 0) {
-        line.result = "error";
-        line.reason = "worker exited with status " + std::to_string(WEXITSTATUS(status)) + ": " +
-                      LastLine(it->dir / "worker.log");
-        line.reason_kind = "exit_status_" + std::to_string(WEXITSTATUS(status));
-      } else {
-        try {
-          const double wall = line.wall_s;
-          line = ReadEpisodeResult(it->dir, it->item);
-          line.wall_s = wall;
-        } catch (const std::runtime_error& e) {
-          line.result = "error";
-          line.reason = std::string("worker finished but its result is unreadable: ") + e.what();
-          line.reason_kind = "unreadable_result";
-        }
-      }
-      line.wall_s = elapsed;
-      episode_wall_s += elapsed;
-      episode_cpu_s += static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
-                       1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
-      appender.Append(line);
-      progress.Record(line);
-      ++report.ran;
-      it = running.erase(it);
-      reaped = true;
-    }
-    if (!reaped) {
+    if (!reap(false, false)) {
       progress.Tick();
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
+  }
+  report.stopped_by_signal = StopSignals::Received();
+  if (report.stopped_by_signal != 0) {
+    reap(false, false);  // those that finished before the signal count
+    StopWorkers(running, options.progress);
+    reap(true, true);  // the rest are left to --resume
   }
   progress.Finish();
   report.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -589,8 +862,7 @@ CampaignReport RunCampaign(const CampaignSpec& spec, const RunnerOptions& option
     run["jobs"] = options.jobs;
     run["episode_wall_s"] = episode_wall_s;
     run["episode_cpu_s"] = episode_cpu_s;
-    const std::string line = run.dump() + "\n";
-    std::ofstream(out / "runs.jsonl", std::ios::app) << line;
+    AppendLine(out / "runs.jsonl", run.dump());
   }
   WriteSummary(out, {out});
   return report;
@@ -607,7 +879,9 @@ CampaignSpec ReadCampaignSpec(const std::filesystem::path& dir) {
 std::vector<WorkItem> MissingItems(const CampaignSpec& spec,
                                    const std::vector<ResultLine>& results) {
   std::set<std::string> done;
-  for (const ResultLine& r : results) done.insert(ItemKey(r.seed, r.policy));
+  for (const ResultLine& r : results) {
+    if (!NeedsRedo(r)) done.insert(ItemKey(r.seed, r.policy));
+  }
   std::vector<WorkItem> missing;
   for (const WorkItem& item : PlanItems(spec)) {
     if (done.count(ItemKey(item.seed, item.policy)) == 0) missing.push_back(item);
@@ -619,18 +893,39 @@ int MergeCampaigns(const std::vector<std::filesystem::path>& dirs,
                    const std::filesystem::path& out_dir, bool require_complete) {
   if (dirs.empty()) throw std::runtime_error("campaign merge: no directories given");
   std::optional<CampaignSpec> merged_spec;
+  std::optional<CampaignSpec> first_own;
   std::map<std::string, ResultLine> merged;
+  std::set<std::string> redo;  // environmental failures: not merged, redone by a resume
   for (const std::filesystem::path& dir : dirs) {
-    CampaignSpec spec = ReadCampaignSpec(dir);
+    const CampaignSpec own = ReadCampaignSpec(dir);
+    CampaignSpec spec = own;
     spec.shard_index = 0;
     spec.shard_count = 1;
     if (!merged_spec) {
       merged_spec = spec;
+      first_own = own;
     } else if (const std::string diff = spec.FirstDifference(*merged_spec); !diff.empty()) {
       throw std::runtime_error("campaign merge: " + dir.string() +
                                " was made with other options: " + diff);
+    } else if (own.shard_count != first_own->shard_count) {
+      throw std::runtime_error(
+          "campaign merge: " + dir.string() + " is shard " + std::to_string(own.shard_index) + "/" +
+          std::to_string(own.shard_count) + " but " + dirs.front().string() + " is shard " +
+          std::to_string(first_own->shard_index) + "/" + std::to_string(first_own->shard_count) +
+          ": shards of different splits do not merge");
     }
-    for (const ResultLine& r : ReadResults(dir / "results.jsonl")) {
+    const std::filesystem::path results_path = dir / "results.jsonl";
+    const ResultsAudit audit = AuditResults(own, results_path);
+    if (!audit.refused.empty()) {
+      throw std::runtime_error(
+          "campaign merge: " + DescribeRefusedLines(results_path, audit.refused) +
+          "; nothing was merged (`vantage campaign --resume --repair` with "
+          "that directory's options sets it right)");
+    }
+    for (const BadResultLine& b : audit.redo) {
+      redo.insert(ItemKey(ResultLine::FromJson(b.text).seed, ResultLine::FromJson(b.text).policy));
+    }
+    for (const ResultLine& r : audit.done) {
       const std::string key = ItemKey(r.seed, r.policy);
       const auto [it, inserted] = merged.emplace(key, r);
       if (!inserted && !it->second.SameResult(r)) {
@@ -639,6 +934,7 @@ int MergeCampaigns(const std::vector<std::filesystem::path>& dirs,
       }
     }
   }
+  for (const auto& [key, r] : merged) redo.erase(key);
   std::vector<ResultLine> all;
   for (const auto& [key, r] : merged) all.push_back(r);
   const std::vector<std::string>& order = merged_spec->policies;
@@ -655,11 +951,14 @@ int MergeCampaigns(const std::vector<std::filesystem::path>& dirs,
       for (std::size_t i = 0; i < missing.size() && i < 5; ++i) {
         names += (i == 0 ? "" : ", ") + ItemKey(missing[i].seed, missing[i].policy);
       }
-      throw std::runtime_error("campaign merge: " + std::to_string(missing.size()) + " of " +
-                               std::to_string(PlanItems(*merged_spec).size()) +
-                               " (seed/policy) results are missing (" + names +
-                               (missing.size() > 5 ? ", ..." : "") +
-                               "): is a shard directory missing or unfinished?");
+      throw std::runtime_error(
+          "campaign merge: " + std::to_string(missing.size()) + " of " +
+          std::to_string(PlanItems(*merged_spec).size()) + " (seed/policy) results are missing (" +
+          names + (missing.size() > 5 ? ", ..." : "") + ")" +
+          (redo.empty()
+               ? std::string()
+               : ", " + std::to_string(redo.size()) + " of them environmental failures to redo") +
+          ": is a shard directory missing or unfinished?");
     }
   }
   if (std::filesystem::exists(out_dir / "campaign.json")) {

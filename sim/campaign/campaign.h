@@ -104,7 +104,11 @@ struct RunnerOptions {
   int jobs = 1;
   double episode_timeout_s = 600.0;
   bool resume = false;
-  std::ostream* progress = nullptr;  ///< where progress goes (a bar on a TTY), or nowhere
+  /// With resume: move the lines of results.jsonl that AuditResults refuses to
+  /// DIR/results.rejected.jsonl and redo their episodes, instead of refusing to run.
+  bool repair = false;
+  std::ostream* progress = nullptr;  ///< also where notes on repaired lines go  ///< where progress
+                                     ///< goes (a bar on a TTY), or nowhere
   bool progress_is_tty = false;
   double progress_every_s = 10.0;  ///< not a TTY: a plain line at most this often (and at the end)
 };
@@ -114,7 +118,33 @@ struct CampaignReport {
   int skipped = 0;  ///< already in results.jsonl (resume)
   int ran = 0;
   double wall_s = 0.0;
+  int redone = 0;   ///< environmental failures of earlier runs taken out to be redone
+  int to_redo = 0;  ///< environmental failures of this run, left for the next --resume
+  /// SIGINT, SIGTERM or SIGHUP when one stopped the run (its workers were stopped and their
+  /// episodes left to --resume; the summary and run record were written); else 0.
+  int stopped_by_signal = 0;
 };
+
+/// The lines of a results.jsonl sorted by what `--resume` and `campaign merge` do with them.
+struct ResultsAudit {
+  std::vector<ResultLine> done;         ///< count as done: in the plan, once each, not to redo
+  std::vector<std::string> done_texts;  ///< their lines as in the file
+  /// Refused: not a result line (garbage, binary, wrong schema), a seed or policy outside the
+  /// campaign's plan (this shard's), or a (seed, policy) that an earlier line already holds. When
+  /// the copies of a (seed, policy) disagree, every copy is refused (a redo decides).
+  std::vector<BadResultLine> refused;
+  std::vector<BadResultLine> redo;  ///< environmental failures (NeedsRedo), redone
+  int torn_line = 0;                ///< a trailing fragment without '\n' (dropped), or 0
+  std::string torn_text;
+};
+
+/// Checks every line of `results_path` against the plan of `spec`.
+/// @throws std::runtime_error naming the file when it cannot be read.
+ResultsAudit AuditResults(const CampaignSpec& spec, const std::filesystem::path& results_path);
+
+/// "FILE: line N: why" for the first refused line, then how many more and their line numbers.
+std::string DescribeRefusedLines(const std::filesystem::path& results_path,
+                                 const std::vector<BadResultLine>& refused);
 
 /// The argv of one episode: the command prefix, then --seed, --policy, --objects, --visible,
 /// --graspable,
@@ -126,12 +156,23 @@ std::vector<std::string> EpisodeArgv(const CampaignSpec& spec, const RunnerOptio
 ResultLine ReadEpisodeResult(const std::filesystem::path& episode_dir, const WorkItem& item);
 
 /// Runs (or resumes) the campaign in `options.out_dir`, then writes summary.json and summary.md.
-/// @throws std::runtime_error for an unusable directory, or --resume on a directory made with
-///         other options (the message names the option that differs).
+/// Resuming, results.jsonl is audited first (AuditResults): environmental failures are taken out
+/// and redone, a torn last line is dropped (each with a note to `options.progress`); refused lines
+/// stop the run before anything is written unless `options.repair`. A worker that fails for an
+/// environmental reason (exit status 75, a message of a full disk, a signal from outside) is
+/// recorded with `environmental` set. SIGINT, SIGTERM and SIGHUP stop the run: no new worker,
+/// running ones are sent SIGTERM (SIGKILL after 3 s) and their episodes left undone, then the run
+/// record and the summaries are written and the report says which signal (a signal ignored when
+/// the run starts stays ignored).
+/// @throws std::runtime_error for an unusable directory, --resume on a directory made with
+///         other options (the message names the option that differs), or refused lines.
 CampaignReport RunCampaign(const CampaignSpec& spec, const RunnerOptions& options);
 
 /// Merges the results of several campaign directories (e.g. shards) into `out_dir`: their specs
-/// must agree but for the shard; a (seed, policy) present twice must have the same result. With
+/// must agree but for the shard, and their shards must be of one split (the same n of i/n); every
+/// line of each must pass AuditResults against its own spec (else the file, line and reason are
+/// named); environmental failures are not merged (they count as missing); a (seed, policy)
+/// present in two directories must have the same result. With
 /// `require_complete`, every (seed, policy) of the unsharded campaign must be present (else the
 /// message counts and names the missing ones and nothing is written).
 /// @throws std::runtime_error naming the directory and the conflict.
@@ -141,7 +182,8 @@ int MergeCampaigns(const std::vector<std::filesystem::path>& dirs,
 /// The campaign spec stored in `dir`/campaign.json. @throws std::runtime_error naming the file.
 CampaignSpec ReadCampaignSpec(const std::filesystem::path& dir);
 
-/// The items of `spec` (this shard) that `results` lacks, in plan order.
+/// The items of `spec` (this shard) that `results` lacks, in plan order (an environmental failure,
+/// NeedsRedo, counts as lacking).
 std::vector<WorkItem> MissingItems(const CampaignSpec& spec,
                                    const std::vector<ResultLine>& results);
 

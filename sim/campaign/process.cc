@@ -35,6 +35,14 @@ pid_t StartChild(const ChildOptions& options, const std::function<int()>& body) 
   const pid_t pid = ::fork();
   if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
   if (pid == 0) {
+    // The campaign's stop handlers (SIGINT, SIGTERM, SIGHUP) are not the child's: it ends on them
+    // (one the campaign ignores stays ignored).
+    for (const int signal_number : {SIGINT, SIGTERM, SIGHUP}) {
+      struct sigaction current {};
+      if (::sigaction(signal_number, nullptr, &current) == 0 && current.sa_handler != SIG_IGN) {
+        ::signal(signal_number, SIG_DFL);
+      }
+    }
     if (options.own_group) {
       ::setpgid(0, 0);
       ::prctl(PR_SET_PDEATHSIG, SIGKILL);

@@ -24,7 +24,8 @@ struct ChildOptions {
   bool own_group = false;
 };
 
-/// Forks; the child sets itself up as `options` says (stdin from /dev/null, every descriptor
+/// Forks; the child sets SIGINT, SIGTERM and SIGHUP back to their default action (unless
+/// ignored), sets itself up as `options` says (stdin from /dev/null, every descriptor
 /// above 2 closed), runs `body` and exits with its value (127 when it throws). Standard streams
 /// are flushed before the fork so the child repeats nothing buffered. Returns the child's pid.
 /// The caller must be single-threaded. @throws std::runtime_error when fork fails.

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -63,6 +65,7 @@ std::string ResultLine::ToJsonLine() const {
   j["target_class"] = target_class;
   if (oracle_graspable >= 0) j["oracle_graspable"] = oracle_graspable == 1;
   j["wall_s"] = wall_s;
+  if (environmental) j["environmental"] = true;
   return j.dump();
 }
 
@@ -70,34 +73,90 @@ ResultLine ResultLine::FromJson(const std::string& line) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(line);
-  } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(std::string("not JSON: ") + e.what());
+  } catch (const nlohmann::json::parse_error& e) {
+    const bool binary = std::any_of(line.begin(), line.end(), [](char c) {
+      const auto u = static_cast<unsigned char>(c);
+      return (u < 0x20 && u != '\t') || u == 0x7f;
+    });
+    throw std::runtime_error(std::string(binary ? "binary data, not JSON" : "not JSON") +
+                             " (byte " + std::to_string(e.byte) + ")");
   }
   if (!j.is_object() || !j.contains("seed") || !j.contains("policy") || !j.contains("result")) {
-    throw std::runtime_error("result line lacks seed, policy or result");
+    throw std::runtime_error("not a result line (no seed, policy or result)");
   }
   ResultLine r;
+  std::string field = "seed";
   try {
+    if (!j.at("seed").is_number_integer()) throw std::runtime_error("not an integer");
     r.seed = j.at("seed").get<long long>();
+    field = "policy";
     r.policy = j.at("policy").get<std::string>();
+    if (r.policy.empty()) throw std::runtime_error("empty");
+    field = "result";
     r.result = j.at("result").get<std::string>();
+    if (std::find(std::begin(kOutcomes), std::end(kOutcomes), r.result) == std::end(kOutcomes)) {
+      throw std::runtime_error("'" + r.result + "' is not an outcome");
+    }
+    field = "reason";
     r.reason = j.value("reason", "");
+    field = "reason_kind";
     r.reason_kind = j.contains("reason_kind") ? j.at("reason_kind").get<std::string>()
                                               : DeriveReasonKind(r.result, r.reason);
+    field = "observations";
     r.observations = j.value("observations", 0);
+    if (r.observations < 0) throw std::runtime_error("negative");
+    field = "cost";
     r.cost = j.value("cost", 0.0);
+    field = "robot_time_s";
     r.robot_time_s = j.value("robot_time_s", 0.0);
+    field = "objects";
     r.objects = j.value("objects", 0);
+    field = "visible_fraction";
     r.visible_fraction = j.value("visible_fraction", -1.0);
+    field = "target_class";
     r.target_class = j.value("target_class", "");
+    field = "oracle_graspable";
     if (j.contains("oracle_graspable") && !j.at("oracle_graspable").is_null()) {
       r.oracle_graspable = j.at("oracle_graspable").get<bool>() ? 1 : 0;
     }
+    field = "wall_s";
     r.wall_s = j.value("wall_s", 0.0);
-  } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(std::string("result line has a field of the wrong type: ") + e.what());
+    field = "environmental";
+    r.environmental = j.value("environmental", false);
+  } catch (const nlohmann::json::exception&) {
+    throw std::runtime_error("field '" + field + "' has the wrong type");
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("field '" + field + "': " + e.what());
+  }
+  if (!std::isfinite(r.cost) || !std::isfinite(r.robot_time_s) || !std::isfinite(r.wall_s)) {
+    throw std::runtime_error("a number is not finite");
   }
   return r;
+}
+
+bool IsEnvironmentalMessage(const std::string& message) {
+  for (const int code : {ENOSPC, EDQUOT, EROFS, EIO}) {
+    if (message.find(std::strerror(code)) != std::string::npos) return true;
+  }
+  return false;
+}
+
+bool IsEnvironmentalSignal(int signal_number) {
+  for (const int s : {SIGHUP, SIGINT, SIGQUIT, SIGKILL, SIGTERM, SIGXCPU, SIGXFSZ}) {
+    if (signal_number == s) return true;
+  }
+  return false;
+}
+
+bool NeedsRedo(const ResultLine& line) {
+  if (line.environmental) return true;
+  if (line.result != "error") return false;
+  int number = 0;
+  if (std::sscanf(line.reason_kind.c_str(), "signal_%d", &number) == 1 &&
+      IsEnvironmentalSignal(number)) {
+    return true;
+  }
+  return IsEnvironmentalMessage(line.reason);
 }
 
 bool ResultLine::SameResult(const ResultLine& o) const {
@@ -105,34 +164,57 @@ bool ResultLine::SameResult(const ResultLine& o) const {
          reason_kind == o.reason_kind && observations == o.observations && cost == o.cost &&
          robot_time_s == o.robot_time_s && objects == o.objects &&
          visible_fraction == o.visible_fraction && target_class == o.target_class &&
-         oracle_graspable == o.oracle_graspable;
+         oracle_graspable == o.oracle_graspable && environmental == o.environmental;
 }
 
-std::vector<ResultLine> ReadResults(const std::filesystem::path& path, int* bad_lines,
-                                    std::size_t* valid_bytes) {
-  if (bad_lines != nullptr) *bad_lines = 0;
-  if (valid_bytes != nullptr) *valid_bytes = 0;
-  std::vector<ResultLine> results;
+ResultsFile ReadResultsFile(const std::filesystem::path& path) {
+  ResultsFile file;
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return file;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw std::runtime_error(path.string() + ": not a regular file");
+  }
   std::ifstream in(path, std::ios::binary);
-  if (!in) return results;
+  if (!in) throw std::runtime_error("cannot read " + path.string());
   std::stringstream buffer;
   buffer << in.rdbuf();
   const std::string text = buffer.str();
   std::size_t start = 0;
+  int number = 0;
   while (start < text.size()) {
+    ++number;
     const std::size_t end = text.find('\n', start);
-    if (end == std::string::npos) break;  // a fragment a killed writer left: ignore
+    if (end == std::string::npos) {  // a fragment a killed writer left
+      file.torn_line = number;
+      file.torn_text = text.substr(start);
+      break;
+    }
     const std::string line = text.substr(start, end - start);
     start = end + 1;
     if (line.empty()) continue;
     try {
-      results.push_back(ResultLine::FromJson(line));
-    } catch (const std::runtime_error&) {
-      if (bad_lines != nullptr) ++*bad_lines;
+      file.results.push_back(ResultLine::FromJson(line));
+      file.line_numbers.push_back(number);
+      file.texts.push_back(line);
+    } catch (const std::runtime_error& e) {
+      file.bad.push_back({number, e.what(), line});
     }
   }
-  if (valid_bytes != nullptr) *valid_bytes = start;
-  return results;
+  file.valid_bytes = file.torn_line > 0 ? start : text.size();
+  return file;
+}
+
+std::vector<ResultLine> ReadResults(const std::filesystem::path& path, int* bad_lines,
+                                    std::size_t* valid_bytes) {
+  ResultsFile file;
+  try {
+    file = ReadResultsFile(path);
+  } catch (const std::runtime_error&) {
+    file = {};
+  }
+  if (bad_lines != nullptr) *bad_lines = static_cast<int>(file.bad.size());
+  if (valid_bytes != nullptr) *valid_bytes = file.valid_bytes;
+  return file.results;
 }
 
 ResultAppender::ResultAppender(const std::filesystem::path& path,

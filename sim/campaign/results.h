@@ -39,6 +39,10 @@ struct ResultLine {
   /// truth.oracle_graspable): 1 yes, 0 no, −1 unknown (results from before it was recorded).
   int oracle_graspable = -1;
   double wall_s = 0.0;  ///< the worker's wall time (not part of result comparisons)
+  /// The worker failed for a reason outside the episode (the disk full, a signal a user or the
+  /// system sent): not a result of the method, redone by `--resume`. Written to results.jsonl
+  /// as `"environmental": true` only when set.
+  bool environmental = false;
 
   /// Everything but wall_s, as one compact JSON object (keys in a fixed order).
   std::string ToJsonLine() const;
@@ -53,6 +57,39 @@ struct ResultLine {
 /// starts with one ("no_feasible_grasp: ..."), the categories above for the texts the episode
 /// and runner write, else the reason with every number replaced by '#'. Empty for success.
 std::string DeriveReasonKind(const std::string& result, const std::string& reason);
+
+/// Whether `line` records an environmental failure to redo: marked `environmental`, or (a line
+/// written before the mark) an `error` whose reason says the disk was full or whose worker was
+/// killed by a signal only a user or the system sends (SIGHUP, SIGINT, SIGKILL, SIGTERM, ...).
+bool NeedsRedo(const ResultLine& line);
+
+/// Whether a worker's failure message or a signal that ended it are environmental (see
+/// NeedsRedo): the messages of ENOSPC, EDQUOT, EROFS and EIO; SIGHUP, SIGINT, SIGQUIT, SIGKILL,
+/// SIGTERM, SIGXCPU, SIGXFSZ (a crash's SIGSEGV, SIGABRT, SIGBUS, SIGFPE, SIGILL are not).
+bool IsEnvironmentalMessage(const std::string& message);
+bool IsEnvironmentalSignal(int signal_number);
+
+/// A results.jsonl line that is not a result line, with its 1-based number.
+struct BadResultLine {
+  int line = 0;
+  std::string reason;  ///< why, e.g. "not JSON: ..." or "'result' is not an outcome: 'won'"
+  std::string text;    ///< the line as it is in the file
+};
+
+/// Everything in a results.jsonl, line by line.
+struct ResultsFile {
+  std::vector<ResultLine> results;  ///< the result lines, in file order ...
+  std::vector<int> line_numbers;    ///< ... their 1-based line numbers ...
+  std::vector<std::string> texts;   ///< ... and their text as in the file (without '\n')
+  std::vector<BadResultLine> bad;   ///< lines that are not result lines (blank lines skipped)
+  std::size_t valid_bytes = 0;      ///< length of the prefix of whole lines
+  int torn_line = 0;      ///< number of a trailing fragment without '\n' (a killed writer's), or 0
+  std::string torn_text;  ///< that fragment
+};
+
+/// Reads `path` line by line (a missing file reads as empty).
+/// @throws std::runtime_error naming the path when it exists but cannot be read.
+ResultsFile ReadResultsFile(const std::filesystem::path& path);
 
 /// Reads `results.jsonl`. Lines that do not parse are skipped and counted in `*bad_lines`; a
 /// trailing fragment without '\n' is ignored and its byte offset returned in `*valid_bytes`

@@ -87,6 +87,15 @@ std::string ShellQuote(const std::string& text) {
   return q + "'";
 }
 
+std::string SbatchQuote(const std::string& text) {
+  std::string q = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\' || c == '#') q += '\\';
+    q += c;
+  }
+  return q + "\"";
+}
+
 std::string SlurmArrayScript(const CampaignSpec& spec, const SlurmOptions& o,
                              const std::vector<int>& indices) {
   if (o.array_tasks < 1) throw std::runtime_error("--array-tasks must be at least 1");
@@ -108,7 +117,7 @@ std::string SlurmArrayScript(const CampaignSpec& spec, const SlurmOptions& o,
        "missing.\n"
     << "#SBATCH --job-name=vantage-campaign\n"
     << "#SBATCH --array=" << ArrayRanges(indices) << "\n"
-    << "#SBATCH --output=" << (out / "slurm" / "task-%a.log").string() << "\n"
+    << "#SBATCH --output=" << SbatchQuote((out / "slurm" / "task-%a.log").string()) << "\n"
     << "#SBATCH --open-mode=append\n"
     << "#SBATCH --ntasks=1\n";
   no_newline(out.string(), "--out");
@@ -182,6 +191,9 @@ SlurmPlan PrepareSlurmCampaign(const CampaignSpec& spec, SlurmOptions& o) {
   o.out_dir = std::filesystem::absolute(o.out_dir);
   const std::filesystem::path& out = o.out_dir;
   std::error_code ec;
+  if (out.string().find('\n') != std::string::npos) {
+    throw std::runtime_error("--out: '" + out.string() + "' holds a line break");
+  }
   std::filesystem::create_directories(out / "slurm", ec);
   if (ec || ::access((out / "slurm").c_str(), W_OK) != 0) {
     throw std::runtime_error("cannot write to campaign directory " + out.string() +
@@ -210,6 +222,10 @@ SlurmPlan PrepareSlurmCampaign(const CampaignSpec& spec, SlurmOptions& o) {
     } catch (const std::exception& e) {
       throw std::runtime_error(ArrayJsonPath(out).string() + ": field 'array_tasks': " + e.what());
     }
+    if (stored_tasks < 1) {
+      throw std::runtime_error(ArrayJsonPath(out).string() + ": field 'array_tasks': " +
+                               std::to_string(stored_tasks) + " is not at least 1");
+    }
     if (o.array_tasks == 0) o.array_tasks = stored_tasks;
     if (o.array_tasks != stored_tasks) {
       throw std::runtime_error(
@@ -228,9 +244,12 @@ SlurmPlan PrepareSlurmCampaign(const CampaignSpec& spec, SlurmOptions& o) {
 
   SlurmPlan plan;
   plan.array_tasks = o.array_tasks;
+  plan.fresh = stored_tasks == 0;
   for (const ShardStatus& st : SlurmShardStatus(spec, o)) {
     if (!st.complete()) plan.indices.push_back(st.index);
   }
+  // The script first: an option it refuses leaves nothing behind.
+  const std::string script = plan.indices.empty() ? "" : SlurmArrayScript(spec, o, plan.indices);
   if (stored_tasks == 0) {
     WriteFileAtomically(spec_path, spec.ToJson());
     nlohmann::ordered_json a;
@@ -240,11 +259,23 @@ SlurmPlan PrepareSlurmCampaign(const CampaignSpec& spec, SlurmOptions& o) {
   }
   plan.script = out / "slurm" / "campaign.sbatch";
   if (!plan.indices.empty()) {
-    WriteFileAtomically(plan.script, SlurmArrayScript(spec, o, plan.indices));
+    WriteFileAtomically(plan.script, script);
     std::filesystem::permissions(plan.script, std::filesystem::perms::owner_exec,
                                  std::filesystem::perm_options::add, ec);
   }
   return plan;
+}
+
+void UndoSlurmPreparation(const SlurmOptions& o) {
+  std::error_code ec;
+  for (const std::filesystem::path& file :
+       {o.out_dir / "campaign.json", ArrayJsonPath(o.out_dir),
+        o.out_dir / "slurm" / "campaign.sbatch", o.out_dir / "slurm" / ".lock"}) {
+    std::filesystem::remove(file, ec);
+  }
+  // The directories only when nothing else is in them (remove() refuses a non-empty one).
+  std::filesystem::remove(o.out_dir / "slurm", ec);
+  std::filesystem::remove(o.out_dir, ec);
 }
 
 std::filesystem::path FindOnPath(const std::string& program) {
@@ -275,8 +306,14 @@ std::string SubmitSlurmArray(const SlurmPlan& plan, const SlurmOptions& o) {
   if (id.empty() || id.find_first_not_of("0123456789") != std::string::npos) {
     throw std::runtime_error("sbatch printed no job id: " + output);
   }
-  nlohmann::ordered_json a = nlohmann::ordered_json::parse(ReadTextFile(ArrayJsonPath(o.out_dir)));
-  a["job_ids"].push_back(id);
+  nlohmann::ordered_json a;
+  try {
+    a = nlohmann::ordered_json::parse(ReadTextFile(ArrayJsonPath(o.out_dir)));
+    a.at("job_ids").push_back(id);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(ArrayJsonPath(o.out_dir).string() + ": field 'job_ids': " + e.what() +
+                             " (job " + id + " was submitted)");
+  }
   WriteFileAtomically(ArrayJsonPath(o.out_dir), a.dump(2) + "\n");
   return id;
 }

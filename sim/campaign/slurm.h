@@ -51,6 +51,10 @@ std::filesystem::path SlurmShardDir(const std::filesystem::path& out_dir, int in
 /// `text` quoted for bash (single quotes; an embedded quote as '\'').
 std::string ShellQuote(const std::string& text);
 
+/// `text` quoted for an `#SBATCH` line: in double quotes, with '"', '\\' and '#' (which would
+/// start a comment) escaped by a backslash, so that a path with spaces is one argument.
+std::string SbatchQuote(const std::string& text);
+
 /// The sbatch script for the tasks `indices` (all of 0..T-1 for a new campaign).
 /// `options.array_tasks` must be set. @throws std::runtime_error for an option sbatch cannot take.
 std::string SlurmArrayScript(const CampaignSpec& spec, const SlurmOptions& options,
@@ -64,13 +68,21 @@ struct SlurmPlan {
   int array_tasks = 0;
   std::vector<int> indices;  ///< the tasks still to run (all of them for a new campaign)
   std::filesystem::path script;
+  bool fresh = false;  ///< a new campaign: its files were written by this preparation
 };
 
 /// Checks DIR (refused when it already holds a campaign, unless `resume`; with `resume` the stored
-/// spec and task count must match, and the message names the option that differs), writes
+/// spec and task count must match, and the message names the option that differs) and the
+/// options (the script is built before anything is written, so a refused option writes nothing),
+/// writes
 /// campaign.json, slurm/array.json and slurm/campaign.sbatch for the tasks not yet complete.
 /// @throws std::runtime_error for an unusable directory or options.
 SlurmPlan PrepareSlurmCampaign(const CampaignSpec& spec, SlurmOptions& options);
+
+/// Removes what PrepareSlurmCampaign wrote for a fresh campaign (campaign.json, slurm/array.json,
+/// slurm/campaign.sbatch, the lock) and the directories it made when they are left empty, so that
+/// a submission sbatch refused leaves nothing that would refuse the corrected command.
+void UndoSlurmPreparation(const SlurmOptions& options);
 
 /// The full path of `program` found on PATH, or empty.
 std::filesystem::path FindOnPath(const std::string& program);

@@ -289,6 +289,7 @@ std::string SummaryJson(std::vector<ResultLine> results, const SummaryOptions& o
   std::set<long long> seeds;
   for (const ResultLine& r : results) seeds.insert(r.seed);
   j["seeds"] = seeds.size();
+  if (options.to_redo > 0) j["to_redo"] = options.to_redo;
   nlohmann::ordered_json policies = nlohmann::ordered_json::object();
   for (const std::string& policy : Policies(results)) {
     const PolicyStats s = StatsOf(results, policy);
@@ -393,6 +394,11 @@ std::string SummaryMarkdown(std::vector<ResultLine> results, const SummaryOption
   md.setf(std::ios::fixed);
   md.precision(3);
   md << "# Campaign summary\n\n" << results.size() << " episodes.\n\n";
+  if (options.to_redo > 0) {
+    md << options.to_redo
+       << " more failed for an environmental reason (the disk full, a signal from outside) and "
+          "are left out: `vantage campaign --resume` redoes them.\n\n";
+  }
   md << "| policy | episodes | success | 95 % Wilson | cost mean | cost median | obs mean | obs "
         "median |\n|---|---|---|---|---|---|---|---|\n";
   for (const std::string& policy : Policies(results)) {

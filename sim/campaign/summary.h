@@ -46,6 +46,9 @@ struct SummaryOptions {
   /// achieve together when they run at the same time). 0: a single campaign directory.
   int shards = 0;
   double aggregate_episodes_per_hour = 0.0;
+  /// Environmental failures left out of the numbers (NeedsRedo: redone by --resume); written as
+  /// summary.json's `to_redo` and a line of summary.md when not 0.
+  int to_redo = 0;
   std::uint64_t bootstrap_seed = 1;
   int bootstrap_resamples = 2000;
 };

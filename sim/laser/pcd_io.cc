@@ -16,6 +16,8 @@
 #include <string>
 #include <system_error>
 
+#include "planner/perception/pcd_write.h"
+
 namespace vantage::sim::pcd {
 
 // x y z, the sensor origin and the ground-truth label of one laser return.
@@ -66,27 +68,9 @@ void WriteLabeledPcd(const std::filesystem::path& path, const planner::Scan& sca
         "cannot write " + path.string() + ": " + parent.string() +
         (std::filesystem::exists(parent) ? " is not a directory" : " does not exist"));
   }
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  pcl::PCDWriter writer;
-  int status = -1;
-  try {
-    // PCL refuses to write an empty cloud in binary; the ASCII form of no points is valid PCD.
-    status = cloud.empty() ? writer.writeASCII(tmp.string(), cloud)
-                           : writer.writeBinary(tmp.string(), cloud);
-  } catch (const std::exception&) {  // PCL throws pcl::IOException when it cannot open
-    status = -1;
-  }
-  if (status != 0) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error("cannot write " + path.string() + " (PCD writer failed)");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error("cannot write " + path.string() + " (rename failed)");
-  }
+  // PCL's writer opens a path it is given, following a symlink there: the bytes are built here
+  // and written through a random O_EXCL temporary instead (same file as PCL writes).
+  planner::WritePcdAtomically(path, cloud);
 }
 
 LabeledCloud ReadLabeledPcd(const std::filesystem::path& path) {
@@ -126,7 +110,8 @@ LabeledCloud ReadLabeledPcd(const std::filesystem::path& path) {
     if (!found) throw std::runtime_error(name + ": PCD field '" + field + "' missing");
   }
   pcl::PointCloud<pcd::LaserPoint> cloud;
-  pcl::fromPCLPointCloud2(blob, cloud);
+  // PCL's conversion takes &data[0] even of no data (undefined behaviour): no points, no call.
+  if (!blob.data.empty()) pcl::fromPCLPointCloud2(blob, cloud);
   LabeledCloud out;
   out.p_W.reserve(cloud.size());
   out.origin_W.reserve(cloud.size());

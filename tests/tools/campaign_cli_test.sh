@@ -80,6 +80,71 @@ check "a second --resume has nothing to do" 0 '0 ran, 24 already done' \
   "$vantage" campaign --seeds 0..11 --policies greedy,bfs --out "$tmp/killed" --resume \
   --episode-arg=--sleep-ms --episode-arg=150
 
+# --- SIGINT and SIGTERM: workers stopped, summary and run record written, exit 128 + N ----------
+# (set -m: a background job of a script would otherwise start with SIGINT ignored.)
+for sig in INT TERM; do
+  set -m
+  "$vantage" campaign --seeds 0..11 --policies greedy,bfs --jobs 2 --out "$tmp/sig$sig" \
+    --episode-arg=--sleep-ms --episode-arg=150 >"$tmp/sig$sig.out" 2>"$tmp/sig$sig.err" &
+  bg_pid=$!
+  set +m
+  for _ in $(seq 300); do [ "$(lines "$tmp/sig$sig/results.jsonl")" -ge 4 ] && break; sleep 0.02; done
+  kill -"$sig" "$bg_pid"
+  wait "$bg_pid"
+  status=$?
+  bg_pid=
+  done_lines=$(lines "$tmp/sig$sig/results.jsonl")
+  expected=$((128 + $(kill -l "$sig")))
+  check "SIG$sig: exit $expected" 0 '' test "$status" = "$expected"
+  check "SIG$sig: one line naming the signal" 0 "^vantage: error: campaign .*sig$sig stopped by SIG$sig with [0-9]+ episodes not done" \
+    tail -n 1 "$tmp/sig$sig.err"
+  check "SIG$sig: stopped mid-way ($done_lines of 24)" 0 '' test "$done_lines" -ge 4 -a "$done_lines" -lt 24
+  check "SIG$sig: the summary counts what is done" 0 "\"episodes\": $done_lines," cat "$tmp/sig$sig/summary.json"
+  check "SIG$sig: the run record counts it too" 0 "^\\{\"ran\":$done_lines," cat "$tmp/sig$sig/runs.jsonl"
+  check "SIG$sig: no worker is left" 0 '' test "$(workers_left "$tmp/sig$sig")" = 0
+  check "SIG$sig: no stopped worker recorded as an error" 1 '' grep -q '"result":"error"' "$tmp/sig$sig/results.jsonl"
+  check "SIG$sig: --resume finishes it" 0 "$((24 - done_lines)) ran, $done_lines already done" \
+    "$vantage" campaign --seeds 0..11 --policies greedy,bfs --jobs 2 --out "$tmp/sig$sig" --resume \
+    --episode-arg=--sleep-ms --episode-arg=150
+  same_results "SIG$sig + --resume equals the uninterrupted run" "$tmp/sig$sig" "$tmp/ref"
+done
+
+# --- environmental failures (disk full, a worker killed from outside) are redone by --resume ---
+check "a full disk and a kill: exit 1, named" 1 \
+  'vantage: error: campaign .*env: 6 episodes failed for an environmental reason' \
+  env FAKE_EPISODE_NOSPACE=3 FAKE_EPISODE_NOSPACE_TEXT=5 FAKE_EPISODE_SIGTERM=7 \
+  "$vantage" campaign --seeds 0..11 --policies greedy,bfs --jobs 2 --out "$tmp/env"
+check "... every result line is written" 0 '' test "$(lines "$tmp/env/results.jsonl")" = 24
+check "... marked environmental" 0 '' test "$(grep -c '"environmental":true' "$tmp/env/results.jsonl")" = 6
+check "... the disk-full reason kept" 0 '"seed":3,"policy":"greedy","result":"error","reason":"worker exited with status 75: vantage: error: cannot write .*No space left on device' \
+  cat "$tmp/env/results.jsonl"
+check "... left out of the summary" 0 '"to_redo": 6' cat "$tmp/env/summary.json"
+check "--resume redoes them" 0 '6 ran, 18 already done, of 24' \
+  "$vantage" campaign --seeds 0..11 --policies greedy,bfs --jobs 2 --out "$tmp/env" --resume
+same_results "redone environmental failures equal the undisturbed run" "$tmp/env" "$tmp/ref"
+
+# --- results.jsonl lines that cannot count: refused with their line, or --repair ----------------
+cp -r "$tmp/ref" "$tmp/bad"
+rm -f "$tmp/bad/.lock"
+head -n 20 "$tmp/ref/results.jsonl" >"$tmp/bad/results.jsonl"
+sed -n 3p "$tmp/ref/results.jsonl" >>"$tmp/bad/results.jsonl"                           # line 21: repeat
+printf 'garbage\n' >>"$tmp/bad/results.jsonl"                                            # line 22
+head -c 64 /bin/sh | tr '\n' ' ' >>"$tmp/bad/results.jsonl"; echo >>"$tmp/bad/results.jsonl"  # line 23: binary
+sed -n 1p "$tmp/ref/results.jsonl" | sed 's/"seed":[0-9]*/"seed":57/' >>"$tmp/bad/results.jsonl"  # line 24
+cp "$tmp/bad/results.jsonl" "$tmp/bad-results.before"
+check "--resume over bad lines is refused, naming the first line" 1 \
+  "vantage: error: .*bad/results.jsonl: line 21: repeats line 3 .*\(and 3 more bad lines: 22, 23, 24\); nothing was run: .*--repair" \
+  "$vantage" campaign --seeds 0..11 --policies greedy,bfs --out "$tmp/bad" --resume
+check "... results.jsonl untouched" 0 '' cmp "$tmp/bad/results.jsonl" "$tmp/bad-results.before"
+check "--repair without --resume is a usage error" 2 '' \
+  "$vantage" campaign --seeds 0..11 --policies greedy,bfs --out "$tmp/bad" --repair
+check "--resume --repair moves them aside and runs the rest" 0 '4 ran, 20 already done, of 24' \
+  "$vantage" campaign --seeds 0..11 --policies greedy,bfs --out "$tmp/bad" --resume --repair
+expect_in_output "... with a note per line" \
+  'vantage: note: .*bad/results.jsonl: line 24: seed 57 is outside the campaign.s seeds 0..11: moved to results.rejected.jsonl'
+check "... the rejected lines kept with their numbers" 0 '' test "$(grep -c '"line":2[1-4],' "$tmp/bad/results.rejected.jsonl")" = 4
+same_results "repaired equals the uninterrupted run" "$tmp/bad" "$tmp/ref"
+
 # --- one directory, one run at a time (a lock the kernel drops even after kill -9) ---------------
 "$vantage" campaign --seeds 0..11 --policies greedy --jobs 1 --out "$tmp/busy" \
   --episode-arg=--sleep-ms --episode-arg=200 >/dev/null 2>&1 &
@@ -184,6 +249,14 @@ check "unknown policy" 1 "--policies: unknown policy 'bogus' \(known: " \
   "$vantage" campaign --seeds 0..1 --policies greedy,bogus --out "$tmp/x1"
 check "negative --threads-per-episode" 1 'threads-per-episode must be at least 1' \
   "${c[@]}" --seeds 0..1 --threads-per-episode -1 --out "$tmp/x1"
+for opt in --jobs --threads-per-episode; do
+  check "$opt 0 is refused, naming it" 1 "vantage: error: $opt must be at least 1 \\(got 0\\)" \
+    "${c[@]}" --seeds 0..1 "$opt" 0 --out "$tmp/x1"
+done
+check "--array-tasks 0 is refused, naming it" 1 'vantage: error: --array-tasks must be at least 1 \(got 0\)' \
+  "${c[@]}" --seeds 0..1 --slurm --no-submit --array-tasks 0 --out "$tmp/x1"
+check "--jobs 0 with --slurm too" 1 'vantage: error: --jobs must be at least 1' \
+  "${c[@]}" --seeds 0..1 --slurm --no-submit --jobs 0 --out "$tmp/x1"
 check "policy listed twice" 1 "'greedy' is listed twice" \
   "$vantage" campaign --seeds 0..1 --policies greedy,greedy --out "$tmp/x1"
 check "malformed object range" 1 "--objects: '4-10' is not an integer" "${c[@]}" --seeds 0..1 --objects 4-10 --out "$tmp/x1"
@@ -223,6 +296,19 @@ check "--resume --slurm with another task count" 1 '--array-tasks: 3 vs 4 \(this
   "${c[@]}" --seeds 0..11 --slurm --no-submit --resume --array-tasks 3 --out "$tmp/sl"
 check "--resume --slurm on a local campaign" 1 'holds a local campaign, not a Slurm one' \
   "${c[@]}" --seeds 0..11 --slurm --resume --out "$tmp/ref"
+check "a --slurm-arg sbatch cannot take is refused" 1 "--slurm-arg: 'time=1' is not an sbatch option" \
+  "${c[@]}" --seeds 0..3 --slurm --no-submit --slurm-arg=time=1 --out "$tmp/x6"
+check "... leaving no campaign.json (nor directory) behind" 1 '' test -e "$tmp/x6"
+check "a --partition with a space is refused" 1 "--partition: 'a b' is not a partition name" \
+  "${c[@]}" --seeds 0..3 --slurm --no-submit --partition 'a b' --out "$tmp/x6"
+check "... leaving nothing behind" 1 '' test -e "$tmp/x6"
+check "the corrected command is not refused" 0 'wrote .*campaign.sbatch' \
+  "${c[@]}" --seeds 0..3 --slurm --no-submit --slurm-arg=--time=1 --out "$tmp/x6"
+mkdir -p "$tmp/with space"
+check "--out with a space: the script" 0 '' \
+  "${c[@]}" --seeds 0..3 --slurm --no-submit --out "$tmp/with space/c"
+check "... quotes #SBATCH --output" 0 "^#SBATCH --output=\"$tmp/with space/c/slurm/task-%a.log\"\$" \
+  cat "$tmp/with space/c/slurm/campaign.sbatch"
 check "--slurm without sbatch on PATH" 1 "--slurm: sbatch is not on PATH" \
   env PATH=/nonexistent "$vantage" campaign --seeds 0..3 --slurm --out "$tmp/x4"
 check "nothing written without sbatch" 1 '' test -e "$tmp/x4"

@@ -173,6 +173,38 @@ else
 fi
 job=
 
+# Commands sbatch refuses leave no campaign.json behind: the corrected command is not refused.
+for bad in "--partition nosuchpartition" "--slurm-arg=--nosuchoption=1"; do
+  out=$("$vantage" campaign --seeds 0..1 --policies greedy --slurm --array-tasks 1 $bad \
+    --out "$tmp/refused" 2>&1)
+  status=$?
+  if [ "$status" = 1 ] && grep -q '^vantage: error: sbatch .* failed' <<<"$out"; then
+    ok "sbatch refuses $bad: exit 1 with its message"
+  else
+    fail "sbatch refusing $bad: exit $status: $out"
+  fi
+  if [ -e "$tmp/refused/campaign.json" ]; then fail "campaign.json left behind by $bad"; else
+    ok "no campaign.json left behind by $bad"
+  fi
+done
+out=$("$vantage" campaign --seeds 0..1 --policies greedy --slurm --array-tasks 1 --jobs 1 --wait \
+  --out "$tmp/refused" 2>&1)
+if [ $? = 0 ] && [ "$(lines "$tmp/refused/results.jsonl")" = 2 ]; then
+  ok "the corrected command runs"
+else
+  fail "the corrected command: $out"
+fi
+# An --out with a space: #SBATCH --output is quoted.
+out=$("$vantage" campaign --seeds 0..1 --policies greedy --slurm --array-tasks 1 --jobs 1 --wait \
+  --out "$tmp/with space/c" 2>&1)
+if [ $? = 0 ] && [ "$(lines "$tmp/with space/c/results.jsonl")" = 2 ] &&
+  grep -q 'array task 0 on ' "$tmp/with space/c/slurm/task-0.log"; then
+  ok "an --out with a space runs, its task log where it belongs"
+else
+  fail "--out with a space: $out"
+fi
+job=
+
 # A task cancelled mid-way: the job leaves the queue "done", --wait must not merge.
 "$vantage" campaign --seeds 0..3 --policies greedy,bfs --slurm --array-tasks 2 --jobs 1 --wait \
   --episode-timeout 60 --episode-arg=--hang-seed --episode-arg=0 --out "$tmp/cancel" \

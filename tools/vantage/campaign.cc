@@ -8,9 +8,11 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "planner/decision/policy.h"
@@ -52,18 +54,19 @@ struct CampaignArgs {
   std::string objects = "4..10";
   std::string visible;
   bool graspable = false;
-  int jobs = 0;
-  int threads_per_episode = 0;
+  std::optional<int> jobs;  ///< unset: the core count
+  std::optional<int> threads_per_episode;
   int failure_snapshots = 0;
   double timeout_s = 600.0;
   std::string out;
   bool resume = false;
+  bool repair = false;
   std::string shard = "0/1";
   std::vector<std::string> episode_args;
   double progress_every_s = 10.0;
   std::string worker_mode = "fork";
   bool slurm = false;
-  int array_tasks = 0;
+  std::optional<int> array_tasks;
   std::string partition;
   std::vector<std::string> slurm_args;
   bool no_submit = false;
@@ -73,6 +76,27 @@ struct CampaignArgs {
   bool merge_partial = false;
 };
 
+// Refuses a count option given below 1, naming it (unset: its default).
+void CheckAtLeastOne(const std::string& option, const std::optional<int>& value) {
+  if (value && *value < 1) {
+    throw std::runtime_error(option + " must be at least 1 (got " + std::to_string(*value) + ")");
+  }
+}
+
+// "SIGINT", "SIGTERM", "SIGHUP" or "signal N".
+std::string SignalName(int signal_number) {
+  switch (signal_number) {
+    case SIGINT:
+      return "SIGINT";
+    case SIGTERM:
+      return "SIGTERM";
+    case SIGHUP:
+      return "SIGHUP";
+    default:
+      return "signal " + std::to_string(signal_number);
+  }
+}
+
 // --slurm: writes the array script and submits it; with --wait also waits and merges.
 int RunOnSlurm(const CampaignArgs& args, const sim::CampaignSpec& spec,
                const std::filesystem::path& out_dir, const std::string& worker) {
@@ -80,10 +104,9 @@ int RunOnSlurm(const CampaignArgs& args, const sim::CampaignSpec& spec,
   o.out_dir = out_dir;
   o.campaign_command = {SelfExe(), "campaign"};
   o.worker = worker;
-  if (args.array_tasks < 0) throw std::runtime_error("--array-tasks must be at least 1");
-  o.array_tasks = args.array_tasks;
+  o.array_tasks = args.array_tasks.value_or(0);
   o.partition = args.partition;
-  o.jobs_per_task = args.jobs;
+  o.jobs_per_task = args.jobs.value_or(0);
   o.episode_timeout_s = args.timeout_s;
   o.progress_every_s = args.progress_every_s;
   o.sbatch_args = args.slurm_args;
@@ -97,7 +120,14 @@ int RunOnSlurm(const CampaignArgs& args, const sim::CampaignSpec& spec,
       }
     }
   }
-  const sim::SlurmPlan plan = sim::PrepareSlurmCampaign(spec, o);
+  const bool existed = std::filesystem::exists(out_dir);
+  sim::SlurmPlan plan;
+  try {
+    plan = sim::PrepareSlurmCampaign(spec, o);
+  } catch (const std::exception&) {
+    if (!existed) sim::UndoSlurmPreparation(o);  // a refused option leaves no directory behind
+    throw;
+  }
   // One submitter at a time, and never a second array over shards that are still running.
   const sim::CampaignLock lock(o.out_dir / "slurm");
   if (args.resume && !args.no_submit && !plan.indices.empty()) {
@@ -117,7 +147,15 @@ int RunOnSlurm(const CampaignArgs& args, const sim::CampaignSpec& spec,
               << plan.script.string() << "\n";
     return kExitOk;
   } else {
-    const std::string job = sim::SubmitSlurmArray(plan, o);
+    std::string job;
+    try {
+      job = sim::SubmitSlurmArray(plan, o);
+    } catch (const std::exception&) {
+      // sbatch refused a new campaign (e.g. an unknown partition or sbatch option): no
+      // campaign.json may stay behind to refuse the corrected command.
+      if (plan.fresh) sim::UndoSlurmPreparation(o);
+      throw;
+    }
     std::cout << "submitted Slurm job " << job << ": " << plan.indices.size() << " of "
               << plan.array_tasks << " array tasks (" << plan.script.string() << ")\n"
               << std::flush;
@@ -155,7 +193,12 @@ void AddCampaignCommand(CLI::App& app, Action& action) {
   cmd->add_option("--episode-timeout", args->timeout_s, "seconds before a worker is killed")
       ->capture_default_str();
   cmd->add_option("--out", args->out, "campaign directory (default campaigns/seeds-A-B)");
-  cmd->add_flag("--resume", args->resume, "continue the campaign in --out");
+  CLI::Option* resume = cmd->add_flag("--resume", args->resume, "continue the campaign in --out");
+  cmd->add_flag("--repair", args->repair,
+                "with --resume: move the lines of results.jsonl that cannot count (not result "
+                "lines, outside the campaign, repeated) to results.rejected.jsonl and redo "
+                "their episodes, instead of refusing")
+      ->needs(resume);
   cmd->add_option("--shard", args->shard, "run only seeds ≡ i (mod n)")->capture_default_str();
   cmd->add_option("--episode-arg", args->episode_args,
                   "an argument passed to every episode (repeatable), e.g. --episode-arg=--ablate "
@@ -249,8 +292,10 @@ void AddCampaignCommand(CLI::App& app, Action& action) {
           WarmEpisodeResources(episode_args);
         };
       }
-      if (args->jobs < 0) throw std::runtime_error("--jobs must be at least 1");
-      options.jobs = args->jobs > 0 ? args->jobs : UsableCores();
+      CheckAtLeastOne("--jobs", args->jobs);
+      CheckAtLeastOne("--threads-per-episode", args->threads_per_episode);
+      CheckAtLeastOne("--array-tasks", args->array_tasks);
+      options.jobs = args->jobs.value_or(UsableCores());
       if (!(args->timeout_s > 0.0)) throw std::runtime_error("--episode-timeout must be > 0");
       options.episode_timeout_s = args->timeout_s;
       if (!(args->progress_every_s >= 0.0)) {
@@ -261,14 +306,11 @@ void AddCampaignCommand(CLI::App& app, Action& action) {
       if (args->failure_snapshots < 0) {
         throw std::runtime_error("--failure-snapshots must be ≥ 0");
       }
-      if (args->threads_per_episode < 0) {
-        throw std::runtime_error("--threads-per-episode must be at least 1");
-      }
-      options.episode_threads = args->threads_per_episode > 0
-                                    ? args->threads_per_episode
-                                    : std::max(1, UsableCores() / options.jobs);
+      options.episode_threads =
+          args->threads_per_episode.value_or(std::max(1, UsableCores() / options.jobs));
       if (args->slurm) return RunOnSlurm(*args, spec, options.out_dir, worker);
       options.resume = args->resume;
+      options.repair = args->repair;
       options.progress = &std::cerr;
       options.progress_is_tty = ::isatty(STDERR_FILENO) != 0;
       const sim::CampaignReport report = sim::RunCampaign(spec, options);
@@ -276,7 +318,24 @@ void AddCampaignCommand(CLI::App& app, Action& action) {
                 << report.skipped << " already done, of " << report.planned << " in "
                 << report.wall_s << " s\n"
                 << "results: " << (options.out_dir / "results.jsonl").string() << "\n"
-                << "summary: " << (options.out_dir / "summary.md").string() << "\n";
+                << "summary: " << (options.out_dir / "summary.md").string() << "\n"
+                << std::flush;
+      if (report.stopped_by_signal != 0) {
+        std::cerr << "vantage: error: campaign " << options.out_dir.string() << " stopped by "
+                  << SignalName(report.stopped_by_signal) << " with "
+                  << report.planned - report.skipped - report.ran
+                  << " episodes not done; the summary holds what is done; finish it with the "
+                     "same command and --resume\n";
+        return 128 + report.stopped_by_signal;
+      }
+      if (report.to_redo > 0) {
+        std::cerr << "vantage: error: campaign " << options.out_dir.string() << ": "
+                  << report.to_redo
+                  << " episodes failed for an environmental reason (the disk full, a signal "
+                     "from outside; see results.jsonl's \"environmental\"); they are left out "
+                     "of the summary: redo them with the same command and --resume\n";
+        return kExitError;
+      }
       if (args->failure_snapshots > 0) {
         sim::FailureSnapshotOptions o;
         o.max_episodes = args->failure_snapshots;

@@ -19,6 +19,9 @@ using Action = std::function<int()>;
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitError = 1;  // bad input or a failed run; the message says why
 inline constexpr int kExitUsage = 2;  // the command line itself is wrong
+/// A failure outside the command's inputs (the disk full, quota exceeded, a read-only or failing
+/// disk): sysexits.h's EX_TEMPFAIL. A campaign redoes an episode that exits with it.
+inline constexpr int kExitEnvironmental = 75;
 
 void AddInfoCommand(CLI::App& app, Action& action);
 void AddEpisodeCommand(CLI::App& app, Action& action);
@@ -31,7 +34,8 @@ void AddReportCommand(CLI::App& app, Action& action);
 
 /// Parses `args` (the command line without the program name, reversed, as CLI11 takes them) and
 /// runs the action it set: the exit code, with a ParseError printed by CLI11 (exit 2, or 0 for
-/// --help) and a thrown exception as "vantage: error: ..." (exit 1).
+/// --help) and a thrown exception as "vantage: error: ..." (exit 1, or kExitEnvironmental when
+/// it is environmental: a std::system_error or message of ENOSPC, EDQUOT, EROFS or EIO).
 int ParseAndRun(CLI::App& app, const Action& action, std::vector<std::string> args);
 
 /// Runs tools/SCRIPT with /usr/bin/python3 and ARGS; @throws std::runtime_error when it fails.

@@ -2,6 +2,7 @@
 // (sim/campaign/failures.h) and writes DIR/report.html with plots (tools/report.py).
 
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
 
 #include "sim/campaign/campaign.h"
@@ -39,6 +40,14 @@ void AddReportCommand(CLI::App& app, Action& action) {
       }
       if (args->threads < 0) throw std::runtime_error("--threads must be at least 1");
       if (!(args->timeout_s > 0.0)) throw std::runtime_error("--episode-timeout must be > 0");
+      // A report never leaves out lines silently: what --resume would refuse, it refuses.
+      const std::filesystem::path results = std::filesystem::path(args->dir) / "results.jsonl";
+      const sim::ResultsAudit audit = sim::AuditResults(sim::ReadCampaignSpec(args->dir), results);
+      if (!audit.refused.empty()) {
+        throw std::runtime_error(sim::DescribeRefusedLines(results, audit.refused) +
+                                 "; set the campaign right first (vantage campaign ... --resume "
+                                 "--repair)");
+      }
       if (args->failure_snapshots > 0) {
         sim::FailureSnapshotOptions o;
         o.max_episodes = args->failure_snapshots;

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <system_error>
 
 namespace vantage {
 namespace {
@@ -68,6 +69,36 @@ TEST_F(AtomicFileTest, TargetThatIsADirectoryFailsCleanly) {
   std::filesystem::create_directories(path / "child");
   EXPECT_THROW(WriteFileAtomically(path, "x"), std::runtime_error);
   EXPECT_EQ(FilesIn(), 1);  // only the directory; the temporary was removed
+}
+
+TEST_F(AtomicFileTest, NoSymlinkIsFollowed) {
+  const auto victim = dir_ / "victim.txt";
+  std::ofstream(victim) << "precious";
+  const auto path = dir_ / "out.json";
+  // Links planted at the names a writer with a predictable temporary would use ...
+  std::filesystem::create_symlink(victim, path.string() + ".tmp");
+  std::filesystem::create_symlink(victim, dir_ / ".out.json.tmp");
+  WriteFileAtomically(path, "new");
+  EXPECT_EQ(Read(victim), "precious");
+  EXPECT_EQ(Read(path), "new");
+  // ... and at the target itself: replaced by the file, its target left alone.
+  std::filesystem::remove(path);
+  std::filesystem::create_symlink(victim, path);
+  WriteFileAtomically(path, "newer");
+  EXPECT_FALSE(std::filesystem::is_symlink(path));
+  EXPECT_EQ(Read(path), "newer");
+  EXPECT_EQ(Read(victim), "precious");
+}
+
+TEST_F(AtomicFileTest, FailuresCarryTheirErrno) {
+  // /proc takes no new file, not even from root.
+  try {
+    WriteFileAtomically("/proc/vantage_atomic_test.json", "x");
+    FAIL() << "expected an error";
+  } catch (const std::system_error& e) {
+    EXPECT_NE(e.code().value(), 0);
+    EXPECT_NE(std::string(e.what()).find("/proc/vantage_atomic_test.json"), std::string::npos);
+  }
 }
 
 }  // namespace

@@ -47,6 +47,21 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(sleep_ms));
+  // Environmental faults, injected from outside the campaign's options (so that a --resume
+  // with the same options, without the variable, finds the episode fine):
+  // FAKE_EPISODE_NOSPACE=S fails seed S as a full disk does (`vantage episode` exits 75),
+  // FAKE_EPISODE_NOSPACE_TEXT=S the same with exit status 1 (only the message tells),
+  // FAKE_EPISODE_SIGTERM=S is killed by SIGTERM as by a user's kill.
+  auto injected = [seed](const char* name) {
+    const char* value = std::getenv(name);
+    return value != nullptr && *value != '\0' && std::stoll(value) == seed;
+  };
+  if (injected("FAKE_EPISODE_NOSPACE") || injected("FAKE_EPISODE_NOSPACE_TEXT")) {
+    std::cerr << "vantage: error: cannot write " << out
+              << "/episode.json: write: No space left on device\n";
+    return injected("FAKE_EPISODE_NOSPACE") ? 75 : 1;
+  }
+  if (injected("FAKE_EPISODE_SIGTERM")) std::raise(SIGTERM);
   if (seed == crash_seed) std::abort();
   if (seed == hang_seed) {
     for (;;) std::this_thread::sleep_for(std::chrono::seconds(1));

@@ -47,6 +47,30 @@ TEST(ShellQuote, SurvivesBashUnchanged) {
   }
 }
 
+TEST(SbatchQuote, EscapesWhatSbatchWouldSplitOrTakeForAComment) {
+  EXPECT_EQ(SbatchQuote("/c/with space/task-%a.log"), "\"/c/with space/task-%a.log\"");
+  EXPECT_EQ(SbatchQuote("a\"b\\c#d"), "\"a\\\"b\\\\c\\#d\"");
+}
+
+TEST_F(SlurmTest, ARefusedOptionWritesNothing) {
+  for (const auto& [partition, arg] : std::vector<std::pair<std::string, std::string>>{
+           {"", "time=1"}, {"a b", ""}, {"", "--x\ny"}}) {
+    SlurmOptions o = Options(2);
+    o.partition = partition;
+    if (!arg.empty()) o.sbatch_args = {arg};
+    EXPECT_THROW(PrepareSlurmCampaign(Spec(0, 3), o), std::runtime_error) << partition << arg;
+    EXPECT_FALSE(std::filesystem::exists(root_ / "c" / "campaign.json")) << partition << arg;
+  }
+  // A submission sbatch refuses: undone, so the corrected command finds a fresh directory.
+  SlurmOptions o = Options(2);
+  const SlurmPlan plan = PrepareSlurmCampaign(Spec(0, 3), o);
+  EXPECT_TRUE(plan.fresh);
+  ASSERT_TRUE(std::filesystem::exists(root_ / "c" / "campaign.json"));
+  UndoSlurmPreparation(o);
+  EXPECT_FALSE(std::filesystem::exists(root_ / "c"));
+  EXPECT_TRUE(PrepareSlurmCampaign(Spec(0, 3), o).fresh);
+}
+
 TEST(DefaultArrayTasks, OnePerTwentyFiveSeeds) {
   EXPECT_EQ(DefaultArrayTasks(Spec(0, 0)), 1);
   EXPECT_EQ(DefaultArrayTasks(Spec(0, 24)), 1);

@@ -56,6 +56,28 @@ TEST(LabeledPcd, WritesAnEmptyCloud) {
   EXPECT_TRUE(ReadLabeledPcd(file).p_W.empty());
 }
 
+TEST(LabeledPcd, WritesThroughNoSymlinkPlantedAtItsTemporaryOrTarget) {
+  const std::filesystem::path dir = TempDir() / "symlinks";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path victim = dir / "victim.txt";
+  std::ofstream(victim) << "precious";
+  const std::filesystem::path file = dir / "scan.pcd";
+  std::filesystem::create_symlink(victim, file.string() + ".tmp");  // the old predictable name
+  planner::Scan scan;
+  scan.p_W = {{0.1, 0.2, 0.3}};
+  scan.origin_W = {{0.0, 0.0, 1.0}};
+  WriteLabeledPcd(file, scan, {4});
+  EXPECT_EQ(Slurp(victim), "precious");
+  EXPECT_EQ(ReadLabeledPcd(file).label, std::vector<int>{4});
+  std::filesystem::remove(file);
+  std::filesystem::create_symlink(victim, file);
+  WriteLabeledPcd(file, scan, {4});
+  EXPECT_EQ(Slurp(victim), "precious");
+  EXPECT_FALSE(std::filesystem::is_symlink(file));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(LabeledPcd, RejectsBadInput) {
   planner::Scan scan;
   scan.p_W = {Eigen::Vector3d::Zero()};
