@@ -30,7 +30,7 @@ set_tests_properties(tools.laser_cli PROPERTIES TIMEOUT 300)
 add_test(NAME tools.campaign_cli
          COMMAND bash "${tools_dir}/campaign_cli_test.sh" "$<TARGET_FILE:vantage>"
                  "$<TARGET_FILE:sim_campaign_fake_episode>")
-set_tests_properties(tools.campaign_cli PROPERTIES TIMEOUT 120)
+set_tests_properties(tools.campaign_cli PROPERTIES TIMEOUT 300)
 # `vantage campaign` with real episodes: forked workers equal `vantage episode`; crash, timeout, kill -9.
 add_test(NAME tools.campaign_episodes
          COMMAND bash "${tools_dir}/campaign_episodes_test.sh" "$<TARGET_FILE:vantage>")

@@ -49,7 +49,10 @@ same_results "forked equals exec'd" "$tmp/exec" "$tmp/j2"
 check "throughput in the summary" 0 'Throughput: [0-9.]+ episodes/hour with 2 jobs' cat "$tmp/j2/summary.md"
 
 # --- a forked worker killed by a signal mid-episode: an error with its signal, the rest runs ----
-"$vantage" campaign --seeds 0..1 --policies greedy --objects 4..4 --jobs 1 --out "$tmp/crash" \
+# (Under ASan, handle_segv=0: the sanitizer would otherwise catch the SIGSEGV this test sends and
+# turn it into exit status 1, which is not what a crash of a plain build gives.)
+ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}handle_segv=0 \
+  "$vantage" campaign --seeds 0..1 --policies greedy --objects 4..4 --jobs 1 --out "$tmp/crash" \
   >/dev/null 2>&1 &
 bg_pid=$!
 worker=

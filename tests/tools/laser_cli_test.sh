@@ -14,6 +14,20 @@ check "scan on 2 threads" 0 "$vantage" scan --scene "$scene" --view 0.3,0.1 --th
   --out "$out/b.pcd"
 check "same cloud for 1 and 2 threads" 0 cmp "$out/a.pcd" "$out/b.pcd"
 check "PCD fields" 0 grep -a -q '^FIELDS x y z vp_x vp_y vp_z label$' "$out/a.pcd"
+# A symlink planted where a writer with a predictable temporary writes (OUT.tmp), or at OUT
+# itself, is never written through: the victim keeps its bytes, OUT is the same cloud.
+echo precious >"$out/victim"
+ln -s "$out/victim" "$out/l.pcd.tmp"
+check "scan with a symlink at OUT.tmp" 0 "$vantage" scan --scene "$scene" --view 0.3,0.1 --threads 1 \
+  --out "$out/l.pcd"
+check "... does not write through it" 0 test "$(cat "$out/victim")" = precious
+check "... and writes the cloud" 0 cmp "$out/a.pcd" "$out/l.pcd"
+rm "$out/l.pcd"
+ln -s "$out/victim" "$out/l.pcd"
+check "scan with a symlink at OUT" 0 "$vantage" scan --scene "$scene" --view 0.3,0.1 --threads 1 \
+  --out "$out/l.pcd"
+check "... replaces the link, not its target" 0 test "$(cat "$out/victim")" = precious -a ! -L "$out/l.pcd"
+rm -f "$out/l.pcd.tmp" "$out/l.pcd" "$out/victim"
 check "scan utm30lx, bullet backend" 0 "$vantage" scan --scene "$scene" --preset utm30lx \
   --lines 40 --backend bullet --out "$out/c.pcd"
 # Bad input: exit 1, a 'vantage: error:' line naming the option and value, and no output file.
