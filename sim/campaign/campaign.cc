@@ -32,6 +32,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// Shards of one campaign at most (a shard holds whole seeds; a campaign at most 10^7 of them).
+constexpr long long kMaxShards = 10'000'000;
+
 long long ParseInteger(const std::string& text, const std::string& what, const std::string& all) {
   std::size_t used = 0;
   long long v = 0;
@@ -167,6 +170,24 @@ class Progress {
     if (r.result == "success") ++succ;
   }
 };
+
+// `dir` and its parents made. @throws std::runtime_error naming it and why it cannot be.
+void MakeDirectory(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir)) {
+    throw std::runtime_error("cannot make directory " + dir.string() + ": " +
+                             (ec ? ec.message() : std::string("a file is in the way")));
+  }
+}
+
+// `dir` made empty (what an earlier, interrupted worker left there removed).
+void MakeEmptyDirectory(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::remove_all(dir, ec);
+  if (ec) throw std::runtime_error("cannot empty " + dir.string() + ": " + ec.message());
+  MakeDirectory(dir);
+}
 
 // The exit status a worker uses for a failure outside the episode (sysexits.h EX_TEMPFAIL: the
 // disk full, ...): `vantage episode` exits with it, and the campaign redoes such an episode.
@@ -395,6 +416,10 @@ std::pair<int, int> ParseShard(const std::string& text) {
   if (n < 1 || i < 0 || i >= n) {
     throw std::runtime_error("--shard: '" + text + "' needs 0 ≤ i < n");
   }
+  if (n > kMaxShards) {
+    throw std::runtime_error("--shard: '" + text + "' has more than " + std::to_string(kMaxShards) +
+                             " shards");
+  }
   return {static_cast<int>(i), static_cast<int>(n)};
 }
 
@@ -462,6 +487,13 @@ CampaignSpec CampaignSpec::FromJson(const std::string& text, const std::string& 
     s.episode_args = j.at("episode_args").get<std::vector<std::string>>();
     field = CheckSpecValues(s);
     if (!field.empty()) throw std::runtime_error("out of range");
+  } catch (const nlohmann::json::parse_error& e) {
+    throw std::runtime_error(source + ": not JSON (byte " + std::to_string(e.byte) +
+                             "): not a campaign.json");
+  } catch (const nlohmann::json::exception& e) {
+    // nlohmann's ids: 3xx wrong type, 4xx missing (out of range).
+    throw std::runtime_error(source + ": field '" + field +
+                             "': " + (e.id >= 400 ? "missing" : "has the wrong type"));
   } catch (const std::exception& e) {
     throw std::runtime_error(source + ": field '" + field + "': " + e.what());
   }
@@ -764,7 +796,7 @@ CampaignReport RunCampaign(const CampaignSpec& spec, const RunnerOptions& option
         "; nothing was run: correct or delete those lines, or resume with --repair to move them "
         "to results.rejected.jsonl and redo their episodes");
   }
-  std::filesystem::create_directories(out / "episodes");
+  MakeDirectory(out / "episodes");
   if (!stored) WriteFileAtomically(spec_path, spec.ToJson());
   std::size_t valid_bytes = ApplyAudit(out, audit, options.progress);
   ResultAppender appender(results_path, valid_bytes);
@@ -830,8 +862,7 @@ CampaignReport RunCampaign(const CampaignSpec& spec, const RunnerOptions& option
       Running r;
       r.item = todo[next++];
       r.dir = EpisodeDir(out, r.item);
-      std::filesystem::remove_all(r.dir);
-      std::filesystem::create_directories(r.dir);
+      MakeEmptyDirectory(r.dir);
       r.start = Clock::now();
       ChildOptions child;
       child.output_file = r.dir / "worker.log";

@@ -136,6 +136,20 @@ check "--resume over bad lines is refused, naming the first line" 1 \
   "vantage: error: .*bad/results.jsonl: line 21: repeats line 3 .*\(and 3 more bad lines: 22, 23, 24\); nothing was run: .*--repair" \
   "$vantage" campaign --seeds 0..11 --policies greedy,bfs --out "$tmp/bad" --resume
 check "... results.jsonl untouched" 0 '' cmp "$tmp/bad/results.jsonl" "$tmp/bad-results.before"
+check "an empty --out is refused" 1 'vantage: error: --out: empty path' \
+  "$vantage" campaign --seeds 0..1 --policies greedy --out ''
+check "a shard count past int is refused, not wrapped" 1 "--shard: '0/4294967297' has more than 10000000 shards" \
+  "$vantage" campaign --seeds 0..1 --policies greedy --shard 0/4294967297 --out "$tmp/x7"
+mkdir -p "$tmp/cj" && cp "$tmp/ref/campaign.json" "$tmp/cj/" && : >"$tmp/cj/episodes"
+check "a file where episodes/ goes: named, no library text" 1 \
+  "^vantage: error: cannot make directory .*cj/episodes: (File exists|Not a directory|a file is in the way)\$" \
+  "$vantage" campaign --seeds 0..11 --policies greedy,bfs --out "$tmp/cj" --resume
+printf 'garbage' >"$tmp/cj/campaign.json"
+check "a campaign.json that is no JSON" 1 '^vantage: error: .*cj/campaign.json: not JSON \(byte 1\): not a campaign.json$' \
+  "$vantage" campaign --seeds 0..11 --policies greedy,bfs --out "$tmp/cj" --resume
+sed 's/"shard": \[/"shard": [7, 0, /' "$tmp/ref/campaign.json" >"$tmp/cj/campaign.json"
+check "a campaign.json with shard 7/0" 1 "^vantage: error: .*cj/campaign.json: field 'shard': out of range\$" \
+  "$vantage" campaign --seeds 0..11 --policies greedy,bfs --out "$tmp/cj" --resume
 check "--repair without --resume is a usage error" 2 '' \
   "$vantage" campaign --seeds 0..11 --policies greedy,bfs --out "$tmp/bad" --repair
 check "--resume --repair moves them aside and runs the rest" 0 '4 ran, 20 already done, of 24' \

@@ -59,6 +59,7 @@ struct CampaignArgs {
   int failure_snapshots = 0;
   double timeout_s = 600.0;
   std::string out;
+  bool out_given = false;
   bool resume = false;
   bool repair = false;
   std::string shard = "0/1";
@@ -192,7 +193,8 @@ void AddCampaignCommand(CLI::App& app, Action& action) {
                   "least 1; results do not depend on it)");
   cmd->add_option("--episode-timeout", args->timeout_s, "seconds before a worker is killed")
       ->capture_default_str();
-  cmd->add_option("--out", args->out, "campaign directory (default campaigns/seeds-A-B)");
+  cmd->add_option("--out", args->out, "campaign directory (default campaigns/seeds-A-B)")
+      ->each([args](const std::string&) { args->out_given = true; });
   CLI::Option* resume = cmd->add_flag("--resume", args->resume, "continue the campaign in --out");
   cmd->add_flag("--repair", args->repair,
                 "with --resume: move the lines of results.jsonl that cannot count (not result "
@@ -277,6 +279,7 @@ void AddCampaignCommand(CLI::App& app, Action& action) {
       std::tie(spec.shard_index, spec.shard_count) = sim::ParseShard(args->shard);
       spec.episode_args = args->episode_args;
       sim::RunnerOptions options;
+      if (args->out_given && args->out.empty()) throw std::runtime_error("--out: empty path");
       options.out_dir = args->out.empty() ? std::filesystem::path("campaigns") /
                                                 ("seeds-" + std::to_string(spec.seeds.first) + "-" +
                                                  std::to_string(spec.seeds.last))
