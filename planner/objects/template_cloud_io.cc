@@ -13,38 +13,21 @@
 #include <stdexcept>
 #include <string>
 
+#include "planner/core/pcd_check.h"
 #include "planner/objects/object_database.h"
 
 namespace vantage::planner {
 
 TemplateCloud ReadTemplateCloud(const std::filesystem::path& pcd_file) {
   const std::string name = pcd_file.string();
-  if (!std::filesystem::is_regular_file(pcd_file)) {
-    throw std::runtime_error(name + ": file not found");
-  }
-  // PCL's reader trusts its input (it crashes on some garbage), so check the header first:
-  // every PCD header names its fields and its points before a DATA line.
-  {
-    std::ifstream in(pcd_file, std::ios::binary);
-    std::string line;
-    bool fields = false, points = false, data = false;
-    for (int i = 0; i < 64 && !data && std::getline(in, line); ++i) {
-      if (line.empty() || line[0] == '#') continue;
-      const std::string key = line.substr(0, line.find(' '));
-      fields = fields || key == "FIELDS";
-      points = points || key == "POINTS";
-      data = key == "DATA";
-      static const char* const kKeys[] = {"VERSION", "FIELDS", "SIZE",      "TYPE",   "COUNT",
-                                          "WIDTH",   "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
-      if (std::find(std::begin(kKeys), std::end(kKeys), key) == std::end(kKeys)) {
-        throw std::runtime_error(name + ": not a PCD file (unexpected header line '" +
-                                 line.substr(0, 40) + "')");
-      }
-    }
-    if (!fields || !points || !data) {
-      throw std::runtime_error(name + ": not a PCD file (no FIELDS, POINTS and DATA header)");
-    }
-  }
+  // PCL trusts the header (garbage crashed it): check it, and the sizes against the file, first.
+  CheckPcdFile(pcd_file, {{"x", 'F', 4},
+                          {"y", 'F', 4},
+                          {"z", 'F', 4},
+                          {"normal_x", 'F', 4},
+                          {"normal_y", 'F', 4},
+                          {"normal_z", 'F', 4},
+                          {"label", 'U', 4}});
   pcl::PCLPointCloud2 blob;
   pcl::PCDReader reader;
   if (reader.read(name, blob) != 0) {

@@ -6,12 +6,13 @@
 
 #include <stdexcept>
 
+#include "planner/core/pcd_check.h"
+
 namespace vantage::planner {
 
 std::vector<Eigen::Vector3d> LoadPcdPoints(const std::filesystem::path& path) {
-  if (!std::filesystem::is_regular_file(path)) {
-    throw std::runtime_error(path.string() + ": no such PCD file");
-  }
+  // PCL trusts the header (garbage crashed it): check it, and the sizes against the file, first.
+  CheckPcdFile(path, {{"x", 'F', 4}, {"y", 'F', 4}, {"z", 'F', 4}});
   pcl::PCLPointCloud2 blob;
   pcl::PCDReader reader;
   if (reader.read(path.string(), blob) < 0) {

@@ -10,11 +10,14 @@
 #include <pcl/point_types.h>
 #include <pcl/register_point_struct.h>
 
+#include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <stdexcept>
 #include <string>
 #include <system_error>
+
+#include "planner/core/pcd_check.h"
 
 namespace vantage::sim::pcd {
 
@@ -91,32 +94,14 @@ void WriteLabeledPcd(const std::filesystem::path& path, const planner::Scan& sca
 
 LabeledCloud ReadLabeledPcd(const std::filesystem::path& path) {
   const std::string name = path.string();
-  if (!std::filesystem::is_regular_file(path)) throw std::runtime_error(name + ": file not found");
-  // PCL 1.13's reader crashes on some files that are not PCD at all, so check the header first:
-  // lines of "KEY value..." (or # comments) up to DATA, with FIELDS and POINTS among them.
-  {
-    std::ifstream in(path, std::ios::binary);
-    std::string line;
-    bool fields = false, points = false, data = false;
-    for (int i = 0; i < 32 && std::getline(in, line); ++i) {
-      if (line.empty() || line[0] == '#') continue;
-      const std::string key = line.substr(0, line.find(' '));
-      if (key == "FIELDS") fields = true;
-      if (key == "POINTS") points = true;
-      if (key == "DATA") {
-        data = true;
-        break;
-      }
-      static const char* const kKeys[] = {"VERSION", "FIELDS", "SIZE",      "TYPE",  "COUNT",
-                                          "WIDTH",   "HEIGHT", "VIEWPOINT", "POINTS"};
-      bool known = false;
-      for (const char* k : kKeys) known = known || key == k;
-      if (!known) throw std::runtime_error(name + ": not a PCD file (header line '" + line + "')");
-    }
-    if (!fields || !points || !data) {
-      throw std::runtime_error(name + ": not a PCD file (FIELDS, POINTS or DATA missing)");
-    }
-  }
+  // PCL trusts the header (garbage crashed it): check it, and the sizes against the file, first.
+  CheckPcdFile(path, {{"x", 'F', 4},
+                      {"y", 'F', 4},
+                      {"z", 'F', 4},
+                      {"vp_x", 'F', 4},
+                      {"vp_y", 'F', 4},
+                      {"vp_z", 'F', 4},
+                      {"label", 'U', 4}});
   pcl::PCLPointCloud2 blob;
   pcl::PCDReader reader;
   if (reader.read(name, blob) != 0) throw std::runtime_error(name + ": cannot read as PCD");
@@ -131,7 +116,14 @@ LabeledCloud ReadLabeledPcd(const std::filesystem::path& path) {
   out.p_W.reserve(cloud.size());
   out.origin_W.reserve(cloud.size());
   out.label.reserve(cloud.size());
-  for (const pcd::LaserPoint& q : cloud) {
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const pcd::LaserPoint& q = cloud[i];
+    if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z) ||
+        !std::isfinite(q.vp_x) || !std::isfinite(q.vp_y) || !std::isfinite(q.vp_z)) {
+      throw std::runtime_error(name + ": point " + std::to_string(i) +
+                               " has a non-finite coordinate or sensor origin (a laser cloud "
+                               "holds only hits)");
+    }
     out.p_W.emplace_back(q.x, q.y, q.z);
     out.origin_W.emplace_back(q.vp_x, q.vp_y, q.vp_z);
     out.label.push_back(static_cast<int>(q.label));

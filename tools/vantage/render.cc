@@ -42,12 +42,21 @@ void AddRenderCommand(CLI::App& app, Action& action) {
                                     "' (known: overview, robot)");
       }
       const auto [w, h] = ParsePair(args->size, "--size", 'x');
+      if (!(w >= 1 && w <= 8192 && h >= 1 && h <= 8192)) {  // 8192² RGBA: 256 MB
+        throw std::invalid_argument("--size: " + args->size +
+                                    ": width and height must lie in [1, 8192] pixels");
+      }
       if (w != static_cast<int>(w) || h != static_cast<int>(h)) {
         throw std::invalid_argument("--size: expected whole pixels, got '" + args->size + "'");
       }
       sim::SnapshotOverlays overlays;
       sim::LabeledCloud cloud;
-      if (!args->cloud.empty()) cloud = sim::ReadLabeledPcd(args->cloud);
+      if (!args->cloud.empty()) {
+        cloud = sim::ReadLabeledPcd(args->cloud);  // refuses NaN and infinite points
+        if (cloud.p_W.empty()) {
+          std::cerr << "vantage: warning: " << args->cloud << " holds no points; none drawn\n";
+        }
+      }
 
       const SceneWorld sw = BuildSceneWorld(args->scene, args->view, args->db);
       const sim::WorldGeometry geometry = sw.world->Geometry();
