@@ -53,17 +53,26 @@ std::optional<std::string> Validate(const DecisionParams& p) {
   if (!positive(p.grid.base_step_rad)) {
     return Describe("grid.base_step_rad", p.grid.base_step_rad, "must be > 0");
   }
-  if (p.grid.base_steps_each_side < 0) {
-    return Describe("grid.base_steps_each_side", p.grid.base_steps_each_side, "must be >= 0");
+  if (p.grid.base_steps_each_side < 0 || p.grid.base_steps_each_side > 100) {
+    return Describe("grid.base_steps_each_side", p.grid.base_steps_each_side,
+                    "is outside [0, 100]");
   }
-  if (!(p.grid.torso_min_m <= p.grid.torso_max_m)) {
+  if (p.grid.torso_levels_m.size() > 64) {
+    return std::string("grid.torso_levels_m must hold at most 64 heights");
+  }
+  for (const double h : p.grid.torso_levels_m) {
+    if (!std::isfinite(h)) return std::string("grid.torso_levels_m: every height must be finite");
+  }
+  if (!std::isfinite(p.grid.torso_min_m) || !std::isfinite(p.grid.torso_max_m) ||
+      !(p.grid.torso_min_m <= p.grid.torso_max_m)) {
     return std::string("grid.torso_min_m must be <= grid.torso_max_m");
   }
   if (!non_negative(p.cost.c_theta_per_rad) || !non_negative(p.cost.c_h_per_m) ||
       !positive(p.cost.c_0)) {
     return std::string("cost: c_theta_per_rad and c_h_per_m must be >= 0 and c_0 > 0 (eq. 10)");
   }
-  if (!(p.grasp.reach_z_min_m <= p.grasp.reach_z_max_m)) {
+  if (!std::isfinite(p.grasp.reach_z_min_m) || !std::isfinite(p.grasp.reach_z_max_m) ||
+      !(p.grasp.reach_z_min_m <= p.grasp.reach_z_max_m)) {
     return std::string("grasp.reach_z_min_m must be <= grasp.reach_z_max_m");
   }
   if (!positive(p.tracking.cell_m) || !(p.tracking.min_coverage > 0.0) ||
@@ -71,14 +80,14 @@ std::optional<std::string> Validate(const DecisionParams& p) {
       !(p.tracking.min_inside_share <= 1.0)) {
     return std::string("tracking: cell_m must be > 0, min_coverage and min_inside_share in (0, 1]");
   }
-  if (!(p.refine_max_move_m >= 0.0) || !(p.refine_max_turn_rad >= 0.0)) {
+  if (!non_negative(p.refine_max_move_m) || !non_negative(p.refine_max_turn_rad)) {
     return std::string("refine_max_move_m and refine_max_turn_rad must be >= 0");
   }
-  if (p.max_observations < 1) {
-    return Describe("max_observations", p.max_observations, "must be >= 1");
+  if (p.max_observations < 1 || p.max_observations > 1000) {
+    return Describe("max_observations", p.max_observations, "is outside [1, 1000]");
   }
   if (!non_negative(p.min_gain)) return Describe("min_gain", p.min_gain, "must be >= 0");
-  if (!(p.agreement_position_m >= 0.0) || !(p.agreement_angle_rad >= 0.0)) {
+  if (!non_negative(p.agreement_position_m) || !non_negative(p.agreement_angle_rad)) {
     return std::string("agreement_position_m and agreement_angle_rad must be >= 0");
   }
   if (p.utility_query_points < 0) {
@@ -90,7 +99,9 @@ std::optional<std::string> Validate(const DecisionParams& p) {
   if (!(p.gain_min_relative_p >= 0.0 && p.gain_min_relative_p < 1.0)) {
     return Describe("gain_min_relative_p", p.gain_min_relative_p, "is outside [0, 1)");
   }
-  if (p.num_threads < 1) return Describe("num_threads", p.num_threads, "must be >= 1");
+  if (p.num_threads < 1 || p.num_threads > 256) {
+    return Describe("num_threads", p.num_threads, "is outside [1, 256]");
+  }
   if (!p.rig.table_center_xy_W.allFinite() || !positive(p.rig.base_circle_radius_m) ||
       !std::isfinite(p.rig.laser_forward_m) || !std::isfinite(p.rig.laser_lateral_m) ||
       !std::isfinite(p.rig.laser_height_m)) {

@@ -4,9 +4,13 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <functional>
 #include <map>
 #include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <vector>
 
 namespace vantage::planner {
 namespace {
@@ -16,10 +20,28 @@ struct Field {
   std::function<void(const DecisionParams&, YAML::Emitter&)> write;
 };
 
+// A value of type T from `node`; every number must be finite (NaN passed the range checks of
+// Validate, which compare, and infinity is no length), a list at most 64 long.
+template <typename T>
+T Read(const YAML::Node& node) {
+  T value = node.as<T>();
+  if constexpr (std::is_floating_point_v<T>) {
+    if (!std::isfinite(value)) throw std::runtime_error("'" + node.Scalar() + "' is not finite");
+  } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+    if (value.size() > 64) {
+      throw std::runtime_error(std::to_string(value.size()) + " values, more than 64");
+    }
+    for (const double v : value) {
+      if (!std::isfinite(v)) throw std::runtime_error("a value is not finite");
+    }
+  }
+  return value;
+}
+
 template <typename Section, typename T>
 Field MakeField(Section DecisionParams::*section, T Section::*member) {
   return Field{[section, member](DecisionParams& p, const YAML::Node& node) {
-                 (p.*section).*member = node.as<T>();
+                 (p.*section).*member = Read<T>(node);
                },
                [section, member](const DecisionParams& p, YAML::Emitter& out) {
                  out << (p.*section).*member;
@@ -28,7 +50,7 @@ Field MakeField(Section DecisionParams::*section, T Section::*member) {
 
 template <typename T>
 Field MakeTop(T DecisionParams::*member) {
-  return Field{[member](DecisionParams& p, const YAML::Node& node) { p.*member = node.as<T>(); },
+  return Field{[member](DecisionParams& p, const YAML::Node& node) { p.*member = Read<T>(node); },
                [member](const DecisionParams& p, YAML::Emitter& out) { out << p.*member; }};
 }
 
@@ -155,10 +177,14 @@ void ApplyDecisionYaml(const YAML::Node& node, const std::string& where, Decisio
   if (!node.IsMap()) throw std::runtime_error(where + ": expected a map");
   const auto& fields = Fields();
   for (const auto& entry : node) {
-    const std::string key = entry.first.as<std::string>();
+    if (!entry.first.IsScalar()) throw std::runtime_error(where + ": a field name must be a word");
+    const std::string key = entry.first.Scalar();
     if (!key.empty() && fields.count(key) && entry.second.IsMap()) {
       for (const auto& field : entry.second) {
-        ReadField(params, key, field.first.as<std::string>(), field.second, where);
+        if (!field.first.IsScalar()) {
+          throw std::runtime_error(where + "." + key + ": a field name must be a word");
+        }
+        ReadField(params, key, field.first.Scalar(), field.second, where);
       }
     } else if (const auto flat = LegacyFlat().find(key); flat != LegacyFlat().end()) {
       ReadField(params, flat->second, key, entry.second, where);

@@ -2,84 +2,118 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <fstream>
 #include <functional>
 #include <map>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
+
+#include "planner/core/input_file.h"
 
 namespace vantage::planner {
 namespace {
 
-// One row per field: name, reader, writer. Positive-valued fields are checked when read.
+// One row per field: name, reader, writer, and the range a value must lie in (checked when
+// read; README "Perception parameters" lists them). Every number must be finite; the upper
+// bounds keep the work one file can ask for bounded (RANSAC and ICP iterations, poses per
+// axis, threads): a request beyond them is refused, not attempted.
 struct Field {
   std::function<void(PerceptionParams&, const YAML::Node&)> read;
   std::function<void(const PerceptionParams&, YAML::Emitter&)> write;
 };
 
-template <typename T>
-Field MakeField(T PerceptionParams::*member, bool allow_zero) {
-  return Field{[member, allow_zero](PerceptionParams& p, const YAML::Node& node) {
-                 const T value = node.as<T>();
-                 if (value < T{0} || (!allow_zero && value == T{0})) {
-                   throw std::invalid_argument(allow_zero ? "must be >= 0" : "must be > 0");
-                 }
-                 p.*member = value;
-               },
-               [member](const PerceptionParams& p, YAML::Emitter& out) { out << p.*member; }};
+std::string Range(double lo, bool lo_open, double hi) {
+  std::ostringstream s;
+  s << (lo_open ? "(" : "[") << lo << ", " << hi << "]";
+  return s.str();
 }
+
+template <typename T>
+Field MakeField(T PerceptionParams::*member, double lo, bool lo_open, double hi) {
+  return Field{
+      [member, lo, lo_open, hi](PerceptionParams& p, const YAML::Node& node) {
+        T value{};
+        if (!node.IsScalar() || !YAML::convert<T>::decode(node, value)) {
+          throw std::invalid_argument(std::is_floating_point_v<T> ? "not a number"
+                                                                  : "not an integer");
+        }
+        const double v = static_cast<double>(value);
+        if (!std::isfinite(v) || v < lo || (lo_open && v == lo) || v > hi) {
+          throw std::invalid_argument("must be finite and lie in " + Range(lo, lo_open, hi));
+        }
+        p.*member = value;
+      },
+      [member](const PerceptionParams& p, YAML::Emitter& out) { out << p.*member; }};
+}
+
+// Shorthands: lengths in m up to 10 m, angles in degrees up to 90 or 180, shares up to 1,
+// counts of points up to 10 million, iterations up to 100000.
+template <typename T>
+Field Positive(T PerceptionParams::*member, double hi) {
+  return MakeField(member, 0.0, true, hi);
+}
+template <typename T>
+Field NonNegative(T PerceptionParams::*member, double hi) {
+  return MakeField(member, 0.0, false, hi);
+}
+constexpr double kMaxLength_m = 10.0;
+constexpr double kMaxPoints = 1e7;
+constexpr double kMaxIterations = 1e5;
 
 const std::map<std::string, Field>& Fields() {
   using P = PerceptionParams;
   static const std::map<std::string, Field> fields = {
-      {"voxel_m", MakeField(&P::voxel_m, true)},
-      {"table_distance_m", MakeField(&P::table_distance_m, false)},
-      {"table_ransac_iterations", MakeField(&P::table_ransac_iterations, false)},
-      {"table_max_tilt_deg", MakeField(&P::table_max_tilt_deg, false)},
-      {"table_min_points", MakeField(&P::table_min_points, false)},
-      {"min_height_m", MakeField(&P::min_height_m, true)},
-      {"max_height_m", MakeField(&P::max_height_m, false)},
-      {"table_hull_margin_m", MakeField(&P::table_hull_margin_m, true)},
-      {"cluster_tolerance_m", MakeField(&P::cluster_tolerance_m, false)},
-      {"normal_radius_m", MakeField(&P::normal_radius_m, false)},
-      {"concave_cut_deg", MakeField(&P::concave_cut_deg, false)},
-      {"crease_variation", MakeField(&P::crease_variation, false)},
-      {"merge_fraction", MakeField(&P::merge_fraction, true)},
-      {"footprint_saddle_m", MakeField(&P::footprint_saddle_m, true)},
-      {"footprint_min_core_m", MakeField(&P::footprint_min_core_m, true)},
-      {"footprint_min_solidity", MakeField(&P::footprint_min_solidity, true)},
-      {"min_cluster_points", MakeField(&P::min_cluster_points, false)},
-      {"hint_max_distance_m", MakeField(&P::hint_max_distance_m, false)},
-      {"min_target_points", MakeField(&P::min_target_points, false)},
-      {"primitive_distance_m", MakeField(&P::primitive_distance_m, false)},
-      {"primitive_normal_deg", MakeField(&P::primitive_normal_deg, false)},
-      {"primitive_min_inlier_fraction", MakeField(&P::primitive_min_inlier_fraction, false)},
-      {"primitive_iterations", MakeField(&P::primitive_iterations, false)},
-      {"primitive_min_radius_m", MakeField(&P::primitive_min_radius_m, false)},
-      {"primitive_max_radius_m", MakeField(&P::primitive_max_radius_m, false)},
-      {"primitive_max_axis_tilt_deg", MakeField(&P::primitive_max_axis_tilt_deg, false)},
-      {"primitive_max_radius_per_width", MakeField(&P::primitive_max_radius_per_width, false)},
-      {"registration_voxel_m", MakeField(&P::registration_voxel_m, false)},
-      {"prune_tolerance_m", MakeField(&P::prune_tolerance_m, true)},
-      {"fpfh_radius_m", MakeField(&P::fpfh_radius_m, false)},
-      {"height_tolerance_m", MakeField(&P::height_tolerance_m, false)},
-      {"normal_z_tolerance", MakeField(&P::normal_z_tolerance, false)},
-      {"feature_neighbours", MakeField(&P::feature_neighbours, false)},
-      {"sac_iterations", MakeField(&P::sac_iterations, false)},
-      {"sac_min_sample_distance_m", MakeField(&P::sac_min_sample_distance_m, true)},
-      {"sac_eval_points", MakeField(&P::sac_eval_points, false)},
-      {"icp_starts", MakeField(&P::icp_starts, false)},
-      {"icp_iterations", MakeField(&P::icp_iterations, false)},
-      {"icp_max_points", MakeField(&P::icp_max_points, false)},
-      {"icp_max_distance_m", MakeField(&P::icp_max_distance_m, false)},
-      {"icp_tolerance_m", MakeField(&P::icp_tolerance_m, false)},
-      {"fitness_cap_m", MakeField(&P::fitness_cap_m, false)},
-      {"fitness_threshold_m", MakeField(&P::fitness_threshold_m, false)},
-      {"correspondence_distance_m", MakeField(&P::correspondence_distance_m, false)},
-      {"label_min_share", MakeField(&P::label_min_share, true)},
-      {"symmetric_poses", MakeField(&P::symmetric_poses, false)},
-      {"threads", MakeField(&P::threads, false)},
-      {"seed", MakeField(&P::seed, true)},
+      {"voxel_m", NonNegative(&P::voxel_m, 1.0)},
+      {"table_distance_m", Positive(&P::table_distance_m, 1.0)},
+      {"table_ransac_iterations", Positive(&P::table_ransac_iterations, kMaxIterations)},
+      {"table_max_tilt_deg", Positive(&P::table_max_tilt_deg, 90.0)},
+      {"table_min_points", Positive(&P::table_min_points, kMaxPoints)},
+      {"min_height_m", NonNegative(&P::min_height_m, kMaxLength_m)},
+      {"max_height_m", Positive(&P::max_height_m, kMaxLength_m)},
+      {"table_hull_margin_m", NonNegative(&P::table_hull_margin_m, kMaxLength_m)},
+      {"table_min_area_m2", NonNegative(&P::table_min_area_m2, 100.0)},
+      {"cluster_tolerance_m", Positive(&P::cluster_tolerance_m, 1.0)},
+      {"normal_radius_m", Positive(&P::normal_radius_m, 1.0)},
+      {"concave_cut_deg", Positive(&P::concave_cut_deg, 180.0)},
+      {"crease_variation", Positive(&P::crease_variation, 1.0)},
+      {"merge_fraction", NonNegative(&P::merge_fraction, 1.0)},
+      {"footprint_saddle_m", NonNegative(&P::footprint_saddle_m, 1.0)},
+      {"footprint_min_core_m", NonNegative(&P::footprint_min_core_m, 1.0)},
+      {"footprint_min_solidity", NonNegative(&P::footprint_min_solidity, 1.0)},
+      {"min_cluster_points", Positive(&P::min_cluster_points, kMaxPoints)},
+      {"hint_max_distance_m", Positive(&P::hint_max_distance_m, kMaxLength_m)},
+      {"min_target_points", Positive(&P::min_target_points, kMaxPoints)},
+      {"primitive_distance_m", Positive(&P::primitive_distance_m, 1.0)},
+      {"primitive_normal_deg", Positive(&P::primitive_normal_deg, 180.0)},
+      {"primitive_min_inlier_fraction", Positive(&P::primitive_min_inlier_fraction, 1.0)},
+      {"primitive_iterations", Positive(&P::primitive_iterations, kMaxIterations)},
+      {"primitive_min_radius_m", Positive(&P::primitive_min_radius_m, kMaxLength_m)},
+      {"primitive_max_radius_m", Positive(&P::primitive_max_radius_m, kMaxLength_m)},
+      {"primitive_max_axis_tilt_deg", Positive(&P::primitive_max_axis_tilt_deg, 90.0)},
+      {"primitive_max_radius_per_width", Positive(&P::primitive_max_radius_per_width, 100.0)},
+      {"registration_voxel_m", Positive(&P::registration_voxel_m, 1.0)},
+      {"prune_tolerance_m", NonNegative(&P::prune_tolerance_m, kMaxLength_m)},
+      {"fpfh_radius_m", Positive(&P::fpfh_radius_m, 1.0)},
+      {"height_tolerance_m", Positive(&P::height_tolerance_m, kMaxLength_m)},
+      {"normal_z_tolerance", Positive(&P::normal_z_tolerance, 2.0)},
+      {"feature_neighbours", Positive(&P::feature_neighbours, 1000)},
+      {"sac_iterations", Positive(&P::sac_iterations, kMaxIterations)},
+      {"sac_min_sample_distance_m", NonNegative(&P::sac_min_sample_distance_m, kMaxLength_m)},
+      {"sac_eval_points", Positive(&P::sac_eval_points, kMaxPoints)},
+      {"icp_starts", Positive(&P::icp_starts, 1000)},
+      {"icp_iterations", Positive(&P::icp_iterations, 10000)},
+      {"icp_max_points", Positive(&P::icp_max_points, kMaxPoints)},
+      {"icp_max_distance_m", Positive(&P::icp_max_distance_m, kMaxLength_m)},
+      {"icp_tolerance_m", Positive(&P::icp_tolerance_m, 1.0)},
+      {"fitness_cap_m", Positive(&P::fitness_cap_m, kMaxLength_m)},
+      {"fitness_threshold_m", Positive(&P::fitness_threshold_m, kMaxLength_m)},
+      {"correspondence_distance_m", Positive(&P::correspondence_distance_m, kMaxLength_m)},
+      {"label_min_share", NonNegative(&P::label_min_share, 1.0)},
+      {"symmetric_poses", Positive(&P::symmetric_poses, 360)},
+      {"threads", Positive(&P::threads, 256)},
+      {"seed", NonNegative(&P::seed, 1.8446744073709552e19)},
   };
   return fields;
 }
@@ -97,7 +131,11 @@ PerceptionParams PerceptionParamsFromYaml(const std::string& yaml_text, const st
   if (root.IsNull()) return params;
   if (!root.IsMap()) throw std::runtime_error(origin + ": expected a map of parameter names");
   for (const auto& item : root) {
-    const std::string name = item.first.as<std::string>();
+    if (!item.first.IsScalar()) {
+      throw std::runtime_error(origin + ": a parameter name must be a plain word, not a " +
+                               (item.first.IsMap() ? "map" : "list"));
+    }
+    const std::string name = item.first.Scalar();
     const auto it = Fields().find(name);
     if (it == Fields().end()) {
       throw std::runtime_error(origin + ": field '" + name + "': unknown perception parameter");
@@ -117,11 +155,8 @@ PerceptionParams PerceptionParamsFromYaml(const std::string& yaml_text, const st
 }
 
 PerceptionParams LoadPerceptionParams(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path.string() + ": cannot read the parameter file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return PerceptionParamsFromYaml(text.str(), path.string());
+  return PerceptionParamsFromYaml(ReadInputFile(path, kMaxTextInputBytes, "parameter file"),
+                                  path.string());
 }
 
 std::string ToYaml(const PerceptionParams& params) {

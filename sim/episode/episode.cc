@@ -16,6 +16,7 @@
 #include <stdexcept>
 
 #include "planner/core/atomic_file.h"
+#include "planner/core/input_file.h"
 #include "planner/core/pose.h"
 #include "planner/core/random.h"
 #include "planner/decision/actions.h"
@@ -84,18 +85,18 @@ struct LoadedParams {
 LoadedParams LoadParams(const std::optional<std::filesystem::path>& file) {
   LoadedParams params;
   if (!file) return params;
-  if (!std::filesystem::is_regular_file(*file)) {
-    throw std::runtime_error("params file not found: " + file->string());
-  }
+  const std::string text = ReadInputFile(*file, kMaxTextInputBytes, "params file");
   YAML::Node root;
   try {
-    root = YAML::LoadFile(file->string());
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw std::runtime_error(file->string() + ": " + e.what());
   }
   if (!root.IsMap()) throw std::runtime_error(file->string() + ": expected a map at the top");
   for (const auto& entry : root) {
-    const std::string key = entry.first.as<std::string>();
+    if (!entry.first.IsScalar())
+      throw std::runtime_error(file->string() + ": a key must be a word");
+    const std::string key = entry.first.Scalar();
     if (key == "perception") {
       YAML::Emitter out;
       out << entry.second;

@@ -70,5 +70,21 @@ TEST(DecisionParamsYaml, ErrorsNameTheFileAndField) {
   EXPECT_EQ(ErrorOf("max_observations: 3"), "");
 }
 
+// Before: NaN and infinity passed (refine_max_move_m: .inf, reach_z_max_m: .inf, torso levels of
+// .nan), and the action grid and observation budget had no upper bound.
+TEST(DecisionParamsYaml, RefusesNonFiniteAndUnboundedValues) {
+  EXPECT_EQ(ErrorOf("refine_max_move_m: .inf"),
+            "p.yaml: decision.refine_max_move_m: '.inf' is not finite");
+  EXPECT_EQ(ErrorOf("grasp: {reach_z_max_m: .nan}"),
+            "p.yaml: decision.grasp.reach_z_max_m: '.nan' is not finite");
+  EXPECT_EQ(ErrorOf("grid: {torso_levels_m: [0.1, .nan]}"),
+            "p.yaml: decision.grid.torso_levels_m: a value is not finite");
+  EXPECT_NE(ErrorOf("cost: {c_0: .inf}").find("not finite"), std::string::npos);
+  EXPECT_NE(ErrorOf("grid: {base_steps_each_side: 100000}").find("is outside [0, 100]"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("max_observations: 1000000").find("is outside [1, 1000]"), std::string::npos);
+  EXPECT_EQ(ErrorOf("grid: {base_steps_each_side: 100}\nmax_observations: 1000"), "");
+}
+
 }  // namespace
 }  // namespace vantage::planner
