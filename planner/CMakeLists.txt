@@ -8,6 +8,11 @@ target_include_directories(vantage_planner PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(vantage_planner PUBLIC vantage_pcl Eigen3::Eigen yaml-cpp
                                              nlohmann_json::nlohmann_json Threads::Threads)
 vantage_strict(vantage_planner)
+# The default object database, as an absolute path: __FILE__ is relative when ccache's base_dir
+# rewrites the compile paths, and the default then depended on the working directory.
+set_source_files_properties(
+  "${CMAKE_CURRENT_SOURCE_DIR}/objects/object_database.cc" PROPERTIES
+  COMPILE_DEFINITIONS "VANTAGE_DEFAULT_OBJECT_DB=\"${PROJECT_SOURCE_DIR}/assets/objects\"")
 
 set(stamp "${CMAKE_CURRENT_BINARY_DIR}/planner_includes.ok")
 add_custom_command(

@@ -15,6 +15,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "planner/core/input_file.h"
+
 namespace vantage::planner {
 namespace {
 
@@ -79,14 +81,32 @@ class YamlReader {
     return Eigen::Quaterniond(wxyz[0], wxyz[1], wxyz[2], wxyz[3]).normalized();
   }
 
-  // A file named relative to the class folder, which must exist and be readable.
+  // A file named relative to the class folder and inside it, which must exist and be readable.
   fs::path File(const YAML::Node& node, const std::string& field) const {
     const fs::path name = String(node, field);
     if (name.is_absolute()) Fail(field, "file names are relative to the class folder");
-    const fs::path path = file_.parent_path() / name;
+    const fs::path normal = name.lexically_normal();
+    if (normal.empty() || *normal.begin() == ".." || normal == ".") {
+      Fail(field, "'" + name.string() + "' leaves the class folder (file names stay inside it)");
+    }
+    const fs::path path = file_.parent_path() / normal;
     if (!fs::is_regular_file(path)) Fail(field, "file not found: " + path.string());
     if (!std::ifstream(path).good()) Fail(field, "file not readable: " + path.string());
     return fs::absolute(path).lexically_normal();
+  }
+
+  // Fails on the first key of the mapping `node` that is not in `known`.
+  void KnownKeys(const YAML::Node& node, const std::string& field,
+                 std::initializer_list<const char*> known) const {
+    if (!node.IsMap()) Fail(field, "expected a mapping");
+    for (const auto& entry : node) {
+      const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "<non-scalar>";
+      if (std::none_of(known.begin(), known.end(), [&](const char* k) { return key == k; })) {
+        std::string list;
+        for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
+        Fail(Join(field, key), "unknown key (known: " + list + ")");
+      }
+    }
   }
 
   static std::string Join(const std::string& field, const std::string& key) {
@@ -111,6 +131,7 @@ SymmetryType ParseSymmetryType(const YamlReader& in, const YAML::Node& node,
 
 SymmetryDef ParseSymmetry(const YamlReader& in, const YAML::Node& node, const std::string& field) {
   SymmetryDef def;
+  in.KnownKeys(node, field, {"label", "type", "axis_O", "point_O", "order"});
   def.label = in.Int(in.Child(node, "label", field), YamlReader::Join(field, "label"));
   def.type = ParseSymmetryType(in, in.Child(node, "type", field), YamlReader::Join(field, "type"));
   if (def.type == SymmetryType::kNone) return def;
@@ -194,17 +215,18 @@ std::string_view ToString(SymmetryType type) {
 
 ObjectClass LoadObjectClass(const fs::path& class_dir) {
   const fs::path file = class_dir / "object.yaml";
-  if (!fs::is_regular_file(file)) {
-    throw std::runtime_error(file.string() + ": file not found");
-  }
+  const std::string text = ReadInputFile(file, kMaxTextInputBytes, "object file");
   YAML::Node root;
   try {
-    root = YAML::LoadFile(file.string());
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw std::runtime_error(file.string() + ": malformed YAML: " + e.what());
   }
   const YamlReader in(file);
   if (!root.IsMap()) in.Fail("", "the document must be a mapping");
+  in.KnownKeys(root, "",
+               {"format_version", "name", "description", "source", "extent_m", "mass_kg", "com_O_m",
+                "mesh", "decomposition", "template_cloud", "symmetry", "stable_poses", "grasps"});
 
   const int version = in.Int(in.Child(root, "format_version", ""), "format_version");
   if (version != kObjectFormatVersion) {
@@ -244,6 +266,7 @@ ObjectClass LoadObjectClass(const fs::path& class_dir) {
 
   c.grasps = ParseList(in, root, "grasps", true, [&](const YAML::Node& n, const std::string& f) {
     Grasp grasp;
+    in.KnownKeys(n, f, {"name", "quaternion_OG_wxyz", "position_OG_m", "opening_m"});
     grasp.name = in.String(in.Child(n, "name", f), YamlReader::Join(f, "name"));
     grasp.X_OG.linear() = in.Quaternion(in.Child(n, "quaternion_OG_wxyz", f),
                                         YamlReader::Join(f, "quaternion_OG_wxyz"))
@@ -272,6 +295,7 @@ ObjectClass LoadObjectClass(const fs::path& class_dir) {
   c.stable_poses =
       ParseList(in, root, "stable_poses", false, [&](const YAML::Node& n, const std::string& f) {
         StablePose pose;
+        in.KnownKeys(n, f, {"quaternion_PO_wxyz", "z_m", "probability", "usable_grasps"});
         pose.R_PO = in.Quaternion(in.Child(n, "quaternion_PO_wxyz", f),
                                   YamlReader::Join(f, "quaternion_PO_wxyz"))
                         .toRotationMatrix();
@@ -383,8 +407,7 @@ fs::path DefaultObjectDatabaseDir() {
   if (const char* env = std::getenv("VANTAGE_OBJECT_DB"); env != nullptr && *env != '\0') {
     return env;
   }
-  // This file is compiled from <checkout>/planner/objects/, with its absolute path.
-  return fs::path(__FILE__).parent_path().parent_path().parent_path() / "assets" / "objects";
+  return VANTAGE_DEFAULT_OBJECT_DB;  // <checkout>/assets/objects, from planner/CMakeLists.txt
 }
 
 }  // namespace vantage::planner

@@ -5,15 +5,25 @@
 #include <assimp/Importer.hpp>
 
 #include <stdexcept>
+#include <string>
+
+#include "planner/core/input_file.h"
 
 namespace vantage::sim {
 namespace {
 
-void AppendNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent,
-                const Eigen::Vector3d& scale, TriangleMesh& out) {
+// Appends the node's meshes and its children's; false (and stops) when the result would exceed
+// kMaxMeshElements or the node tree is deeper than 256 (instancing can repeat a mesh).
+bool AppendNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent,
+                const Eigen::Vector3d& scale, TriangleMesh& out, int depth = 0) {
+  if (depth > 256) return false;
   const aiMatrix4x4 transform = parent * node.mTransformation;
   for (unsigned m = 0; m < node.mNumMeshes; ++m) {
     const aiMesh& mesh = *scene.mMeshes[node.mMeshes[m]];
+    if (out.vertices_M.size() + mesh.mNumVertices > kMaxMeshElements ||
+        out.triangles.size() + mesh.mNumFaces > kMaxMeshElements) {
+      return false;
+    }
     const auto base = static_cast<std::uint32_t>(out.vertices_M.size());
     for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
       const aiVector3D p = transform * mesh.mVertices[v];
@@ -27,16 +37,15 @@ void AppendNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& par
     }
   }
   for (unsigned c = 0; c < node.mNumChildren; ++c) {
-    AppendNode(scene, *node.mChildren[c], transform, scale, out);
+    if (!AppendNode(scene, *node.mChildren[c], transform, scale, out, depth + 1)) return false;
   }
+  return true;
 }
 
 }  // namespace
 
 TriangleMesh LoadMesh(const std::filesystem::path& path, const Eigen::Vector3d& scale) {
-  if (!std::filesystem::is_regular_file(path)) {
-    throw std::runtime_error("mesh file not found: " + path.string());
-  }
+  CheckInputFile(path, kMaxMeshBytes, "mesh file");
   Assimp::Importer importer;
   // Keep points and lines out; join identical vertices so the mesh is indexed.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
@@ -51,10 +60,30 @@ TriangleMesh LoadMesh(const std::filesystem::path& path, const Eigen::Vector3d& 
     throw std::runtime_error("cannot read mesh " + path.string() + ": " +
                              importer.GetErrorString());
   }
+  std::size_t vertices = 0, faces = 0;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    vertices += scene->mMeshes[m]->mNumVertices;
+    faces += scene->mMeshes[m]->mNumFaces;
+  }
+  if (vertices > kMaxMeshElements || faces > kMaxMeshElements) {
+    throw std::runtime_error("mesh " + path.string() + ": " + std::to_string(vertices) +
+                             " vertices and " + std::to_string(faces) + " faces, more than the " +
+                             std::to_string(kMaxMeshElements) + " this reader accepts");
+  }
   TriangleMesh mesh;
-  AppendNode(*scene, *scene->mRootNode, aiMatrix4x4(), scale, mesh);
+  if (!AppendNode(*scene, *scene->mRootNode, aiMatrix4x4(), scale, mesh)) {
+    throw std::runtime_error("mesh " + path.string() + ": its nodes place more than " +
+                             std::to_string(kMaxMeshElements) +
+                             " vertices or triangles (or nest deeper than 256)");
+  }
   if (mesh.empty()) {
     throw std::runtime_error("mesh " + path.string() + " holds no triangles");
+  }
+  for (std::size_t i = 0; i < mesh.vertices_M.size(); ++i) {
+    if (!mesh.vertices_M[i].allFinite()) {
+      throw std::runtime_error("mesh " + path.string() + ": vertex " + std::to_string(i) +
+                               " is not finite (NaN or infinite coordinates)");
+    }
   }
   return mesh;
 }

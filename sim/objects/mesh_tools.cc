@@ -208,8 +208,46 @@ void CheckClosedManifold(const TriangleMesh& mesh, const std::string& what) {
       throw std::runtime_error(msg.str());
     }
   }
+  CheckManifoldVertices(mesh, what);
   if (ComputeMassProperties(mesh).volume_m3 <= 0.0) {
     throw std::runtime_error(what + ": the triangles wind inwards (negative or zero volume)");
+  }
+}
+
+void CheckManifoldVertices(const TriangleMesh& mesh, const std::string& what) {
+  // Around each vertex v, a triangle (v, a, b) contributes the link edge a -> b. On a closed
+  // manifold the link edges of v form one cycle; two cycles mean two surfaces touch only at v
+  // (two cubes sharing a corner), which every edge test passes.
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> link(mesh.vertices_M.size());
+  for (const auto& t : mesh.triangles) {
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
+      throw std::runtime_error(what + ": not a closed manifold: a triangle repeats a vertex (" +
+                               std::to_string(t[0]) + ", " + std::to_string(t[1]) + ", " +
+                               std::to_string(t[2]) + ")");
+    }
+    for (int e = 0; e < 3; ++e) link[t[e]].emplace_back(t[(e + 1) % 3], t[(e + 2) % 3]);
+  }
+  for (std::size_t v = 0; v < link.size(); ++v) {
+    auto& edges = link[v];
+    if (edges.empty()) continue;
+    std::sort(edges.begin(), edges.end());
+    // Follow a -> b -> ... from the first edge; the cycle must use every edge.
+    std::size_t steps = 0;
+    std::uint32_t at = edges.front().second;
+    const std::uint32_t start = edges.front().first;
+    while (steps < edges.size()) {
+      ++steps;
+      if (at == start) break;
+      const auto next =
+          std::lower_bound(edges.begin(), edges.end(), std::make_pair(at, std::uint32_t{0}));
+      if (next == edges.end() || next->first != at) break;
+      at = next->second;
+    }
+    if (at != start || steps != edges.size()) {
+      throw std::runtime_error(what + ": not a closed manifold: the triangles around vertex " +
+                               std::to_string(v) +
+                               " form more than one fan (surfaces touching at a single point)");
+    }
   }
 }
 

@@ -34,6 +34,11 @@ int RemoveFoldedDuplicates(TriangleMesh& mesh);
 /// @throws std::runtime_error "<what>: ..." naming the first offending edge.
 void CheckClosedManifold(const TriangleMesh& mesh, const std::string& what);
 
+/// Checks that the triangles around every vertex form a single fan (one cycle of link edges)
+/// and that no triangle repeats a vertex. CheckClosedManifold calls it.
+/// @throws std::runtime_error naming `what` and the vertex.
+void CheckManifoldVertices(const TriangleMesh& mesh, const std::string& what);
+
 /// Volume (m³) and centre of mass (m, in M) of the solid a closed mesh bounds, uniform density.
 struct MassProperties {
   double volume_m3 = 0.0;

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "planner/core/input_file.h"
 #include "sim/core/mesh_io.h"
 
 namespace vantage::sim {
@@ -40,6 +41,54 @@ std::mutex& ParseMutex() {
   static std::mutex mutex;
   return mutex;
 }
+
+// The joints as parent links of child links: every link has at most one parent joint, and
+// following parents never comes back to a link (urdfdom does not check it: a cycle crashed it).
+struct JointTree {
+  struct Edge {
+    std::string joint;
+    int line = 0;
+    std::string parent;
+  };
+  std::map<std::string, int> joint_lines;
+  std::map<std::string, Edge> parent_of;  // child link -> its joint
+
+  void Add(const std::string& joint, int line, const std::string& parent, const std::string& child,
+           const std::string& where) {
+    if (parent == child) {
+      throw std::runtime_error(where + ":" + std::to_string(line) + ": joint '" + joint +
+                               "' joins link '" + child + "' to itself (a cycle)");
+    }
+    if (auto [it, inserted] = parent_of.emplace(child, Edge{joint, line, parent}); !inserted) {
+      throw std::runtime_error(where + ":" + std::to_string(line) + ": joint '" + joint +
+                               "' gives link '" + child + "' a second parent (joint '" +
+                               it->second.joint + "' at line " + std::to_string(it->second.line) +
+                               " is its first): URDF links form a tree");
+    }
+  }
+
+  void CheckAcyclic(const std::string& where) const {
+    std::map<std::string, int> state;  // 1: on the current path, 2: known to reach a root
+    for (const auto& [start, unused] : parent_of) {
+      std::vector<std::string> path;
+      std::string link = start;
+      while (state[link] == 0) {
+        state[link] = 1;
+        path.push_back(link);
+        const auto up = parent_of.find(link);
+        if (up == parent_of.end()) break;
+        link = up->second.parent;
+        if (state[link] == 1) {
+          const Edge& edge = parent_of.at(link);
+          throw std::runtime_error(where + ":" + std::to_string(edge.line) + ": joint '" +
+                                   edge.joint + "' closes a cycle of joints through link '" + link +
+                                   "': URDF links form a tree");
+        }
+      }
+      for (const std::string& l : path) state[l] = 2;
+    }
+  }
+};
 
 // The well-formedness and link-reference checks urdfdom makes without line numbers, made here
 // with them. Returns the link names in document order.
@@ -72,10 +121,20 @@ std::vector<std::string> PreCheck(const std::string& xml, std::string_view sourc
     }
     link_names.emplace_back(name);
   }
+  JointTree tree;
   for (const TiXmlElement* joint = robot->FirstChildElement("joint"); joint != nullptr;
        joint = joint->NextSiblingElement("joint")) {
     const char* name_attr = joint->Attribute("name");
     const std::string name = name_attr == nullptr ? "" : name_attr;
+    if (name.empty()) {
+      throw std::runtime_error(where + ":" + std::to_string(joint->Row()) +
+                               ": <joint> has no name attribute");
+    }
+    if (auto [it, inserted] = tree.joint_lines.emplace(name, joint->Row()); !inserted) {
+      throw std::runtime_error(where + ":" + std::to_string(joint->Row()) + ": joint '" + name +
+                               "' is defined twice (first at line " + std::to_string(it->second) +
+                               ")");
+    }
     for (const char* role : {"parent", "child"}) {
       const TiXmlElement* element = joint->FirstChildElement(role);
       const char* link = element == nullptr ? nullptr : element->Attribute("link");
@@ -89,7 +148,10 @@ std::vector<std::string> PreCheck(const std::string& xml, std::string_view sourc
                                  "', which no <link> defines");
       }
     }
+    tree.Add(name, joint->Row(), joint->FirstChildElement("parent")->Attribute("link"),
+             joint->FirstChildElement("child")->Attribute("link"), where);
   }
+  tree.CheckAcyclic(where);
   return link_names;
 }
 
@@ -220,11 +282,8 @@ void CheckValues(const RobotModel& model, const JointValues& q) {
 
 RobotModel RobotModel::LoadFile(const std::filesystem::path& urdf_file,
                                 const PackagePaths& packages) {
-  std::ifstream in(urdf_file, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot open URDF file " + urdf_file.string());
-  std::ostringstream text;
-  text << in.rdbuf();
-  return FromString(text.str(), urdf_file.parent_path(), packages, urdf_file.string());
+  return FromString(ReadInputFile(urdf_file, kMaxTextInputBytes, "URDF file"),
+                    urdf_file.parent_path(), packages, urdf_file.string());
 }
 
 RobotModel RobotModel::FromString(std::string_view urdf_xml, const std::filesystem::path& base_dir,
@@ -317,6 +376,10 @@ RobotModel RobotModel::FromString(std::string_view urdf_xml, const std::filesyst
       robot_joint.parent_link = link_index;
       robot_joint.X_PJ = ToIsometry(joint->parent_to_joint_origin_transform);
       Eigen::Vector3d axis(joint->axis.x, joint->axis.y, joint->axis.z);
+      if (!robot_joint.X_PJ.matrix().allFinite() || !axis.allFinite()) {
+        throw std::runtime_error(where + ": joint '" + joint->name +
+                                 "': its origin or axis is not finite");
+      }
       if (robot_joint.type != JointType::kFixed) {
         if (axis.norm() < 1e-12) {
           throw std::runtime_error(where + ": joint '" + joint->name + "' has a zero axis");
@@ -329,6 +392,10 @@ RobotModel RobotModel::FromString(std::string_view urdf_xml, const std::filesyst
         robot_joint.upper = joint->limits->upper;
         robot_joint.velocity = joint->limits->velocity;
         robot_joint.effort = joint->limits->effort;
+      }
+      if (std::isnan(robot_joint.lower) || std::isnan(robot_joint.upper) ||
+          std::isnan(robot_joint.velocity) || std::isnan(robot_joint.effort)) {
+        throw std::runtime_error(where + ": joint '" + joint->name + "': a limit is NaN");
       }
       if (robot_joint.HasLimits() && robot_joint.lower > robot_joint.upper) {
         throw std::runtime_error(where + ": joint '" + joint->name +

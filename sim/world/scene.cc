@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "planner/core/atomic_file.h"
+#include "planner/core/input_file.h"
 
 namespace vantage::sim {
 namespace {
@@ -84,7 +85,8 @@ class Reader {
   /// Fails on the first key that no accessor asked for.
   void RejectUnknown() const {
     for (const auto& entry : node_) {
-      const std::string key = entry.first.as<std::string>();
+      if (!entry.first.IsScalar()) Fail(entry.first, Field("?"), "a key must be a word");
+      const std::string key = entry.first.Scalar();
       if (seen_.count(key) == 0) Fail(entry.first, Field(key), "unknown key");
     }
   }
@@ -102,7 +104,16 @@ class Reader {
 constexpr double kHuge = 1e6;
 
 Eigen::Isometry3d ReadPose(Reader& pose) {
-  const std::vector<double> p = pose.Numbers("position", 3, -kHuge, kHuge);
+  // Inside the world: over the floor (W's z = 0; O's origin is the centre of its resting face)
+  // and within reach of the widest ring of views.
+  const YAML::Node position = pose.Get("position");
+  std::vector<double> p = pose.Numbers("position", 3, -kHuge, kHuge);
+  for (int i = 0; i < 3; ++i) {
+    const double lo = i < 2 ? -kWorldHalfWidth_m : 0.0;
+    const double hi = i < 2 ? kWorldHalfWidth_m : kWorldHeight_m;
+    p[static_cast<std::size_t>(i)] =
+        pose.ToNumber(position[i], pose.Field("position") + "[" + std::to_string(i) + "]", lo, hi);
+  }
   const std::vector<double> q = pose.Numbers("quaternion_wxyz", 4, -1.0, 1.0);
   const Eigen::Quaterniond quaternion(q[0], q[1], q[2], q[3]);
   if (std::abs(quaternion.norm() - 1.0) > 1e-6) {
@@ -219,6 +230,11 @@ Scene ParseScene(std::string_view yaml, std::string_view source_name) {
   if (top.Has("objects")) {
     const YAML::Node objects = top.Get("objects");
     if (!objects.IsSequence()) top.Fail(objects, "objects", "must be a list");
+    if (objects.size() > static_cast<std::size_t>(kMaxSceneObjects)) {
+      top.Fail(objects, "objects",
+               std::to_string(objects.size()) + " objects, more than the " +
+                   std::to_string(kMaxSceneObjects) + " a scene may hold");
+    }
     std::set<std::string> names;
     for (std::size_t i = 0; i < objects.size(); ++i) {
       Reader object(objects[i], source, "objects[" + std::to_string(i) + "]");
@@ -242,7 +258,8 @@ Scene ParseScene(std::string_view yaml, std::string_view source_name) {
         if (drop_node.IsMap()) {
           Reader drop(drop_node, source, object.Field("drop"));
           if (drop.Has("xy_m")) {
-            const std::vector<double> xy = drop.Numbers("xy_m", 2, -kHuge, kHuge);
+            const std::vector<double> xy =
+                drop.Numbers("xy_m", 2, -kWorldHalfWidth_m, kWorldHalfWidth_m);
             out.drop_xy_m = Eigen::Vector2d(xy[0], xy[1]);
           }
           drop.RejectUnknown();
@@ -266,11 +283,7 @@ Scene ParseScene(std::string_view yaml, std::string_view source_name) {
 }
 
 Scene LoadScene(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot open scene file " + path.string());
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseScene(text.str(), path.string());
+  return ParseScene(ReadInputFile(path, kMaxTextInputBytes, "scene file"), path.string());
 }
 
 std::string SceneToYaml(const Scene& scene) {

@@ -103,6 +103,15 @@ struct SceneObject {
   std::optional<Eigen::Vector2d> drop_xy_m;
 };
 
+/// The most objects a scene may hold (a scene file's objects, or a random scene's count): a
+/// 1 m table holds about 30 kitchen objects; beyond 100 a drop only piles them up.
+inline constexpr int kMaxSceneObjects = 100;
+
+/// Where a scene file may place an object's origin: |x|, |y| up to 20 m (the widest ring of
+/// robot views) and z from the floor (0) up to 5 m.
+inline constexpr double kWorldHalfWidth_m = 20.0;
+inline constexpr double kWorldHeight_m = 5.0;
+
 struct Scene {
   std::uint64_t seed = 0;
   TableSpec table;

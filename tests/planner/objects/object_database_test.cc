@@ -329,7 +329,33 @@ TEST_F(BadInputTest, TemplateCloudWithoutLabels) {
   std::ofstream(dir_ / "mug" / "template.pcd")
       << "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\nHEIGHT 1\n"
          "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 1\nDATA ascii\n0 0 0\n";
-  ExpectError("PCD field 'normal_x' missing");
+  ExpectError("field 'normal_x' missing");
+}
+
+// Before: a mesh or piece path leaving the class folder ("../") was followed, and unknown keys
+// (a typo such as "mas_kg" beside a real key, or an entry's stray key) were ignored.
+TEST_F(BadInputTest, MeshPathLeavingTheClassFolder) {
+  fs::copy(dir_ / "mug" / "mesh.obj", dir_ / "outside.obj");
+  Edit("mesh: mesh.obj", "mesh: ../outside.obj");
+  ExpectError("field 'mesh': '../outside.obj' leaves the class folder");
+  Edit("convex/piece_00.obj", "convex/../../outside.obj");
+  ExpectError("field 'decomposition[0]': 'convex/../../outside.obj' leaves the class folder");
+}
+
+TEST_F(BadInputTest, PathsInsideTheClassFolderStillLoad) {
+  Edit("mesh: mesh.obj", "mesh: convex/../mesh.obj");
+  EXPECT_EQ(ObjectDatabase::Load(dir_).classes().size(), 1U);
+}
+
+TEST_F(BadInputTest, UnknownKeys) {
+  Edit("mass_kg:", "mas_kg: 1\nmass_kg:");
+  ExpectError("field 'mas_kg': unknown key (known: format_version, name,");
+  Edit("    opening_m:", "    openin_m: 0.05\n    opening_m:");
+  ExpectError("field 'grasps[0].openin_m': unknown key");
+  Edit("    z_m:", "    zm: 0\n    z_m:");
+  ExpectError("field 'stable_poses[0].zm': unknown key");
+  Edit("    type: revolution", "    type: revolution\n    ordr: 2");
+  ExpectError("field 'symmetry[0].ordr': unknown key");
 }
 
 TEST(ObjectDatabaseTest, EmptyOrMissingDirectory) {

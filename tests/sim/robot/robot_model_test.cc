@@ -192,6 +192,39 @@ TEST(RobotModelTest, JointNamingAMissingLinkIsAnError) {
               HasSubstr("urdfdom rejected the model"));
 }
 
+// Before: a URDF whose joints form a cycle crashed inside urdfdom (a signal).
+TEST(RobotModelTest, JointCyclesAndSecondParentsAreErrors) {
+  EXPECT_THAT(ErrorOf(R"(<robot name="r"><link name="a"/><link name="b"/>
+  <joint name="ab" type="fixed"><parent link="a"/><child link="b"/></joint>
+  <joint name="ba" type="fixed"><parent link="b"/><child link="a"/></joint></robot>)"),
+              HasSubstr("closes a cycle of joints through link"));
+  EXPECT_THAT(ErrorOf(R"(<robot name="r"><link name="a"/><link name="b"/><link name="c"/>
+  <joint name="ab" type="fixed"><parent link="a"/><child link="b"/></joint>
+  <joint name="bc" type="fixed"><parent link="b"/><child link="c"/></joint>
+  <joint name="cb" type="fixed"><parent link="c"/><child link="b"/></joint></robot>)"),
+              HasSubstr("bad.urdf:4: joint 'cb' gives link 'b' a second parent (joint 'ab' at "
+                        "line 2 is its first)"));
+  EXPECT_THAT(ErrorOf(R"(<robot name="r"><link name="a"/><link name="b"/><link name="c"/>
+  <joint name="bc" type="fixed"><parent link="b"/><child link="c"/></joint>
+  <joint name="cb" type="fixed"><parent link="c"/><child link="b"/></joint></robot>)"),
+              HasSubstr("closes a cycle of joints through link"));
+  EXPECT_THAT(ErrorOf(R"(<robot name="r"><link name="a"/>
+  <joint name="aa" type="fixed"><parent link="a"/><child link="a"/></joint></robot>)"),
+              HasSubstr("joint 'aa' joins link 'a' to itself"));
+  EXPECT_THAT(ErrorOf(R"(<robot name="r"><link name="a"/><link name="b"/><link name="c"/>
+  <joint name="j" type="fixed"><parent link="a"/><child link="b"/></joint>
+  <joint name="j" type="fixed"><parent link="a"/><child link="c"/></joint></robot>)"),
+              HasSubstr("joint 'j' is defined twice"));
+}
+
+TEST(RobotModelTest, NonFiniteJointOriginsAreErrors) {
+  EXPECT_THAT(ErrorOf(R"(<robot name="r"><link name="a"/><link name="b"/>
+  <joint name="j" type="fixed"><origin xyz="nan 0 0"/><parent link="a"/><child link="b"/>
+  </joint></robot>)"),
+              ::testing::AnyOf(HasSubstr("joint 'j': its origin or axis is not finite"),
+                               HasSubstr("urdfdom rejected the model")));
+}
+
 class TempDir {
  public:
   TempDir() {

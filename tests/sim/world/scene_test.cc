@@ -132,6 +132,27 @@ TEST(SceneTest, BadValuesAreErrors) {
   EXPECT_THAT(ErrorOf("drop: {clearance_m: -0.1}\n"), HasSubstr("drop.clearance_m: must lie in"));
 }
 
+// Before: an object could be posed 1e5 m away or below the floor (z < 0), and a file could list
+// any number of objects.
+TEST(SceneTest, PosesStayInsideTheWorldAndCountsAreBounded) {
+  const auto posed = [](const std::string& position) {
+    return ErrorOf("objects:\n  - {class: a, pose: {position: " + position +
+                   ", quaternion_wxyz: [1, 0, 0, 0]}}\n");
+  };
+  EXPECT_THAT(posed("[0, 0, -0.2]"),
+              HasSubstr("s.yaml:2: objects[0].pose.position[2]: must lie in [0, 5], got -0.2"));
+  EXPECT_THAT(posed("[1e5, 0, 0.8]"),
+              HasSubstr("objects[0].pose.position[0]: must lie in [-20, 20], got 100000"));
+  EXPECT_THAT(posed("[0, -25, 0.8]"), HasSubstr("objects[0].pose.position[1]: must lie in"));
+  EXPECT_THAT(posed("[0, 0, .nan]"), HasSubstr("objects[0].pose.position[2]: must be a number"));
+  EXPECT_EQ(posed("[0.1, -0.2, 0.75]"), "no error");
+  EXPECT_THAT(ErrorOf("objects:\n  - {class: a, drop: {xy_m: [30, 0]}}\n"),
+              HasSubstr("objects[0].drop.xy_m[0]: must lie in [-20, 20]"));
+  std::string many = "objects:\n";
+  for (int i = 0; i <= kMaxSceneObjects; ++i) many += "  - {class: a, drop: random}\n";
+  EXPECT_THAT(ErrorOf(many), HasSubstr("objects: 101 objects, more than the 100 a scene may hold"));
+}
+
 TEST(SceneTest, FilesAreWrittenWholeOrNotAtAll) {
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("vantage_scene_test_" + std::to_string(::getpid()));
