@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <numbers>
 #include <random>
 #include <sstream>
@@ -34,7 +35,7 @@ namespace {
 
 [[noreturn]] void Bad(const std::string& field, double value, const std::string& rule) {
   std::ostringstream message;
-  message << "laser parameter " << field << " = " << value << ": " << rule;
+  message << std::setprecision(12) << "laser parameter " << field << " = " << value << ": " << rule;
   throw std::invalid_argument(message.str());
 }
 
@@ -47,10 +48,21 @@ void Validate(const LaserParams& p) {
     Bad("fov_max_rad", p.fov_max_rad, "field of view must not exceed 2π");
   }
   if (!(p.range_min_m >= 0.0)) Bad("range_min_m", p.range_min_m, "must be ≥ 0");
-  if (!(p.range_max_m > p.range_min_m))
+  if (!(p.range_max_m > p.range_min_m) || !std::isfinite(p.range_max_m))
     Bad("range_max_m", p.range_max_m, "must exceed range_min_m");
   if (!(p.noise_sigma_m >= 0.0)) Bad("noise_sigma_m", p.noise_sigma_m, "must be ≥ 0");
-  if (p.lines < 1) Bad("lines", p.lines, "must be at least 1");
+  if (p.lines < 1 || p.lines > kMaxLaserLines) {
+    Bad("lines", p.lines, "must lie in [1, " + std::to_string(kMaxLaserLines) + "]");
+  }
+  if (p.beams > kMaxLaserLines) {
+    Bad("beams", p.beams, "must lie in [1, " + std::to_string(kMaxLaserLines) + "]");
+  }
+  if (static_cast<long long>(p.beams) * p.lines > kMaxLaserRays) {
+    Bad("lines", p.lines,
+        "beams x lines = " + std::to_string(static_cast<long long>(p.beams) * p.lines) +
+            " rays, more than the " + std::to_string(kMaxLaserRays) +
+            " a sweep may cast (about 50 bytes of memory each)");
+  }
   if (!(p.line_rate_hz > 0.0)) Bad("line_rate_hz", p.line_rate_hz, "must be positive");
   constexpr double kSlack = 1e-9;
   const std::string limits = "the tilt joint's limits are [" + std::to_string(kTiltLowerLimitRad) +

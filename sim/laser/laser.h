@@ -29,6 +29,12 @@ namespace vantage::sim {
 inline constexpr double kTiltLowerLimitRad = -0.7854;
 inline constexpr double kTiltUpperLimitRad = 1.48353;
 
+/// Bounds of a sweep (Validate): lines and beams each at most 10000, and at most 4 million rays
+/// (beams × lines; the presets cast 256 000 and 432 400). A ray's hit costs ~50 bytes, so a sweep
+/// stays under ~200 MB.
+inline constexpr int kMaxLaserLines = 10000;
+inline constexpr long long kMaxLaserRays = 4'000'000;
+
 /// Everything that shapes a sweep, except the poses.
 struct LaserParams {
   std::string preset = "pr2";  ///< the preset these values came from (informational)

@@ -50,6 +50,13 @@ GeneratedScene GenerateScene(const RandomSceneSpec& spec, const ObjectCatalog& c
   if (spec.objects < (spec.base ? 0 : 1)) {
     throw std::runtime_error("a random scene needs at least one object");
   }
+  const std::size_t base_objects = spec.base ? spec.base->objects.size() : 0;
+  if (spec.objects > kMaxSceneObjects ||
+      base_objects + static_cast<std::size_t>(spec.objects) > kMaxSceneObjects) {
+    throw std::runtime_error("a random scene of " + std::to_string(base_objects + spec.objects) +
+                             " objects: at most " + std::to_string(kMaxSceneObjects) +
+                             " fit a scene");
+  }
   const std::vector<std::string> classes = spec.classes.empty() ? catalog.names() : spec.classes;
   for (const std::string& name : classes) catalog.Find(name);  // throws for unknown classes
   if (classes.empty() && spec.objects > 0) {

@@ -55,7 +55,7 @@ absent "no staging folder left" "$db/.staging-box"
 cp -r "$db/box" "$tmp/box_before"
 
 # Bad meshes: exit 1, the file named, nothing written.
-check "missing mesh" 1 "vantage: error: mesh file not found: $tmp/none.obj" \
+check "missing mesh" 1 "vantage: error: $tmp/none.obj: mesh file: file not found" \
   "$vantage" objects import "$tmp/none.obj" --name x --db "$db"
 check "unreadable mesh" 1 "vantage: error: cannot read mesh $tmp/garbage.ply" \
   "$vantage" objects import "$tmp/garbage.ply" --name x --db "$db"

@@ -17,6 +17,7 @@
 #include "sim/campaign/campaign.h"
 #include "sim/campaign/failures.h"
 #include "sim/campaign/slurm.h"
+#include "sim/world/scene.h"
 #include "tools/vantage/campaign_worker.h"
 #include "tools/vantage/command.h"
 
@@ -212,7 +213,15 @@ void AddCampaignCommand(CLI::App& app, Action& action) {
 
   cmd->callback([&action, args, cmd] {
     if (cmd->got_subcommand("merge")) return;
-    action = [args] {
+    // Counts given explicitly must be usable: 0 used to mean "the default" silently.
+    const auto given = [cmd](const char* name) { return cmd->get_option(name)->count() > 0; };
+    const bool jobs_given = given("--jobs"), threads_given = given("--threads-per-episode"),
+               tasks_given = given("--array-tasks");
+    action = [args, jobs_given, threads_given, tasks_given] {
+      if (jobs_given) CheckOptionRange("--jobs", args->jobs, 1, false, 1024);
+      if (threads_given)
+        CheckOptionRange("--threads-per-episode", args->threads_per_episode, 1, false, 256);
+      if (tasks_given) CheckOptionRange("--array-tasks", args->array_tasks, 1, false, 10000);
       if (args->seeds.empty()) throw std::runtime_error("--seeds A..B is required");
       sim::CampaignSpec spec;
       spec.seeds = sim::ParseIntRange(args->seeds, "--seeds");
@@ -224,6 +233,10 @@ void AddCampaignCommand(CLI::App& app, Action& action) {
       spec.policies = SplitPolicies(args->policies);
       spec.objects = sim::ParseIntRange(args->objects, "--objects");
       if (spec.objects.first < 1) throw std::runtime_error("--objects: at least 1 object");
+      if (spec.objects.last > sim::kMaxSceneObjects) {
+        throw std::runtime_error("--objects: " + args->objects + " goes beyond the " +
+                                 std::to_string(sim::kMaxSceneObjects) + " objects a scene holds");
+      }
       spec.graspable = args->graspable;
       if (!args->visible.empty()) {
         spec.visible = sim::ParseRealRange(args->visible, "--visible");

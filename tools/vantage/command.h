@@ -29,6 +29,11 @@ void WarmEpisodeResources(const std::vector<std::string>& episode_args);
 void AddCampaignCommand(CLI::App& app, Action& action);
 void AddReportCommand(CLI::App& app, Action& action);
 
+/// Checks a number given on the command line: finite and within lo..hi (lo excluded when
+/// `lo_open`). @throws std::invalid_argument "OPTION: V is not finite and within (lo, hi]".
+/// CLI11's PositiveNumber and Range compare, so NaN passed them (and inf passed PositiveNumber).
+void CheckOptionRange(const std::string& option, double value, double lo, bool lo_open, double hi);
+
 /// Parses `args` (the command line without the program name, reversed, as CLI11 takes them) and
 /// runs the action it set: the exit code, with a ParseError printed by CLI11 (exit 2, or 0 for
 /// --help) and a thrown exception as "vantage: error: ..." (exit 1).

@@ -118,16 +118,30 @@ void AddEpisodeCommand(CLI::App& app, Action& action) {
                   "observation budget (default: the decision parameters' 10)");
   cmd->add_option("--threads", args->threads, "worker threads (results do not depend on it)")
       ->capture_default_str();
-  cmd->add_option("--settle-timeout", args->settle_timeout_s,
-                  "simulated seconds the clutter may take to settle (default 10)")
-      ->check(CLI::PositiveNumber);
+  CLI::Option* settle_opt =
+      cmd->add_option("--settle-timeout", args->settle_timeout_s,
+                      "simulated seconds the clutter may take to settle, in (0, 600] (default 10)");
+  CLI::Option* max_obs_opt = cmd->get_option("--max-observations");
+  // The bounds of the numbers given on the command line (README, "Bad input"): beyond them an
+  // episode is refused before anything loads.
+  const auto CheckEpisodeArgs = [settle_opt, max_obs_opt](const Args& a) {
+    if (settle_opt->count() > 0) {
+      CheckOptionRange("--settle-timeout", a.settle_timeout_s, 0, true, 600);
+    }
+    CheckOptionRange("--objects", a.objects, 1, false, sim::kMaxSceneObjects);
+    CheckOptionRange("--threads", a.threads, 1, false, 256);
+    if (max_obs_opt->count() > 0) {
+      CheckOptionRange("--max-observations", a.max_observations, 1, false, 1000);
+    }
+  };
   cmd->add_option("--ablate", args->ablations,
                   "oracle-segmentation | no-priors | no-symmetry (repeatable)");
-  cmd->callback([&action, args] {
-    action = [args] {
+  cmd->callback([&action, args, CheckEpisodeArgs] {
+    action = [args, CheckEpisodeArgs] {
       if (args->scene.empty() && args->seed < 0) {
         throw std::runtime_error("give --scene FILE or --seed N");
       }
+      CheckEpisodeArgs(*args);
       if (args->graspable && !args->scene.empty()) {
         throw std::runtime_error(
             "--graspable chooses a random scene's target: give it with --seed");

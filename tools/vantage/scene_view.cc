@@ -1,5 +1,6 @@
 #include "tools/vantage/scene_view.h"
 
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -27,6 +28,9 @@ SceneWorld BuildSceneWorld(const std::string& scene_file, const std::string& vie
   out.pr2 = std::make_unique<sim::Pr2Model>(sim::Pr2Model::LoadDefault());
   if (!view.empty()) {
     const auto [theta, h] = ParsePair(view, "--view");
+    if (!(std::abs(theta) <= 100.0)) {  // as a scene file's base_angle_rad
+      throw std::invalid_argument("--view: base angle " + view + " is outside [-100, 100] rad");
+    }
     if (!(h >= out.pr2->torso_min_m() && h <= out.pr2->torso_max_m())) {
       std::ostringstream message;
       message << "--view: torso height " << h << " m is outside the torso range ["
