@@ -2,10 +2,12 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <numeric>
+#include <stdexcept>
 
 #include "planner/perception/parallel.h"
 #include "planner/perception/point_grid.h"
@@ -13,20 +15,71 @@
 namespace vantage::planner::perception {
 namespace {
 
-// Voxel keys sorted, with the points of each voxel contiguous: (key, index) pairs.
+// A voxel's integer coordinates. The double is clamped before the conversion: a point at 1e30 m
+// (or a tiny voxel) made the former cast to int64 overflow, which is undefined behaviour. 2^52
+// voxels from the origin is beyond any cloud a sensor gives; points beyond share the edge voxel.
+std::int64_t VoxelIndex(double coordinate_m, double voxel_m) {
+  constexpr double kLimit = 4503599627370496.0;  // 2^52
+  return static_cast<std::int64_t>(std::clamp(std::floor(coordinate_m / voxel_m), -kLimit, kLimit));
+}
+
+// Voxel keys sorted, with the points of each voxel contiguous: (key, index) pairs, ordered by
+// (z, y, x) voxel coordinates. The key packs the coordinates relative to the cloud's lowest
+// voxel into 21 bits each when the cloud spans fewer than 2^21 voxels per axis (8 km at 4 mm),
+// as every scene does; a wider cloud is ranked by its (z, y, x) triples instead, in the same order.
+// Either way distinct voxels keep distinct keys (a fixed 2^20 span let a cloud 2 km across at
+// 4 mm wrap around and merge voxels metres apart).
 std::vector<std::pair<std::int64_t, int>> SortedVoxelKeys(
     const std::vector<Eigen::Vector3d>& points, double voxel_m) {
-  std::vector<std::pair<std::int64_t, int>> keys;
-  keys.reserve(points.size());
-  constexpr std::int64_t kSpan = 1 << 20;  // ±524 km at 1 mm voxels: enough for any scene
-  for (int i = 0; i < static_cast<int>(points.size()); ++i) {
-    const Eigen::Array3d c = (points[i] / voxel_m).array().floor();
-    const std::int64_t x = static_cast<std::int64_t>(c.x()) + kSpan / 2;
-    const std::int64_t y = static_cast<std::int64_t>(c.y()) + kSpan / 2;
-    const std::int64_t z = static_cast<std::int64_t>(c.z()) + kSpan / 2;
-    keys.emplace_back((z * kSpan + y) * kSpan + x, i);
+  if (!(voxel_m > 0.0) || !std::isfinite(voxel_m)) {
+    throw std::invalid_argument("voxel filter: voxel_m must be finite and > 0");
   }
-  std::sort(keys.begin(), keys.end());
+  const std::size_t n = points.size();
+  std::vector<std::array<std::int64_t, 3>> cells(n);
+  std::array<std::int64_t, 3> lo{}, hi{};
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int a = 0; a < 3; ++a) {
+      // NaN compares false: it lands in voxel 0 rather than converting undefinedly.
+      const double v = std::isnan(points[i][a]) ? 0.0 : points[i][a];
+      cells[i][static_cast<std::size_t>(a)] = VoxelIndex(v, voxel_m);
+    }
+    for (std::size_t a = 0; a < 3; ++a) {
+      lo[a] = i == 0 ? cells[i][a] : std::min(lo[a], cells[i][a]);
+      hi[a] = i == 0 ? cells[i][a] : std::max(hi[a], cells[i][a]);
+    }
+  }
+  constexpr std::int64_t kBits = 21;
+  constexpr std::int64_t kSpan = std::int64_t{1} << kBits;
+  const bool packed =
+      n == 0 || (hi[0] - lo[0] < kSpan && hi[1] - lo[1] < kSpan && hi[2] - lo[2] < kSpan);
+  std::vector<std::pair<std::int64_t, int>> keys;
+  keys.reserve(n);
+  if (packed) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::int64_t x = cells[i][0] - lo[0], y = cells[i][1] - lo[1], z = cells[i][2] - lo[2];
+      keys.emplace_back((z << (2 * kBits)) | (y << kBits) | x, static_cast<int>(i));
+    }
+    std::sort(keys.begin(), keys.end());
+    return keys;
+  }
+  // Wide clouds: sort indices by (z, y, x, index), then number the distinct voxels in order.
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    const auto& ca = cells[static_cast<std::size_t>(a)];
+    const auto& cb = cells[static_cast<std::size_t>(b)];
+    if (ca[2] != cb[2]) return ca[2] < cb[2];
+    if (ca[1] != cb[1]) return ca[1] < cb[1];
+    if (ca[0] != cb[0]) return ca[0] < cb[0];
+    return a < b;
+  });
+  std::int64_t rank = -1;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (k == 0 ||
+        cells[static_cast<std::size_t>(order[k])] != cells[static_cast<std::size_t>(order[k - 1])])
+      ++rank;
+    keys.emplace_back(rank, order[k]);
+  }
   return keys;
 }
 

@@ -10,6 +10,8 @@ namespace vantage::planner::perception {
 
 /// One point per occupied voxel of size `voxel_m`: the centroid of the voxel's points. The
 /// output order is deterministic (sorted by voxel). voxel_m <= 0 returns the input.
+/// Any finite coordinate is handled (points more than 2^52 voxels out share the edge voxel).
+/// @throws std::invalid_argument when voxel_m is NaN or infinite.
 std::vector<Eigen::Vector3d> VoxelCentroids(const std::vector<Eigen::Vector3d>& points,
                                             double voxel_m);
 

@@ -44,6 +44,9 @@ PreparedDatabase PrepareDatabase(const ObjectDatabase& database, const Perceptio
 HypothesisSet GenerateHypotheses(const Observation& observation,
                                  const std::vector<ObjectClass>& classes,
                                  const PreparedDatabase& prepared, const PerceptionParams& params) {
+  // The message the recognizer's give-up has always carried (episode.json keeps its bytes).
+  static constexpr const char* kNoCandidateMessage =
+      "no class registered below the fitness threshold";
   HypothesisSet out;
   out.class_fitness_m.assign(classes.size(), params.fitness_cap_m);
   if (prepared.models.size() != classes.size()) {
@@ -132,6 +135,10 @@ HypothesisSet GenerateHypotheses(const Observation& observation,
   }
   const double p = out.hypotheses.empty() ? 0.0 : 1.0 / static_cast<double>(out.hypotheses.size());
   for (Hypothesis& h : out.hypotheses) h.p = p;
+  if (out.hypotheses.empty()) {
+    out.status = PerceptionStatus::kNoCandidateClass;
+    out.message = kNoCandidateMessage;
+  }
   return out;
 }
 

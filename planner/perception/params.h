@@ -28,6 +28,12 @@ struct PerceptionParams {
   double max_height_m = 0.5;
   /// An object point must project inside the table inliers' convex hull grown by this margin.
   double table_hull_margin_m = 0.02;
+  /// The table's part under the hint must cover at least this area (its inliers' convex hull
+  /// in the plane), else the status is no_table_plane: an isolated object's cloud (a milk
+  /// carton cut out of a scene) has planes too, and its largest face (0.009 m² in PCL's
+  /// milk.pcd) was taken for the table. 0.04 m² is a 20 cm square; a laser's view of a 1 m
+  /// table shows > 0.3 m². 0 disables the check.
+  double table_min_area_m2 = 0.04;
 
   // --- clustering ------------------------------------------------------------------------
   /// Euclidean clustering link distance: 4 voxels, so a sparse laser row still links and a

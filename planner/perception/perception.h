@@ -19,13 +19,23 @@
 
 namespace vantage::planner {
 
+/// Perception drops points with a coordinate (or a sensor origin) farther than this from the
+/// frame's origin, in m: no tabletop scene spans 10 km, and the voxel and search grids then
+/// stay within exact integer ranges (a point at 1e30 m overflowed a voxel index).
+inline constexpr double kMaxCoordinate_m = 1e4;
+
 /// Why perception could not produce what was asked. Never an exception for bad data.
 enum class PerceptionStatus {
   kOk,
-  kEmptyCloud,       ///< no finite point in the scan
-  kNoTablePlane,     ///< RANSAC found no horizontal plane with enough support
+  kEmptyCloud,  ///< no finite point in the scan
+  /// RANSAC found no horizontal plane with enough support, or the one below the target is too
+  /// small to be a table (table_min_area_m2)
+  kNoTablePlane,
   kNoTargetCluster,  ///< the hint lies outside every cluster above the table
   kTargetTooSmall,   ///< the target cluster has too few points to register
+  /// registration found no class below the fitness threshold: no hypothesis (the target is
+  /// none of the database's classes, or too little of it is seen)
+  kNoCandidateClass,
 };
 
 /// Result of Segment().
@@ -33,6 +43,7 @@ struct Segmentation {
   PerceptionStatus status = PerceptionStatus::kOk;
   std::string message;        ///< human-readable reason when status != kOk
   int dropped_nonfinite = 0;  ///< NaN/inf points removed from the input (never propagated)
+  int dropped_far = 0;        ///< points (or their origins) beyond kMaxCoordinate_m, removed
   Observation observation;    ///< valid when status == kOk
 };
 
@@ -49,7 +60,8 @@ struct HypothesisSet {
 };
 
 /// Segments a scan in W (z up) (paper Algorithm 1, step 1):
-///  1. drops non-finite points (counted in dropped_nonfinite), voxel-filters (voxel_m);
+///  1. drops non-finite points (counted in dropped_nonfinite) and points beyond
+///     kMaxCoordinate_m (dropped_far), voxel-filters (voxel_m);
 ///  2. the table: sequential RANSAC for up to four planes whose normal is within
 ///     table_max_tilt_deg of +z; of those with enough support (table_min_points and a tenth of
 ///     the largest) lying below the hint, the highest; its inliers connected to the hint's
@@ -88,7 +100,8 @@ PreparedDatabase PrepareDatabase(const ObjectDatabase& database, const Perceptio
 /// template points that have a correspondence all carry one symmetric label, j poses spread
 /// about that axis (symmetric_poses for a body of revolution, `order` for n-fold), else one.
 /// Every hypothesis gets p = 1/N. Status kTargetTooSmall when the target has fewer than
-/// min_target_points after the registration voxel filter. Runs on `threads` workers; the
+/// min_target_points after the registration voxel filter. Status kNoCandidateClass (and no
+/// hypotheses) when no class is a candidate. Runs on `threads` workers; the
 /// result does not depend on the thread count.
 HypothesisSet GenerateHypotheses(const Observation& observation,
                                  const std::vector<ObjectClass>& classes,

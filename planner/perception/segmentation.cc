@@ -7,12 +7,15 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <iomanip>
 #include <limits>
 #include <map>
 #include <numbers>
 #include <numeric>
+#include <optional>
 #include <random>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 #include <unordered_map>
 #include <unordered_set>
@@ -675,7 +678,8 @@ struct Prepared {
   std::vector<Eigen::Vector3d> points;  // finite, voxel-filtered, in W
   std::vector<int> labels;              // per point (SegmentWithLabels) or empty
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();
-  int dropped = 0;
+  int dropped = 0;      // non-finite
+  int dropped_far = 0;  // beyond kMaxCoordinate_m
 };
 
 Prepared Prepare(const Scan& scan, const std::vector<int>* labels, const PerceptionParams& params) {
@@ -688,6 +692,11 @@ Prepared Prepare(const Scan& scan, const std::vector<int>* labels, const Percept
     const bool origin_ok = i < scan.origin_W.size() && scan.origin_W[i].allFinite();
     if (!scan.p_W[i].allFinite() || !origin_ok) {
       ++out.dropped;
+      continue;
+    }
+    if (scan.p_W[i].cwiseAbs().maxCoeff() > kMaxCoordinate_m ||
+        scan.origin_W[i].cwiseAbs().maxCoeff() > kMaxCoordinate_m) {
+      ++out.dropped_far;
       continue;
     }
     finite.push_back(scan.p_W[i]);
@@ -822,6 +831,7 @@ Segmentation Finish(const Prepared& prep, const Plane& table, const Eigen::Vecto
   (void)probe_W;
   Segmentation seg;
   seg.dropped_nonfinite = prep.dropped;
+  seg.dropped_far = prep.dropped_far;
   Observation& obs = seg.observation;
   obs.view = scan.view;
   obs.sensor_origin_W = prep.origin;
@@ -945,11 +955,42 @@ std::vector<int> ObjectPoints(const std::vector<Eigen::Vector3d>& points, const 
   return out;
 }
 
-Segmentation Fail(PerceptionStatus status, std::string message, int dropped) {
+// The area of the convex hull of the table points in the table's plane, m².
+double TableArea(const std::vector<Eigen::Vector3d>& table_points, const Eigen::Matrix3d& R_TW) {
+  std::vector<Eigen::Vector2d> xy;
+  xy.reserve(table_points.size());
+  for (const auto& p : table_points) xy.push_back((R_TW * p).head<2>());
+  const std::vector<Eigen::Vector2d> hull = perception::ConvexHull(xy);
+  double twice = 0.0;
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const Eigen::Vector2d& a = hull[i];
+    const Eigen::Vector2d& b = hull[(i + 1) % hull.size()];
+    twice += a.x() * b.y() - b.x() * a.y();
+  }
+  return 0.5 * std::abs(twice);
+}
+
+// Empty when the table is large enough to be one (table_min_area_m2), else the reason.
+std::optional<std::string> TableTooSmall(const std::vector<Eigen::Vector3d>& table_points,
+                                         const Eigen::Matrix3d& R_TW,
+                                         const PerceptionParams& params) {
+  if (params.table_min_area_m2 <= 0.0) return std::nullopt;
+  const double area = TableArea(table_points, R_TW);
+  if (area >= params.table_min_area_m2) return std::nullopt;
+  std::ostringstream why;
+  why << "the plane below the target (" << table_points.size() << " points, "
+      << std::setprecision(3) << area
+      << " m^2) is too small to be a table (table_min_area_m2 = " << params.table_min_area_m2
+      << "): the cloud may hold the object alone";
+  return why.str();
+}
+
+Segmentation Fail(PerceptionStatus status, std::string message, const Prepared& prep) {
   Segmentation seg;
   seg.status = status;
   seg.message = std::move(message);
-  seg.dropped_nonfinite = dropped;
+  seg.dropped_nonfinite = prep.dropped;
+  seg.dropped_far = prep.dropped_far;
   return seg;
 }
 
@@ -959,7 +1000,7 @@ Segmentation Segment(const Scan& scan, const Eigen::Vector3d& hint_W,
                      const PerceptionParams& params) {
   const Prepared prep = Prepare(scan, nullptr, params);
   if (prep.points.empty()) {
-    return Fail(PerceptionStatus::kEmptyCloud, "the scan has no finite point", prep.dropped);
+    return Fail(PerceptionStatus::kEmptyCloud, "the scan has no finite point within 10 km", prep);
   }
   std::vector<Plane> planes = FindPlanes(prep.points, Eigen::Vector3d::UnitZ(), prep.origin, params,
                                          4, Mix(params.seed, 1));
@@ -968,13 +1009,16 @@ Segmentation Segment(const Scan& scan, const Eigen::Vector3d& hint_W,
     return Fail(PerceptionStatus::kNoTablePlane,
                 "no horizontal plane with " + std::to_string(params.table_min_points) +
                     " or more inliers below the hint",
-                prep.dropped);
+                prep);
   }
   Plane table = *chosen;
   const Eigen::Matrix3d R_TW = TableRotation(table.coeffs.head<3>());
   table.inliers = ConnectedTablePart(prep.points, table.inliers, R_TW, (R_TW * hint_W).head<2>());
   std::vector<Eigen::Vector3d> table_points;
   for (const int i : table.inliers) table_points.push_back(prep.points[i]);
+  if (const auto why = TableTooSmall(table_points, R_TW, params)) {
+    return Fail(PerceptionStatus::kNoTablePlane, *why, prep);
+  }
 
   const std::vector<int> object_points =
       ObjectPoints(prep.points, table, table_points, params, nullptr);
@@ -997,7 +1041,7 @@ Segmentation SegmentWithLabels(const Scan& scan, const std::vector<int>& object_
   }
   const Prepared prep = Prepare(scan, &object_label, params);
   if (prep.points.empty()) {
-    return Fail(PerceptionStatus::kEmptyCloud, "the scan has no finite point", prep.dropped);
+    return Fail(PerceptionStatus::kEmptyCloud, "the scan has no finite point within 10 km", prep);
   }
   std::vector<Eigen::Vector3d> background;
   std::vector<int> background_index;
@@ -1013,8 +1057,7 @@ Segmentation SegmentWithLabels(const Scan& scan, const std::vector<int>& object_
     }
   }
   if (target_count == 0) {
-    return Fail(PerceptionStatus::kNoTargetCluster, "no point is labelled as the target (1)",
-                prep.dropped);
+    return Fail(PerceptionStatus::kNoTargetCluster, "no point is labelled as the target (1)", prep);
   }
   target_centroid /= target_count;
   std::vector<Plane> planes =
@@ -1024,7 +1067,7 @@ Segmentation SegmentWithLabels(const Scan& scan, const std::vector<int>& object_
     return Fail(PerceptionStatus::kNoTablePlane,
                 "no horizontal plane with " + std::to_string(params.table_min_points) +
                     " or more inliers below the target",
-                prep.dropped);
+                prep);
   }
   Plane table = *chosen;
   for (int& i : table.inliers) i = background_index[i];  // back to prep.points indices
@@ -1033,6 +1076,9 @@ Segmentation SegmentWithLabels(const Scan& scan, const std::vector<int>& object_
       ConnectedTablePart(prep.points, table.inliers, R_TW, (R_TW * target_centroid).head<2>());
   std::vector<Eigen::Vector3d> table_points;
   for (const int i : table.inliers) table_points.push_back(prep.points[i]);
+  if (const auto why = TableTooSmall(table_points, R_TW, params)) {
+    return Fail(PerceptionStatus::kNoTablePlane, *why, prep);
+  }
   const std::unordered_set<int> is_table(table.inliers.begin(), table.inliers.end());
 
   std::vector<int> object_points =
@@ -1087,7 +1133,7 @@ UpFrame EstimateUpFrame(const std::vector<Eigen::Vector3d>& p_C,
   UpFrame out;
   std::vector<Eigen::Vector3d> finite;
   for (const auto& p : p_C) {
-    if (p.allFinite()) finite.push_back(p);
+    if (p.allFinite() && p.cwiseAbs().maxCoeff() <= kMaxCoordinate_m) finite.push_back(p);
   }
   // The sensor's own sampling, not a voxel grid: a voxel filter would give a far wall as much
   // weight per area as the near table. Every k-th point, at most 60000.
@@ -1137,6 +1183,8 @@ std::string_view ToString(PerceptionStatus status) {
       return "no_target_cluster";
     case PerceptionStatus::kTargetTooSmall:
       return "target_too_small";
+    case PerceptionStatus::kNoCandidateClass:
+      return "no_candidate_class";
   }
   return "unknown";
 }

@@ -107,6 +107,7 @@ int Run(const Options& o) {
 
   const planner::Segmentation seg = planner::Segment(scan, up.X_WC * hint_C, params);
   out["dropped_nonfinite"] = seg.dropped_nonfinite;
+  out["dropped_far"] = seg.dropped_far;
   if (seg.status != planner::PerceptionStatus::kOk) return finish(seg.status, seg.message);
   const planner::Observation& obs = seg.observation;
   const Eigen::Vector4d& plane = obs.table_plane_W;

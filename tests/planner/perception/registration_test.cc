@@ -238,5 +238,25 @@ TEST(GenerateHypotheses, SameAnswerForAnyThreadCountAndTooSmallTarget) {
             PerceptionStatus::kTargetTooSmall);
 }
 
+// Before: a target that no class fitted gave status ok with zero hypotheses.
+TEST(GenerateHypotheses, NoCandidateClassIsItsOwnStatus) {
+  // The database holds a tall narrow box only; the target is a wide low cup.
+  const std::vector<ObjectClass> classes = {MakeBox("tall_box", 0.03, 0.03, 0.3)};
+  const PerceptionParams params;
+  const PreparedDatabase prepared = PrepareDatabase(classes, params);
+  const ObjectClass cup = MakeCup("cup", 0.06, 0.06, false);
+  const Eigen::Isometry3d X_WO = ToIsometry(PlanarPose{0.0, 0.0, 0.0}, 0.7);
+  const auto pts = PartialView(cup, X_WO, kSensor, 0.0007, 5);
+  const Segmentation seg =
+      Segment(MakeScan(pts, kSensor), X_WO * Eigen::Vector3d(0, 0, 0.03), params);
+  ASSERT_EQ(seg.status, PerceptionStatus::kOk) << seg.message;
+  const HypothesisSet set = GenerateHypotheses(seg.observation, classes, prepared, params);
+  EXPECT_TRUE(set.hypotheses.empty());
+  EXPECT_TRUE(set.candidate_classes.empty());
+  EXPECT_EQ(set.status, PerceptionStatus::kNoCandidateClass);
+  EXPECT_EQ(ToString(set.status), "no_candidate_class");
+  EXPECT_EQ(set.message, "no class registered below the fitness threshold");
+}
+
 }  // namespace
 }  // namespace vantage::planner

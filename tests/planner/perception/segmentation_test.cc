@@ -298,5 +298,39 @@ TEST(SegmentWithLabels, OracleLabelsDefineTargetAndObstacles) {
   EXPECT_THROW(SegmentWithLabels(scan, {1, 2}, PerceptionParams{}), std::invalid_argument);
 }
 
+// Before: a small plane (an isolated object's face) was taken for the table (status ok).
+TEST(Segment, APlaneTooSmallToBeATableIsNoTablePlane) {
+  const ObjectClass can = MakeCup("can", 0.035, 0.12, false);
+  const auto pts = PartialView(can, At(0.0, 0.0, 0), kSensor, 0.0007, 9);
+  // A 0.12 m square "table": 0.0144 m², under table_min_area_m2 = 0.04.
+  const Scan small = MakeScan(pts, kSensor, 0.7, 0.06, 0.004);
+  PerceptionParams params;
+  params.table_min_points = 100;
+  const Segmentation seg = Segment(small, Eigen::Vector3d(0, 0, 0.75), params);
+  EXPECT_EQ(seg.status, PerceptionStatus::kNoTablePlane) << seg.message;
+  EXPECT_NE(seg.message.find("too small to be a table"), std::string::npos) << seg.message;
+  params.table_min_area_m2 = 0.0;  // the check off: the patch counts as a table again
+  EXPECT_EQ(Segment(small, Eigen::Vector3d(0, 0, 0.75), params).status, PerceptionStatus::kOk);
+  // The default table (0.8 m square) passes.
+  EXPECT_EQ(Segment(MakeScan(pts, kSensor), Eigen::Vector3d(0, 0, 0.75), PerceptionParams{}).status,
+            PerceptionStatus::kOk);
+}
+
+// Before: a point at 1e30 m overflowed the voxel index (signed integer overflow in cloud_ops).
+TEST(Segment, PointsFarOutAreDroppedAndCounted) {
+  const ObjectClass can = MakeCup("can", 0.035, 0.12, false);
+  Scan scan = MakeScan(PartialView(can, At(0.0, 0.0, 0), kSensor, 0.0007, 9), kSensor);
+  const Segmentation before = Segment(scan, Eigen::Vector3d(0, 0, 0.75), PerceptionParams{});
+  scan.p_W.emplace_back(1e30, 0.0, 0.75);
+  scan.origin_W.push_back(kSensor);
+  scan.p_W.emplace_back(0.0, 0.0, 0.75);
+  scan.origin_W.emplace_back(0.0, -2e4, 1.0);
+  const Segmentation seg = Segment(scan, Eigen::Vector3d(0, 0, 0.75), PerceptionParams{});
+  ASSERT_EQ(seg.status, PerceptionStatus::kOk) << seg.message;
+  EXPECT_EQ(seg.dropped_far, 2);
+  EXPECT_EQ(seg.dropped_nonfinite, 0);
+  EXPECT_EQ(seg.observation.target_W.size(), before.observation.target_W.size());
+}
+
 }  // namespace
 }  // namespace vantage::planner
