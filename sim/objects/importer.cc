@@ -1,10 +1,14 @@
 #include "sim/objects/importer.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <iomanip>
 #include <memory>
 #include <numbers>
+#include <ostream>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 
 #include "sim/core/mesh_io.h"
@@ -15,7 +19,11 @@
 namespace vantage::sim {
 namespace {
 
-constexpr double kCeramicDensity_kg_m3 = 2400.0;
+std::string Format(double value) {
+  std::ostringstream s;
+  s << std::setprecision(4) << value;
+  return s.str();
+}
 
 // Area centroid of the 2D convex hull of points (Andrew's monotone chain).
 Eigen::Vector2d HullCentroid(std::vector<Eigen::Vector2d> pts) {
@@ -138,6 +146,28 @@ std::vector<TriangleMesh> SectorPieces(const TriangleMesh& mesh, const Axis& axi
 
 }  // namespace
 
+MassFill ParseMassFill(const std::string& text) {
+  if (text == "solid") return MassFill::kSolid;
+  if (text == "shell") return MassFill::kShell;
+  throw std::runtime_error("--fill: unknown fill '" + text + "' (expected solid or shell)");
+}
+
+Eigen::Matrix3d ParseUpAxis(const std::string& text) {
+  // Rotations taking the named axis onto +z (right-handed, a quarter or half turn).
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY();
+  const auto turn = [](double angle, const Eigen::Vector3d& axis) {
+    return Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+  };
+  constexpr double kQuarter = std::numbers::pi / 2;
+  if (text == "+z" || text == "z") return Eigen::Matrix3d::Identity();
+  if (text == "-z") return turn(std::numbers::pi, x);
+  if (text == "+y" || text == "y") return turn(kQuarter, x);  // y -> z
+  if (text == "-y") return turn(-kQuarter, x);
+  if (text == "+x" || text == "x") return turn(-kQuarter, y);  // x -> z
+  if (text == "-x") return turn(kQuarter, y);
+  throw std::runtime_error("--up: unknown axis '" + text + "' (expected +z, -z, +y, -y, +x or -x)");
+}
+
 SymmetryChoice ParseSymmetryChoice(const std::string& text) {
   SymmetryChoice c;
   if (text == "auto") return c;
@@ -168,8 +198,56 @@ DatabaseEntry ImportMesh(const std::filesystem::path& mesh_file, const ImportOpt
     throw std::runtime_error("--name: '" + options.name +
                              "' is not a class name (lower-case letters, digits, '_', '-')");
   }
+  const auto in_range = [](double v, double lo, double hi) {
+    return std::isfinite(v) && v > lo && v <= hi;
+  };
+  if (!in_range(options.scale, 0.0, 1000.0)) {
+    throw std::runtime_error("--scale: " + Format(options.scale) +
+                             " is not a finite number in (0, 1000] (m per mesh unit)");
+  }
+  if (options.mass_kg != 0.0 && !in_range(options.mass_kg, 0.0, 50.0)) {
+    throw std::runtime_error("--mass: " + Format(options.mass_kg) +
+                             " kg is not a finite number in (0, 50]");
+  }
+  if (!in_range(options.density_kg_m3, 0.0, 25000.0)) {
+    throw std::runtime_error("--density: " + Format(options.density_kg_m3) +
+                             " kg/m^3 is not a finite number in (0, 25000]");
+  }
+  if (!in_range(options.wall_m, 0.0, 0.05)) {
+    throw std::runtime_error("--wall: " + Format(options.wall_m) +
+                             " m is not a finite number in (0, 0.05]");
+  }
   const std::string what = mesh_file.string();
-  TriangleMesh loaded = LoadMesh(mesh_file);  // throws for missing, unreadable, empty
+  const auto start = std::chrono::steady_clock::now();
+  const auto progress = [&](const std::string& stage) {
+    if (options.progress == nullptr) return;
+    const double s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    *options.progress << "import: " << stage << " (" << Format(s) << " s)\n" << std::flush;
+  };
+  // Throws for missing, unreadable, empty, oversized meshes and NaN vertices.
+  TriangleMesh loaded = LoadMesh(mesh_file, Eigen::Vector3d::Constant(options.scale));
+  for (auto& v : loaded.vertices_M) v = options.R_up * v;
+  progress("read " + std::to_string(loaded.triangles.size()) + " triangles");
+  if (loaded.triangles.size() > kMaxImportTriangles) {
+    throw std::runtime_error(what + ": " + std::to_string(loaded.triangles.size()) +
+                             " triangles, more than the " + std::to_string(kMaxImportTriangles) +
+                             " an import accepts (simplify the mesh first)");
+  }
+  {
+    const auto box = BoundingBox(loaded);
+    const double largest = (box[1] - box[0]).maxCoeff();
+    if (!(largest >= kMinImportExtent_m && largest <= kMaxImportExtent_m)) {
+      throw std::runtime_error(
+          what + ": its largest extent is " + Format(largest) + " m after --scale " +
+          Format(options.scale) + ", outside the tabletop range [" + Format(kMinImportExtent_m) +
+          ", " + Format(kMaxImportExtent_m) + "] m (a mesh in mm needs --scale 0.001)");
+    }
+    if ((largest < 0.03 || largest > 0.6) && options.warnings != nullptr) {
+      *options.warnings << "vantage: warning: " << what << ": largest extent " << Format(largest)
+                        << " m is unusual for a tabletop object (0.03 to 0.6 m); check --scale\n";
+    }
+  }
   // Scans split vertices along texture seams: close open seams by welding their vertices
   // (exact duplicates first, then within 1 µm); closed-up vertices are left alone.
   TriangleMesh mesh = WeldOpenSeams(loaded, 0.0);
@@ -180,7 +258,9 @@ DatabaseEntry ImportMesh(const std::filesystem::path& mesh_file, const ImportOpt
     mesh = WeldOpenSeams(mesh, 1e-6);
     CheckClosedManifold(mesh, what);
   }
+  progress("checked a closed manifold");
   mesh = ToObjectFrame(mesh, what);
+  progress("found the resting face");
 
   ObjectModel model;
   model.name = options.name;
@@ -279,10 +359,15 @@ DatabaseEntry ImportMesh(const std::filesystem::path& mesh_file, const ImportOpt
       return (yes && all && *yes <= *all + 1e-12) ? kLabelRevolution : kLabelAsymmetric;
     };
   }
+  progress("symmetry and labels");
   part.convex_pieces = SectorPieces(mesh, axis);
-  model.mass_kg = options.mass_kg > 0.0
-                      ? options.mass_kg
-                      : ComputeMassProperties(mesh).volume_m3 * kCeramicDensity_kg_m3;
+  progress("convex decomposition");
+  // A shell's mass: area × wall × density (thin walls; the 0.18 kg pitcher weighed 6.1 kg as a
+  // ceramic solid).
+  model.mass_kg = options.mass_kg > 0.0 ? options.mass_kg
+                  : options.fill == MassFill::kShell
+                      ? SurfaceArea(mesh) * options.wall_m * options.density_kg_m3
+                      : ComputeMassProperties(mesh).volume_m3 * options.density_kg_m3;
   model.parts.push_back(std::move(part));
   if (folded > 0) {
     model.description +=
@@ -290,7 +375,9 @@ DatabaseEntry ImportMesh(const std::filesystem::path& mesh_file, const ImportOpt
   }
   EntryOptions entry_options = options.entry;
   entry_options.verbose = options.verbose;
-  return BuildDatabaseEntry(std::move(model), entry_options);
+  DatabaseEntry entry = BuildDatabaseEntry(std::move(model), entry_options);
+  progress("stable poses, template cloud and grasps");
+  return entry;
 }
 
 }  // namespace vantage::sim

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -29,6 +30,12 @@ struct ObjectsOptions {
   std::string name;
   std::string symmetry = "auto";
   double mass_kg = 0.0;
+  bool mass_given = false;
+  double density_kg_m3 = 2400.0;
+  std::string fill = "solid";
+  double wall_m = 0.003;
+  double scale = 1.0;
+  std::string up = "+z";
   std::string png;
 };
 
@@ -61,7 +68,19 @@ int Import(const ObjectsOptions& o) {
   sim::ImportOptions options;
   options.name = o.name;
   options.symmetry = sim::ParseSymmetryChoice(o.symmetry);
+  if (o.mass_given && !(o.mass_kg > 0.0 && o.mass_kg <= 50.0)) {  // NaN fails too
+    std::ostringstream what;
+    what << "--mass: " << o.mass_kg << " kg is not a finite number in (0, 50]";
+    throw std::runtime_error(what.str());
+  }
   options.mass_kg = o.mass_kg;
+  options.density_kg_m3 = o.density_kg_m3;
+  options.fill = sim::ParseMassFill(o.fill);
+  options.wall_m = o.wall_m;
+  options.scale = o.scale;
+  options.R_up = sim::ParseUpAxis(o.up);
+  options.progress = &std::cerr;
+  options.warnings = &std::cerr;
   options.verbose = o.verbose;
   const sim::DatabaseEntry entry = sim::ImportMesh(o.mesh, options);
   // Staged, read back through the one loader, then moved into place: a failure leaves nothing.
@@ -160,16 +179,30 @@ void AddObjectsCommand(CLI::App& app, Action& action) {
   generate->callback([o, &action] { action = [o] { return Generate(*o); }; });
 
   CLI::App* import_cmd = objects->add_subcommand("import", "make a database entry from any mesh");
-  import_cmd->add_option("MESH", o->mesh, "mesh file (OBJ, PLY, STL, ...; metres, z up)")
+  import_cmd->add_option("MESH", o->mesh, "mesh file (OBJ, PLY, STL, ...; see --scale, --up)")
       ->required();
   import_cmd->add_option("--name", o->name, "class name (the folder under --db)")->required();
   import_cmd->add_option("--symmetry", o->symmetry, "auto | none | revolution-z | n-fold:N")
       ->default_str("auto");
-  import_cmd->add_option("--mass", o->mass_kg,
-                         "mass in kg (default: the volume at 2400 kg/m^3, ceramic)");
+  CLI::Option* mass = import_cmd->add_option(
+      "--mass", o->mass_kg, "mass in kg, in (0, 50] (default: from --density and --fill)");
+  import_cmd->add_option("--density", o->density_kg_m3,
+                         "kg/m^3 for the mass when --mass is not given (default 2400, ceramic)");
+  import_cmd
+      ->add_option("--fill", o->fill,
+                   "solid: density x volume; shell: density x area x --wall (hollow ware)")
+      ->default_str("solid");
+  import_cmd->add_option("--wall", o->wall_m, "shell wall thickness in m (default 0.003)");
+  import_cmd->add_option("--scale", o->scale,
+                         "metres per mesh unit, e.g. 0.001 for a mesh in mm (default 1)");
+  import_cmd->add_option("--up", o->up, "the mesh axis that points up: +z -z +y -y +x -x")
+      ->default_str("+z");
   import_cmd->add_option("--db", o->db, db_help);
   import_cmd->add_flag("--verbose", o->verbose, "print what the analysis dropped");
-  import_cmd->callback([o, &action] { action = [o] { return Import(*o); }; });
+  import_cmd->callback([o, mass, &action] {
+    o->mass_given = mass->count() > 0;
+    action = [o] { return Import(*o); };
+  });
 
   CLI::App* list = objects->add_subcommand("list", "one line per class of the database");
   list->add_option("--db", o->db, db_help);

@@ -8,6 +8,9 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
+#include <numbers>
+#include <sstream>
 
 #include "planner/objects/object_database.h"
 #include "sim/objects/generator.h"
@@ -235,6 +238,126 @@ TEST_F(ImporterBadInputTest, BadName) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("--name"), std::string::npos);
   }
+}
+
+// Before: a NaN vertex crashed the import (signal); two cubes sharing only a corner passed every
+// edge test and were imported.
+TEST_F(ImporterBadInputTest, NanVertex) {
+  TriangleMesh box = MakeBoxMesh(Eigen::Vector3d(0.1, 0.1, 0.1));
+  WriteObj(box, (dir_ / "nan.obj").string(), "box");
+  std::string text;
+  {
+    std::ifstream in(dir_ / "nan.obj");
+    std::stringstream s;
+    s << in.rdbuf();
+    text = s.str();
+  }
+  const std::size_t v = text.find("\nv ");
+  ASSERT_NE(v, std::string::npos);
+  text.insert(v + 3, "nan ");
+  const std::size_t end = text.find('\n', v + 1);
+  text.erase(text.rfind(' ', end), end - text.rfind(' ', end));  // keep three coordinates
+  std::ofstream(dir_ / "nan.obj") << text;
+  ExpectError(dir_ / "nan.obj", "is not finite");
+}
+
+TEST_F(ImporterBadInputTest, TwoCubesSharingACorner) {
+  TriangleMesh a = MakeBoxMesh(Eigen::Vector3d(0.1, 0.1, 0.1));
+  TriangleMesh b = a;
+  // Move b so that its corner (-0.05, -0.05, -0.05) lands on a's corner (0.05, 0.05, 0.05), and
+  // share that vertex.
+  for (auto& p : b.vertices_M) p += Eigen::Vector3d(0.1, 0.1, 0.1);
+  TriangleMesh both = a;
+  AppendMesh(b, both);
+  both = WeldVertices(both, 0.0);
+  WriteObj(both, (dir_ / "touching.obj").string(), "two cubes");
+  ExpectError(dir_ / "touching.obj", "form more than one fan");
+}
+
+TEST_F(ImporterBadInputTest, TooManyTriangles) {
+  // A closed cylinder of 80 000 sides: 320 000 triangles, beyond kMaxImportTriangles.
+  const int n = 80000;
+  std::ofstream out(dir_ / "cylinder.obj");
+  for (int i = 0; i < n; ++i) {
+    const double a = 2.0 * std::numbers::pi * i / n;
+    out << "v " << 0.05 * std::cos(a) << " " << 0.05 * std::sin(a) << " 0\n";
+    out << "v " << 0.05 * std::cos(a) << " " << 0.05 * std::sin(a) << " 0.1\n";
+  }
+  out << "v 0 0 0\nv 0 0 0.1\n";
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    const int b0 = 2 * i + 1, t0 = 2 * i + 2, b1 = 2 * j + 1, t1 = 2 * j + 2;
+    out << "f " << b0 << " " << b1 << " " << t1 << "\nf " << b0 << " " << t1 << " " << t0 << "\n";
+    out << "f " << 2 * n + 1 << " " << b1 << " " << b0 << "\nf " << 2 * n + 2 << " " << t0 << " "
+        << t1 << "\n";
+  }
+  out.close();
+  ExpectError(dir_ / "cylinder.obj", "320000 triangles, more than the 300000");
+}
+
+TEST_F(ImporterBadInputTest, SizeOutsideTheTabletopRange) {
+  // A 1.6 m pan-sized box (the skillet STL ran 570 s): refused at once, naming --scale.
+  WriteObj(MakeBoxMesh(Eigen::Vector3d(1.6, 0.3, 0.05)), (dir_ / "big.obj").string(), "big");
+  ExpectError(dir_ / "big.obj", "outside the tabletop range [0.01, 1] m");
+  WriteObj(MakeBoxMesh(Eigen::Vector3d(0.005, 0.005, 0.005)), (dir_ / "tiny.obj").string(), "t");
+  ExpectError(dir_ / "tiny.obj", "outside the tabletop range");
+}
+
+TEST_F(ImporterBadInputTest, OptionsOutOfRange) {
+  WriteObj(MakeBoxMesh(Eigen::Vector3d(0.05, 0.05, 0.05)), (dir_ / "box.obj").string(), "box");
+  const auto error_of = [&](const ImportOptions& o) {
+    try {
+      ImportMesh(dir_ / "box.obj", o);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  ImportOptions o = Named("box");
+  o.scale = std::nan("");
+  EXPECT_NE(error_of(o).find("--scale: nan is not a finite number in (0, 1000]"),
+            std::string::npos);
+  o = Named("box");
+  o.mass_kg = -1.0;
+  EXPECT_NE(error_of(o).find("--mass: -1 kg"), std::string::npos);
+  o = Named("box");
+  o.density_kg_m3 = std::numeric_limits<double>::infinity();
+  EXPECT_NE(error_of(o).find("--density: inf"), std::string::npos);
+  o = Named("box");
+  o.wall_m = 0.0;
+  EXPECT_NE(error_of(o).find("--wall: 0 m"), std::string::npos);
+  EXPECT_THROW(ParseUpAxis("w"), std::runtime_error);
+  EXPECT_THROW(ParseMassFill("hollow"), std::runtime_error);
+}
+
+// --scale, --up and the mass fill: a box given in mm with y up becomes the same box in m with
+// z up; a shell's mass is area × wall × density, a solid's volume × density.
+TEST(ImporterTest, ScaleUpAxisAndMassFill) {
+  const fs::path dir = fs::temp_directory_path() / "vantage_import_scale";
+  fs::create_directories(dir);
+  WriteObj(MakeBoxMesh(Eigen::Vector3d(60.0, 100.0, 40.0)), (dir / "mm.obj").string(), "box");
+  ImportOptions o = Named("box_mm");
+  o.scale = 0.001;
+  o.R_up = ParseUpAxis("+y");
+  o.symmetry = ParseSymmetryChoice("none");
+  std::ostringstream progress;
+  o.progress = &progress;
+  const DatabaseEntry solid = ImportMesh(dir / "mm.obj", o);
+  // The mesh's y (0.1 m) is now up; x stays 0.06 m, the old z 0.04 m.
+  EXPECT_NEAR(solid.extent_m.z(), 0.100, 1e-6);
+  EXPECT_NEAR(std::max(solid.extent_m.x(), solid.extent_m.y()), 0.060, 1e-6);
+  EXPECT_NEAR(std::min(solid.extent_m.x(), solid.extent_m.y()), 0.040, 1e-6);
+  EXPECT_NEAR(solid.model.mass_kg, 0.06 * 0.1 * 0.04 * 2400.0, 1e-9);
+  EXPECT_NE(progress.str().find("import: read 12 triangles"), std::string::npos);
+  EXPECT_NE(progress.str().find("import: stable poses, template cloud and grasps"),
+            std::string::npos);
+  o.fill = MassFill::kShell;
+  o.wall_m = 0.002;
+  o.density_kg_m3 = 1000.0;
+  const DatabaseEntry shell = ImportMesh(dir / "mm.obj", o);
+  const double area = 2.0 * (0.06 * 0.1 + 0.06 * 0.04 + 0.1 * 0.04);
+  EXPECT_NEAR(shell.model.mass_kg, area * 0.002 * 1000.0, 1e-9);
+  fs::remove_all(dir);
 }
 
 // --- real scans -----------------------------------------------------------------------------
