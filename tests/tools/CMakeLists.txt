@@ -59,3 +59,8 @@ set_tests_properties(tools.episode_cli PROPERTIES TIMEOUT 300)
 add_test(NAME tools.objects_cli COMMAND bash "${tools_dir}/objects_cli_test.sh"
                                         "$<TARGET_FILE:vantage>" "${PROJECT_SOURCE_DIR}")
 set_tests_properties(tools.objects_cli PROPERTIES TIMEOUT 300)
+
+# Every kind of bad input (issue 21): exit 1, one named error line, nothing written, no hang.
+add_test(NAME tools.bad_input_cli COMMAND bash "${tools_dir}/bad_input_cli_test.sh"
+                                          "$<TARGET_FILE:vantage>" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(tools.bad_input_cli PROPERTIES TIMEOUT 600)
