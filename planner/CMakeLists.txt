@@ -7,6 +7,11 @@ add_library(vantage_planner ${planner_sources} ${planner_headers})
 target_include_directories(vantage_planner PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(vantage_planner PUBLIC vantage_pcl Eigen3::Eigen yaml-cpp
                                              nlohmann_json::nlohmann_json Threads::Threads)
+# The checkout, for the default object database (assets/objects; VANTAGE_OBJECT_DB overrides it).
+# On that file alone, so the other objects stay the same for every checkout (a shared ccache).
+set_source_files_properties(
+  objects/object_database.cc PROPERTIES COMPILE_DEFINITIONS
+                                        VANTAGE_PLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 vantage_strict(vantage_planner)
 
 set(stamp "${CMAKE_CURRENT_BINARY_DIR}/planner_includes.ok")

@@ -383,8 +383,9 @@ fs::path DefaultObjectDatabaseDir() {
   if (const char* env = std::getenv("VANTAGE_OBJECT_DB"); env != nullptr && *env != '\0') {
     return env;
   }
-  // This file is compiled from <checkout>/planner/objects/, with its absolute path.
-  return fs::path(__FILE__).parent_path().parent_path().parent_path() / "assets" / "objects";
+  // The checkout, as configured (not __FILE__: a compiler cache with a base directory compiles
+  // the file by a relative path, which would resolve against the working directory).
+  return fs::path(VANTAGE_PLANNER_SOURCE_DIR) / "assets" / "objects";
 }
 
 }  // namespace vantage::planner
