@@ -45,6 +45,13 @@ double ActionCost(const ViewPose& from, const ViewPose& to, const CostParams& co
   return cost.c_theta_per_rad * d_theta + cost.c_h_per_m * d_h + cost.c_0;
 }
 
+MoveCost CostOfMove(const ViewPose& from, const ViewPose& to, const CostParams& cost) {
+  const double d_theta = std::abs(AngleDifference(to.base_angle_rad, from.base_angle_rad));
+  const double d_h = std::abs(to.torso_m - from.torso_m);
+  return MoveCost{cost.c_theta_per_rad * d_theta, cost.c_h_per_m * d_h, cost.c_0,
+                  ActionCost(from, to, cost)};
+}
+
 bool SameView(const ViewPose& a, const ViewPose& b) {
   return std::abs(AngleDifference(a.base_angle_rad, b.base_angle_rad)) <= 1e-9 &&
          std::abs(a.torso_m - b.torso_m) <= 1e-9;

@@ -25,6 +25,15 @@ std::vector<ViewPose> MakeActionGrid(const ActionGridParams& grid, const ViewPos
 /// c(a) = c_θ|Δθ| + c_h|Δh| + c_0 for moving from `from` to `to`; Δθ is the shortest rotation.
 double ActionCost(const ViewPose& from, const ViewPose& to, const CostParams& cost);
 
+/// The terms of c(a) for a move: c_θ|Δθ|, c_h|Δh|, c_0, and ActionCost's total.
+struct MoveCost {
+  double theta = 0.0;
+  double h = 0.0;
+  double c0 = 0.0;
+  double total = 0.0;
+};
+MoveCost CostOfMove(const ViewPose& from, const ViewPose& to, const CostParams& cost);
+
 /// The paper's BFS baseline order: every grid view in breadth-first order of the number of
 /// minimum moves (one base step or one torso level) from `start`'s grid node; ties in the order
 /// the neighbours are expanded: base +1, base −1, torso +1, torso −1. The start's own node comes

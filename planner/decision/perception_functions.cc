@@ -21,4 +21,24 @@ PerceptionFunctions MakePerceptionFunctions(const std::vector<ObjectClass>& clas
   return f;
 }
 
+PerceptionFunctions MakePerceptionFunctions(const ObjectDatabase& database,
+                                            PreparationCache& preparations,
+                                            const PerceptionParams& params,
+                                            const std::vector<int>* oracle_labels) {
+  PerceptionFunctions f;
+  f.segment = [params, oracle_labels](const Scan& scan, const Eigen::Vector3d& hint_W) {
+    return oracle_labels != nullptr ? SegmentWithLabels(scan, *oracle_labels, params)
+                                    : Segment(scan, hint_W, params);
+  };
+  f.hypothesize = [&database, &preparations, params](const Observation& observation) {
+    return GenerateHypotheses(observation, database, preparations.Get(database, params), params);
+  };
+  f.refine = [&database, &preparations, params](const Hypothesis& h, const Observation& observation,
+                                                double max_move_m, double max_turn_rad) {
+    return RefineHypothesis(h, observation, database.classes(), preparations.Get(database, params),
+                            params, max_move_m, max_turn_rad);
+  };
+  return f;
+}
+
 }  // namespace vantage::planner

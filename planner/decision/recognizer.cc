@@ -129,6 +129,12 @@ Decision Recognizer::Finish(StepRecord& record, Decision decision) {
 }
 
 Decision Recognizer::Step(const Scan& scan, const ViewPose& view) {
+  if (std::optional<Decision> final_decision = Observe(scan, view)) return *final_decision;
+  return Select();
+}
+
+std::optional<Decision> Recognizer::Observe(const Scan& scan, const ViewPose& view) {
+  if (pending_) throw std::logic_error("Recognizer::Observe: the previous step awaits its choice");
   const Clock::time_point t0 = Clock::now();
   StepRecord record;
   record.step = static_cast<int>(records_.size());
@@ -145,7 +151,49 @@ Decision Recognizer::Step(const Scan& scan, const ViewPose& view) {
   }
 
   // 1. Perception.
-  Segmentation segmentation = perception_.segment(scan, hint_W_);
+  Segmentation segmentation;
+  if (std::optional<Decision> failed = Perceive(scan, view, record, segmentation)) {
+    record.timings.total_s = record.timings.perception_s = Seconds(t0, Clock::now());
+    return Finish(record, std::move(*failed));
+  }
+  visited_.push_back(view);
+  const Clock::time_point t1 = Clock::now();
+  record.timings.perception_s = Seconds(t0, t1);
+
+  // 2. Belief update.
+  const std::vector<double> normalised = Update(segmentation, record);
+  const Clock::time_point t2 = Clock::now();
+  record.timings.update_s = Seconds(t1, t2);
+  auto finish = [&](Decision d) {
+    const Clock::time_point t3 = Clock::now();
+    record.timings.selection_s = Seconds(t2, t3);
+    record.timings.total_s = Seconds(t0, t3);
+    return Finish(record, std::move(d));
+  };
+
+  // 3. Termination.
+  if (std::optional<Decision> final_decision = Terminate(record, normalised)) {
+    return finish(std::move(*final_decision));
+  }
+
+  // 4. The candidates of action selection (Select chooses among them).
+  PendingStep step;
+  step.view = view;
+  step.record = std::move(record);
+  if (std::optional<Decision> none = ListCandidates(step)) {
+    record = std::move(step.record);
+    return finish(std::move(*none));
+  }
+  const Clock::time_point t3 = Clock::now();
+  step.record.timings.selection_s = Seconds(t2, t3);
+  step.record.timings.total_s = Seconds(t0, t3);
+  pending_ = std::move(step);
+  return std::nullopt;
+}
+
+std::optional<Decision> Recognizer::Perceive(const Scan& scan, const ViewPose& view,
+                                             StepRecord& record, Segmentation& segmentation) {
+  segmentation = perception_.segment(scan, hint_W_);
   record.perception_status = segmentation.status;
   record.perception_message = segmentation.message;
   const bool segmented = segmentation.status == PerceptionStatus::kOk;
@@ -166,49 +214,45 @@ Decision Recognizer::Step(const Scan& scan, const ViewPose& view) {
     record.primitives = static_cast<int>(o.primitives.size());
   };
   if (segmented) record_observation();
-  if (!started_) {
-    if (!segmented) {
-      record.timings.total_s = record.timings.perception_s = Seconds(t0, Clock::now());
-      return Finish(record,
-                    GiveUp(GiveUpReason::kPerceptionFailed, "first scan: " + segmentation.message));
-    }
-    HypothesisSet set = perception_.hypothesize(segmentation.observation);
-    for (size_t c = 0; c < set.class_fitness_m.size() && c < classes_->size(); ++c) {
-      const double e = set.class_fitness_m[c];
-      record.class_fitness_m.emplace_back((*classes_)[c].name, std::isfinite(e) ? e : -1.0);
-    }
-    for (const int c : set.candidate_classes) {
-      if (c >= 0 && c < static_cast<int>(classes_->size())) {
-        record.candidate_classes.push_back((*classes_)[c].name);
-      }
-    }
-    if (set.status != PerceptionStatus::kOk || set.hypotheses.empty()) {
-      record.timings.total_s = record.timings.perception_s = Seconds(t0, Clock::now());
-      const std::string why = set.status != PerceptionStatus::kOk
-                                  ? set.message
-                                  : std::string("no class registered below the fitness threshold");
-      return Finish(record, GiveUp(GiveUpReason::kNoHypotheses, "first scan: " + why));
-    }
-    belief_ = std::move(set.hypotheses);
-    // The first scan too: the hint's cluster may be only part of the target (a bowl's near wall
-    // and its far inside can part), and the rest, filed as obstacles, would veto every
-    // hypothesis through the priors. The new hypotheses say where the target is.
-    const TrackingRecord tracked = AbsorbTargetFragments(
-        segmentation.observation, belief_, NormalisedBelief(belief_), params_.tracking);
-    record.absorbed_clusters = tracked.absorbed_clusters;
-    record.absorbed_points = tracked.absorbed_points;
-    record_observation();
-    started_ = true;
-    start_ = view;
-    grid_ = MakeActionGrid(params_.grid, start_);
+  if (started_) return std::nullopt;
+  if (!segmented) {
+    return GiveUp(GiveUpReason::kPerceptionFailed, "first scan: " + segmentation.message);
   }
-  visited_.push_back(view);
-  const Clock::time_point t1 = Clock::now();
-  record.timings.perception_s = Seconds(t0, t1);
+  // The first scan: registration generates the hypotheses.
+  HypothesisSet set = perception_.hypothesize(segmentation.observation);
+  for (size_t c = 0; c < set.class_fitness_m.size() && c < classes_->size(); ++c) {
+    const double e = set.class_fitness_m[c];
+    record.class_fitness_m.emplace_back((*classes_)[c].name, std::isfinite(e) ? e : -1.0);
+  }
+  for (const int c : set.candidate_classes) {
+    if (c >= 0 && c < static_cast<int>(classes_->size())) {
+      record.candidate_classes.push_back((*classes_)[c].name);
+    }
+  }
+  if (set.status != PerceptionStatus::kOk || set.hypotheses.empty()) {
+    const std::string why = set.status != PerceptionStatus::kOk
+                                ? set.message
+                                : std::string("no class registered below the fitness threshold");
+    return GiveUp(GiveUpReason::kNoHypotheses, "first scan: " + why);
+  }
+  belief_ = std::move(set.hypotheses);
+  // The first scan too: the hint's cluster may be only part of the target (a bowl's near wall
+  // and its far inside can part), and the rest, filed as obstacles, would veto every
+  // hypothesis through the priors. The new hypotheses say where the target is.
+  const TrackingRecord tracked = AbsorbTargetFragments(segmentation.observation, belief_,
+                                                       NormalisedBelief(belief_), params_.tracking);
+  record.absorbed_clusters = tracked.absorbed_clusters;
+  record.absorbed_points = tracked.absorbed_points;
+  record_observation();
+  started_ = true;
+  start_ = view;
+  grid_ = MakeActionGrid(params_.grid, start_);
+  return std::nullopt;
+}
 
-  // 2. Belief update.
+std::vector<double> Recognizer::Update(const Segmentation& segmentation, StepRecord& record) {
   std::vector<WeightRecord> weights(belief_.size());
-  if (segmented) {
+  if (segmentation.status == PerceptionStatus::kOk) {
     BeliefUpdate update = UpdateBelief(std::move(belief_), segmentation.observation, params_.belief,
                                        &belief_cache_, params_.num_threads);
     belief_ = std::move(update.belief);
@@ -225,7 +269,7 @@ Decision Recognizer::Step(const Scan& scan, const ViewPose& view) {
   }
   record.mass = Mass(belief_);
   record.utility = Utility(belief_);
-  const std::vector<double> normalised = NormalisedBelief(belief_);
+  std::vector<double> normalised = NormalisedBelief(belief_);
   for (size_t i = 0; i < belief_.size(); ++i) {
     const Hypothesis& h = belief_[i];
     HypothesisRecord hr;
@@ -242,39 +286,78 @@ Decision Recognizer::Step(const Scan& scan, const ViewPose& view) {
   }
   record.map_index = MostProbable(belief_);
   record.map_probability = record.map_index >= 0 ? normalised[record.map_index] : 0.0;
-  const Clock::time_point t2 = Clock::now();
-  record.timings.update_s = Seconds(t1, t2);
-  auto finish = [&](Decision d) {
-    const Clock::time_point t3 = Clock::now();
-    record.timings.selection_s = Seconds(t2, t3);
-    record.timings.total_s = Seconds(t0, t3);
-    return Finish(record, std::move(d));
-  };
+  return normalised;
+}
 
-  // 3. Termination.
+// The pose grasped: the MAP hypothesis, refined once against every scan's target points.
+Hypothesis Recognizer::RefinedMap(const Hypothesis& map, StepRecord& record) const {
+  if (!params_.refine_map_pose || !perception_.refine || !have_observation_) return map;
+  Observation combined = last_observation_;
+  combined.target_W = all_target_W_;
+  RefinedHypothesis r =
+      perception_.refine(map, combined, params_.refine_max_move_m, params_.refine_max_turn_rad);
+  record.refinement_attempted = true;
+  Hypothesis chosen = r.refined ? r.hypothesis : map;
+  r.hypothesis = Hypothesis();  // the record keeps the figures, not the clouds
+  record.refinement = std::move(r);
+  return chosen;
+}
+
+// The normalised mass of the hypotheses of the MAP's class within the agreement tolerances of
+// its pose (rotation modulo the class's symmetry).
+double Recognizer::PoseAgreement(const Hypothesis& map, const ObjectClass* map_class,
+                                 const std::vector<double>& normalised) const {
+  double share = 0.0;
+  for (size_t i = 0; i < belief_.size(); ++i) {
+    if (normalised[i] <= 0.0) continue;
+    const Hypothesis& h = belief_[i];
+    if (h.class_index != map.class_index) continue;
+    const double d = (h.X_WO.translation() - map.X_WO.translation()).norm();
+    const double angle =
+        map_class != nullptr
+            ? RotationModuloSymmetry(*map_class, map.X_WO.linear(), h.X_WO.linear())
+            : Eigen::AngleAxisd(map.X_WO.linear().transpose() * h.X_WO.linear()).angle();
+    if (d <= params_.agreement_position_m && angle <= params_.agreement_angle_rad) {
+      share += normalised[i];
+    }
+  }
+  return share;
+}
+
+// The feasible grasp whose pose the most normalised mass shares (first on ties), −1 if none.
+int Recognizer::MostSharedGrasp(const std::vector<GraspCandidate>& grasps,
+                                const std::vector<double>& normalised, double& best_share) const {
+  int best = -1;
+  best_share = 0.0;
+  for (size_t g = 0; g < grasps.size(); ++g) {
+    if (!grasps[g].feasible) continue;
+    double share = 0.0;
+    for (size_t i = 0; i < belief_.size(); ++i) {
+      if (normalised[i] <= 0.0) continue;
+      const Hypothesis& h = belief_[i];
+      if (h.class_index < 0 || h.class_index >= static_cast<int>(classes_->size())) continue;
+      for (const Grasp& other : (*classes_)[h.class_index].grasps) {
+        if (SameGrasp(grasps[g].X_WG, h.X_WO * other.X_OG, params_.grasp)) {
+          share += normalised[i];
+          break;
+        }
+      }
+    }
+    if (best < 0 || share > best_share) {
+      best = static_cast<int>(g);
+      best_share = share;
+    }
+  }
+  return best;
+}
+
+std::optional<Decision> Recognizer::Terminate(StepRecord& record,
+                                              const std::vector<double>& normalised) {
   if (record.map_index < 0) {
-    return finish(GiveUp(GiveUpReason::kBeliefEmpty, "every hypothesis has probability 0"));
+    return GiveUp(GiveUpReason::kBeliefEmpty, "every hypothesis has probability 0");
   }
   const Hypothesis& map = belief_[record.map_index];
-  // The pose grasped: the MAP hypothesis, refined once against every scan's target points.
-  Hypothesis grasp_map = map;
-  bool refine_tried = false;
-  auto refined_map = [&]() -> const Hypothesis& {
-    if (refine_tried) return grasp_map;
-    refine_tried = true;
-    if (!params_.refine_map_pose || !perception_.refine || !have_observation_) return grasp_map;
-    Observation combined = last_observation_;
-    combined.target_W = all_target_W_;
-    RefinedHypothesis r =
-        perception_.refine(map, combined, params_.refine_max_move_m, params_.refine_max_turn_rad);
-    record.refinement_attempted = true;
-    if (r.refined) grasp_map = r.hypothesis;
-    r.hypothesis = Hypothesis();  // the record keeps the figures, not the clouds
-    record.refinement = std::move(r);
-    return grasp_map;
-  };
-  auto grasp_decision = [&](const GraspCandidate& g) {
-    const Hypothesis& chosen = refined_map();
+  auto grasp_decision = [&](const Hypothesis& chosen, const GraspCandidate& g) {
     Decision d;
     d.kind = DecisionKind::kGrasp;
     d.class_name = chosen.class_name;
@@ -292,62 +375,29 @@ Decision Recognizer::Step(const Scan& scan, const ViewPose& view) {
   const double q = params_.utility_threshold;
   bool agreed = true;
   if (params_.termination == TerminationRule::kUtilityAndAgreement && record.utility >= q) {
-    double share = 0.0;
-    for (size_t i = 0; i < belief_.size(); ++i) {
-      if (normalised[i] <= 0.0) continue;
-      const Hypothesis& h = belief_[i];
-      if (h.class_index != map.class_index) continue;
-      const double d = (h.X_WO.translation() - map.X_WO.translation()).norm();
-      const double angle =
-          map_class != nullptr
-              ? RotationModuloSymmetry(*map_class, map.X_WO.linear(), h.X_WO.linear())
-              : Eigen::AngleAxisd(map.X_WO.linear().transpose() * h.X_WO.linear()).angle();
-      if (d <= params_.agreement_position_m && angle <= params_.agreement_angle_rad) {
-        share += normalised[i];
-      }
-    }
-    record.pose_agreement = share;
-    agreed = share >= q;
+    record.pose_agreement = PoseAgreement(map, map_class, normalised);
+    agreed = record.pose_agreement >= q;
   }
   if ((params_.termination == TerminationRule::kUtility ||
        params_.termination == TerminationRule::kUtilityAndAgreement) &&
       record.utility >= q && agreed) {
     if (map_class == nullptr) {
-      return finish(GiveUp(GiveUpReason::kNoFeasibleGrasp,
-                           "the most probable hypothesis names no class of the database"));
+      return GiveUp(GiveUpReason::kNoFeasibleGrasp,
+                    "the most probable hypothesis names no class of the database");
     }
-    record.grasps = EvaluateGrasps(refined_map(), *map_class, last_observation_, params_.grasp);
+    const Hypothesis chosen = RefinedMap(map, record);
+    record.grasps = EvaluateGrasps(chosen, *map_class, last_observation_, params_.grasp);
     for (const auto& g : record.grasps) {
-      if (g.feasible) return finish(grasp_decision(g));
+      if (g.feasible) return grasp_decision(chosen, g);
     }
-    return finish(GiveUp(GiveUpReason::kNoFeasibleGrasp,
-                         "f >= Q but no grasp of " + map.class_name + " is feasible"));
+    return GiveUp(GiveUpReason::kNoFeasibleGrasp,
+                  "f >= Q but no grasp of " + map.class_name + " is feasible");
   }
   if (params_.termination == TerminationRule::kGraspShare && map_class != nullptr) {
-    record.grasps = EvaluateGrasps(refined_map(), *map_class, last_observation_, params_.grasp);
-    int best = -1;
-    double best_share = 0.0;
-    for (size_t g = 0; g < record.grasps.size(); ++g) {
-      if (!record.grasps[g].feasible) continue;
-      double share = 0.0;
-      for (size_t i = 0; i < belief_.size(); ++i) {
-        if (normalised[i] <= 0.0) continue;
-        const Hypothesis& h = belief_[i];
-        if (h.class_index < 0 || h.class_index >= static_cast<int>(classes_->size())) continue;
-        for (const Grasp& other : (*classes_)[h.class_index].grasps) {
-          if (SameGrasp(record.grasps[g].X_WG, h.X_WO * other.X_OG, params_.grasp)) {
-            share += normalised[i];
-            break;
-          }
-        }
-      }
-      if (best < 0 || share > best_share) {
-        best = static_cast<int>(g);
-        best_share = share;
-      }
-    }
-    record.grasp_share = best_share;
-    if (best >= 0 && best_share >= q) return finish(grasp_decision(record.grasps[best]));
+    const Hypothesis chosen = RefinedMap(map, record);
+    record.grasps = EvaluateGrasps(chosen, *map_class, last_observation_, params_.grasp);
+    const int best = MostSharedGrasp(record.grasps, normalised, record.grasp_share);
+    if (best >= 0 && record.grasp_share >= q) return grasp_decision(chosen, record.grasps[best]);
   }
   if (static_cast<int>(visited_.size()) >= params_.max_observations) {
     // Why the termination rule did not fire: f below Q, or (f reached Q) the hypotheses
@@ -361,104 +411,167 @@ Decision Recognizer::Step(const Scan& scan, const ViewPose& view) {
                       " >= Q but the pose agreement = " + std::to_string(record.pose_agreement) +
                       " < Q";
     }
-    return finish(GiveUp(GiveUpReason::kBudgetExhausted,
-                         std::to_string(visited_.size()) + " observations taken, " + why));
+    return GiveUp(GiveUpReason::kBudgetExhausted,
+                  std::to_string(visited_.size()) + " observations taken, " + why);
   }
+  return std::nullopt;
+}
 
-  // 4. Action selection.
-  std::vector<int> candidates;
+std::optional<Decision> Recognizer::ListCandidates(PendingStep& step) {
   std::vector<ViewPose> candidate_views;
   for (size_t i = 0; i < grid_.size(); ++i) {
     const bool seen = std::any_of(visited_.begin(), visited_.end(),
                                   [&](const ViewPose& v) { return SameView(v, grid_[i]); });
     if (seen) continue;
-    candidates.push_back(static_cast<int>(i));
+    step.candidates.push_back(static_cast<int>(i));
     candidate_views.push_back(grid_[i]);
   }
-  if (candidates.empty()) {
-    return finish(GiveUp(GiveUpReason::kNoFeasibleAction,
-                         grid_.empty() ? "the action grid has no feasible view"
-                                       : "every view of the action grid was observed"));
+  if (step.candidates.empty()) {
+    return GiveUp(GiveUpReason::kNoFeasibleAction,
+                  grid_.empty() ? "the action grid has no feasible view"
+                                : "every view of the action grid was observed");
   }
-  std::vector<ActionGain> gains;
   if (policy_->NeedsGains() || params_.record_gains_for_all_policies) {
-    // Hypotheses far below the most probable one add at most their tiny mass to Δ_f; p never
-    // grows, so the model is built once over those that count at its first use and stays
-    // valid: later steps pass p = 0 for members that have dropped below the cut since.
-    double p_max = 0.0;
-    for (const Hypothesis& h : belief_) {
-      if (std::isfinite(h.p)) p_max = std::max(p_max, h.p);
-    }
-    const double cut = params_.gain_min_relative_p * p_max;
-    if (model_ == nullptr) {
-      std::vector<Hypothesis> members;
-      std::vector<const HypothesisGeometry*> geometries;  // the belief update's, when unthinned
-      const bool thinned = params_.utility_max_points > 0;
-      const bool cached = belief_cache_.geometries.size() == belief_.size();
-      model_members_.clear();
-      for (size_t i = 0; i < belief_.size(); ++i) {
-        if (std::isfinite(belief_[i].p) && belief_[i].p > 0.0 && belief_[i].p >= cut) {
-          members.push_back(Thinned(belief_[i], params_.utility_max_points));
-          geometries.push_back(!thinned && cached ? &belief_cache_.geometries[i] : nullptr);
-          model_members_.push_back(static_cast<int>(i));
-        }
-      }
-      model_ = std::make_unique<ExpectedUtilityModel>(members, params_.belief, params_.num_threads,
-                                                      params_.utility_query_points, geometries);
-    }
-    std::vector<double> p_members(model_members_.size(), 0.0);
-    for (size_t m = 0; m < model_members_.size(); ++m) {
-      const double p = belief_[model_members_[m]].p;
-      p_members[m] = std::isfinite(p) && p >= cut ? p : 0.0;
-    }
-    gains = model_->EvaluateAll(
-        p_members, candidate_views,
-        have_observation_ ? last_observation_.primitives : std::vector<ObstaclePrimitive>{},
-        params_.rig, params_.num_threads);
-    for (auto& g : gains) {
-      g.cost = ActionCost(view, g.view, params_.cost);
-      g.gain_per_cost = g.cost > 0.0 ? g.gain / g.cost : 0.0;
-    }
+    step.gains = ExpectedGains(step.view, candidate_views);
   }
-  record.actions = gains;
-  if (record.actions.empty()) {
+  step.record.actions = step.gains;
+  if (step.record.actions.empty()) {
     for (const ViewPose& v : candidate_views) {
       ActionGain g;
       g.view = v;
-      g.cost = ActionCost(view, v, params_.cost);
-      record.actions.push_back(g);
+      g.cost = ActionCost(step.view, v, params_.cost);
+      step.record.actions.push_back(g);
     }
   }
-  // Per remaining candidate its index into record.actions (refused views are taken out).
-  std::vector<int> action_of(candidates.size());
-  for (size_t i = 0; i < action_of.size(); ++i) action_of[i] = static_cast<int>(i);
+  step.action_of.resize(step.candidates.size());
+  for (size_t i = 0; i < step.action_of.size(); ++i) step.action_of[i] = static_cast<int>(i);
+  return std::nullopt;
+}
+
+// Δ_f of every candidate view from `view`, with cost and Δ_f / cost (eq. 19–23, 10).
+std::vector<ActionGain> Recognizer::ExpectedGains(const ViewPose& view,
+                                                  const std::vector<ViewPose>& candidate_views) {
+  // Hypotheses far below the most probable one add at most their tiny mass to Δ_f; p never
+  // grows, so the model is built once over those that count at its first use and stays
+  // valid: later steps pass p = 0 for members that have dropped below the cut since.
+  double p_max = 0.0;
+  for (const Hypothesis& h : belief_) {
+    if (std::isfinite(h.p)) p_max = std::max(p_max, h.p);
+  }
+  const double cut = params_.gain_min_relative_p * p_max;
+  if (model_ == nullptr) {
+    std::vector<Hypothesis> members;
+    std::vector<const HypothesisGeometry*> geometries;  // the belief update's, when unthinned
+    const bool thinned = params_.utility_max_points > 0;
+    const bool cached = belief_cache_.geometries.size() == belief_.size();
+    model_members_.clear();
+    for (size_t i = 0; i < belief_.size(); ++i) {
+      if (std::isfinite(belief_[i].p) && belief_[i].p > 0.0 && belief_[i].p >= cut) {
+        members.push_back(Thinned(belief_[i], params_.utility_max_points));
+        geometries.push_back(!thinned && cached ? &belief_cache_.geometries[i] : nullptr);
+        model_members_.push_back(static_cast<int>(i));
+      }
+    }
+    model_ = std::make_unique<ExpectedUtilityModel>(members, params_.belief, params_.num_threads,
+                                                    params_.utility_query_points, geometries);
+  }
+  std::vector<double> p_members(model_members_.size(), 0.0);
+  for (size_t m = 0; m < model_members_.size(); ++m) {
+    const double p = belief_[model_members_[m]].p;
+    p_members[m] = std::isfinite(p) && p >= cut ? p : 0.0;
+  }
+  std::vector<ActionGain> gains = model_->EvaluateAll(
+      p_members, candidate_views,
+      have_observation_ ? last_observation_.primitives : std::vector<ObstaclePrimitive>{},
+      params_.rig, params_.num_threads);
+  for (auto& g : gains) {
+    g.cost = ActionCost(view, g.view, params_.cost);
+    g.gain_per_cost = g.cost > 0.0 ? g.gain / g.cost : 0.0;
+  }
+  return gains;
+}
+
+std::vector<ActionGain> Recognizer::candidate_actions() const {
+  std::vector<ActionGain> out;
+  if (!pending_) return out;
+  for (const int a : pending_->action_of) out.push_back(pending_->record.actions[a]);
+  return out;
+}
+
+bool Recognizer::gains_computed() const { return pending_ && !pending_->gains.empty(); }
+
+Decision Recognizer::FinishPending(Decision decision) {
+  StepRecord record = std::move(pending_->record);
+  pending_.reset();
+  return Finish(record, std::move(decision));
+}
+
+std::optional<Decision> Recognizer::TryCandidate(int c) {
+  PendingStep& step = *pending_;
+  const ViewPose target = grid_[step.candidates[c]];
+  std::string refused = move_check_ ? move_check_(target) : std::string();
+  if (refused.empty()) {
+    step.record.chosen_action = step.action_of[c];
+    Decision move;
+    move.kind = DecisionKind::kMoveTo;
+    move.view = target;
+    return FinishPending(move);
+  }
+  step.record.refused_moves.emplace_back(target, std::move(refused));
+  step.candidates.erase(step.candidates.begin() + c);
+  step.action_of.erase(step.action_of.begin() + c);
+  if (!step.gains.empty()) step.gains.erase(step.gains.begin() + c);
+  if (step.candidates.empty()) {
+    return FinishPending(GiveUp(GiveUpReason::kNoFeasibleAction,
+                                "the robot cannot reach any view left to observe (" +
+                                    std::to_string(step.record.refused_moves.size()) +
+                                    " refused; last: " + step.record.refused_moves.back().second +
+                                    ")"));
+  }
+  return std::nullopt;
+}
+
+Decision Recognizer::Select() {
+  if (!pending_) throw std::logic_error("Recognizer::Select: no step awaits a choice");
+  const Clock::time_point t0 = Clock::now();
+  auto timed = [&](Decision d) {
+    StepTimings& t = records_.back().timings;
+    t.selection_s += Seconds(t0, Clock::now());
+    t.total_s = t.perception_s + t.update_s + t.selection_s;
+    return d;
+  };
   while (true) {
-    const PolicyContext context{grid_, candidates, gains, visited_, start_, view, params_, rng_};
+    PendingStep& step = *pending_;
+    const PolicyContext context{grid_,  step.candidates, step.gains, visited_,
+                                start_, step.view,       params_,    rng_};
     const PolicyChoice choice = policy_->Choose(context);
-    record.policy_reason = choice.reason;
-    if (choice.candidate < 0 || choice.candidate >= static_cast<int>(candidates.size())) {
-      return finish(GiveUp(GiveUpReason::kNothingInformative, choice.reason));
+    step.record.policy_reason = choice.reason;
+    if (choice.candidate < 0 || choice.candidate >= static_cast<int>(step.candidates.size())) {
+      return timed(FinishPending(GiveUp(GiveUpReason::kNothingInformative, choice.reason)));
     }
-    const ViewPose target = grid_[candidates[choice.candidate]];
-    std::string refused = move_check_ ? move_check_(target) : std::string();
-    if (refused.empty()) {
-      record.chosen_action = action_of[choice.candidate];
-      Decision move;
-      move.kind = DecisionKind::kMoveTo;
-      move.view = target;
-      return finish(move);
-    }
-    record.refused_moves.emplace_back(target, std::move(refused));
-    candidates.erase(candidates.begin() + choice.candidate);
-    action_of.erase(action_of.begin() + choice.candidate);
-    if (!gains.empty()) gains.erase(gains.begin() + choice.candidate);
-    if (candidates.empty()) {
-      return finish(GiveUp(GiveUpReason::kNoFeasibleAction,
-                           "the robot cannot reach any view left to observe (" +
-                               std::to_string(record.refused_moves.size()) +
-                               " refused; last: " + record.refused_moves.back().second + ")"));
-    }
+    if (std::optional<Decision> d = TryCandidate(choice.candidate)) return timed(std::move(*d));
   }
+}
+
+std::optional<Decision> Recognizer::SelectView(const ViewPose& view, std::string reason) {
+  if (!pending_) throw std::logic_error("Recognizer::SelectView: no step awaits a choice");
+  const Clock::time_point t0 = Clock::now();
+  PendingStep& step = *pending_;
+  int c = -1;
+  for (size_t i = 0; i < step.candidates.size() && c < 0; ++i) {
+    if (SameView(grid_[step.candidates[i]], view)) c = static_cast<int>(i);
+  }
+  if (c < 0) {
+    throw std::invalid_argument("the chosen view (θ " + std::to_string(view.base_angle_rad) +
+                                ", h " + std::to_string(view.torso_m) +
+                                ") is not one of the step's candidates");
+  }
+  step.record.policy_reason = std::move(reason);
+  std::optional<Decision> d = TryCandidate(c);
+  StepTimings& t = d ? records_.back().timings : pending_->record.timings;
+  t.selection_s += Seconds(t0, Clock::now());
+  t.total_s = t.perception_s + t.update_s + t.selection_s;
+  return d;
 }
 
 }  // namespace vantage::planner

@@ -2,24 +2,30 @@
 /// @file
 /// The recognizer: paper Algorithm 1 as a stateful loop around pure functions. Each Step takes
 /// one scan and the view it was taken from and returns what to do next, plus a record of why.
+/// Step is Observe then Select; a caller that chooses views itself (an external policy) calls
+/// the two halves and SelectView in between.
 ///
 ///   Step(scan, view):
-///     1. perception: segment (target = cluster nearest the hint) and, on the first scan only,
-///        generate the hypotheses (p = 1/N); later scans reuse them (the world frame is fixed)
-///     2. belief update (UpdateBelief, eq. 13–15) against this observation; f = 1 − M
-///     3. termination: empty belief → GiveUp; f ≥ Q (or the grasp-share rule) → Grasp the MAP
-///        hypothesis with its first feasible grasp, or GiveUp if it has none; the observation
-///        budget → GiveUp
-///     4. candidates: the action grid around the first view minus the views already observed;
-///        Δ_f for each (ExpectedUtilityModel) when the policy wants it; the policy picks one →
-///        MoveTo, or none → GiveUp(nothing informative)
+///     Observe(scan, view):
+///       1. Perceive: segment (target = cluster nearest the hint) and, on the first scan only,
+///          generate the hypotheses (p = 1/N); later scans reuse them (the world frame is fixed)
+///       2. Update: the belief update (UpdateBelief, eq. 13–15) against this observation;
+///          f = 1 − M
+///       3. Terminate: empty belief → GiveUp; f ≥ Q (or the grasp-share rule) → Grasp the MAP
+///          hypothesis with its first feasible grasp, or GiveUp if it has none; the observation
+///          budget → GiveUp
+///       4. Candidates: the action grid around the first view minus the views already observed;
+///          Δ_f for each (ExpectedUtilityModel) when the policy wants it
+///     Select(): the policy picks one → MoveTo, or none → GiveUp(nothing informative)
 ///
-/// Never throws for data: failures are GiveUp decisions with a reason. Only construction with
-/// invalid parameters throws (std::invalid_argument naming the field).
+/// Never throws for data: failures are GiveUp decisions with a reason. Construction with
+/// invalid parameters throws (std::invalid_argument naming the field); so does calling the
+/// halves out of order (std::logic_error) or SelectView with a view that is not a candidate.
 
 #include <Eigen/Geometry>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <string_view>
@@ -159,8 +165,34 @@ class Recognizer {
   Recognizer(const std::vector<ObjectClass>& classes, const Eigen::Vector3d& hint_W,
              DecisionParams params, std::unique_ptr<Policy> policy, PerceptionFunctions perception);
 
-  /// One iteration of Algorithm 1 for the scan taken from `view`.
+  /// One iteration of Algorithm 1 for the scan taken from `view`: Observe, then (unless that
+  /// decided) Select.
   Decision Step(const Scan& scan, const ViewPose& view);
+
+  /// Perceive, update and terminate on the scan taken from `view`, then list the candidate
+  /// views (with Δ_f when the policy needs it). Returns the final decision (Grasp or GiveUp,
+  /// recorded) or nullopt when a view is to be chosen (awaiting_choice(); call Select or
+  /// SelectView). @throws std::logic_error when the previous step still awaits its choice.
+  std::optional<Decision> Observe(const Scan& scan, const ViewPose& view);
+  /// The policy chooses among the candidates (asking again while the move check refuses).
+  /// @throws std::logic_error unless awaiting_choice().
+  Decision Select();
+  /// The caller chooses `view` (an external policy); `reason` goes into the record. Returns the
+  /// decision, or nullopt when the move check refused the view (recorded in the step's
+  /// refused_moves; it leaves the candidates: choose again). @throws std::logic_error unless
+  /// awaiting_choice(), std::invalid_argument for a view that is not a candidate.
+  std::optional<Decision> SelectView(const ViewPose& view, std::string reason = "");
+
+  /// True between an Observe that returned nullopt and the Select that decides.
+  bool awaiting_choice() const { return pending_.has_value(); }
+  /// While awaiting_choice(): the candidates in order, each with its view, cost c(a) from the
+  /// current view and Δ_f (0 when gains were not computed: see gains_computed()).
+  std::vector<ActionGain> candidate_actions() const;
+  /// While awaiting_choice(): whether the candidates carry Δ_f (the policy needs gains, or
+  /// params.record_gains_for_all_policies).
+  bool gains_computed() const;
+  /// While awaiting_choice(): the record of the step so far (no decision yet); else null.
+  const StepRecord* pending_record() const { return pending_ ? &pending_->record : nullptr; }
 
   /// Why the robot cannot move from where it is to a view (empty: it can). Set by whoever
   /// drives the robot (the sim: World::CheckMove); without one every view is reachable.
@@ -185,7 +217,33 @@ class Recognizer {
   bool finished() const { return finished_; }
 
  private:
+  // A step between Observe and its choice.
+  struct PendingStep {
+    StepRecord record;
+    ViewPose view;
+    std::vector<int> candidates;    // indices into grid_, not yet visited nor refused
+    std::vector<int> action_of;     // per candidate its index into record.actions
+    std::vector<ActionGain> gains;  // per candidate (same order), or empty
+  };
+
   Decision Finish(StepRecord& record, Decision decision);
+  // The stages of Observe (Algorithm 1); each fills its part of `record`.
+  std::optional<Decision> Perceive(const Scan& scan, const ViewPose& view, StepRecord& record,
+                                   Segmentation& segmentation);
+  std::vector<double> Update(const Segmentation& segmentation, StepRecord& record);
+  std::optional<Decision> Terminate(StepRecord& record, const std::vector<double>& normalised);
+  std::optional<Decision> ListCandidates(PendingStep& step);
+  std::vector<ActionGain> ExpectedGains(const ViewPose& view,
+                                        const std::vector<ViewPose>& candidate_views);
+  // Terminate's parts.
+  Hypothesis RefinedMap(const Hypothesis& map, StepRecord& record) const;
+  double PoseAgreement(const Hypothesis& map, const ObjectClass* map_class,
+                       const std::vector<double>& normalised) const;
+  int MostSharedGrasp(const std::vector<GraspCandidate>& grasps,
+                      const std::vector<double>& normalised, double& share) const;
+  // Select's part: the move to candidate `c` of the pending step, or nullopt when refused.
+  std::optional<Decision> TryCandidate(int c);
+  Decision FinishPending(Decision decision);
 
   const std::vector<ObjectClass>* classes_;
   Eigen::Vector3d hint_W_;
@@ -208,6 +266,7 @@ class Recognizer {
   std::unique_ptr<ExpectedUtilityModel> model_;  ///< built once: the hypotheses do not move
   std::vector<int> model_members_;               ///< belief index of each of the model's hypotheses
   std::vector<StepRecord> records_;
+  std::optional<PendingStep> pending_;
 };
 
 /// The normalised probability of each hypothesis (p / M; all 0 when M = 0).

@@ -273,6 +273,69 @@ void PairNeighbourBlocks::Block(int cell, double r, const std::vector<int>& stri
   }
 }
 
+// One view's figures over the live hypotheses (h of them; pairs at x * h + y): per hypothesis
+// its visible points and query points; per directed pair the sum of capped distances, the
+// points farther than r_vis, and the points no template point of the other explains.
+struct ViewSums {
+  const int* count;
+  const int* query;
+  const double* sum;
+  const int* unexplained;
+  const int* unshaped;
+};
+
+// Δ_f of one view from its directed sums (eq. 19–23): for each hypothesis x that would be true
+// (weighted by its normalised probability), the probability the update would take from the
+// others: (1 − w) p_y with w the weight (eq. 13, and the priors of eq. 14) of y against x's
+// predicted observation.
+double GainOfView(const BeliefParams& params, const std::vector<double>& p_live, double mass,
+                  const ViewSums& v) {
+  const int h = static_cast<int>(p_live.size());
+  const double e_t = params.fitness_threshold_m;
+  double gain = 0.0;
+  for (int x = 0; x < h; ++x) {  // x: the hypothesis that would be true
+    double loss = 0.0;
+    for (int y = 0; y < h; ++y) {  // y: the hypothesis being weighed against o_x(a)
+      if (x == y) continue;
+      const size_t xy = static_cast<size_t>(x) * h + y;
+      const size_t yx = static_cast<size_t>(y) * h + x;
+      double e = 0.0;
+      int terms = 0;
+      if (v.query[x] > 0) {
+        e += v.sum[xy] / v.query[x];
+        ++terms;
+      }
+      if (v.query[y] > 0) {
+        e += v.sum[yx] / v.query[y];
+        ++terms;
+      }
+      if (terms > 0) e /= terms;
+      double w = e_t > 0.0 ? 1.0 - std::min(e / e_t, 1.0) : 0.0;
+      // The priors' point counts are estimated for every visible point from the query
+      // points.
+      if (params.use_priors && v.query[y] > 0) {
+        const int un = v.query[x] > 0 ? v.unexplained[yx] : v.query[y];
+        const double fraction = double(un) / v.query[y];
+        const double points = v.query[y] == v.count[y] ? un : fraction * v.count[y];
+        if (points >= params.visibility_min_points && fraction >= params.visibility_max_fraction) {
+          w *= params.prior_penalty;
+        }
+      }
+      if (params.use_priors && v.query[x] > 0) {
+        const int sh = v.unshaped[xy];
+        const double fraction = double(sh) / v.query[x];
+        const double points = v.query[x] == v.count[x] ? sh : fraction * v.count[x];
+        if (points >= params.visibility_min_points && fraction >= params.visibility_max_fraction) {
+          w *= params.prior_penalty;
+        }
+      }
+      loss += (1.0 - w) * p_live[y];
+    }
+    gain += p_live[x] / mass * loss;
+  }
+  return std::isfinite(gain) ? std::max(gain, 0.0) : 0.0;
+}
+
 }  // namespace
 
 std::vector<double> Probabilities(const std::vector<Hypothesis>& belief) {
@@ -503,59 +566,16 @@ std::vector<ActionGain> ExpectedUtilityModel::EvaluateSensors(
       }
     });
 
-    const double e_t = params_.fitness_threshold_m;
     for (int a = 0; a < views; ++a) {
       ActionGain& g = out[first + a];
       const int* count = &counts[static_cast<size_t>(a) * h];
-      const int* query = &queries[static_cast<size_t>(a) * h];
       const size_t at = static_cast<size_t>(a) * hh;
       for (int x = 0; x < h; ++x) {
         if (count[x] > 0) ++g.hypotheses_seen;
       }
-      double gain = 0.0;
-      for (int x = 0; x < h; ++x) {  // x: the hypothesis that would be true
-        double loss = 0.0;
-        for (int y = 0; y < h; ++y) {  // y: the hypothesis being weighed against o_x(a)
-          if (x == y) continue;
-          const size_t xy = at + static_cast<size_t>(x) * h + y;
-          const size_t yx = at + static_cast<size_t>(y) * h + x;
-          double e = 0.0;
-          int terms = 0;
-          if (query[x] > 0) {
-            e += sum[xy] / query[x];
-            ++terms;
-          }
-          if (query[y] > 0) {
-            e += sum[yx] / query[y];
-            ++terms;
-          }
-          if (terms > 0) e /= terms;
-          double w = e_t > 0.0 ? 1.0 - std::min(e / e_t, 1.0) : 0.0;
-          // The priors' point counts are estimated for every visible point from the query
-          // points.
-          if (params_.use_priors && query[y] > 0) {
-            const int un = query[x] > 0 ? unexplained[yx] : query[y];
-            const double fraction = double(un) / query[y];
-            const double points = query[y] == count[y] ? un : fraction * count[y];
-            if (points >= params_.visibility_min_points &&
-                fraction >= params_.visibility_max_fraction) {
-              w *= params_.prior_penalty;
-            }
-          }
-          if (params_.use_priors && query[x] > 0) {
-            const int sh = unshaped[xy];
-            const double fraction = double(sh) / query[x];
-            const double points = query[x] == count[x] ? sh : fraction * count[x];
-            if (points >= params_.visibility_min_points &&
-                fraction >= params_.visibility_max_fraction) {
-              w *= params_.prior_penalty;
-            }
-          }
-          loss += (1.0 - w) * p_live[y];
-        }
-        gain += p_live[x] / mass * loss;
-      }
-      g.gain = std::isfinite(gain) ? std::max(gain, 0.0) : 0.0;
+      const ViewSums view_sums{count, &queries[static_cast<size_t>(a) * h], &sum[at],
+                               &unexplained[at], &unshaped[at]};
+      g.gain = GainOfView(params_, p_live, mass, view_sums);
     }
   }
   return out;

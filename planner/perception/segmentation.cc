@@ -290,171 +290,176 @@ class RangeImage {
   std::unordered_map<std::int64_t, Bin> bins_;
 };
 
-// Touching objects whose tops meet (two cans side by side) have no concave crease between
-// them, but in the table-plane projection their footprints meet at a neck. The cluster's
-// footprint (occupancy on a 5 mm grid, closed by one cell) gets a distance transform (distance
-// to the nearest empty cell); a persistence watershed floods it from the highest values down:
-// two basins that meet stay apart when the lower one's peak stands more than
-// footprint_saddle_m above the meeting level (an object's core behind a neck), and merge
-// otherwise (noise on a box's flat ridge, a handle's low spur). Points take their cell's basin.
-// `unseen(p_T)`, when given, says whether the sensor could not have seen a point p_T (in the table
-// frame T; `z_T` holds every point's T-frame height) because another cluster hides it.
-std::vector<std::vector<int>> SplitByFootprint(
-    const std::vector<Eigen::Vector2d>& xy, const std::vector<double>& z_T,
-    const std::vector<int>& cluster, const PerceptionParams& params,
-    const std::function<bool(const Eigen::Vector3d&)>& unseen, int* filled_cells = nullptr) {
-  if (filled_cells != nullptr) *filled_cells = 0;
-  const double cell = 0.005;
-  if (!(params.footprint_saddle_m > 0.0) || cluster.size() < 2) return {cluster};
-  Eigen::Vector2d lo = xy[cluster[0]], hi = lo;
-  for (const int i : cluster) {
-    lo = lo.cwiseMin(xy[i]);
-    hi = hi.cwiseMax(xy[i]);
-  }
-  const int pad = 4;
-  const int w = static_cast<int>((hi.x() - lo.x()) / cell) + 1 + 2 * pad;
-  const int h = static_cast<int>((hi.y() - lo.y()) / cell) + 1 + 2 * pad;
-  if (static_cast<double>(w) * h > 4.0e6) return {cluster};
-  const auto cell_of = [&](int i) {
-    const int cx = static_cast<int>((xy[i].x() - lo.x()) / cell) + pad;
-    const int cy = static_cast<int>((xy[i].y() - lo.y()) / cell) + pad;
+// A cluster's footprint in the table plane: occupancy on a grid of `cell` m over its bounding
+// box, padded by `pad` cells on every side. Cells are indexed y * w + x.
+struct FootprintGrid {
+  Eigen::Vector2d lo;
+  int w = 0, h = 0;
+  int pad = 4;
+  double cell = 0.005;
+  int size() const { return w * h; }
+  int CellOf(const Eigen::Vector2d& p) const {
+    const int cx = static_cast<int>((p.x() - lo.x()) / cell) + pad;
+    const int cy = static_cast<int>((p.y() - lo.y()) / cell) + pad;
     return cy * w + cx;
-  };
-  const int n_cells = w * h;
-  std::vector<char> occ(n_cells, 0);
-  for (const int i : cluster) occ[cell_of(i)] = 1;
-  // Closing by one cell: dilate, then erode.
-  const auto morph = [&](const std::vector<char>& in, bool dilate) {
-    std::vector<char> out(in);
-    for (int y = 1; y < h - 1; ++y) {
-      for (int x = 1; x < w - 1; ++x) {
-        for (int dy = -1; dy <= 1; ++dy) {
-          for (int dx = -1; dx <= 1; ++dx) {
-            const char v = in[(y + dy) * w + x + dx];
-            if (dilate && v) out[y * w + x] = 1;
-            if (!dilate && !v) out[y * w + x] = 0;
-          }
+  }
+};
+
+// One step of 3 × 3 dilation (or erosion) of the interior cells.
+std::vector<char> Morph(const FootprintGrid& g, const std::vector<char>& in, bool dilate) {
+  const int w = g.w, h = g.h;
+  std::vector<char> out(in);
+  for (int y = 1; y < h - 1; ++y) {
+    for (int x = 1; x < w - 1; ++x) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          const char v = in[(y + dy) * w + x + dx];
+          if (dilate && v) out[y * w + x] = 1;
+          if (!dilate && !v) out[y * w + x] = 0;
         }
       }
     }
-    return out;
-  };
-  std::vector<char> closed = morph(morph(occ, true), false);
-  for (int c = 0; c < n_cells; ++c) closed[c] = closed[c] || occ[c];
-  // Holes filled: empty cells that the outside (the padded border) does not reach through
-  // empty cells are enclosed by the cluster, such as the inside of a bowl or a pan that its
-  // near wall hides from the sensor. Unseen, not seen empty: an object's own, not a gap
-  // between two objects (which opens to the outside).
-  // The flood runs on the footprint dilated by two cells (a rim's 5 mm gaps do not let it
-  // in), and the outside it reaches is dilated back by two cells.
-  // Nor does it pass through another cluster's shadow: when a cup in front hides part of a
-  // pan's rim, the gap it leaves is unseen, not seen empty, and the pan's inside is still
-  // enclosed (by its walls and the shadow).
-  {
-    const std::vector<char> sealed = morph(morph(closed, true), true);
-    // An empty cell is in a shadow when the cluster's top nearby (the highest point within
-    // 3 cm: had a wall or a rim gone on there at its neighbours' height, that is where the
-    // sensor would have hit it first) is hidden from the sensor there.
-    std::vector<char> shadow(n_cells, 0);
-    if (unseen) {
-      constexpr double kNone = -std::numeric_limits<double>::infinity();
-      constexpr int kReach = 6;  // cells: 3 cm
-      std::vector<double> top(n_cells, kNone), rows(n_cells, kNone);
-      for (const int i : cluster) top[cell_of(i)] = std::max(top[cell_of(i)], z_T[i]);
-      std::vector<double> zs;
-      for (const int i : cluster) zs.push_back(z_T[i]);
-      std::nth_element(zs.begin(), zs.begin() + zs.size() / 2, zs.end());
-      const double median_z_T = zs[zs.size() / 2];
-      for (int y = 0; y < h; ++y) {  // separable max filter: rows, then columns
-        for (int x = 0; x < w; ++x) {
-          for (int k = std::max(0, x - kReach); k <= std::min(w - 1, x + kReach); ++k) {
-            rows[y * w + x] = std::max(rows[y * w + x], top[y * w + k]);
-          }
-        }
-      }
-      for (int c = 0; c < n_cells; ++c) {
-        if (sealed[c]) continue;
-        const int x = c % w, y = c / w;
-        double local = kNone;
-        for (int k = std::max(0, y - kReach); k <= std::min(h - 1, y + kReach); ++k) {
-          local = std::max(local, rows[k * w + x]);
-        }
-        if (local == kNone) local = median_z_T;
-        const Eigen::Vector3d centre(lo.x() + (x - pad + 0.5) * cell,
-                                     lo.y() + (y - pad + 0.5) * cell, local);
-        shadow[c] = unseen(centre) ? 1 : 0;
-      }
-    }
-    std::vector<char> outside(n_cells, 0);
-    std::vector<int> stack;
+  }
+  return out;
+}
+
+// The empty cells (of `sealed`) in another cluster's shadow: where the cluster's top nearby
+// (the highest point within 3 cm: had a wall or a rim gone on there at its neighbours' height,
+// that is where the sensor would have hit it first) is hidden from the sensor.
+std::vector<char> ShadowCells(const FootprintGrid& g, const std::vector<char>& sealed,
+                              const std::vector<Eigen::Vector2d>& xy,
+                              const std::vector<double>& z_T, const std::vector<int>& cluster,
+                              const std::function<bool(const Eigen::Vector3d&)>& unseen) {
+  const int w = g.w, h = g.h, n_cells = g.size();
+  std::vector<char> shadow(n_cells, 0);
+  if (!unseen) return shadow;
+  constexpr double kNone = -std::numeric_limits<double>::infinity();
+  constexpr int kReach = 6;  // cells: 3 cm
+  std::vector<double> top(n_cells, kNone), rows(n_cells, kNone);
+  for (const int i : cluster) top[g.CellOf(xy[i])] = std::max(top[g.CellOf(xy[i])], z_T[i]);
+  std::vector<double> zs;
+  for (const int i : cluster) zs.push_back(z_T[i]);
+  std::nth_element(zs.begin(), zs.begin() + zs.size() / 2, zs.end());
+  const double median_z_T = zs[zs.size() / 2];
+  for (int y = 0; y < h; ++y) {  // separable max filter: rows, then columns
     for (int x = 0; x < w; ++x) {
-      for (const int y : {0, h - 1}) stack.push_back(y * w + x);
+      for (int k = std::max(0, x - kReach); k <= std::min(w - 1, x + kReach); ++k) {
+        rows[y * w + x] = std::max(rows[y * w + x], top[y * w + k]);
+      }
     }
-    for (int y = 0; y < h; ++y) {
-      for (const int x : {0, w - 1}) stack.push_back(y * w + x);
+  }
+  for (int c = 0; c < n_cells; ++c) {
+    if (sealed[c]) continue;
+    const int x = c % w, y = c / w;
+    double local = kNone;
+    for (int k = std::max(0, y - kReach); k <= std::min(h - 1, y + kReach); ++k) {
+      local = std::max(local, rows[k * w + x]);
     }
+    if (local == kNone) local = median_z_T;
+    const Eigen::Vector3d centre(g.lo.x() + (x - g.pad + 0.5) * g.cell,
+                                 g.lo.y() + (y - g.pad + 0.5) * g.cell, local);
+    shadow[c] = unseen(centre) ? 1 : 0;
+  }
+  return shadow;
+}
+
+// The cells the padded border reaches through empty cells that are neither sealed nor in a
+// shadow, dilated back by two cells.
+std::vector<char> OutsideCells(const FootprintGrid& g, const std::vector<char>& sealed,
+                               const std::vector<char>& shadow) {
+  const int w = g.w, h = g.h;
+  std::vector<char> outside(g.size(), 0);
+  std::vector<int> stack;
+  for (int x = 0; x < w; ++x) {
+    for (const int y : {0, h - 1}) stack.push_back(y * w + x);
+  }
+  for (int y = 0; y < h; ++y) {
+    for (const int x : {0, w - 1}) stack.push_back(y * w + x);
+  }
+  while (!stack.empty()) {
+    const int c = stack.back();
+    stack.pop_back();
+    if (outside[c] || sealed[c] || shadow[c]) continue;
+    outside[c] = 1;
+    const int x = c % w, y = c / w;
+    if (x > 0) stack.push_back(c - 1);
+    if (x < w - 1) stack.push_back(c + 1);
+    if (y > 0) stack.push_back(c - w);
+    if (y < h - 1) stack.push_back(c + w);
+  }
+  return Morph(g, Morph(g, outside, true), true);
+}
+
+// Holes filled: empty cells that the outside (the padded border) does not reach through
+// empty cells are enclosed by the cluster, such as the inside of a bowl or a pan that its
+// near wall hides from the sensor. Unseen, not seen empty: an object's own, not a gap
+// between two objects (which opens to the outside).
+// The flood runs on the footprint dilated by two cells (a rim's 5 mm gaps do not let it
+// in), and the outside it reaches is dilated back by two cells.
+// Nor does it pass through another cluster's shadow: when a cup in front hides part of a
+// pan's rim, the gap it leaves is unseen, not seen empty, and the pan's inside is still
+// enclosed (by its walls and the shadow).
+void FillHoles(const FootprintGrid& g, const std::vector<Eigen::Vector2d>& xy,
+               const std::vector<double>& z_T, const std::vector<int>& cluster,
+               const std::function<bool(const Eigen::Vector3d&)>& unseen, std::vector<char>& closed,
+               int* filled_cells) {
+  const int w = g.w, h = g.h, n_cells = g.size();
+  const std::vector<char> sealed = Morph(g, Morph(g, closed, true), true);
+  const std::vector<char> shadow = ShadowCells(g, sealed, xy, z_T, cluster, unseen);
+  const std::vector<char> outside = OutsideCells(g, sealed, shadow);
+  // Only holes of 10 cm² or more (kMinHoleCells): the sealing also encloses the tip of the
+  // wedge between two touching round objects (a few cm²), which must stay empty.
+  // A hole counts its cells seen empty (or hidden by the cluster itself); the shadow cells it
+  // reaches are filled only inside the footprint's convex hull (a bowl's rim notched by a
+  // cup's shadow is still a disc; the shadow beyond the bowl is not the bowl's).
+  std::vector<Eigen::Vector2d> occupied;
+  if (unseen) {
+    for (int c = 0; c < n_cells; ++c) {
+      if (closed[c]) occupied.emplace_back(c % w, c / w);
+    }
+  }
+  const std::vector<Eigen::Vector2d> hull =
+      occupied.size() >= 3 ? perception::ConvexHull(occupied) : std::vector<Eigen::Vector2d>{};
+  const auto in_hull = [&](int c) {
+    return hull.size() >= 3 &&
+           perception::SignedDistanceToConvexPolygon(hull, Eigen::Vector2d(c % w, c / w)) <= 0.5;
+  };
+  std::vector<char> seen(n_cells, 0);
+  std::vector<int> hole, stack;
+  for (int start = 0; start < n_cells; ++start) {
+    if (seen[start] || outside[start] || closed[start]) continue;
+    hole.clear();
+    int unshadowed = 0;
+    stack.push_back(start);
+    seen[start] = 1;
     while (!stack.empty()) {
       const int c = stack.back();
       stack.pop_back();
-      if (outside[c] || sealed[c] || shadow[c]) continue;
-      outside[c] = 1;
+      hole.push_back(c);
+      unshadowed += shadow[c] ? 0 : 1;
       const int x = c % w, y = c / w;
-      if (x > 0) stack.push_back(c - 1);
-      if (x < w - 1) stack.push_back(c + 1);
-      if (y > 0) stack.push_back(c - w);
-      if (y < h - 1) stack.push_back(c + w);
-    }
-    outside = morph(morph(outside, true), true);
-    // Only holes of 10 cm² or more (kMinHoleCells): the sealing also encloses the tip of the
-    // wedge between two touching round objects (a few cm²), which must stay empty.
-    // A hole counts its cells seen empty (or hidden by the cluster itself); the shadow cells it
-    // reaches are filled only inside the footprint's convex hull (a bowl's rim notched by a
-    // cup's shadow is still a disc; the shadow beyond the bowl is not the bowl's).
-    std::vector<Eigen::Vector2d> occupied;
-    if (unseen) {
-      for (int c = 0; c < n_cells; ++c) {
-        if (closed[c]) occupied.emplace_back(c % w, c / w);
+      for (const int next : {x > 0 ? c - 1 : -1, x < w - 1 ? c + 1 : -1, y > 0 ? c - w : -1,
+                             y < h - 1 ? c + w : -1}) {
+        if (next < 0 || seen[next] || outside[next] || closed[next]) continue;
+        seen[next] = 1;
+        stack.push_back(next);
       }
     }
-    const std::vector<Eigen::Vector2d> hull =
-        occupied.size() >= 3 ? perception::ConvexHull(occupied) : std::vector<Eigen::Vector2d>{};
-    const auto in_hull = [&](int c) {
-      return hull.size() >= 3 &&
-             perception::SignedDistanceToConvexPolygon(hull, Eigen::Vector2d(c % w, c / w)) <= 0.5;
-    };
-    std::vector<char> seen(n_cells, 0);
-    std::vector<int> hole;
-    for (int start = 0; start < n_cells; ++start) {
-      if (seen[start] || outside[start] || closed[start]) continue;
-      hole.clear();
-      int unshadowed = 0;
-      stack.push_back(start);
-      seen[start] = 1;
-      while (!stack.empty()) {
-        const int c = stack.back();
-        stack.pop_back();
-        hole.push_back(c);
-        unshadowed += shadow[c] ? 0 : 1;
-        const int x = c % w, y = c / w;
-        for (const int next : {x > 0 ? c - 1 : -1, x < w - 1 ? c + 1 : -1, y > 0 ? c - w : -1,
-                               y < h - 1 ? c + w : -1}) {
-          if (next < 0 || seen[next] || outside[next] || closed[next]) continue;
-          seen[next] = 1;
-          stack.push_back(next);
-        }
+    if (unshadowed >= kMinHoleCells) {
+      for (const int c : hole) {
+        if (!shadow[c] || in_hull(c)) closed[c] = 1;
       }
-      if (unshadowed >= kMinHoleCells) {
-        for (const int c : hole) {
-          if (!shadow[c] || in_hull(c)) closed[c] = 1;
-        }
-        if (filled_cells != nullptr) *filled_cells += unshadowed;
-      }
+      if (filled_cells != nullptr) *filled_cells += unshadowed;
     }
   }
-  // Chamfer distance transform (1, √2) to the nearest empty cell, in cells.
+}
+
+// Chamfer distance transform (1, √2) to the nearest empty cell, in cells.
+std::vector<double> ChamferDistance(const FootprintGrid& g, const std::vector<char>& closed) {
+  const int w = g.w, h = g.h;
   constexpr double kInf = 1e18;
-  std::vector<double> dt(n_cells, kInf);
-  for (int c = 0; c < n_cells; ++c) {
+  std::vector<double> dt(g.size(), kInf);
+  for (int c = 0; c < g.size(); ++c) {
     if (!closed[c]) dt[c] = 0.0;
   }
   const double diag = std::sqrt(2.0);
@@ -472,17 +477,25 @@ std::vector<std::vector<int>> SplitByFootprint(
                     dt[(y + 1) * w + x + 1] + diag, dt[(y + 1) * w + x - 1] + diag});
     }
   }
-  // Persistence watershed: cells from the highest distance down.
+  return dt;
+}
+
+// Persistence watershed: cells from the highest distance down; each joins the basin it drains
+// into, and basins that do not stand out by footprint_saddle_m (or are lower than
+// footprint_min_core_m) merge into the highest one they meet.
+void PersistenceWatershed(const FootprintGrid& g, const std::vector<char>& closed,
+                          const std::vector<double>& dt, const PerceptionParams& params,
+                          UnionFind& uf) {
+  const int w = g.w, n_cells = g.size();
   std::vector<int> order;
   for (int c = 0; c < n_cells; ++c) {
     if (closed[c]) order.push_back(c);
   }
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return dt[a] > dt[b]; });
-  UnionFind uf(n_cells);
   std::vector<double> peak(n_cells, 0.0);
   std::vector<char> done(n_cells, 0);
-  const double saddle = params.footprint_saddle_m / cell;
-  const double min_core = params.footprint_min_core_m / cell;
+  const double saddle = params.footprint_saddle_m / g.cell;
+  const double min_core = params.footprint_min_core_m / g.cell;
   std::vector<int> roots;
   roots.reserve(8);
   for (const int c : order) {
@@ -515,10 +528,15 @@ std::vector<std::vector<int>> SplitByFootprint(
       }
     }
   }
-  // A basin that fills less than footprint_min_solidity of its convex hull is no object's core
-  // but a part that wraps around another: a container's near wall and handle when an
-  // occluder's shadow breaks its rim (then its hidden inside is no hole). It joins the basin
-  // it shares the longest border with. Objects side by side have solid footprints.
+}
+
+// A basin that fills less than footprint_min_solidity of its convex hull is no object's core
+// but a part that wraps around another: a container's near wall and handle when an
+// occluder's shadow breaks its rim (then its hidden inside is no hole). It joins the basin
+// it shares the longest border with. Objects side by side have solid footprints.
+void MergeHollowBasins(const FootprintGrid& g, const std::vector<char>& closed,
+                       const PerceptionParams& params, UnionFind& uf) {
+  const int w = g.w, n_cells = g.size();
   for (bool changed = params.footprint_min_solidity > 0.0; changed;) {
     changed = false;
     std::map<int, std::vector<Eigen::Vector2d>> cells_of;
@@ -567,10 +585,48 @@ std::vector<std::vector<int>> SplitByFootprint(
     uf.parent[worst_root] = best;
     changed = true;
   }
+}
+
+// Touching objects whose tops meet (two cans side by side) have no concave crease between
+// them, but in the table-plane projection their footprints meet at a neck. The cluster's
+// footprint (occupancy on a 5 mm grid, closed by one cell, holes filled) gets a distance
+// transform (distance to the nearest empty cell); a persistence watershed floods it from the
+// highest values down: two basins that meet stay apart when the lower one's peak stands more
+// than footprint_saddle_m above the meeting level (an object's core behind a neck), and merge
+// otherwise (noise on a box's flat ridge, a handle's low spur). Points take their cell's basin.
+// `unseen(p_T)`, when given, says whether the sensor could not have seen a point p_T (in the table
+// frame T; `z_T` holds every point's T-frame height) because another cluster hides it.
+std::vector<std::vector<int>> SplitByFootprint(
+    const std::vector<Eigen::Vector2d>& xy, const std::vector<double>& z_T,
+    const std::vector<int>& cluster, const PerceptionParams& params,
+    const std::function<bool(const Eigen::Vector3d&)>& unseen, int* filled_cells = nullptr) {
+  if (filled_cells != nullptr) *filled_cells = 0;
+  if (!(params.footprint_saddle_m > 0.0) || cluster.size() < 2) return {cluster};
+  FootprintGrid g;
+  Eigen::Vector2d hi = xy[cluster[0]];
+  g.lo = hi;
+  for (const int i : cluster) {
+    g.lo = g.lo.cwiseMin(xy[i]);
+    hi = hi.cwiseMax(xy[i]);
+  }
+  g.w = static_cast<int>((hi.x() - g.lo.x()) / g.cell) + 1 + 2 * g.pad;
+  g.h = static_cast<int>((hi.y() - g.lo.y()) / g.cell) + 1 + 2 * g.pad;
+  if (static_cast<double>(g.w) * g.h > 4.0e6) return {cluster};
+  const int n_cells = g.size();
+  std::vector<char> occ(n_cells, 0);
+  for (const int i : cluster) occ[g.CellOf(xy[i])] = 1;
+  // Closing by one cell: dilate, then erode.
+  std::vector<char> closed = Morph(g, Morph(g, occ, true), false);
+  for (int c = 0; c < n_cells; ++c) closed[c] = closed[c] || occ[c];
+  FillHoles(g, xy, z_T, cluster, unseen, closed, filled_cells);
+  const std::vector<double> dt = ChamferDistance(g, closed);
+  UnionFind uf(n_cells);
+  PersistenceWatershed(g, closed, dt, params, uf);
+  MergeHollowBasins(g, closed, params, uf);
   std::map<int, int> part_of_root;
   std::vector<std::vector<int>> out;
   for (const int i : cluster) {
-    const int root = uf.Find(cell_of(i));
+    const int root = uf.Find(g.CellOf(xy[i]));
     const auto [it, inserted] = part_of_root.emplace(root, static_cast<int>(out.size()));
     if (inserted) out.emplace_back();
     out[it->second].push_back(i);

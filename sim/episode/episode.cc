@@ -2,30 +2,19 @@
 
 #include <unistd.h>
 
-#include <yaml-cpp/yaml.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <future>
 #include <iomanip>
-#include <nlohmann/json.hpp>
 #include <numbers>
-#include <numeric>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
 
 #include "planner/core/atomic_file.h"
-#include "planner/core/pose.h"
 #include "planner/core/random.h"
-#include "planner/decision/actions.h"
-#include "planner/decision/params_yaml.h"
-#include "planner/decision/policy.h"
-#include "planner/decision/recognizer.h"
-#include "planner/objects/pose_distance.h"
-#include "planner/perception/params.h"
-#include "planner/perception/perception.h"
-#include "planner/perception/refine.h"
+#include "planner/decision/record_json.h"
+#include "planner/planner.h"
 #include "sim/core/version.h"
 #include "sim/episode/grasp_check.h"
 #include "sim/laser/laser.h"
@@ -41,7 +30,7 @@ namespace vantage::sim {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using Json = nlohmann::ordered_json;
+using planner::Json;
 
 double Since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -52,18 +41,6 @@ std::uint64_t SweepSeed(std::uint64_t seed, int index) {
   return SplitMix64(seed * 0x100000001B3ULL + static_cast<std::uint64_t>(index) + 1);
 }
 
-Json PoseJson(const Eigen::Isometry3d& X) {
-  const Eigen::Quaterniond q(X.linear());
-  const Eigen::Vector3d t = X.translation();
-  return Json{{"position", {t.x(), t.y(), t.z()}},
-              {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}},
-              {"yaw", planner::YawOf(X.linear())}};
-}
-
-Json ViewJson(const planner::ViewPose& v) {
-  return Json{{"base_angle_rad", v.base_angle_rad}, {"torso_m", v.torso_m}};
-}
-
 std::string ViewText(const planner::ViewPose& v) {
   std::ostringstream s;
   s << std::fixed << std::setprecision(3) << "(θ " << v.base_angle_rad << ", h " << v.torso_m
@@ -71,117 +48,22 @@ std::string ViewText(const planner::ViewPose& v) {
   return s.str();
 }
 
-bool Has(const std::vector<std::string>& list, const std::string& item) {
-  return std::find(list.begin(), list.end(), item) != list.end();
-}
-
-struct LoadedParams {
-  planner::PerceptionParams perception;
-  planner::DecisionParams decision;
-  std::string perception_yaml;  // for the record
-};
-
-LoadedParams LoadParams(const std::optional<std::filesystem::path>& file) {
-  LoadedParams params;
-  if (!file) return params;
-  if (!std::filesystem::is_regular_file(*file)) {
-    throw std::runtime_error("params file not found: " + file->string());
-  }
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file->string());
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(file->string() + ": " + e.what());
-  }
-  if (!root.IsMap()) throw std::runtime_error(file->string() + ": expected a map at the top");
-  for (const auto& entry : root) {
-    const std::string key = entry.first.as<std::string>();
-    if (key == "perception") {
-      YAML::Emitter out;
-      out << entry.second;
-      params.perception =
-          planner::PerceptionParamsFromYaml(out.c_str(), file->string() + ": perception");
-    } else if (key == "decision") {
-      planner::ApplyDecisionYaml(entry.second, file->string() + ": decision", params.decision);
-    } else {
-      throw std::runtime_error(file->string() + ": unknown key '" + key +
-                               "' (known: perception, decision)");
+// The options' ablations as the planner's enums: every name must be known when `strict`, else
+// unknown ones are left out (for callers that only want the parameters; the episode checks).
+std::vector<planner::Ablation> Ablations(const EpisodeOptions& options, bool strict) {
+  std::vector<planner::Ablation> out;
+  for (const std::string& name : options.ablations) {
+    try {
+      out.push_back(planner::ParseAblation(name));
+    } catch (const std::runtime_error&) {
+      if (strict) throw;
     }
   }
-  params.perception_yaml = planner::ToYaml(params.perception);
-  return params;
+  return out;
 }
 
-Json WeightJson(const planner::WeightRecord& w) {
-  if (!w.weighed) return Json{{"weighed", false}, {"weight", 0.0}};
-  return Json{{"fitness_m", w.fitness_m},
-              {"fitness_weight", w.fitness_weight},
-              {"weight", w.weight},
-              {"predicted_visible", w.predicted_visible},
-              {"observed_points", w.observed_points},
-              {"penalties", w.PenaltyReasons()},
-              {"prior_turn_rad", w.prior_turn_rad}};
-}
-
-Json StepJson(const planner::StepRecord& r) {
-  Json hypotheses = Json::array();
-  for (const planner::HypothesisRecord& h : r.hypotheses) {
-    hypotheses.push_back(Json{
-        {"class", h.class_name},
-        {"stable_pose", h.stable_pose_index},
-        {"symmetric_pose", h.symmetric_pose_index},
-        {"pose", {{"x", h.pose.x_m}, {"y", h.pose.y_m}, {"z", h.z_m}, {"yaw", h.pose.yaw_rad}}},
-        {"p", h.p},
-        {"p_normalised", h.p_normalised},
-        {"update", WeightJson(h.weight)}});
-  }
-  Json actions = Json::array();
-  for (const planner::ActionGain& a : r.actions) {
-    actions.push_back(Json{{"view", ViewJson(a.view)},
-                           {"delta_f", a.gain},
-                           {"cost", a.cost},
-                           {"delta_f_per_cost", a.gain_per_cost}});
-  }
-  Json fitness = Json::object();  // -1: the class was not registered (no stable pose fits)
-  for (const auto& [name, e] : r.class_fitness_m) fitness[name] = e;
-  Json refused = Json::array();
-  for (const auto& [view, reason] : r.refused_moves) {
-    refused.push_back(Json{{"view", ViewJson(view)}, {"reason", reason}});
-  }
-  Json grasps = Json::array();
-  for (const planner::GraspCandidate& g : r.grasps) {
-    grasps.push_back(Json{{"name", g.name}, {"feasible", g.feasible}, {"reason", g.reason}});
-  }
-  return Json{{"perception",
-               {{"status", std::string(planner::ToString(r.perception_status))},
-                {"message", r.perception_message},
-                {"target_points", r.target_points},
-                {"obstacle_points", r.obstacle_points},
-                {"primitives", r.primitives},
-                {"absorbed_clusters", r.absorbed_clusters},
-                {"absorbed_points", r.absorbed_points}}},
-              {"class_fitness_m", fitness},
-              {"candidate_classes", r.candidate_classes},
-              {"belief_updated", r.belief_updated},
-              {"mass", r.mass},
-              {"f", r.utility},
-              {"map_index", r.map_index},
-              {"map_probability", r.map_probability},
-              {"pose_agreement", r.pose_agreement},
-              {"refinement", r.refinement_attempted
-                                 ? Json{{"refined", r.refinement.refined},
-                                        {"fitness_before_m", r.refinement.fitness_before_m},
-                                        {"fitness_after_m", r.refinement.fitness_after_m},
-                                        {"moved_m", r.refinement.moved_m},
-                                        {"turned_rad", r.refinement.turned_rad},
-                                        {"reason", r.refinement.reason}}
-                                 : Json(nullptr)},
-              {"hypotheses", hypotheses},
-              {"actions", actions},
-              {"chosen_action", r.chosen_action},
-              {"policy_reason", r.policy_reason},
-              {"refused_moves", refused},
-              {"grasps", grasps}};
+planner::PlannerParams LoadedParams(const EpisodeOptions& options) {
+  return options.params ? *options.params : planner::LoadPlannerParams(options.params_file);
 }
 
 }  // namespace
@@ -192,62 +74,16 @@ double RotationErrorModuloSymmetry(const planner::ObjectClass& object_class,
   return planner::RotationModuloSymmetry(object_class, R_W_true, R_W_chosen);
 }
 
-PreparationCache::Entry PreparationCache::Find(const planner::ObjectDatabase& database,
-                                               const planner::PerceptionParams& params,
-                                               std::launch launch) {
-  planner::PerceptionParams keyed = params;
-  keyed.threads = 1;
-  std::string key = database.dir().string() + "\n" + planner::ToYaml(keyed);
-  for (const planner::ObjectClass& c : database.classes()) {
-    key += "\n" + c.name + " " + std::to_string(c.cloud.p_O.size());
-  }
-  const std::lock_guard<std::mutex> lock(*mutex_);
-  auto it = entries_.find(key);
-  if (it == entries_.end()) {
-    // Deferred: the caller of Get prepares it on its own thread (no second thread to wait on).
-    Entry entry = std::async(launch, [&database, params] {
-                    return std::make_shared<const planner::PreparedDatabase>(
-                        planner::PrepareDatabase(database, params));
-                  }).share();
-    it = entries_.emplace(key, std::move(entry)).first;
-  }
-  return it->second;
-}
-
-void PreparationCache::Start(const planner::ObjectDatabase& database,
-                             const planner::PerceptionParams& params) {
-  Find(database, params, std::launch::async);
-}
-
-const planner::PreparedDatabase& PreparationCache::Get(const planner::ObjectDatabase& database,
-                                                       const planner::PerceptionParams& params) {
-  return *Find(database, params, std::launch::deferred).get();
-}
-
-size_t PreparationCache::size() const {
-  const std::lock_guard<std::mutex> lock(*mutex_);
-  return entries_.size();
-}
-
-namespace {
-
-// The perception parameters of LoadParams with the episode options applied.
-void ApplyPerceptionOptions(const EpisodeOptions& options, planner::PerceptionParams& pp) {
-  pp.threads = options.threads;
-  if (Has(options.ablations, "no-symmetry")) pp.symmetric_poses = 1;
-}
-
-}  // namespace
-
 planner::PerceptionParams EpisodePerceptionParams(const EpisodeOptions& options) {
-  planner::PerceptionParams pp = LoadParams(options.params_file).perception;
-  ApplyPerceptionOptions(options, pp);
-  return pp;
+  planner::RunSettings settings;
+  settings.threads = options.threads;
+  settings.ablations = Ablations(options, /*strict=*/false);
+  return planner::ApplyRunSettings(LoadedParams(options), settings).perception;
 }
 
 std::function<std::string(const World&, const std::string&)> GraspableTargetCondition(
     const planner::ObjectDatabase& database, const Pr2Model& pr2, const EpisodeOptions& options) {
-  const planner::GraspParams filter = LoadParams(options.params_file).decision.grasp;
+  const planner::GraspParams filter = LoadedParams(options).decision.grasp;
   return [&database, &pr2, filter](const World& world, const std::string& target) -> std::string {
     for (const ObjectState& o : world.Objects()) {
       if (o.name != target) continue;
@@ -265,410 +101,453 @@ std::function<std::string(const World&, const std::string&)> GraspableTargetCond
   };
 }
 
-EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
-                          const planner::ObjectDatabase& database, const Pr2Model& pr2,
-                          std::ostream* log) {
-  const auto t_start = Clock::now();
-  // --- inputs ----------------------------------------------------------------------------
-  std::unique_ptr<planner::Policy> policy = planner::MakePolicy(options.policy);
-  if (!policy) {
-    std::string known;
-    for (const std::string& n : planner::PolicyNames()) known += (known.empty() ? "" : ", ") + n;
-    throw std::runtime_error("unknown policy '" + options.policy + "' (known: " + known + ")");
-  }
-  for (const std::string& a : options.ablations) {
-    if (std::find(std::begin(kAblations), std::end(kAblations), a) == std::end(kAblations)) {
-      throw std::runtime_error("unknown ablation '" + a +
-                               "' (known: oracle-segmentation, no-priors, no-symmetry)");
+// --- inputs --------------------------------------------------------------------------------
+
+Episode::Episode(const Scene& scene, EpisodeOptions options,
+                 const planner::ObjectDatabase& database, const Pr2Model& pr2, std::ostream* log)
+    : t_start_(Clock::now()),
+      scene_(scene),
+      options_(std::move(options)),
+      database_(database),
+      pr2_(pr2),
+      log_(log) {
+  policy_ =
+      options_.make_policy ? options_.make_policy() : planner::MakeNamedPolicy(options_.policy);
+  if (!policy_) throw std::runtime_error("the policy factory made no policy");
+  planner::RunSettings settings;
+  settings.ablations = Ablations(options_, /*strict=*/true);
+  if (scene_.target.empty()) throw std::runtime_error("the scene names no target object");
+  if (!options_.out_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(options_.out_dir, ec);
+    if (ec || ::access(options_.out_dir.c_str(), W_OK) != 0) {
+      throw std::runtime_error("cannot write to output directory " + options_.out_dir.string() +
+                               (ec ? ": " + ec.message() : std::string(": not writable")));
     }
   }
-  if (scene.target.empty()) throw std::runtime_error("the scene names no target object");
-  std::error_code ec;
-  std::filesystem::create_directories(options.out_dir, ec);
-  if (ec || ::access(options.out_dir.c_str(), W_OK) != 0) {
-    throw std::runtime_error("cannot write to output directory " + options.out_dir.string() +
-                             (ec ? ": " + ec.message() : std::string(": not writable")));
-  }
-  LoadedParams params = LoadParams(options.params_file);
-  planner::PerceptionParams& pp = params.perception;
-  planner::DecisionParams& dp = params.decision;
-  ApplyPerceptionOptions(options, pp);
-  dp.num_threads = options.threads;
-  dp.seed = scene.seed;
-  if (options.max_observations > 0) dp.max_observations = options.max_observations;
-  if (Has(options.ablations, "no-priors")) dp.belief.use_priors = false;
-  const bool oracle = Has(options.ablations, "oracle-segmentation");
-  const LaserParams laser = LaserPreset(options.laser_preset);
+  loaded_ = LoadedParams(options_);
+  settings.threads = options_.threads;
+  settings.seed = scene_.seed;
+  settings.max_observations = options_.max_observations;
+  params_ = planner::ApplyRunSettings(loaded_, settings);
+  oracle_ = settings.Has(planner::Ablation::kOracleSegmentation);
+  laser_ = LaserPreset(options_.laser_preset);
+  policy_name_ = policy_->name();
   // The database preparation (registration's features and tables, ~0.3 s on 2 threads) runs
   // while the world is built, the first scan swept and segmented; the first registration waits
   // for it. A shared cache that holds the entry already answers at once.
-  PreparationCache own_preparations;
-  PreparationCache& preparations =
-      options.preparations != nullptr ? *options.preparations : own_preparations;
-  preparations.Start(database, pp);
+  preparations_ = options_.preparations != nullptr ? options_.preparations : &own_preparations_;
+  preparations_->Start(database_, params_.perception);
+}
 
-  // --- world -----------------------------------------------------------------------------
-  Json timings;
-  auto t0 = Clock::now();
-  std::optional<ObjectCatalog> own_catalog;
-  if (options.catalog == nullptr) own_catalog = ObjectCatalog::FromDatabase(database);
-  const ObjectCatalog& catalog = options.catalog != nullptr ? *options.catalog : *own_catalog;
+Episode::~Episode() = default;
+
+// --- world set-up --------------------------------------------------------------------------
+
+void Episode::SetUpWorld() {
+  const auto t0 = Clock::now();
+  if (options_.catalog == nullptr) own_catalog_ = ObjectCatalog::FromDatabase(database_);
+  catalog_ = options_.catalog != nullptr ? options_.catalog : &*own_catalog_;
   WorldOptions world_options;
-  if (options.settle_timeout_s > 0.0) world_options.settle_timeout_s = options.settle_timeout_s;
-  World world = World::Build(scene, catalog, pr2, world_options);
-  timings["settle_s"] = Since(t0);
-  const std::vector<ObjectState> objects = world.Objects();
-  const auto truth_it = std::find_if(objects.begin(), objects.end(),
-                                     [&](const ObjectState& o) { return o.name == scene.target; });
-  if (truth_it == objects.end()) {
-    throw std::runtime_error("scene target '" + scene.target + "' is not an object of the scene");
+  if (options_.settle_timeout_s > 0.0) world_options.settle_timeout_s = options_.settle_timeout_s;
+  world_.emplace(World::Build(scene_, *catalog_, pr2_, world_options));
+  settle_s_ = Since(t0);
+  objects_ = world_->Objects();
+  const auto truth_it = std::find_if(objects_.begin(), objects_.end(),
+                                     [&](const ObjectState& o) { return o.name == scene_.target; });
+  if (truth_it == objects_.end()) {
+    throw std::runtime_error("scene target '" + scene_.target + "' is not an object of the scene");
   }
-  const ObjectState truth = *truth_it;
+  truth_ = *truth_it;
   const auto [visible_hits, alone_hits] =
-      TargetVisibility(world, scene.target, laser, options.threads);
-  const double visible_fraction =
-      alone_hits > 0 ? static_cast<double>(visible_hits) / alone_hits : 0.0;
-  const planner::ObjectClass& truth_class = database.Find(truth.class_name);
+      TargetVisibility(*world_, scene_.target, laser_, options_.threads);
+  visible_fraction_ = alone_hits > 0 ? static_cast<double>(visible_hits) / alone_hits : 0.0;
+  truth_class_ = &database_.Find(truth_.class_name);
   // Whether the episode can be won at all: a grasp an oracle knowing the pose could take.
   const auto t_scoring = Clock::now();
   // The static bodies as the episode starts; the final grasp check reuses them while no object
   // has moved (the robot never touches them, but that is checked, not assumed).
-  const GraspChecker start_checker(world.Geometry(), pr2);
-  const std::vector<std::string> oracle_grasp =
-      FeasibleTrueGrasps(start_checker, truth_class, truth.X_WO, scene.target, scene.table.height_m,
-                         dp.grasp, /*max_count=*/1);
-  double scoring_s = Since(t_scoring);
+  start_checker_.emplace(world_->Geometry(), pr2_);
+  oracle_grasp_ = FeasibleTrueGrasps(*start_checker_, *truth_class_, truth_.X_WO, scene_.target,
+                                     scene_.table.height_m, params_.decision.grasp,
+                                     /*max_count=*/1);
+  scoring_s_ = Since(t_scoring);
 
   // The planner's sensor rig, from the robot model (the planner never reads the URDF).
-  const Eigen::Vector3d p_BL = pr2.X_BL(0.0, 0.0).translation();
-  dp.rig.base_circle_radius_m = world.ring_radius_m();
-  dp.rig.laser_forward_m = p_BL.x();
-  dp.rig.laser_lateral_m = p_BL.y();
-  dp.rig.laser_height_m = p_BL.z();
+  const Eigen::Vector3d p_BL = pr2_.X_BL(0.0, 0.0).translation();
+  rig_.base_circle_radius_m = world_->ring_radius_m();
+  rig_.laser_forward_m = p_BL.x();
+  rig_.laser_lateral_m = p_BL.y();
+  rig_.laser_height_m = p_BL.z();
+}
 
-  // --- the loop --------------------------------------------------------------------------
-  double scan_s = 0.0, render_s = 0.0;
-  std::vector<int> labels;  // oracle segmentation: per point of the current scan
-  struct SweepInfo {
-    int points = 0, target_points = 0, self_hits = 0;
-    double duration_s = 0.0;
-  };
-  int target_body = -1;
-  std::vector<int> object_label_of_body;
-  auto sweep = [&](int index, SweepInfo& info) {
-    const auto ts = Clock::now();
-    const WorldGeometry geometry = world.Geometry();
-    if (object_label_of_body.empty()) {
-      int next_obstacle = 2;
-      for (const BodyGeometry& b : geometry.bodies) {
-        const auto id = static_cast<std::size_t>(b.body_id);
-        if (object_label_of_body.size() <= id) object_label_of_body.resize(id + 1, 0);
-        if (b.kind == BodyKind::kObject) {
-          if (b.name == scene.target) {
-            target_body = b.body_id;
-            object_label_of_body[id] = 1;
-          } else {
-            object_label_of_body[id] = next_obstacle++;
-          }
+// --- the laser rig's sweep -----------------------------------------------------------------
+
+SweepResult Episode::Sweep(int index) {
+  const auto ts = Clock::now();
+  const WorldGeometry geometry = world_->Geometry();
+  if (object_label_of_body_.empty()) {
+    int next_obstacle = 2;
+    for (const BodyGeometry& b : geometry.bodies) {
+      const auto id = static_cast<std::size_t>(b.body_id);
+      if (object_label_of_body_.size() <= id) object_label_of_body_.resize(id + 1, 0);
+      if (b.kind == BodyKind::kObject) {
+        if (b.name == scene_.target) {
+          target_body_ = b.body_id;
+          object_label_of_body_[id] = 1;
+        } else {
+          object_label_of_body_[id] = next_obstacle++;
         }
       }
     }
-    std::vector<Eigen::Isometry3d> X_WL;
-    for (double tilt : TiltAngles(laser)) X_WL.push_back(world.LaserPose(world.view(), tilt));
-    const RayScene rays(geometry);
-    SweepResult result =
-        Sweep(rays, geometry, laser, X_WL, SweepSeed(scene.seed, index), options.threads);
-    result.scan.view = world.view();
-    labels.assign(result.hit_body_id.size(), 0);
-    info = SweepInfo{};
-    for (std::size_t i = 0; i < result.hit_body_id.size(); ++i) {
-      const auto id = static_cast<std::size_t>(result.hit_body_id[i]);
-      labels[i] = id < object_label_of_body.size() ? object_label_of_body[id] : 0;
-      if (result.hit_body_id[i] == target_body) ++info.target_points;
-    }
-    info.points = static_cast<int>(result.scan.p_W.size());
-    info.self_hits = result.self_hits;
-    info.duration_s = result.duration_s;
-    scan_s += Since(ts);
-    return result;
-  };
+  }
+  std::vector<Eigen::Isometry3d> X_WL;
+  for (double tilt : TiltAngles(laser_)) X_WL.push_back(world_->LaserPose(world_->view(), tilt));
+  const RayScene rays(geometry);
+  SweepResult result = vantage::sim::Sweep(rays, geometry, laser_, X_WL,
+                                           SweepSeed(scene_.seed, index), options_.threads);
+  result.scan.view = world_->view();
+  labels_.assign(result.hit_body_id.size(), 0);
+  info_ = SweepInfo{};
+  for (std::size_t i = 0; i < result.hit_body_id.size(); ++i) {
+    const auto id = static_cast<std::size_t>(result.hit_body_id[i]);
+    labels_[i] = id < object_label_of_body_.size() ? object_label_of_body_[id] : 0;
+    if (result.hit_body_id[i] == target_body_) ++info_.target_points;
+  }
+  info_.points = static_cast<int>(result.scan.p_W.size());
+  info_.self_hits = result.self_hits;
+  info_.duration_s = result.duration_s;
+  scan_s_ += Since(ts);
+  return result;
+}
 
-  SweepInfo info;
-  SweepResult current = sweep(0, info);
-  if (info.target_points == 0) {
-    throw std::runtime_error("target '" + scene.target +
+// --- the closed loop -----------------------------------------------------------------------
+
+void Episode::Reset() {
+  if (world_) throw std::logic_error("Episode::Reset: called twice");
+  SetUpWorld();
+  current_ = Sweep(0);
+  StartPlanner();
+  Observe();
+}
+
+// The hint (the user's click: the centroid of the target's points in the first scan) and the
+// recognizer.
+void Episode::StartPlanner() {
+  if (info_.target_points == 0) {
+    throw std::runtime_error("target '" + scene_.target +
                              "' is hidden completely from the start view " +
-                             ViewText(world.view()) + ": no laser point hit it");
+                             ViewText(world_->view()) + ": no laser point hit it");
   }
-  Eigen::Vector3d hint_W = Eigen::Vector3d::Zero();
-  for (std::size_t i = 0; i < current.hit_body_id.size(); ++i) {
-    if (current.hit_body_id[i] == target_body) hint_W += current.scan.p_W[i];
+  planner::RecognizerSetup setup;
+  for (std::size_t i = 0; i < current_.hit_body_id.size(); ++i) {
+    if (current_.hit_body_id[i] == target_body_) setup.hint_W += current_.scan.p_W[i];
   }
-  hint_W /= info.target_points;
-  const int first_target_points = info.target_points;
-
-  planner::PerceptionFunctions perception;
-  perception.segment = [&](const planner::Scan& scan, const Eigen::Vector3d& hint) {
-    return oracle ? planner::SegmentWithLabels(scan, labels, pp) : planner::Segment(scan, hint, pp);
-  };
-  perception.hypothesize = [&](const planner::Observation& observation) {
-    return planner::GenerateHypotheses(observation, database, preparations.Get(database, pp), pp);
-  };
-  perception.refine = [&](const planner::Hypothesis& h, const planner::Observation& observation,
-                          double max_move_m, double max_turn_rad) {
-    return planner::RefineHypothesis(h, observation, database.classes(),
-                                     preparations.Get(database, pp), pp, max_move_m, max_turn_rad);
-  };
-  const std::string policy_name = policy->name();
-  planner::Recognizer recognizer(database.classes(), hint_W, dp, std::move(policy), perception);
+  setup.hint_W /= info_.target_points;
+  first_target_points_ = info_.target_points;
+  setup.rig = rig_;
+  if (oracle_) setup.oracle_labels = &labels_;
+  recognizer_ =
+      planner::MakeRecognizer(database_, *preparations_, params_, std::move(policy_), setup);
   // A view the robot cannot drive to (it would hit an object on the way) is not chosen: the
   // policy picks again among the others (the step records the refused ones).
-  recognizer.SetMoveCheck([&world](const planner::ViewPose& to) {
-    const MoveResult check = world.CheckMove(to);
+  recognizer_->SetMoveCheck([this](const planner::ViewPose& to) {
+    const MoveResult check = world_->CheckMove(to);
     return check.ok ? std::string() : check.reason;
   });
+}
 
-  std::unique_ptr<SnapshotRenderer> renderer;
-  Json steps = Json::array();
-  Json step_timings = Json::array();  // wall times per step: kept out of `steps` (determinism)
-  double cost_theta = 0.0, cost_h = 0.0, cost_0 = 0.0, motion_s = 0.0, sweep_s = 0.0;
-  double perception_s = 0.0, decision_s = 0.0;  // step 0's perception waits for the preparation
-  planner::Decision decision;
-  std::string outcome, reason;
-  std::string reason_kind;  // a stable category of the reason (no numbers): what campaigns group
-  for (int k = 0;; ++k) {
-    sweep_s += info.duration_s;
-    const planner::ViewPose view = world.view();
-    decision = recognizer.Step(current.scan, view);
-    const planner::StepRecord& record = recognizer.records().back();
-    perception_s += record.timings.perception_s;
-    decision_s += record.timings.update_s + record.timings.selection_s;
-    step_timings.push_back({{"index", k},
-                            {"perception_s", record.timings.perception_s},
-                            {"update_s", record.timings.update_s},
-                            {"selection_s", record.timings.selection_s}});
-    Json step = StepJson(record);
-    Json head{{"index", k},
-              {"view", ViewJson(view)},
-              {"scan",
-               {{"points", info.points},
-                {"target_points", info.target_points},
-                {"self_hits", info.self_hits},
-                {"sweep_s", info.duration_s}}}};
-    head.update(step);
-    head["decision"] = std::string(planner::ToString(decision.kind));
-
-    if (options.clouds) {
-      WriteLabeledPcd(options.out_dir / ("step_" + std::to_string(k) + ".pcd"), current.scan,
-                      current.hit_body_id);
-    }
-    if (options.snapshots) {
-      const auto tr = Clock::now();
-      if (!renderer) {
-        renderer = std::make_unique<SnapshotRenderer>(options.snapshot_width_px,
-                                                      options.snapshot_height_px);
-      }
-      const WorldGeometry geometry = world.Geometry();
-      SnapshotOverlays overlays;
-      overlays.points_W = current.scan.p_W;
-      for (int id : current.hit_body_id) overlays.point_is_target.push_back(id == target_body);
-      overlays.sensor_origins_W.push_back(current.scan.origin_W.front());
-      if (const planner::Observation* observation = recognizer.last_observation()) {
-        overlays.obstacles = observation->primitives;
-      }
-      for (const planner::Hypothesis& h : recognizer.belief()) {
-        if (h.p <= 0.0) continue;
-        overlays.hypotheses.push_back({h, catalog.Find(h.class_name).mesh});
-      }
-      WritePng(options.out_dir / ("step_" + std::to_string(k) + ".png"),
-               renderer->Render(geometry, OverviewCamera(geometry), overlays));
-      render_s += Since(tr);
-    }
-
-    if (log != nullptr) {
-      *log << "step " << k << "  view " << ViewText(view) << "  points " << info.points
-           << " (target " << info.target_points << ")  hypotheses " << record.hypotheses.size()
-           << "  f " << std::fixed << std::setprecision(3) << record.utility << "  → "
-           << planner::ToString(decision.kind);
-      if (decision.kind == planner::DecisionKind::kMoveTo) *log << " " << ViewText(decision.view);
-      *log << "\n";
-    }
-
-    if (decision.kind != planner::DecisionKind::kMoveTo) {
-      steps.push_back(head);
-      break;
-    }
-    // Drive there: the cost of eq. 10 and the simulated duration.
-    const double d_theta =
-        std::abs(planner::AngleDifference(decision.view.base_angle_rad, view.base_angle_rad));
-    const double d_h = std::abs(decision.view.torso_m - view.torso_m);
-    const MoveResult move = world.MoveTo(decision.view);
-    head["move"] = {{"to", ViewJson(decision.view)},
-                    {"ok", move.ok},
-                    {"duration_s", move.duration_s},
-                    {"reason", move.reason},
-                    {"cost",
-                     {{"theta", dp.cost.c_theta_per_rad * d_theta},
-                      {"h", dp.cost.c_h_per_m * d_h},
-                      {"c0", dp.cost.c_0},
-                      {"total", planner::ActionCost(view, decision.view, dp.cost)}}}};
-    steps.push_back(head);
-    if (!move.ok) {
-      outcome = "gave_up";
-      reason = "the sim refused the move to " + ViewText(decision.view) + ": " + move.reason;
-      reason_kind = "move_refused";
-      break;
-    }
-    cost_theta += dp.cost.c_theta_per_rad * d_theta;
-    cost_h += dp.cost.c_h_per_m * d_h;
-    cost_0 += dp.cost.c_0;
-    motion_s += move.duration_s;
-    current = sweep(k + 1, info);
+// The planner perceives, updates and checks termination on the current scan; a final decision
+// completes the step at once, otherwise a view is to be chosen.
+void Episode::Observe() {
+  sweep_s_ += info_.duration_s;
+  view_ = world_->view();
+  if (std::optional<planner::Decision> d = recognizer_->Observe(current_.scan, view_)) {
+    CompleteStep(*d);
   }
+}
 
-  // --- scoring ---------------------------------------------------------------------------
-  Json score;
-  if (outcome.empty() && decision.kind == planner::DecisionKind::kGiveUp) {
-    outcome =
-        decision.reason == planner::GiveUpReason::kBudgetExhausted ? "budget_exhausted" : "gave_up";
-    reason = std::string(planner::ToString(decision.reason)) + ": " + decision.message;
-    reason_kind = std::string(planner::ToString(decision.reason));
-  } else if (outcome.empty()) {  // kGrasp
-    const bool class_right = decision.class_name == truth.class_name;
-    score["class_right"] = class_right;
-    if (!class_right) {
-      outcome = "wrong_class";
-      reason = "chose " + decision.class_name + ", the target is a " + truth.class_name;
-      reason_kind = "wrong_class";
-    } else {
-      const double translation_m = (decision.X_WO.translation() - truth.X_WO.translation()).norm();
-      const double rotation_rad =
-          RotationErrorModuloSymmetry(truth_class, truth.X_WO.linear(), decision.X_WO.linear());
-      const ScoringParams tolerances;
-      score["translation_error_m"] = translation_m;
-      score["rotation_error_rad"] = rotation_rad;
-      if (translation_m > tolerances.max_translation_error_m ||
-          rotation_rad > tolerances.max_yaw_error_rad) {
-        std::ostringstream s;
-        s << std::fixed << std::setprecision(3) << "pose off by " << translation_m * 100.0
-          << " cm and " << rotation_rad * 180.0 / std::numbers::pi
-          << "° modulo symmetry (tolerance 2 cm, 15°)";
-        outcome = "wrong_pose";
-        reason = s.str();
-        const bool off_m = translation_m > tolerances.max_translation_error_m;
-        const bool off_rad = rotation_rad > tolerances.max_yaw_error_rad;
-        reason_kind =
-            off_m && off_rad ? "position_and_rotation" : (off_m ? "position" : "rotation");
-      } else {
-        const auto grasp_it =
-            std::find_if(truth_class.grasps.begin(), truth_class.grasps.end(),
-                         [&](const planner::Grasp& g) { return g.name == decision.grasp_name; });
-        const double opening = grasp_it != truth_class.grasps.end() ? grasp_it->opening_m : 0.09;
-        const auto t_check = Clock::now();
-        const std::vector<ObjectState> now = world.Objects();
-        const bool unmoved =
-            std::equal(now.begin(), now.end(), objects.begin(), objects.end(),
-                       [](const ObjectState& a, const ObjectState& b) {
-                         return a.name == b.name && a.X_WO.matrix() == b.X_WO.matrix();
-                       });
-        std::optional<GraspChecker> moved_checker;
-        if (!unmoved) moved_checker.emplace(world.Geometry(), pr2);
-        const GraspCheck check =
-            (unmoved ? start_checker : *moved_checker).Check(decision.X_WG, opening, scene.target);
-        scoring_s += Since(t_check);
-        score["grasp"] = {{"name", decision.grasp_name},
-                          {"opening_m", opening},
-                          {"feasible", check.feasible},
-                          {"collisions", check.collisions},
-                          {"left_finger_contact", check.left_finger_contact},
-                          {"right_finger_contact", check.right_finger_contact}};
-        outcome = check.feasible ? "success" : "infeasible_grasp";
-        reason = check.reason;
-        if (!check.feasible) {
-          reason_kind = check.collisions.empty() ? "no_finger_contact" : "gripper_collision";
-        }
-      }
-    }
+bool Episode::Step(std::optional<planner::ViewPose> chosen, std::string reason) {
+  if (!recognizer_) throw std::logic_error("Episode::Step: call Reset first");
+  if (done_) throw std::logic_error("Episode::Step: the episode is over");
+  const std::optional<planner::Decision> d =
+      chosen ? recognizer_->SelectView(*chosen, std::move(reason)) : recognizer_->Select();
+  if (!d) return false;
+  CompleteStep(*d);
+  if (!done_) {
+    current_ = Sweep(static_cast<int>(recognizer_->records().size()));
+    Observe();
   }
+  return true;
+}
 
-  // --- episode.json ----------------------------------------------------------------------
-  const int observations = static_cast<int>(recognizer.records().size());
-  const double cost_total = cost_theta + cost_h + cost_0;
-  Json j;
+std::vector<planner::ActionGain> Episode::candidates() const {
+  return recognizer_ ? recognizer_->candidate_actions() : std::vector<planner::ActionGain>{};
+}
+
+bool Episode::gains_computed() const { return recognizer_ && recognizer_->gains_computed(); }
+
+planner::ViewPose Episode::view() const { return world_ ? world_->view() : planner::ViewPose{}; }
+
+// The step's decision is known: its record, files and log line; then the move, or the end.
+void Episode::CompleteStep(const planner::Decision& decision) {
+  decision_ = decision;
+  const int k = static_cast<int>(recognizer_->records().size()) - 1;
+  const planner::StepRecord& record = recognizer_->records().back();
+  perception_s_ += record.timings.perception_s;
+  decision_s_ += record.timings.update_s + record.timings.selection_s;
+  step_timings_.push_back({{"index", k},
+                           {"perception_s", record.timings.perception_s},
+                           {"update_s", record.timings.update_s},
+                           {"selection_s", record.timings.selection_s}});
+  Json head = StepHead(k, view_, record, decision);
+  WriteStepFiles(k);
+  LogStep(k, view_, record, decision);
+  if (decision.kind != planner::DecisionKind::kMoveTo) {
+    steps_.push_back(head);
+    done_ = true;
+    return;
+  }
+  done_ = !Drive(view_, decision, head);
+  steps_.push_back(head);
+}
+
+Json Episode::StepHead(int k, const planner::ViewPose& view, const planner::StepRecord& record,
+                       const planner::Decision& decision) const {
+  Json head{{"index", k},
+            {"view", planner::ViewJson(view)},
+            {"scan",
+             {{"points", info_.points},
+              {"target_points", info_.target_points},
+              {"self_hits", info_.self_hits},
+              {"sweep_s", info_.duration_s}}}};
+  head.update(planner::StepRecordJson(record));
+  head["decision"] = std::string(planner::ToString(decision.kind));
+  return head;
+}
+
+void Episode::WriteStepFiles(int k) {
+  if (options_.out_dir.empty()) return;
+  if (options_.clouds) {
+    WriteLabeledPcd(options_.out_dir / ("step_" + std::to_string(k) + ".pcd"), current_.scan,
+                    current_.hit_body_id);
+  }
+  if (!options_.snapshots) return;
+  const auto tr = Clock::now();
+  if (!renderer_) {
+    renderer_ =
+        std::make_unique<SnapshotRenderer>(options_.snapshot_width_px, options_.snapshot_height_px);
+  }
+  const WorldGeometry geometry = world_->Geometry();
+  SnapshotOverlays overlays;
+  overlays.points_W = current_.scan.p_W;
+  for (int id : current_.hit_body_id) overlays.point_is_target.push_back(id == target_body_);
+  overlays.sensor_origins_W.push_back(current_.scan.origin_W.front());
+  if (const planner::Observation* observation = recognizer_->last_observation()) {
+    overlays.obstacles = observation->primitives;
+  }
+  for (const planner::Hypothesis& h : recognizer_->belief()) {
+    if (h.p <= 0.0) continue;
+    overlays.hypotheses.push_back({h, catalog_->Find(h.class_name).mesh});
+  }
+  WritePng(options_.out_dir / ("step_" + std::to_string(k) + ".png"),
+           renderer_->Render(geometry, OverviewCamera(geometry), overlays));
+  render_s_ += Since(tr);
+}
+
+void Episode::LogStep(int k, const planner::ViewPose& view, const planner::StepRecord& record,
+                      const planner::Decision& decision) const {
+  if (log_ == nullptr) return;
+  *log_ << "step " << k << "  view " << ViewText(view) << "  points " << info_.points << " (target "
+        << info_.target_points << ")  hypotheses " << record.hypotheses.size() << "  f "
+        << std::fixed << std::setprecision(3) << record.utility << "  → "
+        << planner::ToString(decision.kind);
+  if (decision.kind == planner::DecisionKind::kMoveTo) *log_ << " " << ViewText(decision.view);
+  *log_ << "\n";
+}
+
+// Drives there: the cost of eq. 10 and the simulated duration. False when the sim refused.
+bool Episode::Drive(const planner::ViewPose& from, const planner::Decision& decision, Json& head) {
+  const planner::MoveCost cost = planner::CostOfMove(from, decision.view, params_.decision.cost);
+  const MoveResult move = world_->MoveTo(decision.view);
+  head["move"] = {
+      {"to", planner::ViewJson(decision.view)},
+      {"ok", move.ok},
+      {"duration_s", move.duration_s},
+      {"reason", move.reason},
+      {"cost", {{"theta", cost.theta}, {"h", cost.h}, {"c0", cost.c0}, {"total", cost.total}}}};
+  if (!move.ok) {
+    outcome_ = "gave_up";
+    reason_ = "the sim refused the move to " + ViewText(decision.view) + ": " + move.reason;
+    reason_kind_ = "move_refused";
+    return false;
+  }
+  cost_theta_ += cost.theta;
+  cost_h_ += cost.h;
+  cost_0_ += cost.c0;
+  motion_s_ += move.duration_s;
+  return true;
+}
+
+// --- scoring -------------------------------------------------------------------------------
+
+const EpisodeSummary& Episode::Result() {
+  if (!done_) throw std::logic_error("Episode::Result: the episode is not over");
+  if (!summary_) {
+    Score();
+    Write();
+  }
+  return *summary_;
+}
+
+void Episode::Score() {
+  if (!outcome_.empty()) return;  // the sim refused a move
+  if (decision_.kind == planner::DecisionKind::kGiveUp) {
+    outcome_ = decision_.reason == planner::GiveUpReason::kBudgetExhausted ? "budget_exhausted"
+                                                                           : "gave_up";
+    reason_ = std::string(planner::ToString(decision_.reason)) + ": " + decision_.message;
+    reason_kind_ = std::string(planner::ToString(decision_.reason));
+    return;
+  }
+  const bool class_right = decision_.class_name == truth_.class_name;
+  score_["class_right"] = class_right;
+  if (!class_right) {
+    outcome_ = "wrong_class";
+    reason_ = "chose " + decision_.class_name + ", the target is a " + truth_.class_name;
+    reason_kind_ = "wrong_class";
+    return;
+  }
+  const double translation_m = (decision_.X_WO.translation() - truth_.X_WO.translation()).norm();
+  const double rotation_rad =
+      RotationErrorModuloSymmetry(*truth_class_, truth_.X_WO.linear(), decision_.X_WO.linear());
+  const ScoringParams tolerances;
+  score_["translation_error_m"] = translation_m;
+  score_["rotation_error_rad"] = rotation_rad;
+  const bool off_m = translation_m > tolerances.max_translation_error_m;
+  const bool off_rad = rotation_rad > tolerances.max_yaw_error_rad;
+  if (off_m || off_rad) {
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(3) << "pose off by " << translation_m * 100.0 << " cm and "
+      << rotation_rad * 180.0 / std::numbers::pi << "° modulo symmetry (tolerance 2 cm, 15°)";
+    outcome_ = "wrong_pose";
+    reason_ = s.str();
+    reason_kind_ = off_m && off_rad ? "position_and_rotation" : (off_m ? "position" : "rotation");
+    return;
+  }
+  ScoreGrasp();
+}
+
+// The right class at the right pose: is the chosen grasp feasible in the world as it is?
+void Episode::ScoreGrasp() {
+  const auto grasp_it =
+      std::find_if(truth_class_->grasps.begin(), truth_class_->grasps.end(),
+                   [&](const planner::Grasp& g) { return g.name == decision_.grasp_name; });
+  const double opening = grasp_it != truth_class_->grasps.end() ? grasp_it->opening_m : 0.09;
+  const auto t_check = Clock::now();
+  const std::vector<ObjectState> now = world_->Objects();
+  const bool unmoved = std::equal(now.begin(), now.end(), objects_.begin(), objects_.end(),
+                                  [](const ObjectState& a, const ObjectState& b) {
+                                    return a.name == b.name && a.X_WO.matrix() == b.X_WO.matrix();
+                                  });
+  std::optional<GraspChecker> moved_checker;
+  if (!unmoved) moved_checker.emplace(world_->Geometry(), pr2_);
+  const GraspCheck check =
+      (unmoved ? *start_checker_ : *moved_checker).Check(decision_.X_WG, opening, scene_.target);
+  scoring_s_ += Since(t_check);
+  score_["grasp"] = {{"name", decision_.grasp_name},
+                     {"opening_m", opening},
+                     {"feasible", check.feasible},
+                     {"collisions", check.collisions},
+                     {"left_finger_contact", check.left_finger_contact},
+                     {"right_finger_contact", check.right_finger_contact}};
+  outcome_ = check.feasible ? "success" : "infeasible_grasp";
+  reason_ = check.reason;
+  if (!check.feasible) {
+    reason_kind_ = check.collisions.empty() ? "no_finger_contact" : "gripper_collision";
+  }
+}
+
+// --- writing -------------------------------------------------------------------------------
+
+void Episode::Write() {
+  const planner::DecisionParams& dp = params_.decision;
+  const int observations = static_cast<int>(recognizer_->records().size());
+  const double cost_total = cost_theta_ + cost_h_ + cost_0_;
+  // The perception parameters as given (empty when no parameters were given: the defaults).
+  const std::string perception_yaml =
+      options_.params_file || options_.params ? planner::ToYaml(loaded_.perception) : std::string();
+  Json& j = record_;
   j["schema"] = kEpisodeSchema;
-  j["inputs"] = {{"scene", options.scene_name},
-                 {"seed", scene.seed},
-                 {"objects", scene.objects.size()},
-                 {"target", scene.target},
-                 {"policy", policy_name},
-                 {"ablations", options.ablations},
+  j["inputs"] = {{"scene", options_.scene_name},
+                 {"seed", scene_.seed},
+                 {"objects", scene_.objects.size()},
+                 {"target", scene_.target},
+                 {"policy", policy_name_},
+                 {"ablations", options_.ablations},
                  {"max_observations", dp.max_observations},
-                 {"laser_preset", laser.preset},
+                 {"laser_preset", laser_.preset},
                  {"utility_threshold", dp.utility_threshold},
                  {"cost",
                   {{"c_theta_per_rad", dp.cost.c_theta_per_rad},
                    {"c_h_per_m", dp.cost.c_h_per_m},
                    {"c_0", dp.cost.c_0}}},
-                 {"perception_params", params.perception_yaml},
+                 {"perception_params", perception_yaml},
                  {"decision_params", planner::ToYaml(dp)},
                  {"versions", {{"vantage", VANTAGE_VERSION_STRING}, {"bullet", BulletVersion()}}}};
-  j["truth"] = {{"target", truth.name},
-                {"class", truth.class_name},
-                {"X_WO", PoseJson(truth.X_WO)},
-                {"first_scan_target_points", first_target_points},
-                {"visible_fraction", visible_fraction},
-                {"oracle_graspable", !oracle_grasp.empty()},
-                {"oracle_grasp", oracle_grasp.empty() ? Json(nullptr) : Json(oracle_grasp.front())},
-                {"objects", Json::array()}};
-  for (const ObjectState& o : objects) {
+  j["truth"] = {
+      {"target", truth_.name},
+      {"class", truth_.class_name},
+      {"X_WO", planner::PoseJson(truth_.X_WO)},
+      {"first_scan_target_points", first_target_points_},
+      {"visible_fraction", visible_fraction_},
+      {"oracle_graspable", !oracle_grasp_.empty()},
+      {"oracle_grasp", oracle_grasp_.empty() ? Json(nullptr) : Json(oracle_grasp_.front())},
+      {"objects", Json::array()}};
+  for (const ObjectState& o : objects_) {
     j["truth"]["objects"].push_back(
-        Json{{"name", o.name}, {"class", o.class_name}, {"X_WO", PoseJson(o.X_WO)}});
+        Json{{"name", o.name}, {"class", o.class_name}, {"X_WO", planner::PoseJson(o.X_WO)}});
   }
-  j["steps"] = steps;
-  Json d{{"kind", std::string(planner::ToString(decision.kind))}};
-  if (decision.kind == planner::DecisionKind::kGrasp) {
-    d["class"] = decision.class_name;
-    d["X_WO"] = PoseJson(decision.X_WO);
-    d["X_WG"] = PoseJson(decision.X_WG);
-    d["grasp"] = decision.grasp_name;
-  } else if (decision.kind == planner::DecisionKind::kGiveUp) {
-    d["reason"] = std::string(planner::ToString(decision.reason));
-    d["message"] = decision.message;
-  }
-  j["decision"] = d;
+  j["steps"] = steps_;
+  j["decision"] = planner::DecisionJson(decision_);
   j["result"] = {
-      {"outcome", outcome}, {"reason", reason}, {"reason_kind", reason_kind}, {"score", score}};
+      {"outcome", outcome_}, {"reason", reason_}, {"reason_kind", reason_kind_}, {"score", score_}};
   j["totals"] = {
       {"observations", observations},
-      {"cost", {{"total", cost_total}, {"theta", cost_theta}, {"h", cost_h}, {"c0", cost_0}}},
-      {"robot_time_s", motion_s + sweep_s},
-      {"motion_s", motion_s},
-      {"sweep_s", sweep_s}};
-  timings["scan_s"] = scan_s;
-  timings["perception_s"] = perception_s;
-  timings["decision_s"] = decision_s;
-  timings["render_s"] = render_s;
-  timings["scoring_s"] = scoring_s;
-  timings["total_s"] = Since(t_start);
-  timings["threads"] = options.threads;
-  timings["steps"] = step_timings;
-  j["timings"] = timings;
+      {"cost", {{"total", cost_total}, {"theta", cost_theta_}, {"h", cost_h_}, {"c0", cost_0_}}},
+      {"robot_time_s", motion_s_ + sweep_s_},
+      {"motion_s", motion_s_},
+      {"sweep_s", sweep_s_}};
+  j["timings"] = {
+      {"settle_s", settle_s_},      {"scan_s", scan_s_},           {"perception_s", perception_s_},
+      {"decision_s", decision_s_},  {"render_s", render_s_},       {"scoring_s", scoring_s_},
+      {"total_s", Since(t_start_)}, {"threads", options_.threads}, {"steps", step_timings_}};
 
   EpisodeSummary summary;
-  summary.outcome = outcome;
-  summary.reason = reason;
+  summary.outcome = outcome_;
+  summary.reason = reason_;
   summary.observations = observations;
   summary.cost = cost_total;
-  summary.robot_time_s = motion_s + sweep_s;
-  summary.episode_json = options.out_dir / "episode.json";
-  WriteFileAtomically(summary.episode_json, j.dump(2) + "\n");
-  if (log != nullptr) {
-    *log << "result " << outcome << (reason.empty() ? "" : " (" + reason + ")") << "  observations "
-         << observations << "  cost " << std::fixed << std::setprecision(3) << cost_total
-         << "  robot time " << std::setprecision(1) << summary.robot_time_s << " s  wall "
-         << Since(t_start) << " s\n";
+  summary.robot_time_s = motion_s_ + sweep_s_;
+  if (!options_.out_dir.empty()) {
+    summary.episode_json = options_.out_dir / "episode.json";
+    WriteFileAtomically(summary.episode_json, j.dump(2) + "\n");
   }
-  return summary;
+  if (log_ != nullptr) {
+    *log_ << "result " << outcome_ << (reason_.empty() ? "" : " (" + reason_ + ")")
+          << "  observations " << observations << "  cost " << std::fixed << std::setprecision(3)
+          << cost_total << "  robot time " << std::setprecision(1) << summary.robot_time_s
+          << " s  wall " << Since(t_start_) << " s\n";
+  }
+  summary_ = std::move(summary);
+}
+
+EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
+                          const planner::ObjectDatabase& database, const Pr2Model& pr2,
+                          std::ostream* log) {
+  Episode episode(scene, options, database, pr2, log);
+  episode.Reset();
+  while (!episode.Done()) episode.Step();
+  return episode.Result();
 }
 
 }  // namespace vantage::sim

@@ -5,20 +5,23 @@
 /// sweep again, until it grasps, gives up or runs out of observations; then score the outcome
 /// against ground truth. Only planner::Scan crosses to the planner (except under the explicit
 /// oracle-segmentation ablation); ground truth stays here.
+///
+/// RunEpisode runs it whole. Episode is the same loop in stages a caller drives one step at a
+/// time (Reset, Step, Done, Result), choosing the views itself if it likes.
 
+#include <chrono>
 #include <filesystem>
 #include <functional>
-#include <future>
 #include <iosfwd>
-#include <map>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "planner/objects/object_database.h"
-#include "planner/perception/perception.h"
+#include "planner/decision/record_json.h"
+#include "planner/planner.h"
+#include "sim/episode/grasp_check.h"
+#include "sim/laser/laser.h"
 #include "sim/robot/pr2.h"
 #include "sim/world/object_catalog.h"
 #include "sim/world/scene.h"
@@ -26,44 +29,32 @@
 
 namespace vantage::sim {
 
+class SnapshotRenderer;
+
 inline constexpr const char* kEpisodeSchema = "vantage.episode/1";
 
 /// The ablations a study may switch on; each is recorded in episode.json's inputs.
 inline constexpr const char* kAblations[] = {"oracle-segmentation", "no-priors", "no-symmetry"};
 
-/// Database preparations (planner::PrepareDatabase: per class and stable pose the features and
-/// lookup tables registration needs) kept for reuse across episodes. A campaign prepares once in
-/// its parent process and every forked worker reads the copy it inherited; without one, each
-/// episode prepares its own (about a fifth of an episode's CPU time). An entry is keyed by the
-/// database's directory and classes and by the perception parameters except `threads` (which
-/// does not change the result), so a mismatched entry is never used.
-class PreparationCache {
- public:
-  /// Starts preparing the entry in the background and returns at once (nothing when it is
-  /// there or under way already): a lone episode overlaps it with loading meshes and scanning.
-  void Start(const planner::ObjectDatabase& database, const planner::PerceptionParams& params);
-  /// The entry: prepared now when it was not, waited for when it is under way. Thread-safe.
-  /// @throws what PrepareDatabase throws (a failed background preparation rethrows here).
-  const planner::PreparedDatabase& Get(const planner::ObjectDatabase& database,
-                                       const planner::PerceptionParams& params);
-  size_t size() const;
-
- private:
-  using Entry = std::shared_future<std::shared_ptr<const planner::PreparedDatabase>>;
-  Entry Find(const planner::ObjectDatabase& database, const planner::PerceptionParams& params,
-             std::launch launch);
-  std::unique_ptr<std::mutex> mutex_ = std::make_unique<std::mutex>();
-  std::map<std::string, Entry> entries_;
-};
+/// The planner's cache of database preparations (planner/perception/preparation_cache.h).
+using PreparationCache = planner::PreparationCache;
 
 struct EpisodeOptions {
   std::string scene_name = "scene";  ///< for records and the default output directory
   std::string policy = "greedy";     ///< planner::PolicyNames()
   std::optional<std::filesystem::path> params_file;  ///< YAML: `perception:` and `decision:`
-  std::filesystem::path out_dir;  ///< where episode.json (and the rest) go; must be writable
-  bool snapshots = false;         ///< step_K.png per observation
-  bool clouds = false;            ///< step_K.pcd per observation
-  int max_observations = 0;       ///< 0: the decision parameters' default
+  /// The planner parameters already loaded (planner::LoadPlannerParams(params_file)), so that
+  /// the file is read once; when set, params_file is not read.
+  std::optional<planner::PlannerParams> params;
+  /// Makes the policy instead of `policy` by name when set (a policy written elsewhere, e.g.
+  /// in Python); its name() is recorded.
+  std::function<std::unique_ptr<planner::Policy>()> make_policy;
+  /// Where episode.json (and the rest) go; must be writable. Empty: nothing is written (the
+  /// record is Episode::record()).
+  std::filesystem::path out_dir;
+  bool snapshots = false;    ///< step_K.png per observation
+  bool clouds = false;       ///< step_K.pcd per observation
+  int max_observations = 0;  ///< 0: the decision parameters' default
   std::vector<std::string> ablations;
   int threads = 2;  ///< laser, registration, action selection; never in outputs
   std::string laser_preset = "pr2";
@@ -116,6 +107,136 @@ struct ScoringParams {
 double RotationErrorModuloSymmetry(const planner::ObjectClass& object_class,
                                    const Eigen::Matrix3d& R_W_true,
                                    const Eigen::Matrix3d& R_W_chosen);
+
+/// One episode in stages, for a caller that drives the loop itself:
+///
+///     Episode episode(scene, options, database, pr2, log);
+///     episode.Reset();                      // world set-up, first sweep, first observation
+///     while (!episode.Done()) episode.Step();  // or Step(view) with a view of candidates()
+///     EpisodeSummary summary = episode.Result();  // scoring, writing
+///
+/// Each Step chooses a view (the planner's policy, or the caller's), drives there, sweeps and
+/// observes; it stops at a grasp, a give-up or a move the sim refuses. What a policy may use is
+/// here (candidates, the recognizer's belief and visited views, the latest scan), never the
+/// ground truth.
+class Episode {
+ public:
+  /// Checks the inputs, loads the planner parameters (once), starts the database preparation.
+  /// The references must outlive the episode. @throws std::runtime_error for bad input
+  /// (unknown policy or ablation, no target, an unwritable directory, a bad params file).
+  Episode(const Scene& scene, EpisodeOptions options, const planner::ObjectDatabase& database,
+          const Pr2Model& pr2, std::ostream* log = nullptr);
+  ~Episode();
+  Episode(const Episode&) = delete;
+  Episode& operator=(const Episode&) = delete;
+
+  /// Builds and settles the world, sweeps from the start view and hands the scan to the
+  /// planner; afterwards either Done() or candidates() lists the views to choose from. Once.
+  /// @throws std::runtime_error for a scene that does not settle or a hidden target;
+  ///         std::logic_error when called twice.
+  void Reset();
+  /// One step: the view is the planner policy's choice when `chosen` is empty, else `chosen`
+  /// (one of candidates(); `reason` is recorded as the policy's); drives there, sweeps, observes.
+  /// Returns false when the robot could not drive to `chosen` (recorded; it leaves the
+  /// candidates: choose again). @throws std::logic_error before Reset or once Done;
+  /// std::invalid_argument for a view that is not a candidate.
+  bool Step(std::optional<planner::ViewPose> chosen = std::nullopt, std::string reason = "");
+  /// True once the planner grasped or gave up, or the sim refused a move.
+  bool Done() const { return done_; }
+  /// Scores the outcome against ground truth and writes episode.json (and, on request, the
+  /// clouds and snapshots were written per step); the first call does it, later ones return the
+  /// same. @throws std::logic_error unless Done().
+  const EpisodeSummary& Result();
+  /// The episode.json record, complete once Result() was called.
+  const planner::Json& record() const { return record_; }
+
+  /// While not Done: the views to choose from, with cost from the current view and Δ_f when
+  /// gains_computed().
+  std::vector<planner::ActionGain> candidates() const;
+  bool gains_computed() const;
+  /// The planner (belief, records, visited views); null before Reset.
+  const planner::Recognizer* recognizer() const { return recognizer_.get(); }
+  /// The latest scan handed to the planner.
+  const planner::Scan& latest_scan() const { return current_.scan; }
+  /// The robot's current view.
+  planner::ViewPose view() const;
+
+ private:
+  struct SweepInfo {
+    int points = 0, target_points = 0, self_hits = 0;
+    double duration_s = 0.0;
+  };
+  // The stages.
+  void SetUpWorld();
+  SweepResult Sweep(int index);
+  void StartPlanner();
+  void Observe();
+  void CompleteStep(const planner::Decision& decision);
+  planner::Json StepHead(int k, const planner::ViewPose& view, const planner::StepRecord& record,
+                         const planner::Decision& decision) const;
+  void WriteStepFiles(int k);
+  void LogStep(int k, const planner::ViewPose& view, const planner::StepRecord& record,
+               const planner::Decision& decision) const;
+  bool Drive(const planner::ViewPose& from, const planner::Decision& decision, planner::Json& head);
+  void Score();
+  void ScoreGrasp();
+  void Write();
+
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point t_start_;
+  const Scene scene_;
+  const EpisodeOptions options_;
+  const planner::ObjectDatabase& database_;
+  const Pr2Model& pr2_;
+  std::ostream* log_;
+  planner::PlannerParams loaded_;  // as the file gave them, for the record
+  planner::PlannerParams params_;  // with the run's settings applied
+  bool oracle_ = false;
+  LaserParams laser_;
+  std::unique_ptr<planner::Policy> policy_;  // until the recognizer takes it
+  std::string policy_name_;
+  PreparationCache own_preparations_;
+  PreparationCache* preparations_ = nullptr;
+
+  // World set-up.
+  std::optional<ObjectCatalog> own_catalog_;
+  const ObjectCatalog* catalog_ = nullptr;
+  std::optional<World> world_;
+  std::vector<ObjectState> objects_;
+  ObjectState truth_;
+  const planner::ObjectClass* truth_class_ = nullptr;
+  double visible_fraction_ = 0.0;
+  std::optional<GraspChecker> start_checker_;
+  std::vector<std::string> oracle_grasp_;
+  planner::SensorRigParams rig_;
+
+  // The sweeps.
+  int target_body_ = -1;
+  std::vector<int> object_label_of_body_;
+  std::vector<int> labels_;  // oracle segmentation: per point of the current scan
+  SweepResult current_;
+  SweepInfo info_;
+  int first_target_points_ = 0;
+
+  // The closed loop.
+  std::unique_ptr<planner::Recognizer> recognizer_;
+  std::unique_ptr<SnapshotRenderer> renderer_;
+  planner::ViewPose view_;  // of the current scan
+  planner::Json steps_ = planner::Json::array();
+  planner::Json step_timings_ = planner::Json::array();  // kept out of `steps` (determinism)
+  planner::Decision decision_;
+  bool done_ = false;
+  double cost_theta_ = 0.0, cost_h_ = 0.0, cost_0_ = 0.0, motion_s_ = 0.0, sweep_s_ = 0.0;
+  double perception_s_ = 0.0, decision_s_ = 0.0, scan_s_ = 0.0, render_s_ = 0.0;
+  double settle_s_ = 0.0, scoring_s_ = 0.0;
+
+  // Scoring and writing.
+  std::string outcome_, reason_;
+  std::string reason_kind_;  // a stable category of the reason (no numbers): what campaigns group
+  planner::Json score_;      // null unless the planner grasped
+  planner::Json record_;
+  std::optional<EpisodeSummary> summary_;
+};
 
 /// Runs one episode and writes `options.out_dir/episode.json` atomically (plus snapshots and
 /// clouds on request). Prints one line per step and a summary to `log` (if not null).

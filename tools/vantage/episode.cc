@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "planner/objects/object_database.h"
+#include "planner/planner.h"
 #include "sim/campaign/campaign.h"
 #include "sim/episode/episode.h"
 #include "sim/laser/laser.h"
@@ -133,8 +134,13 @@ void AddEpisodeCommand(CLI::App& app, Action& action) {
             "--graspable chooses a random scene's target: give it with --seed");
       }
       // What the database preparation depends on is known before anything is loaded.
+      // The params file is read once, here; every later use takes the loaded copy.
+      std::optional<std::filesystem::path> params_file;
+      if (!args->params.empty()) params_file = args->params;
+      std::optional<planner::PlannerParams> loaded;
+      if (params_file) loaded = planner::LoadPlannerParams(params_file);
       sim::EpisodeOptions early;
-      if (!args->params.empty()) early.params_file = args->params;
+      early.params = loaded;
       early.ablations = args->ablations;
       early.threads = args->threads;
       const planner::PerceptionParams perception = sim::EpisodePerceptionParams(early);
@@ -157,7 +163,7 @@ void AddEpisodeCommand(CLI::App& app, Action& action) {
           spec.visible = std::make_pair(band.lo, band.hi);
         }
         sim::EpisodeOptions condition_options;
-        if (!args->params.empty()) condition_options.params_file = args->params;
+        condition_options.params = loaded;
         if (args->graspable) {
           spec.target_condition = sim::GraspableTargetCondition(database, pr2, condition_options);
         }
@@ -168,7 +174,8 @@ void AddEpisodeCommand(CLI::App& app, Action& action) {
             "seed-" + std::to_string(args->seed) + (args->graspable ? "-graspable" : "");
       }
       options.policy = args->policy;
-      if (!args->params.empty()) options.params_file = args->params;
+      options.params_file = params_file;
+      options.params = loaded;
       options.out_dir =
           args->out.empty()
               ? std::filesystem::path("runs") /

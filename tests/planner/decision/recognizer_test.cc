@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "planner/decision/actions.h"
@@ -551,6 +552,84 @@ TEST(EvaluateGrasps, FiltersReachTableApproachAndObstacles) {
   Eigen::Isometry3d moved = grasps[0].X_WG;
   moved.translation().x() += 0.02;
   EXPECT_FALSE(SameGrasp(grasps[0].X_WG, moved, params));
+}
+
+// Step is Observe then Select: a caller that chooses, with SelectView, the views the greedy
+// policy chose gets the same records (its own reason recorded instead of the policy's).
+TEST(Recognizer, SelectViewWithThePolicysChoicesReproducesStep) {
+  Scene a(0.7), b(0.7);
+  DecisionParams p = Params();
+  p.max_observations = 4;
+  const std::vector<StepRecord> reference = RunEpisode(a, p, MakeGreedyPolicy());
+  ASSERT_GE(reference.size(), 2u);
+  Recognizer r(b.classes, {0, 0, 0.8}, p, MakeGreedyPolicy(), b.Perception());
+  ViewPose v = kStart;
+  for (const StepRecord& expected : reference) {
+    std::optional<Decision> d = r.Observe(ScanAt(v), v);
+    if (!d) {
+      ASSERT_TRUE(r.awaiting_choice());
+      ASSERT_NE(r.pending_record(), nullptr);
+      EXPECT_TRUE(r.gains_computed());
+      const std::vector<ActionGain> candidates = r.candidate_actions();
+      ASSERT_EQ(candidates.size(), expected.actions.size());
+      for (size_t i = 0; i < candidates.size(); ++i) {
+        EXPECT_EQ(candidates[i].gain, expected.actions[i].gain);
+        EXPECT_EQ(candidates[i].cost, expected.actions[i].cost);
+      }
+      ASSERT_EQ(expected.decision.kind, DecisionKind::kMoveTo);
+      d = r.SelectView(expected.decision.view, "the caller's");
+      ASSERT_TRUE(d.has_value());
+      EXPECT_FALSE(r.awaiting_choice());
+      EXPECT_EQ(r.records().back().chosen_action, expected.chosen_action);
+      EXPECT_EQ(r.records().back().policy_reason, "the caller's");
+    }
+    ASSERT_EQ(d->kind, expected.decision.kind);
+    if (d->kind != DecisionKind::kMoveTo) break;
+    v = d->view;
+  }
+  ExpectSameRecords(reference, r.records());
+}
+
+// The halves in the wrong order are a programming error, not data: they throw.
+TEST(Recognizer, HalvesOutOfOrderThrow) {
+  Scene scene;
+  Recognizer r(scene.classes, {0, 0, 0.8}, Params(), MakeGreedyPolicy(), scene.Perception());
+  EXPECT_THROW(r.Select(), std::logic_error);
+  EXPECT_THROW(r.SelectView(kStart), std::logic_error);
+  ASSERT_FALSE(r.Observe(ScanAt(kStart), kStart).has_value());
+  EXPECT_THROW(r.Observe(ScanAt(kStart), kStart), std::logic_error);
+  EXPECT_THROW(r.SelectView(kStart), std::invalid_argument);  // observed: not a candidate
+  EXPECT_TRUE(r.awaiting_choice());
+  EXPECT_TRUE(r.records().empty());
+  EXPECT_EQ(r.Select().kind, DecisionKind::kMoveTo);
+  EXPECT_EQ(r.records().size(), 1u);
+}
+
+// A caller's view the move check refuses is recorded and leaves the candidates; the caller
+// chooses again; the step's chosen_action indexes the actions as recorded.
+TEST(Recognizer, SelectViewRefusedByTheMoveCheckIsChosenAgain) {
+  Scene scene;
+  Recognizer r(scene.classes, {0, 0, 0.8}, Params(), MakeBfsPolicy(), scene.Perception());
+  ASSERT_FALSE(r.Observe(ScanAt(kStart), kStart).has_value());
+  const std::vector<ActionGain> candidates = r.candidate_actions();
+  ASSERT_GE(candidates.size(), 3u);
+  EXPECT_FALSE(r.gains_computed());  // BFS needs no gains
+  const ViewPose blocked = candidates[0].view;
+  r.SetMoveCheck([blocked](const ViewPose& to) {
+    return SameView(to, blocked) ? std::string("an object is in the way") : std::string();
+  });
+  EXPECT_FALSE(r.SelectView(blocked).has_value());
+  ASSERT_TRUE(r.awaiting_choice());
+  ASSERT_EQ(r.pending_record()->refused_moves.size(), 1u);
+  EXPECT_EQ(r.pending_record()->refused_moves[0].second, "an object is in the way");
+  EXPECT_EQ(r.candidate_actions().size(), candidates.size() - 1);
+  EXPECT_THROW(r.SelectView(blocked), std::invalid_argument);
+  const std::optional<Decision> d = r.SelectView(candidates[2].view);
+  ASSERT_TRUE(d.has_value());
+  EXPECT_EQ(d->kind, DecisionKind::kMoveTo);
+  EXPECT_TRUE(SameView(d->view, candidates[2].view));
+  EXPECT_EQ(r.records().back().chosen_action, 2);
+  EXPECT_EQ(r.records().back().refused_moves.size(), 1u);
 }
 
 // The real perception wired in: an empty scan is reported by Segment and becomes a GiveUp with
