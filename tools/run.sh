@@ -20,6 +20,8 @@ usage: tools/run.sh COMMAND [ARGS...]
   episode [ARGS]     set up, build, then run 'vantage episode ARGS'
   test [ARGS]        set up, build, then run the whole test suite with ctest (ARGS go to ctest)
   bench [FILTER]     set up, build, then run every benchmark (tests/bench), optionally filtered
+  results [--full]   set up, build, then run the benchmarks and the suites and write
+                     docs/results.md (short sizes by default; --full: the published sizes)
   build              set up and build only
   setup              install the missing Debian packages only (tools/setup.sh)
   format             apply .clang-format to every C++ file
@@ -78,6 +80,10 @@ case "$cmd" in
       "$b" --benchmark_filter="$filter" || status=1
     done
     exit $status
+    ;;
+  results)
+    build
+    exec /usr/bin/python3 "$root/tools/results.py" --build "$build" "$@"
     ;;
   format)
     cd "$root"

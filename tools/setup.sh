@@ -8,6 +8,8 @@ packages=(
   libbullet-dev libpcl-dev libeigen3-dev libosmesa6-dev liburdfdom-dev libassimp-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
   libpng-dev python3 python3-matplotlib clang-format
+  python3-jsonschema python3-pil  # the tests: episode.json / results.jsonl schemas, screenshots
+  chromium  # the test that opens a campaign's report.html in a headless browser
   slurmctld slurmd slurm-client munge procps  # the campaign tests: a localhost Slurm; pgrep
   libembree-dev  # benchmark only: bench_laser_bench compares against Embree 3; the project builds without it
 )

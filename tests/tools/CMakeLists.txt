@@ -59,3 +59,18 @@ set_tests_properties(tools.episode_cli PROPERTIES TIMEOUT 300)
 add_test(NAME tools.objects_cli COMMAND bash "${tools_dir}/objects_cli_test.sh"
                                         "$<TARGET_FILE:vantage>" "${PROJECT_SOURCE_DIR}")
 set_tests_properties(tools.objects_cli PROPERTIES TIMEOUT 300)
+
+# The documentation: JSON Schemas against real records, report.html in a browser, the docs check.
+# Python scripts run with Debian's /usr/bin/python3 (python3-jsonschema, python3-pil).
+add_test(NAME tools.schema COMMAND /usr/bin/python3 "${tools_dir}/schema_test.py"
+                                   "$<TARGET_FILE:vantage>" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(tools.schema PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+# Skipped (77) with a message when Chromium is absent; the screenshot is left in the build tree.
+add_test(NAME tools.report_browser
+         COMMAND /usr/bin/python3 "${tools_dir}/report_browser_test.py" "$<TARGET_FILE:vantage>"
+                 "${CMAKE_CURRENT_BINARY_DIR}/report_browser.png")
+set_tests_properties(tools.report_browser PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+# Every runnable sh block of README.md and docs/*.md exits 0; links between pages resolve.
+add_test(NAME tools.docs_check COMMAND /usr/bin/python3 "${tools_dir}/docs_check.py"
+                                       "${PROJECT_SOURCE_DIR}" "$<TARGET_FILE:vantage>")
+set_tests_properties(tools.docs_check PROPERTIES TIMEOUT 600)
