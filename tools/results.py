@@ -17,6 +17,7 @@ import math
 import os
 import platform
 import re
+import resource
 import shutil
 import subprocess
 import sys
@@ -83,10 +84,12 @@ def commit():
 
 # --- benchmarks ----------------------------------------------------------------------------
 
-def run_benchmarks(build, work, flags):
+def run_benchmarks(build, work, flags, only):
     rows = []
     bench_dir = os.path.join(build, "bench")
     for name in sorted(os.listdir(bench_dir)) if os.path.isdir(bench_dir) else []:
+        if only and name.removeprefix("bench_") not in only:
+            continue
         exe = os.path.join(bench_dir, name)
         if not (os.path.isfile(exe) and os.access(exe, os.X_OK)):
             continue
@@ -145,13 +148,14 @@ def supports_suites(vantage):
     return "--suite" in help_text
 
 
-def run_suite(vantage, work, suite, seeds, jobs, use_suite_option):
+def run_suite(vantage, work, suite, seeds, jobs, use_suite_option, episode_args):
     out = os.path.join(work, "suites", suite)
     shutil.rmtree(out, ignore_errors=True)
     os.makedirs(os.path.dirname(out), exist_ok=True)
     define = ["--suite", suite] if use_suite_option else SUITE_OPTIONS[suite]
     cmd = [vantage, "campaign", "--seeds", seeds, "--policies", ",".join(POLICIES),
-           "--jobs", str(jobs), "--progress-every", "60", "--out", out] + define
+           "--jobs", str(jobs), "--progress-every", "60", "--out", out] + define + \
+        [f"--episode-arg={a}" for a in episode_args]
     t0 = time.monotonic()
     run(cmd, cwd=work)
     with open(os.path.join(out, "summary.json")) as f:
@@ -159,7 +163,8 @@ def run_suite(vantage, work, suite, seeds, jobs, use_suite_option):
     log(f"suite {suite}: {time.monotonic() - t0:.0f} s")
     shown = ["vantage", "campaign", "--suite", suite] if use_suite_option else \
         ["vantage", "campaign"] + SUITE_OPTIONS[suite]
-    shown += ["--seeds", seeds, "--policies", ",".join(POLICIES), "--jobs", str(jobs)]
+    shown += ["--seeds", seeds, "--policies", ",".join(POLICIES), "--jobs", str(jobs)] + \
+        [f"--episode-arg={a}" for a in episode_args]
     return summary, " ".join(shown)
 
 
@@ -222,23 +227,23 @@ def suite_section(suite, summary, command):
 
 # --- paper scenes ----------------------------------------------------------------------------
 
-def run_paper(vantage, work):
+def run_paper(vantage, work, scenes, episode_args):
     rows = {}
-    for scene in PAPER_SCENES:
+    for scene in scenes:
         for policy in POLICIES:
             out = os.path.join(work, "paper", f"{scene}-{policy}")
             shutil.rmtree(out, ignore_errors=True)
             run([vantage, "episode", "--scene", os.path.join(ROOT, "assets", "scenes",
                                                              scene + ".yaml"),
-                 "--policy", policy, "--out", out], cwd=work)
+                 "--policy", policy, "--out", out] + episode_args, cwd=work)
             with open(os.path.join(out, "episode.json")) as f:
                 rows[(scene, policy)] = json.load(f)
     return rows
 
 
-def paper_section(rows):
+def paper_section(rows, scenes):
     lines = ["| scene | " + " | ".join(POLICIES) + " |", "|---|" + "---|" * len(POLICIES)]
-    for scene in PAPER_SCENES:
+    for scene in scenes:
         cells = []
         for policy in POLICIES:
             e = rows[(scene, policy)]
@@ -257,18 +262,33 @@ def main():
     parser.add_argument("--build", default=os.path.join(ROOT, "build"), help="build directory")
     parser.add_argument("--full", action="store_true", help="the published sizes")
     parser.add_argument("--out", default=os.path.join(ROOT, "docs", "results.md"))
+    parser.add_argument("--work", help="scratch directory (default BUILD/results)")
     parser.add_argument("--jobs", type=int, default=len(os.sched_getaffinity(0)),
                         help="campaign workers (default: the usable cores)")
     parser.add_argument("--skip", action="append", default=[],
                         choices=["bench", "suites", "paper"], help="leave a part out")
+    parser.add_argument("--suites", help="comma-separated suites (default: all)")
+    parser.add_argument("--seeds", help="seed range of every suite (default: by size)")
+    parser.add_argument("--scenes", help="comma-separated paper scene numbers (default: 1,2,3,4)")
+    parser.add_argument("--bench", action="append", default=[],
+                        help="only this benchmark binary (repeatable, e.g. pose_bench)")
+    parser.add_argument("--episode-arg", action="append", default=[],
+                        help="an argument for every episode (repeatable; the page says so)")
     args = parser.parse_args()
+    suites = args.suites.split(",") if args.suites else list(SUITE_OPTIONS)
+    for s in suites:
+        if s not in SUITE_OPTIONS:
+            sys.exit(f"results: --suites: unknown suite '{s}' (known: {', '.join(SUITE_OPTIONS)})")
+    scenes = [f"paper_scene_{k}" for k in args.scenes.split(",")] if args.scenes \
+        else PAPER_SCENES
     size = "full" if args.full else "short"
     vantage = os.path.join(args.build, "tools", "vantage")
     if not os.access(vantage, os.X_OK):
         sys.exit(f"results: {vantage} is not built (tools/run.sh build)")
-    work = os.path.join(args.build, "results")
+    work = os.path.abspath(args.work or os.path.join(args.build, "results"))
     os.makedirs(work, exist_ok=True)
     model, cores, usable = machine()
+    measured_commit = commit()
     load_before = os.getloadavg()
     started = datetime.datetime.now(datetime.timezone.utc)
     t0 = time.monotonic()
@@ -276,9 +296,10 @@ def main():
     sections = []
     if "suites" not in args.skip:
         use_suite = supports_suites(vantage)
-        seeds = SIZES[size]["seeds"]
-        parts = [suite_section(s, *run_suite(vantage, work, s, seeds, args.jobs, use_suite))
-                 for s in SUITE_OPTIONS]
+        seeds = args.seeds or SIZES[size]["seeds"]
+        parts = [suite_section(s, *run_suite(vantage, work, s, seeds, args.jobs, use_suite,
+                                             args.episode_arg))
+                 for s in suites]
         sections.append("## Suites\n\nRandom clutter scenes (4–10 objects), each seed one scene "
                         "that both policies see. Success: the right class, the pose within 2 cm "
                         "and 15° modulo symmetry, and a grasp that closes on the target in "
@@ -287,9 +308,11 @@ def main():
     if "paper" not in args.skip:
         sections.append("## Paper scenes\n\n`vantage episode --scene "
                         "assets/scenes/paper_scene_K.yaml --policy P` (default parameters, "
-                        "2 threads).\n\n" + paper_section(run_paper(vantage, work)))
+                        "2 threads" + (", " + " ".join(args.episode_arg) if args.episode_arg
+                                       else "") + ").\n\n"
+                        + paper_section(run_paper(vantage, work, scenes, args.episode_arg), scenes))
     if "bench" not in args.skip:
-        rows = run_benchmarks(args.build, work, SIZES[size]["bench"])
+        rows = run_benchmarks(args.build, work, SIZES[size]["bench"], args.bench)
         note = ("medians of 3 repetitions" if args.full else
                 "one run each, minimum time 0.05 s per case (the episode bench: 3 iterations)")
         sections.append("## Benchmarks\n\n`tools/run.sh bench` (Google Benchmark, tests/bench), "
@@ -299,20 +322,24 @@ def main():
 
     load_after = os.getloadavg()
     took = time.monotonic() - t0
+    children = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = children.ru_utime + children.ru_stime
     header = (
         "# Results\n\n"
         "Written by `tools/run.sh results" + (" --full" if args.full else "") + "` "
         "(tools/results.py); do not edit by hand.\n\n"
         "| | |\n|---|---|\n"
         f"| date | {started.strftime('%Y-%m-%d %H:%M UTC')} |\n"
-        f"| commit | {commit()} |\n"
+        f"| commit | {measured_commit} |\n"
         f"| machine | {model}, {cores} cores ({usable} usable), {platform.system()} "
         f"{platform.release()} |\n"
         f"| load average (1, 5, 15 min) | before {load_before[0]:.2f} {load_before[1]:.2f} "
         f"{load_before[2]:.2f}; after {load_after[0]:.2f} {load_after[1]:.2f} "
         f"{load_after[2]:.2f} |\n"
-        f"| sizes | {size}: suites seeds {SIZES[size]['seeds']}, {args.jobs} jobs |\n"
-        f"| took | {took / 60:.1f} min |\n")
+        f"| sizes | {size}: suites seeds {args.seeds or SIZES[size]['seeds']}, {args.jobs} jobs"
+        + (f"; episodes with {' '.join(args.episode_arg)}" if args.episode_arg else "") + " |\n"
+        f"| took | {took / 60:.1f} min wall; {cpu / 60:.1f} min of CPU time in its children "
+        f"(on {usable} free cores at least {cpu / 60 / usable:.1f} min) |\n")
     page = header + "\n" + "\n\n".join(sections) + "\n"
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
     tmp = args.out + ".tmp"

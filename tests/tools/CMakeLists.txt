@@ -74,3 +74,8 @@ set_tests_properties(tools.report_browser PROPERTIES TIMEOUT 300 SKIP_RETURN_COD
 add_test(NAME tools.docs_check COMMAND /usr/bin/python3 "${tools_dir}/docs_check.py"
                                        "${PROJECT_SOURCE_DIR}" "$<TARGET_FILE:vantage>")
 set_tests_properties(tools.docs_check PROPERTIES TIMEOUT 600)
+# tools/results.py at tiny sizes (one suite seed, paper scene 4, one benchmark binary): the header
+# and the three sections of the page it writes.
+add_test(NAME tools.results COMMAND /usr/bin/python3 "${tools_dir}/results_test.py"
+                                    "${PROJECT_SOURCE_DIR}" "${PROJECT_BINARY_DIR}")
+set_tests_properties(tools.results PROPERTIES TIMEOUT 300)
