@@ -11,9 +11,7 @@ const char* __lsan_default_suppressions() {  // NOLINT(readability-identifier-na
       // Mesa's OSMesa (software OpenGL, the snapshot renderer) keeps its driver state (the
       // gallium screen, compiled shaders, the glapi dispatch table) in process-wide singletons
       // that OSMesaDestroyContext does not free, by design: they live until exit.
-      "leak:libOSMesa.so\n"
-      "leak:libgallium\n"
-      "leak:libglapi.so\n";
+      "leak:libOSMesa.so\n";
 }
 
 // A UBSan report prints its stack (the build makes every report fatal: -fno-sanitize-recover).
