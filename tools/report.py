@@ -179,7 +179,7 @@ def main():
                            f"{note}</p><p>{imgs or '(no snapshots)'}</p>")
     if snapshots_html:
         snapshots_html = ("<h2>Failure snapshots (re-run)</h2><p>Each step's overview: laser "
-                          "points (target red), obstacle primitives, surviving hypotheses.</p>"
+                          "points (target yellow), obstacle primitives, surviving hypotheses.</p>"
                           + snapshots_html)
     failures = [r for r in results if r["result"] != "success"][:6]
     failure_html = ""
