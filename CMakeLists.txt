@@ -18,6 +18,7 @@ include(VantageDependencies)
 
 add_subdirectory(planner)
 add_subdirectory(sim)
+add_subdirectory(python)
 add_subdirectory(tools)
 if(VANTAGE_BUILD_TESTS)
   enable_testing()

@@ -38,3 +38,12 @@ if(VANTAGE_BUILD_TESTS)
   find_package(GTest REQUIRED)
   find_package(benchmark REQUIRED)
 endif()
+
+# --- the Python package (python/) and Python policies in the `vantage` program ---------------
+# Debian's interpreter (/usr/bin/python3), whatever python3 comes first on PATH: its pybind11,
+# numpy and pytest are the ones tools/setup.sh installs.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development)
+find_package(pybind11 2.6 REQUIRED CONFIG)

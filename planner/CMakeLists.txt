@@ -8,6 +8,11 @@ target_include_directories(vantage_planner PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(vantage_planner PUBLIC vantage_pcl Eigen3::Eigen yaml-cpp
                                              nlohmann_json::nlohmann_json Threads::Threads)
 vantage_strict(vantage_planner)
+# The checkout, for the default object database (assets/objects). A definition rather than
+# __FILE__, which ccache's base_dir makes relative to the build directory.
+set_source_files_properties(
+  objects/object_database.cc PROPERTIES COMPILE_DEFINITIONS
+                                        VANTAGE_PLANNER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 set(stamp "${CMAKE_CURRENT_BINARY_DIR}/planner_includes.ok")
 add_custom_command(

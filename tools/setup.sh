@@ -8,6 +8,7 @@ packages=(
   libbullet-dev libpcl-dev libeigen3-dev libosmesa6-dev liburdfdom-dev libassimp-dev
   libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
   libpng-dev python3 python3-matplotlib clang-format
+  python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest  # the Python package (python/)
   slurmctld slurmd slurm-client munge procps  # the campaign tests: a localhost Slurm; pgrep
   libembree-dev  # benchmark only: bench_laser_bench compares against Embree 3; the project builds without it
 )

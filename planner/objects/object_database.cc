@@ -383,8 +383,7 @@ fs::path DefaultObjectDatabaseDir() {
   if (const char* env = std::getenv("VANTAGE_OBJECT_DB"); env != nullptr && *env != '\0') {
     return env;
   }
-  // This file is compiled from <checkout>/planner/objects/, with its absolute path.
-  return fs::path(__FILE__).parent_path().parent_path().parent_path() / "assets" / "objects";
+  return fs::path(VANTAGE_PLANNER_SOURCE_DIR) / "assets" / "objects";
 }
 
 }  // namespace vantage::planner

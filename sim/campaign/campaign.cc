@@ -245,6 +245,7 @@ std::string CampaignSpec::ToJson() const {
   j["schema"] = "vantage.campaign/1";
   j["seeds"] = {seeds.first, seeds.last};
   j["policies"] = policies;
+  if (!policy_sources.empty()) j["policy_sources"] = policy_sources;
   j["objects"] = {objects.first, objects.last};
   j["visible"] =
       visible ? nlohmann::ordered_json{visible->lo, visible->hi} : nlohmann::ordered_json(nullptr);
@@ -267,6 +268,10 @@ CampaignSpec CampaignSpec::FromJson(const std::string& text, const std::string& 
     s.seeds = {j.at("seeds").at(0).get<long long>(), j.at("seeds").at(1).get<long long>()};
     field = "policies";
     s.policies = j.at("policies").get<std::vector<std::string>>();
+    field = "policy_sources";
+    if (j.contains("policy_sources")) {
+      s.policy_sources = j.at("policy_sources").get<std::map<std::string, std::string>>();
+    }
     field = "objects";
     s.objects = {j.at("objects").at(0).get<long long>(), j.at("objects").at(1).get<long long>()};
     field = "visible";
@@ -306,6 +311,11 @@ std::string CampaignSpec::FirstDifference(const CampaignSpec& o) const {
     return "--seeds: " + range(seeds) + " vs " + range(o.seeds);
   }
   if (policies != o.policies) return "--policies: " + join(policies) + " vs " + join(o.policies);
+  for (const std::string& p : policies) {
+    if (PolicyArgument(p) != o.PolicyArgument(p)) {
+      return "--policies: " + p + " is " + PolicyArgument(p) + " vs " + o.PolicyArgument(p);
+    }
+  }
   if (objects.first != o.objects.first || objects.last != o.objects.last) {
     return "--objects: " + range(objects) + " vs " + range(o.objects);
   }
@@ -325,6 +335,11 @@ std::string CampaignSpec::FirstDifference(const CampaignSpec& o) const {
   return "";
 }
 
+std::string CampaignSpec::PolicyArgument(const std::string& policy) const {
+  const auto it = policy_sources.find(policy);
+  return it != policy_sources.end() ? it->second : policy;
+}
+
 std::vector<WorkItem> PlanItems(const CampaignSpec& spec) {
   std::vector<WorkItem> items;
   for (long long seed = spec.seeds.first; seed <= spec.seeds.last; ++seed) {
@@ -342,8 +357,9 @@ std::vector<WorkItem> PlanItems(const CampaignSpec& spec) {
 std::vector<std::string> EpisodeArgv(const CampaignSpec& spec, const RunnerOptions& options,
                                      const WorkItem& item) {
   std::vector<std::string> argv = options.episode_command;
-  argv.insert(argv.end(), {"--seed", std::to_string(item.seed), "--policy", item.policy,
-                           "--objects", std::to_string(item.objects)});
+  argv.insert(argv.end(),
+              {"--seed", std::to_string(item.seed), "--policy", spec.PolicyArgument(item.policy),
+               "--objects", std::to_string(item.objects)});
   if (spec.visible) {
     std::ostringstream band;
     band << spec.visible->lo << ".." << spec.visible->hi;

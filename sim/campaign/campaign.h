@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <functional>
 #include <iosfwd>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -37,7 +38,10 @@ std::pair<int, int> ParseShard(const std::string& text);
 /// What defines a campaign's results (stored in DIR/campaign.json; --resume must match it).
 struct CampaignSpec {
   IntRange seeds;
-  std::vector<std::string> policies;
+  std::vector<std::string> policies;  ///< as results name them
+  /// A policy whose name is not what `vantage episode --policy` takes: name → that argument
+  /// (a Python policy: its name → `py:FILE.py:CLASS`). Written to campaign.json only when set.
+  std::map<std::string, std::string> policy_sources;
   IntRange objects{4, 10};
   std::optional<RealRange> visible;  ///< target visible-fraction band, if requested
   /// Only targets an oracle knowing the pose could grasp (`vantage episode --graspable`);
@@ -46,6 +50,9 @@ struct CampaignSpec {
   int shard_index = 0;
   int shard_count = 1;
   std::vector<std::string> episode_args;  ///< passed to every episode verbatim
+
+  /// What `vantage episode --policy` takes for `policy` (its source, else the name itself).
+  std::string PolicyArgument(const std::string& policy) const;
 
   /// Canonical JSON (fixed key order).
   std::string ToJson() const;

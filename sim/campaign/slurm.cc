@@ -142,7 +142,10 @@ std::string SlurmArrayScript(const CampaignSpec& spec, const SlurmOptions& o,
   for (const std::string& a : o.campaign_command) s << " " << ShellQuote(a);
   s << " \\\n  --seeds " << ShellQuote(RangeText(spec.seeds));
   std::string policies;
-  for (const std::string& p : spec.policies) policies += (policies.empty() ? "" : ",") + p;
+  for (const std::string& p : spec.policies) {
+    if (!policies.empty()) policies += ",";
+    policies += spec.PolicyArgument(p);
+  }
   s << " --policies " << ShellQuote(policies);
   s << " --objects " << ShellQuote(RangeText(spec.objects));
   if (spec.visible) {

@@ -270,7 +270,8 @@ EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
                           std::ostream* log) {
   const auto t_start = Clock::now();
   // --- inputs ----------------------------------------------------------------------------
-  std::unique_ptr<planner::Policy> policy = planner::MakePolicy(options.policy);
+  std::unique_ptr<planner::Policy> policy =
+      options.make_policy ? options.make_policy() : planner::MakePolicy(options.policy);
   if (!policy) {
     std::string known;
     for (const std::string& n : planner::PolicyNames()) known += (known.empty() ? "" : ", ") + n;

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/decision/policy.h"
 #include "planner/objects/object_database.h"
 #include "planner/perception/perception.h"
 #include "sim/robot/pr2.h"
@@ -59,6 +60,9 @@ class PreparationCache {
 struct EpisodeOptions {
   std::string scene_name = "scene";  ///< for records and the default output directory
   std::string policy = "greedy";     ///< planner::PolicyNames()
+  /// When set, makes the episode's policy instead of planner::MakePolicy(policy) (a Python
+  /// policy); the record names it by its name().
+  std::function<std::unique_ptr<planner::Policy>()> make_policy;
   std::optional<std::filesystem::path> params_file;  ///< YAML: `perception:` and `decision:`
   std::filesystem::path out_dir;  ///< where episode.json (and the rest) go; must be writable
   bool snapshots = false;         ///< step_K.png per observation

@@ -11,9 +11,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "planner/decision/policy.h"
+#include "python/bridge/python_policy.h"
 #include "sim/campaign/campaign.h"
 #include "sim/campaign/failures.h"
 #include "sim/campaign/slurm.h"
@@ -23,21 +25,38 @@
 namespace vantage::tools {
 namespace {
 
-std::vector<std::string> SplitPolicies(const std::string& text) {
+// The policies of --policies in order, as results name them; a Python policy
+// (`py:FILE.py:CLASS`) is loaded once in a child process, which fails early for a missing file or
+// class, and is named by its `name` (else its class name), its source kept in `sources`.
+std::vector<std::string> SplitPolicies(const std::string& text,
+                                       std::map<std::string, std::string>& sources) {
   std::vector<std::string> policies;
   std::stringstream s(text);
   std::string item;
   const std::vector<std::string> known = planner::PolicyNames();
   while (std::getline(s, item, ',')) {
-    if (std::find(known.begin(), known.end(), item) == known.end()) {
+    std::string name = item;
+    if (python::IsPythonPolicySpec(item)) {
+      name = python::CheckPythonPolicy(item);
+      if (name.find('/') != std::string::npos || name == "." || name == "..") {
+        throw std::runtime_error("--policies: the policy of " + item + " is named '" + name +
+                                 "', which cannot name a directory (set its `name`)");
+      }
+      if (std::find(known.begin(), known.end(), name) != known.end()) {
+        throw std::runtime_error("--policies: the policy of " + item + " is named '" + name +
+                                 "', like the built-in one (set its `name` to another)");
+      }
+      sources[name] = item;
+    } else if (std::find(known.begin(), known.end(), item) == known.end()) {
       std::string names;
       for (const std::string& n : known) names += (names.empty() ? "" : ", ") + n;
-      throw std::runtime_error("--policies: unknown policy '" + item + "' (known: " + names + ")");
+      throw std::runtime_error("--policies: unknown policy '" + item + "' (known: " + names +
+                               ", or py:FILE.py:CLASS)");
     }
-    if (std::find(policies.begin(), policies.end(), item) != policies.end()) {
-      throw std::runtime_error("--policies: '" + item + "' is listed twice");
+    if (std::find(policies.begin(), policies.end(), name) != policies.end()) {
+      throw std::runtime_error("--policies: '" + name + "' is listed twice");
     }
-    policies.push_back(item);
+    policies.push_back(name);
   }
   if (policies.empty()) throw std::runtime_error("--policies: no policy given");
   return policies;
@@ -142,7 +161,9 @@ void AddCampaignCommand(CLI::App& app, Action& action) {
       "campaign", "run many randomized episodes (seeds × policies) in worker processes");
   auto args = std::make_shared<CampaignArgs>();
   cmd->add_option("--seeds", args->seeds, "seed range A..B (inclusive)");
-  cmd->add_option("--policies", args->policies, "comma-separated policies")->capture_default_str();
+  cmd->add_option("--policies", args->policies,
+                  "comma-separated policies: greedy, bfs, random, py:FILE.py:CLASS (Python)")
+      ->capture_default_str();
   cmd->add_option("--objects", args->objects, "object count range per scene")
       ->capture_default_str();
   cmd->add_option("--visible", args->visible, "target visible-fraction band, e.g. 0.2..0.6");
@@ -221,7 +242,7 @@ void AddCampaignCommand(CLI::App& app, Action& action) {
         throw std::runtime_error("--seeds: '" + args->seeds + "' holds more than " +
                                  std::to_string(kMaxSeeds) + " seeds");
       }
-      spec.policies = SplitPolicies(args->policies);
+      spec.policies = SplitPolicies(args->policies, spec.policy_sources);
       spec.objects = sim::ParseIntRange(args->objects, "--objects");
       if (spec.objects.first < 1) throw std::runtime_error("--objects: at least 1 object");
       spec.graspable = args->graspable;

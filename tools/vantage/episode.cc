@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "planner/objects/object_database.h"
+#include "python/bridge/python_policy.h"
 #include "sim/campaign/campaign.h"
 #include "sim/episode/episode.h"
 #include "sim/laser/laser.h"
@@ -11,6 +12,7 @@
 #include "sim/world/scene.h"
 #include "sim/world/scene_generator.h"
 #include "tools/vantage/command.h"
+#include "tools/vantage/episode_args.h"
 
 namespace vantage::tools {
 namespace {
@@ -70,30 +72,81 @@ void WarmEpisodeResources(const std::vector<std::string>& episode_args) {
   shared.preparations.Get(*shared.database, sim::EpisodePerceptionParams(options));
 }
 
+sim::EpisodeSummary RunEpisodeArgs(const EpisodeArgs& args, std::ostream* log,
+                                   const PolicyFactory& policy) {
+  // A Python policy is loaded first: a missing file or class fails before anything is built.
+  PolicyFactory make_policy = policy;
+  std::string policy_label = args.policy;
+  if (!make_policy && python::IsPythonPolicySpec(args.policy)) {
+    policy_label = python::ParsePolicySpec(args.policy).class_name;
+    make_policy = python::LoadPythonPolicy(args.policy);
+  }
+  // A forked worker exits without finalising Python: what the policy printed goes out now.
+  struct FlushPython {
+    ~FlushPython() { python::FlushPythonOutput(); }
+  } flush_python;
+  if (args.scene.empty() && args.seed < 0) {
+    throw std::runtime_error("give --scene FILE or --seed N");
+  }
+  if (args.graspable && !args.scene.empty()) {
+    throw std::runtime_error("--graspable chooses a random scene's target: give it with --seed");
+  }
+  // What the database preparation depends on is known before anything is loaded.
+  sim::EpisodeOptions early;
+  if (!args.params.empty()) early.params_file = args.params;
+  early.ablations = args.ablations;
+  early.threads = args.threads;
+  const planner::PerceptionParams perception = sim::EpisodePerceptionParams(early);
+  Resources& shared = SharedResources(args.db, &perception);
+  const planner::ObjectDatabase& database = *shared.database;
+  const sim::Pr2Model& pr2 = *shared.pr2;
+  sim::EpisodeOptions options;
+  options.preparations = &shared.preparations;
+  options.catalog = shared.catalog.get();
+  sim::Scene scene;
+  if (!args.scene.empty()) {
+    scene = sim::LoadScene(args.scene);
+    options.scene_name = std::filesystem::path(args.scene).stem().string();
+  } else {
+    sim::RandomSceneSpec spec;
+    spec.seed = static_cast<std::uint64_t>(args.seed);
+    spec.objects = args.objects;
+    if (!args.visible.empty()) {
+      const sim::RealRange band = sim::ParseRealRange(args.visible, "--visible");
+      spec.visible = std::make_pair(band.lo, band.hi);
+    }
+    sim::EpisodeOptions condition_options;
+    if (!args.params.empty()) condition_options.params_file = args.params;
+    if (args.graspable) {
+      spec.target_condition = sim::GraspableTargetCondition(database, pr2, condition_options);
+    }
+    const sim::GeneratedScene generated =
+        sim::GenerateScene(spec, *shared.catalog, pr2, sim::LaserPreset(args.preset), args.threads);
+    scene = generated.scene;
+    options.scene_name = "seed-" + std::to_string(args.seed) + (args.graspable ? "-graspable" : "");
+  }
+  options.policy = args.policy;
+  options.make_policy = make_policy;
+  if (!args.params.empty()) options.params_file = args.params;
+  options.out_dir = args.out.empty()
+                        ? std::filesystem::path("runs") / (options.scene_name + "-" + policy_label +
+                                                           "-" + std::to_string(scene.seed))
+                        : std::filesystem::path(args.out);
+  options.snapshots = args.snapshots;
+  options.clouds = args.clouds;
+  options.max_observations = args.max_observations;
+  options.threads = args.threads;
+  options.settle_timeout_s = args.settle_timeout_s;
+  options.ablations = args.ablations;
+  options.laser_preset = args.preset;
+  return sim::RunEpisode(scene, options, database, pr2, log);
+}
+
 void AddEpisodeCommand(CLI::App& app, Action& action) {
   CLI::App* cmd = app.add_subcommand(
       "episode",
       "run one closed-loop episode: settle, scan, recognise, move, ..., grasp; score it");
-  struct Args {
-    std::string scene;
-    long long seed = -1;
-    int objects = 5;
-    std::string visible;
-    bool graspable = false;
-    std::string policy = "greedy";
-    std::string params;
-    std::string out;
-    std::string db;
-    std::string preset = "pr2";
-    bool snapshots = false;
-    bool clouds = false;
-    bool plots = false;
-    int max_observations = 0;
-    int threads = 2;
-    double settle_timeout_s = 0.0;
-    std::vector<std::string> ablations;
-  };
-  auto args = std::make_shared<Args>();
+  auto args = std::make_shared<EpisodeArgs>();
   CLI::Option* scene_opt =
       cmd->add_option("--scene", args->scene, "scene YAML file (see assets/scenes/)");
   CLI::Option* seed_opt =
@@ -105,7 +158,9 @@ void AddEpisodeCommand(CLI::App& app, Action& action) {
                   "with --seed: the target's visible-fraction band from the start view, A..B");
   cmd->add_flag("--graspable", args->graspable,
                 "with --seed: only a target an oracle knowing its pose could grasp");
-  cmd->add_option("--policy", args->policy, "greedy | bfs | random")->capture_default_str();
+  cmd->add_option("--policy", args->policy,
+                  "greedy | bfs | random | py:FILE.py:CLASS (a Python policy)")
+      ->capture_default_str();
   cmd->add_option("--params", args->params, "YAML with perception: and decision: parameters");
   cmd->add_option("--out", args->out, "output directory (default runs/<scene>-<policy>-<seed>)");
   cmd->add_option("--db", args->db, "object database directory (default assets/objects)");
@@ -125,64 +180,7 @@ void AddEpisodeCommand(CLI::App& app, Action& action) {
                   "oracle-segmentation | no-priors | no-symmetry (repeatable)");
   cmd->callback([&action, args] {
     action = [args] {
-      if (args->scene.empty() && args->seed < 0) {
-        throw std::runtime_error("give --scene FILE or --seed N");
-      }
-      if (args->graspable && !args->scene.empty()) {
-        throw std::runtime_error(
-            "--graspable chooses a random scene's target: give it with --seed");
-      }
-      // What the database preparation depends on is known before anything is loaded.
-      sim::EpisodeOptions early;
-      if (!args->params.empty()) early.params_file = args->params;
-      early.ablations = args->ablations;
-      early.threads = args->threads;
-      const planner::PerceptionParams perception = sim::EpisodePerceptionParams(early);
-      Resources& shared = SharedResources(args->db, &perception);
-      const planner::ObjectDatabase& database = *shared.database;
-      const sim::Pr2Model& pr2 = *shared.pr2;
-      sim::EpisodeOptions options;
-      options.preparations = &shared.preparations;
-      options.catalog = shared.catalog.get();
-      sim::Scene scene;
-      if (!args->scene.empty()) {
-        scene = sim::LoadScene(args->scene);
-        options.scene_name = std::filesystem::path(args->scene).stem().string();
-      } else {
-        sim::RandomSceneSpec spec;
-        spec.seed = static_cast<std::uint64_t>(args->seed);
-        spec.objects = args->objects;
-        if (!args->visible.empty()) {
-          const sim::RealRange band = sim::ParseRealRange(args->visible, "--visible");
-          spec.visible = std::make_pair(band.lo, band.hi);
-        }
-        sim::EpisodeOptions condition_options;
-        if (!args->params.empty()) condition_options.params_file = args->params;
-        if (args->graspable) {
-          spec.target_condition = sim::GraspableTargetCondition(database, pr2, condition_options);
-        }
-        const sim::GeneratedScene generated = sim::GenerateScene(
-            spec, *shared.catalog, pr2, sim::LaserPreset(args->preset), args->threads);
-        scene = generated.scene;
-        options.scene_name =
-            "seed-" + std::to_string(args->seed) + (args->graspable ? "-graspable" : "");
-      }
-      options.policy = args->policy;
-      if (!args->params.empty()) options.params_file = args->params;
-      options.out_dir =
-          args->out.empty()
-              ? std::filesystem::path("runs") /
-                    (options.scene_name + "-" + args->policy + "-" + std::to_string(scene.seed))
-              : std::filesystem::path(args->out);
-      options.snapshots = args->snapshots;
-      options.clouds = args->clouds;
-      options.max_observations = args->max_observations;
-      options.threads = args->threads;
-      options.settle_timeout_s = args->settle_timeout_s;
-      options.ablations = args->ablations;
-      options.laser_preset = args->preset;
-      const sim::EpisodeSummary summary =
-          sim::RunEpisode(scene, options, database, pr2, &std::cout);
+      const sim::EpisodeSummary summary = RunEpisodeArgs(*args, &std::cout);
       std::cout << "wrote " << summary.episode_json.string() << "\n";
       std::cout.flush();  // our lines before the plot script's
       if (args->plots) RunPythonTool("plot_episode.py", {summary.episode_json.string()});

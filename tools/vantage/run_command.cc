@@ -3,6 +3,7 @@
 
 #include <iostream>
 
+#include "python/bridge/python_policy.h"
 #include "tools/vantage/command.h"
 
 namespace vantage::tools {
@@ -15,6 +16,10 @@ int ParseAndRun(CLI::App& app, const Action& action, std::vector<std::string> ar
   }
   try {
     return action ? action() : kExitUsage;
+  } catch (const python::PolicyError& e) {
+    // Python's traceback first; the one-line error stays the last line (what a campaign keeps).
+    std::cerr << e.traceback() << "vantage: error: " << e.what() << "\n";
+    return kExitError;
   } catch (const std::exception& e) {
     std::cerr << "vantage: error: " << e.what() << "\n";
     return kExitError;
