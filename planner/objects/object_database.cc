@@ -383,6 +383,8 @@ fs::path DefaultObjectDatabaseDir() {
   if (const char* env = std::getenv("VANTAGE_OBJECT_DB"); env != nullptr && *env != '\0') {
     return env;
   }
+  // The checkout, as configured (not __FILE__: a compiler cache with a base directory compiles
+  // the file by a relative path, which would resolve against the working directory).
   return fs::path(VANTAGE_PLANNER_SOURCE_DIR) / "assets" / "objects";
 }
 
