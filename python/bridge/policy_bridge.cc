@@ -394,7 +394,7 @@ PolicyFactory LoadPythonPolicy(const std::string& text) {
   auto held = std::make_shared<Held>();
   held->cls = Hold(py::type::of(first));
   held->first = Hold(std::move(first));
-  return [held, spec]() -> std::unique_ptr<planner::Policy> {
+  return [held, spec](std::function<PolicyExtras()> extras) -> std::unique_ptr<planner::Policy> {
     py::gil_scoped_acquire acquire;
     py::object instance;
     if (!held->used) {
@@ -409,7 +409,7 @@ PolicyFactory LoadPythonPolicy(const std::string& text) {
                           traceback);
       }
     }
-    return MakePythonPolicy(std::move(instance));
+    return MakePythonPolicy(std::move(instance), std::move(extras));
   };
 }
 
@@ -430,7 +430,7 @@ std::string CheckPythonPolicy(const std::string& text) {
       int code = 0;
       std::string last;
       try {
-        const std::unique_ptr<planner::Policy> policy = LoadPythonPolicy(text)();
+        const std::unique_ptr<planner::Policy> policy = LoadPythonPolicy(text)({});
         last = "ok " + policy->name();
       } catch (const PolicyError& e) {
         if (!e.traceback().empty()) std::fputs(e.traceback().c_str(), stdout);

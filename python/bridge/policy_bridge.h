@@ -29,14 +29,6 @@ namespace vantage::python {
 
 namespace py = pybind11;
 
-/// What a policy sees beyond planner::PolicyContext. Pointers may be null (then the state's
-/// field is empty).
-struct PolicyExtras {
-  const std::vector<planner::Hypothesis>* belief = nullptr;
-  const planner::Scan* scan = nullptr;
-  double utility = 0.0;  ///< f after this step's update
-};
-
 /// Starts the embedded interpreter when the process has none (the `vantage` program) and
 /// releases the GIL; a no-op inside Python.
 void EnsureInterpreter();

@@ -11,7 +11,10 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
+#include "planner/core/hypothesis.h"
+#include "planner/core/scan.h"
 #include "planner/decision/policy.h"
 
 namespace vantage::python {
@@ -42,8 +45,18 @@ class PolicyError : public std::runtime_error {
   std::string traceback_;
 };
 
-/// Makes one episode's policy; each call a fresh instance.
-using PolicyFactory = std::function<std::unique_ptr<planner::Policy>()>;
+/// What a policy sees beyond planner::PolicyContext, read from the episode while it chooses.
+/// Pointers may be null (then the state's fields are empty).
+struct PolicyExtras {
+  const std::vector<planner::Hypothesis>* belief = nullptr;  ///< after this step's update
+  const planner::Scan* scan = nullptr;                       ///< the latest scan
+  double utility = 0.0;                                      ///< f after this step's update
+};
+
+/// Makes one episode's policy (each call a fresh one); `extras` gives it, at each choice, what
+/// the episode knows beyond the PolicyContext.
+using PolicyFactory =
+    std::function<std::unique_ptr<planner::Policy>(std::function<PolicyExtras()> extras)>;
 
 /// Loads the class `text` names (starting the embedded interpreter when the process has none)
 /// and constructs one instance now, so that a missing file or class, an import that raises or a

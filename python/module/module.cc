@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <mutex>
 #include <optional>
@@ -134,9 +135,16 @@ py::object RunEpisodePython(const py::object& scene, std::optional<long long> se
   if (py::isinstance<py::str>(policy)) {
     args.policy = policy.cast<std::string>();
   } else {
-    // The caller's own object, as it is (it may keep state across episodes).
-    auto made = std::make_shared<std::unique_ptr<planner::Policy>>(MakePythonPolicy(policy));
-    factory = [made]() -> std::unique_ptr<planner::Policy> { return std::move(*made); };
+    // The caller's own object, as it is (it may keep state across episodes); checked now.
+    MakePythonPolicy(policy);
+    std::shared_ptr<py::object> held(new py::object(policy), [](py::object* o) {
+      py::gil_scoped_acquire gil;
+      delete o;
+    });
+    factory = [held](std::function<PolicyExtras()> extras) {
+      py::gil_scoped_acquire gil;
+      return MakePythonPolicy(*held, std::move(extras));
+    };
   }
   const OutputDir out_dir(out);
   args.out = out_dir.dir.string();
@@ -249,7 +257,10 @@ class Env {
     std::string text;
     try {
       const sim::EpisodeSummary summary =
-          tools::RunEpisodeArgs(args_, nullptr, [this] { return std::make_unique<Handoff>(this); });
+          tools::RunEpisodeArgs(args_, nullptr, [this](std::function<PolicyExtras()> extras) {
+            extras_ = std::move(extras);
+            return std::make_unique<Handoff>(this);
+          });
       text = sim::ReadTextFile(summary.episode_json);
     } catch (const Stopped&) {
     } catch (...) {
@@ -277,7 +288,7 @@ class Env {
     if (waiting) {
       // The loop's thread waits in Handoff::Choose: its context stays valid until answered.
       const std::lock_guard<std::mutex> lock(mutex_);
-      return MakeStateObject(*context_, PolicyExtras{});
+      return MakeStateObject(*context_, extras_ ? extras_() : PolicyExtras{});
     }
     if (error_) {
       std::exception_ptr error = error_;
@@ -311,6 +322,7 @@ class Env {
   std::thread worker_;
   Phase phase_ = Phase::kIdle;
   const planner::PolicyContext* context_ = nullptr;
+  std::function<PolicyExtras()> extras_;  // reads the episode while its thread waits
   std::optional<planner::PolicyChoice> answer_;
   bool stop_ = false;
   std::exception_ptr error_;

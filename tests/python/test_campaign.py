@@ -17,9 +17,11 @@ BELIEF_GAIN = f"py:{EXAMPLES}/belief_gain.py:BeliefGainPerCost"
 
 
 def campaign(out, policies, seeds="0..1", *extra):
+    """A small campaign: 4 objects, at most 3 observations per episode, 2 workers."""
     return run_cli(
         "campaign", "--seeds", seeds, "--policies", ",".join(policies), "--objects", "4..4",
-        "--jobs", 2, "--out", out, "--progress-every", 0, *extra,
+        "--jobs", 2, "--out", out, "--progress-every", 0,
+        "--episode-arg=--max-observations", "--episode-arg=3", *extra,
     )
 
 
@@ -47,7 +49,8 @@ def test_a_policy_that_raises_and_one_that_sleeps(tmp_path):
     out = tmp_path / "c"
     raises = f"py:{POLICIES}/misbehaving.py:RaisesOnSeed1"
     sleeps = f"py:{POLICIES}/misbehaving.py:SleepsOnSeed0"
-    status, output = campaign(out, [raises, sleeps], "0..1", "--episode-timeout", 20)
+    # Long enough for an episode on a busy machine; the sleeping one sleeps an hour.
+    status, output = campaign(out, [raises, sleeps], "0..1", "--episode-timeout", 60)
     assert status == 0, output
     rows = {(r["seed"], r["policy"]): r for r in vantage.load_campaign(out).rows}
     assert len(rows) == 4

@@ -79,6 +79,20 @@ def test_what_a_policy_sees(needs_gains):
             assert state.gains is None
         assert len(state.grid) >= len(state.candidates)
         assert len(state.sensor_origin(state.current)) == 3
+        # The belief after this step's update, as the record has it.
+        assert len(state.belief) == len(step["hypotheses"]) > 0
+        for h, r in zip(state.belief, step["hypotheses"]):
+            assert (h.class_name, h.stable_pose, h.symmetric_pose) == (
+                r["class"], r["stable_pose"], r["symmetric_pose"]
+            )
+            assert h.p == r["p"]
+            assert h.p_normalised == pytest.approx(r["p_normalised"], abs=1e-12)
+            assert (h.x_m, h.y_m) == pytest.approx((r["pose"]["x"], r["pose"]["y"]), abs=1e-12)
+            assert h.X_WO.shape == (4, 4)
+        assert state.utility == step["f"]
+        # The latest scan: N points with their sensor origins.
+        n = step["scan"]["points"]
+        assert state.scan_points.shape == state.scan_origins.shape == (n, 3) and n > 0
     assert not any(hasattr(policy.states[0], name) for name in ("truth", "X_WO", "objects", "target"))
 
 

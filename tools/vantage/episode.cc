@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "planner/objects/object_database.h"
+#include "planner/planner.h"
 #include "python/bridge/python_policy.h"
 #include "sim/campaign/campaign.h"
 #include "sim/episode/episode.h"
@@ -92,8 +93,13 @@ sim::EpisodeSummary RunEpisodeArgs(const EpisodeArgs& args, std::ostream* log,
     throw std::runtime_error("--graspable chooses a random scene's target: give it with --seed");
   }
   // What the database preparation depends on is known before anything is loaded.
+  // The params file is read once, here; every later use takes the loaded copy.
+  std::optional<std::filesystem::path> params_file;
+  if (!args.params.empty()) params_file = args.params;
+  std::optional<planner::PlannerParams> loaded;
+  if (params_file) loaded = planner::LoadPlannerParams(params_file);
   sim::EpisodeOptions early;
-  if (!args.params.empty()) early.params_file = args.params;
+  early.params = loaded;
   early.ablations = args.ablations;
   early.threads = args.threads;
   const planner::PerceptionParams perception = sim::EpisodePerceptionParams(early);
@@ -116,7 +122,7 @@ sim::EpisodeSummary RunEpisodeArgs(const EpisodeArgs& args, std::ostream* log,
       spec.visible = std::make_pair(band.lo, band.hi);
     }
     sim::EpisodeOptions condition_options;
-    if (!args.params.empty()) condition_options.params_file = args.params;
+    condition_options.params = loaded;
     if (args.graspable) {
       spec.target_condition = sim::GraspableTargetCondition(database, pr2, condition_options);
     }
@@ -126,8 +132,8 @@ sim::EpisodeSummary RunEpisodeArgs(const EpisodeArgs& args, std::ostream* log,
     options.scene_name = "seed-" + std::to_string(args.seed) + (args.graspable ? "-graspable" : "");
   }
   options.policy = args.policy;
-  options.make_policy = make_policy;
-  if (!args.params.empty()) options.params_file = args.params;
+  options.params_file = params_file;
+  options.params = loaded;
   options.out_dir = args.out.empty()
                         ? std::filesystem::path("runs") / (options.scene_name + "-" + policy_label +
                                                            "-" + std::to_string(scene.seed))
@@ -139,7 +145,26 @@ sim::EpisodeSummary RunEpisodeArgs(const EpisodeArgs& args, std::ostream* log,
   options.settle_timeout_s = args.settle_timeout_s;
   options.ablations = args.ablations;
   options.laser_preset = args.preset;
-  return sim::RunEpisode(scene, options, database, pr2, log);
+  if (!make_policy) return sim::RunEpisode(scene, options, database, pr2, log);
+  // An outside policy also sees the belief, the latest scan and f, read from the episode.
+  const sim::Episode* running = nullptr;
+  options.make_policy = [&make_policy, &running] {
+    return make_policy([&running] {
+      python::PolicyExtras extras;
+      const planner::Recognizer* recognizer = running->recognizer();
+      extras.belief = &recognizer->belief();
+      extras.scan = &running->latest_scan();
+      if (const planner::StepRecord* pending = recognizer->pending_record()) {
+        extras.utility = pending->utility;  // the step that awaits this choice
+      }
+      return extras;
+    });
+  };
+  sim::Episode episode(scene, options, database, pr2, log);
+  running = &episode;
+  episode.Reset();
+  while (!episode.Done()) episode.Step();
+  return episode.Result();
 }
 
 void AddEpisodeCommand(CLI::App& app, Action& action) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "planner/decision/policy.h"
+#include "python/bridge/python_policy.h"
 #include "sim/episode/episode.h"
 
 namespace vantage::tools {
@@ -35,8 +36,8 @@ struct EpisodeArgs {
   std::vector<std::string> ablations;
 };
 
-/// Makes the policy of one episode (each call a fresh one).
-using PolicyFactory = std::function<std::unique_ptr<planner::Policy>()>;
+/// Makes the policy of one episode, with what the episode knows beyond the PolicyContext.
+using PolicyFactory = python::PolicyFactory;
 
 /// Runs the episode `args` describe, as `vantage episode` does (database and PR2 loaded once per
 /// process and kept), and returns its summary. `policy`, when set, replaces args.policy (a policy
