@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "planner/core/input_file.h"
 #include "planner/decision/params_yaml.h"
 #include "planner/decision/perception_functions.h"
 
@@ -24,18 +25,20 @@ std::string Joined(const std::vector<std::string>& names) {
 PlannerParams LoadPlannerParams(const std::optional<std::filesystem::path>& file) {
   PlannerParams params;
   if (!file) return params;
-  if (!std::filesystem::is_regular_file(*file)) {
-    throw std::runtime_error("params file not found: " + file->string());
-  }
+  // A FIFO, a device, a directory or a file over 16 MiB is refused before it is read.
+  const std::string text = ReadInputFile(*file, kMaxTextInputBytes, "params file");
   YAML::Node root;
   try {
-    root = YAML::LoadFile(file->string());
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw std::runtime_error(file->string() + ": " + e.what());
   }
   if (!root.IsMap()) throw std::runtime_error(file->string() + ": expected a map at the top");
   for (const auto& entry : root) {
-    const std::string key = entry.first.as<std::string>();
+    if (!entry.first.IsScalar()) {
+      throw std::runtime_error(file->string() + ": a key must be a word");
+    }
+    const std::string key = entry.first.Scalar();
     if (key == "perception") {
       YAML::Emitter out;
       out << entry.second;
