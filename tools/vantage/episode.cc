@@ -5,6 +5,7 @@
 
 #include "planner/objects/object_database.h"
 #include "planner/planner.h"
+#include "python/bridge/python_policy.h"
 #include "sim/campaign/campaign.h"
 #include "sim/episode/episode.h"
 #include "sim/laser/laser.h"
@@ -12,6 +13,7 @@
 #include "sim/world/scene.h"
 #include "sim/world/scene_generator.h"
 #include "tools/vantage/command.h"
+#include "tools/vantage/episode_args.h"
 
 namespace vantage::tools {
 namespace {
@@ -71,30 +73,114 @@ void WarmEpisodeResources(const std::vector<std::string>& episode_args) {
   shared.preparations.Get(*shared.database, sim::EpisodePerceptionParams(options));
 }
 
+sim::EpisodeSummary RunEpisodeArgs(const EpisodeArgs& args, std::ostream* log,
+                                   const PolicyFactory& policy) {
+  // A Python policy is loaded first: a missing file or class fails before anything is built.
+  PolicyFactory make_policy = policy;
+  std::string policy_label = args.policy;
+  if (!make_policy && python::IsPythonPolicySpec(args.policy)) {
+    policy_label = python::ParsePolicySpec(args.policy).class_name;
+    make_policy = python::LoadPythonPolicy(args.policy);
+  }
+  // A forked worker exits without finalising Python: what the policy printed goes out now.
+  struct FlushPython {
+    ~FlushPython() { python::FlushPythonOutput(); }
+  } flush_python;
+  if (args.scene.empty() && args.seed < 0) {
+    throw std::runtime_error("give --scene FILE or --seed N");
+  }
+  // The command line's bounds (its own check also refuses a 0 given for the defaults).
+  if (args.settle_timeout_s != 0.0) {
+    CheckOptionRange("--settle-timeout", args.settle_timeout_s, 0, true, 600);
+  }
+  CheckOptionRange("--objects", args.objects, 1, false, sim::kMaxSceneObjects);
+  CheckOptionRange("--threads", args.threads, 1, false, 256);
+  if (args.max_observations != 0) {
+    CheckOptionRange("--max-observations", args.max_observations, 1, false, 1000);
+  }
+  if (args.graspable && !args.scene.empty()) {
+    throw std::runtime_error("--graspable chooses a random scene's target: give it with --seed");
+  }
+  // What the database preparation depends on is known before anything is loaded.
+  // The params file is read once, here; every later use takes the loaded copy.
+  std::optional<std::filesystem::path> params_file;
+  if (!args.params.empty()) params_file = args.params;
+  std::optional<planner::PlannerParams> loaded;
+  if (params_file) loaded = planner::LoadPlannerParams(params_file);
+  sim::EpisodeOptions early;
+  early.params = loaded;
+  early.ablations = args.ablations;
+  early.threads = args.threads;
+  const planner::PerceptionParams perception = sim::EpisodePerceptionParams(early);
+  Resources& shared = SharedResources(args.db, &perception);
+  const planner::ObjectDatabase& database = *shared.database;
+  const sim::Pr2Model& pr2 = *shared.pr2;
+  sim::EpisodeOptions options;
+  options.preparations = &shared.preparations;
+  options.catalog = shared.catalog.get();
+  sim::Scene scene;
+  if (!args.scene.empty()) {
+    scene = sim::LoadScene(args.scene);
+    options.scene_name = std::filesystem::path(args.scene).stem().string();
+  } else {
+    sim::RandomSceneSpec spec;
+    spec.seed = static_cast<std::uint64_t>(args.seed);
+    spec.objects = args.objects;
+    if (!args.visible.empty()) {
+      const sim::RealRange band = sim::ParseRealRange(args.visible, "--visible");
+      spec.visible = std::make_pair(band.lo, band.hi);
+    }
+    sim::EpisodeOptions condition_options;
+    condition_options.params = loaded;
+    if (args.graspable) {
+      spec.target_condition = sim::GraspableTargetCondition(database, pr2, condition_options);
+    }
+    const sim::GeneratedScene generated =
+        sim::GenerateScene(spec, *shared.catalog, pr2, sim::LaserPreset(args.preset), args.threads);
+    scene = generated.scene;
+    options.scene_name = "seed-" + std::to_string(args.seed) + (args.graspable ? "-graspable" : "");
+  }
+  options.policy = args.policy;
+  options.params_file = params_file;
+  options.params = loaded;
+  options.out_dir = args.out.empty()
+                        ? std::filesystem::path("runs") / (options.scene_name + "-" + policy_label +
+                                                           "-" + std::to_string(scene.seed))
+                        : std::filesystem::path(args.out);
+  options.snapshots = args.snapshots;
+  options.clouds = args.clouds;
+  options.max_observations = args.max_observations;
+  options.threads = args.threads;
+  options.settle_timeout_s = args.settle_timeout_s;
+  options.ablations = args.ablations;
+  options.laser_preset = args.preset;
+  if (!make_policy) return sim::RunEpisode(scene, options, database, pr2, log);
+  // An outside policy also sees the belief, the latest scan and f, read from the episode.
+  const sim::Episode* running = nullptr;
+  options.make_policy = [&make_policy, &running] {
+    return make_policy([&running] {
+      python::PolicyExtras extras;
+      const planner::Recognizer* recognizer = running->recognizer();
+      extras.belief = &recognizer->belief();
+      extras.scan = &running->latest_scan();
+      if (const planner::StepRecord* pending = recognizer->pending_record()) {
+        extras.utility = pending->utility;  // the step that awaits this choice
+      }
+      return extras;
+    });
+  };
+  sim::Episode episode(scene, options, database, pr2, log);
+  running = &episode;
+  episode.Reset();
+  while (!episode.Done()) episode.Step();
+  return episode.Result();
+}
+
 void AddEpisodeCommand(CLI::App& app, Action& action) {
   CLI::App* cmd = app.add_subcommand(
       "episode",
       "run one closed-loop episode: settle, scan, recognise, move, ..., grasp; score it");
-  struct Args {
-    std::string scene;
-    long long seed = -1;
-    int objects = 5;
-    std::string visible;
-    bool graspable = false;
-    std::string policy = "greedy";
-    std::string params;
-    std::string out;
-    std::string db;
-    std::string preset = "pr2";
-    bool snapshots = false;
-    bool clouds = false;
-    bool plots = false;
-    int max_observations = 0;
-    int threads = 2;
-    double settle_timeout_s = 0.0;
-    std::vector<std::string> ablations;
-  };
-  auto args = std::make_shared<Args>();
+  auto args = std::make_shared<EpisodeArgs>();
   CLI::Option* scene_opt =
       cmd->add_option("--scene", args->scene, "scene YAML file (see assets/scenes/)");
   CLI::Option* seed_opt =
@@ -106,7 +192,9 @@ void AddEpisodeCommand(CLI::App& app, Action& action) {
                   "with --seed: the target's visible-fraction band from the start view, A..B");
   cmd->add_flag("--graspable", args->graspable,
                 "with --seed: only a target an oracle knowing its pose could grasp");
-  cmd->add_option("--policy", args->policy, "greedy | bfs | random")->capture_default_str();
+  cmd->add_option("--policy", args->policy,
+                  "greedy | bfs | random | py:FILE.py:CLASS (a Python policy)")
+      ->capture_default_str();
   cmd->add_option("--params", args->params, "YAML with perception: and decision: parameters");
   cmd->add_option("--out", args->out, "output directory (default runs/<scene>-<policy>-<seed>)");
   cmd->add_option("--db", args->db, "object database directory (default assets/objects)");
@@ -125,7 +213,7 @@ void AddEpisodeCommand(CLI::App& app, Action& action) {
   CLI::Option* max_obs_opt = cmd->get_option("--max-observations");
   // The bounds of the numbers given on the command line (README, "Bad input"): beyond them an
   // episode is refused before anything loads.
-  const auto CheckEpisodeArgs = [settle_opt, max_obs_opt](const Args& a) {
+  const auto CheckEpisodeArgs = [settle_opt, max_obs_opt](const EpisodeArgs& a) {
     if (settle_opt->count() > 0) {
       CheckOptionRange("--settle-timeout", a.settle_timeout_s, 0, true, 600);
     }
@@ -143,67 +231,7 @@ void AddEpisodeCommand(CLI::App& app, Action& action) {
         throw std::runtime_error("give --scene FILE or --seed N");
       }
       CheckEpisodeArgs(*args);
-      if (args->graspable && !args->scene.empty()) {
-        throw std::runtime_error(
-            "--graspable chooses a random scene's target: give it with --seed");
-      }
-      // What the database preparation depends on is known before anything is loaded.
-      // The params file is read once, here; every later use takes the loaded copy.
-      std::optional<std::filesystem::path> params_file;
-      if (!args->params.empty()) params_file = args->params;
-      std::optional<planner::PlannerParams> loaded;
-      if (params_file) loaded = planner::LoadPlannerParams(params_file);
-      sim::EpisodeOptions early;
-      early.params = loaded;
-      early.ablations = args->ablations;
-      early.threads = args->threads;
-      const planner::PerceptionParams perception = sim::EpisodePerceptionParams(early);
-      Resources& shared = SharedResources(args->db, &perception);
-      const planner::ObjectDatabase& database = *shared.database;
-      const sim::Pr2Model& pr2 = *shared.pr2;
-      sim::EpisodeOptions options;
-      options.preparations = &shared.preparations;
-      options.catalog = shared.catalog.get();
-      sim::Scene scene;
-      if (!args->scene.empty()) {
-        scene = sim::LoadScene(args->scene);
-        options.scene_name = std::filesystem::path(args->scene).stem().string();
-      } else {
-        sim::RandomSceneSpec spec;
-        spec.seed = static_cast<std::uint64_t>(args->seed);
-        spec.objects = args->objects;
-        if (!args->visible.empty()) {
-          const sim::RealRange band = sim::ParseRealRange(args->visible, "--visible");
-          spec.visible = std::make_pair(band.lo, band.hi);
-        }
-        sim::EpisodeOptions condition_options;
-        condition_options.params = loaded;
-        if (args->graspable) {
-          spec.target_condition = sim::GraspableTargetCondition(database, pr2, condition_options);
-        }
-        const sim::GeneratedScene generated = sim::GenerateScene(
-            spec, *shared.catalog, pr2, sim::LaserPreset(args->preset), args->threads);
-        scene = generated.scene;
-        options.scene_name =
-            "seed-" + std::to_string(args->seed) + (args->graspable ? "-graspable" : "");
-      }
-      options.policy = args->policy;
-      options.params_file = params_file;
-      options.params = loaded;
-      options.out_dir =
-          args->out.empty()
-              ? std::filesystem::path("runs") /
-                    (options.scene_name + "-" + args->policy + "-" + std::to_string(scene.seed))
-              : std::filesystem::path(args->out);
-      options.snapshots = args->snapshots;
-      options.clouds = args->clouds;
-      options.max_observations = args->max_observations;
-      options.threads = args->threads;
-      options.settle_timeout_s = args->settle_timeout_s;
-      options.ablations = args->ablations;
-      options.laser_preset = args->preset;
-      const sim::EpisodeSummary summary =
-          sim::RunEpisode(scene, options, database, pr2, &std::cout);
+      const sim::EpisodeSummary summary = RunEpisodeArgs(*args, &std::cout);
       std::cout << "wrote " << summary.episode_json.string() << "\n";
       std::cout.flush();  // our lines before the plot script's
       if (args->plots) RunPythonTool("plot_episode.py", {summary.episode_json.string()});

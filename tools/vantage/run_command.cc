@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "python/bridge/python_policy.h"
 #include "sim/campaign/results.h"
 #include "tools/vantage/command.h"
 
@@ -29,6 +30,10 @@ int ParseAndRun(CLI::App& app, const Action& action, std::vector<std::string> ar
   }
   try {
     return action ? action() : kExitUsage;
+  } catch (const python::PolicyError& e) {
+    // Python's traceback first; the one-line error stays the last line (what a campaign keeps).
+    std::cerr << e.traceback() << "vantage: error: " << e.what() << "\n";
+    return kExitError;
   } catch (const std::system_error& e) {
     std::cerr << "vantage: error: " << e.what() << "\n";
     const std::error_category& category = e.code().category();
