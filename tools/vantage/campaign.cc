@@ -12,11 +12,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
-<<<<<<< HEAD
-#include <optional>
-=======
 #include <map>
->>>>>>> python
+#include <optional>
 #include <sstream>
 
 #include "planner/decision/policy.h"
