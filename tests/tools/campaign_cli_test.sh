@@ -261,15 +261,15 @@ check "negative seeds" 1 'seeds must be ≥ 0' "${c[@]}" --seeds -3..2 --out "$t
 check "no seeds" 1 '--seeds A..B is required' "${c[@]}" --out "$tmp/x1"
 check "unknown policy" 1 "--policies: unknown policy 'bogus' \(known: " \
   "$vantage" campaign --seeds 0..1 --policies greedy,bogus --out "$tmp/x1"
-check "negative --threads-per-episode" 1 'threads-per-episode must be at least 1' \
+check "negative --threads-per-episode" 1 'threads-per-episode: -1 is not a finite number in \[1, 256\]' \
   "${c[@]}" --seeds 0..1 --threads-per-episode -1 --out "$tmp/x1"
 for opt in --jobs --threads-per-episode; do
-  check "$opt 0 is refused, naming it" 1 "vantage: error: $opt must be at least 1 \\(got 0\\)" \
+  check "$opt 0 is refused, naming it" 1 "vantage: error: $opt: 0 is not a finite number in \\[1, " \
     "${c[@]}" --seeds 0..1 "$opt" 0 --out "$tmp/x1"
 done
-check "--array-tasks 0 is refused, naming it" 1 'vantage: error: --array-tasks must be at least 1 \(got 0\)' \
+check "--array-tasks 0 is refused, naming it" 1 'vantage: error: --array-tasks: 0 is not a finite number in \[1, 10000\]' \
   "${c[@]}" --seeds 0..1 --slurm --no-submit --array-tasks 0 --out "$tmp/x1"
-check "--jobs 0 with --slurm too" 1 'vantage: error: --jobs must be at least 1' \
+check "--jobs 0 with --slurm too" 1 'vantage: error: --jobs: 0 is not a finite number in \[1, 1024\]' \
   "${c[@]}" --seeds 0..1 --slurm --no-submit --jobs 0 --out "$tmp/x1"
 check "policy listed twice" 1 "'greedy' is listed twice" \
   "$vantage" campaign --seeds 0..1 --policies greedy,greedy --out "$tmp/x1"
