@@ -53,7 +53,7 @@ TEST(LoadPlannerParams, BadInputNamesTheFileAndField) {
   EXPECT_NE(message.find("no_such_field"), std::string::npos) << message;
   EXPECT_NE(MessageOf([] {
               LoadPlannerParams(std::filesystem::path("/nonexistent/p.yaml"));
-            }).find("params file not found: /nonexistent/p.yaml"),
+            }).find("/nonexistent/p.yaml: params file: file not found"),
             std::string::npos);
 }
 
