@@ -135,7 +135,9 @@ def benchmark_table(rows):
         wall = "error: " + b["error_message"] if b.get("error_occurred") else \
             f"{number(b['real_time'])} {unit}"
         cpu = "" if b.get("error_occurred") else f"{number(b['cpu_time'])} {unit}"
-        lines.append(f"| {binary} | `{name}` | {wall} | {cpu} | {b.get('iterations', '')} | "
+        iterations = b.get("iterations", "")
+        iterations = f"{iterations:,}" if isinstance(iterations, int) else iterations
+        lines.append(f"| {binary} | `{name}` | {wall} | {cpu} | {iterations} | "
                      f"{counters} |")
     return "\n".join(lines)
 
@@ -205,7 +207,7 @@ def suite_section(suite, summary, command):
     paired = summary.get("greedy_vs_bfs")
     if paired and paired.get("success"):
         sp = paired["success"]
-        lines += ["", f"Paired on {sp['paired_seeds']} seeds: both succeeded {sp['both']}, greedy "
+        lines += ["", f"Paired on {sp['paired_seeds']} seeds: both won {sp['both']}, greedy "
                   f"only {sp['greedy_only']}, BFS only {sp['bfs_only']}, neither {sp['neither']}; "
                   f"exact McNemar p = {sp['mcnemar_exact_p']:.2g}."]
         won = paired.get("both_succeeded", {})
