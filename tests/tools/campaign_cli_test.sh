@@ -264,12 +264,12 @@ check "unknown policy" 1 "--policies: unknown policy 'bogus' \(known: " \
 check "negative --threads-per-episode" 1 'threads-per-episode must be at least 1' \
   "${c[@]}" --seeds 0..1 --threads-per-episode -1 --out "$tmp/x1"
 for opt in --jobs --threads-per-episode; do
-  check "$opt 0 is refused, naming it" 1 "vantage: error: $opt must be at least 1 \\(got 0\\)" \
+  check "$opt 0 is refused, naming it" 1 "vantage: error: $opt: 0 is not a finite number in \\[1, " \
     "${c[@]}" --seeds 0..1 "$opt" 0 --out "$tmp/x1"
 done
-check "--array-tasks 0 is refused, naming it" 1 'vantage: error: --array-tasks must be at least 1 \(got 0\)' \
+check "--array-tasks 0 is refused, naming it" 1 'vantage: error: --array-tasks: 0 is not a finite number in \[1, ' \
   "${c[@]}" --seeds 0..1 --slurm --no-submit --array-tasks 0 --out "$tmp/x1"
-check "--jobs 0 with --slurm too" 1 'vantage: error: --jobs must be at least 1' \
+check "--jobs 0 with --slurm too" 1 'vantage: error: --jobs: 0 is not a finite number' \
   "${c[@]}" --seeds 0..1 --slurm --no-submit --jobs 0 --out "$tmp/x1"
 check "policy listed twice" 1 "'greedy' is listed twice" \
   "$vantage" campaign --seeds 0..1 --policies greedy,greedy --out "$tmp/x1"

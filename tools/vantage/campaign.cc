@@ -78,13 +78,6 @@ struct CampaignArgs {
   bool merge_partial = false;
 };
 
-// Refuses a count option given below 1, naming it (unset: its default).
-void CheckAtLeastOne(const std::string& option, const std::optional<int>& value) {
-  if (value && *value < 1) {
-    throw std::runtime_error(option + " must be at least 1 (got " + std::to_string(*value) + ")");
-  }
-}
-
 // "SIGINT", "SIGTERM", "SIGHUP" or "signal N".
 std::string SignalName(int signal_number) {
   switch (signal_number) {
@@ -263,10 +256,14 @@ void AddCampaignCommand(CLI::App& app, Action& action) {
     const bool jobs_given = given("--jobs"), threads_given = given("--threads-per-episode"),
                tasks_given = given("--array-tasks");
     action = [args, jobs_given, threads_given, tasks_given] {
-      if (jobs_given) CheckOptionRange("--jobs", args->jobs, 1, false, 1024);
-      if (threads_given)
-        CheckOptionRange("--threads-per-episode", args->threads_per_episode, 1, false, 256);
-      if (tasks_given) CheckOptionRange("--array-tasks", args->array_tasks, 1, false, 10000);
+      if (jobs_given) CheckOptionRange("--jobs", args->jobs.value_or(0), 1, false, 1024);
+      if (threads_given) {
+        CheckOptionRange("--threads-per-episode", args->threads_per_episode.value_or(0), 1, false,
+                         256);
+      }
+      if (tasks_given) {
+        CheckOptionRange("--array-tasks", args->array_tasks.value_or(0), 1, false, 10000);
+      }
       if (args->seeds.empty()) throw std::runtime_error("--seeds A..B is required");
       sim::CampaignSpec spec;
       spec.seeds = sim::ParseIntRange(args->seeds, "--seeds");
@@ -308,9 +305,6 @@ void AddCampaignCommand(CLI::App& app, Action& action) {
           WarmEpisodeResources(episode_args);
         };
       }
-      CheckAtLeastOne("--jobs", args->jobs);
-      CheckAtLeastOne("--threads-per-episode", args->threads_per_episode);
-      CheckAtLeastOne("--array-tasks", args->array_tasks);
       options.jobs = args->jobs.value_or(UsableCores());
       if (!(args->timeout_s > 0.0)) throw std::runtime_error("--episode-timeout must be > 0");
       options.episode_timeout_s = args->timeout_s;
