@@ -182,7 +182,7 @@ check "negative seeds" 1 'seeds must be ≥ 0' "${c[@]}" --seeds -3..2 --out "$t
 check "no seeds" 1 '--seeds A..B is required' "${c[@]}" --out "$tmp/x1"
 check "unknown policy" 1 "--policies: unknown policy 'bogus' \(known: " \
   "$vantage" campaign --seeds 0..1 --policies greedy,bogus --out "$tmp/x1"
-check "negative --threads-per-episode" 1 'threads-per-episode must be at least 1' \
+check "negative --threads-per-episode" 1 '--threads-per-episode: -[0-9]+ is not a finite number in \[1, 256\]' \
   "${c[@]}" --seeds 0..1 --threads-per-episode -1 --out "$tmp/x1"
 check "policy listed twice" 1 "'greedy' is listed twice" \
   "$vantage" campaign --seeds 0..1 --policies greedy,greedy --out "$tmp/x1"
