@@ -251,6 +251,11 @@ std::string CampaignSpec::ToJson() const {
   if (graspable) j["graspable"] = true;
   j["shard"] = {shard_index, shard_count};
   j["episode_args"] = episode_args;
+  if (!suite.empty()) {
+    j["suite"] = {{"name", suite}, {"version", suite_version}, {"file", suite_file}};
+  }
+  if (!scenes.empty()) j["scenes"] = scenes;
+  if (!db.empty()) j["db"] = db;
   return j.dump(2) + "\n";
 }
 
@@ -281,6 +286,16 @@ CampaignSpec CampaignSpec::FromJson(const std::string& text, const std::string& 
     s.shard_count = j.at("shard").at(1).get<int>();
     field = "episode_args";
     s.episode_args = j.at("episode_args").get<std::vector<std::string>>();
+    field = "suite";
+    if (j.contains("suite")) {
+      s.suite = j.at("suite").at("name").get<std::string>();
+      s.suite_version = j.at("suite").at("version").get<int>();
+      s.suite_file = j.at("suite").value("file", "");
+    }
+    field = "scenes";
+    if (j.contains("scenes")) s.scenes = j.at("scenes").get<std::vector<std::string>>();
+    field = "db";
+    if (j.contains("db")) s.db = j.at("db").get<std::string>();
   } catch (const std::exception& e) {
     throw std::runtime_error(source + ": field '" + field + "': " + e.what());
   }
@@ -302,6 +317,13 @@ std::string CampaignSpec::FirstDifference(const CampaignSpec& o) const {
     s << r->lo << ".." << r->hi;
     return s.str();
   };
+  if (suite != o.suite || suite_version != o.suite_version) {
+    auto name = [](const std::string& n, int v) {
+      return n.empty() ? std::string("(none)") : n + " version " + std::to_string(v);
+    };
+    return "--suite: " + name(suite, suite_version) + " vs " + name(o.suite, o.suite_version);
+  }
+  if (scenes != o.scenes) return "scene files: '" + join(scenes) + "' vs '" + join(o.scenes) + "'";
   if (seeds.first != o.seeds.first || seeds.last != o.seeds.last) {
     return "--seeds: " + range(seeds) + " vs " + range(o.seeds);
   }
@@ -319,6 +341,10 @@ std::string CampaignSpec::FirstDifference(const CampaignSpec& o) const {
     return "--shard: " + std::to_string(shard_index) + "/" + std::to_string(shard_count) + " vs " +
            std::to_string(o.shard_index) + "/" + std::to_string(o.shard_count);
   }
+  if (db != o.db) {
+    return "--db: " + (db.empty() ? std::string("(default)") : db) + " vs " +
+           (o.db.empty() ? std::string("(default)") : o.db);
+  }
   if (episode_args != o.episode_args) {
     return "episode options: '" + join(episode_args) + "' vs '" + join(o.episode_args) + "'";
   }
@@ -330,11 +356,23 @@ std::vector<WorkItem> PlanItems(const CampaignSpec& spec) {
   for (long long seed = spec.seeds.first; seed <= spec.seeds.last; ++seed) {
     const long long mod = ((seed % spec.shard_count) + spec.shard_count) % spec.shard_count;
     if (mod != spec.shard_index) continue;
+    if (!spec.scenes.empty()) {
+      if (seed < 0 || seed >= static_cast<long long>(spec.scenes.size())) {
+        throw std::runtime_error("--seeds: " + std::to_string(seed) + " is not a scene of the " +
+                                 std::to_string(spec.scenes.size()) +
+                                 " scene files (their indices are 0.." +
+                                 std::to_string(spec.scenes.size() - 1) + ")");
+      }
+      for (const std::string& policy : spec.policies) {
+        items.push_back({seed, policy, 0, spec.scenes[static_cast<std::size_t>(seed)]});
+      }
+      continue;
+    }
     const auto span = static_cast<std::uint64_t>(spec.objects.size());
     const int objects = static_cast<int>(
         spec.objects.first +
         static_cast<long long>(SplitMix64(static_cast<std::uint64_t>(seed)) % span));
-    for (const std::string& policy : spec.policies) items.push_back({seed, policy, objects});
+    for (const std::string& policy : spec.policies) items.push_back({seed, policy, objects, ""});
   }
   return items;
 }
@@ -342,14 +380,19 @@ std::vector<WorkItem> PlanItems(const CampaignSpec& spec) {
 std::vector<std::string> EpisodeArgv(const CampaignSpec& spec, const RunnerOptions& options,
                                      const WorkItem& item) {
   std::vector<std::string> argv = options.episode_command;
-  argv.insert(argv.end(), {"--seed", std::to_string(item.seed), "--policy", item.policy,
-                           "--objects", std::to_string(item.objects)});
-  if (spec.visible) {
-    std::ostringstream band;
-    band << spec.visible->lo << ".." << spec.visible->hi;
-    argv.insert(argv.end(), {"--visible", band.str()});
+  if (!item.scene.empty()) {
+    argv.insert(argv.end(), {"--scene", item.scene, "--policy", item.policy});
+  } else {
+    argv.insert(argv.end(), {"--seed", std::to_string(item.seed), "--policy", item.policy,
+                             "--objects", std::to_string(item.objects)});
+    if (spec.visible) {
+      std::ostringstream band;
+      band << spec.visible->lo << ".." << spec.visible->hi;
+      argv.insert(argv.end(), {"--visible", band.str()});
+    }
+    if (spec.graspable) argv.push_back("--graspable");
   }
-  if (spec.graspable) argv.push_back("--graspable");
+  if (!spec.db.empty()) argv.insert(argv.end(), {"--db", spec.db});
   argv.insert(argv.end(), {"--out", EpisodeDir(options.out_dir, item).string()});
   const bool threads_given = std::any_of(
       spec.episode_args.begin(), spec.episode_args.end(),
@@ -392,6 +435,17 @@ ResultLine ReadEpisodeResult(const std::filesystem::path& episode_dir, const Wor
     }
     if (j.contains("inputs") && j["inputs"].contains("objects")) {
       r.objects = j["inputs"]["objects"].get<int>();
+    }
+    // Version 2 (vantage.episode/2): the two metrics and the scene generator's draws.
+    const nlohmann::json& result = j.at("result");
+    if (result.contains("recognized")) r.recognized = result["recognized"].get<bool>() ? 1 : 0;
+    if (result.contains("success")) r.success = result["success"].get<bool>() ? 1 : 0;
+    if (j.contains("scene_generation") && j["scene_generation"].is_object()) {
+      r.scene_draws = j["scene_generation"].value("draws", -1);
+      r.scene_start_views = j["scene_generation"].value("start_views", -1);
+    }
+    if (!item.scene.empty() && j.contains("inputs") && j["inputs"].contains("scene")) {
+      r.scene = j["inputs"]["scene"].get<std::string>();
     }
   } catch (const std::exception& e) {
     throw std::runtime_error(path.string() + ": " + e.what());

@@ -46,6 +46,18 @@ struct CampaignSpec {
   int shard_index = 0;
   int shard_count = 1;
   std::vector<std::string> episode_args;  ///< passed to every episode verbatim
+  /// The benchmark suite the campaign runs (`--suite`, sim/campaign/suite.h): its name and
+  /// version; "" and 0 without one. Written to campaign.json only when set.
+  std::string suite;
+  int suite_version = 0;
+  /// The suite's file (informative: --resume compares the name and version only).
+  std::string suite_file;
+  /// Scene files run instead of random scenes (a suite of scene files): the item of "seed" i
+  /// runs scenes[i] (`--scene`); objects, visible and graspable do not apply. Absolute paths.
+  std::vector<std::string> scenes;
+  /// The object database every episode gets as `--db` (`vantage campaign --db`); "" the
+  /// default. An absolute path; written to campaign.json only when set.
+  std::string db;
 
   /// Canonical JSON (fixed key order).
   std::string ToJson() const;
@@ -75,11 +87,13 @@ class CampaignLock {
 struct WorkItem {
   long long seed = 0;
   std::string policy;
-  int objects = 0;  ///< drawn from the spec's range, fixed by the seed
+  int objects = 0;    ///< drawn from the spec's range, fixed by the seed
+  std::string scene;  ///< the scene file of a campaign over scene files ("" for random scenes)
 };
 
 /// The campaign's items in a fixed order (seed-major, policies in the given order), restricted
 /// to this shard: seed ≡ shard_index (mod shard_count), so a seed's policies share a shard.
+/// With scene files, seed i is scenes[i]. @throws std::runtime_error for a seed with no scene.
 std::vector<WorkItem> PlanItems(const CampaignSpec& spec);
 
 /// How the runner starts and reads one episode.
@@ -117,7 +131,7 @@ struct CampaignReport {
 };
 
 /// The argv of one episode: the command prefix, then --seed, --policy, --objects, --visible,
-/// --graspable,
+/// --graspable (or, for a scene file, --scene and --policy), --db when the spec names one,
 /// --out, --threads (RunnerOptions::episode_threads), then the spec's episode_args.
 std::vector<std::string> EpisodeArgv(const CampaignSpec& spec, const RunnerOptions& options,
                                      const WorkItem& item);

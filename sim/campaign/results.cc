@@ -50,6 +50,7 @@ std::string DeriveReasonKind(const std::string& result, const std::string& reaso
 
 std::string ResultLine::ToJsonLine() const {
   nlohmann::ordered_json j;
+  j["schema"] = kResultSchema;
   j["seed"] = seed;
   j["policy"] = policy;
   j["result"] = result;
@@ -62,6 +63,13 @@ std::string ResultLine::ToJsonLine() const {
   j["visible_fraction"] = visible_fraction;
   j["target_class"] = target_class;
   if (oracle_graspable >= 0) j["oracle_graspable"] = oracle_graspable == 1;
+  j["recognized"] =
+      recognized < 0 ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(recognized == 1);
+  j["success"] =
+      success < 0 ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(success == 1);
+  if (scene_draws >= 0) j["scene_draws"] = scene_draws;
+  if (scene_start_views >= 0) j["scene_start_views"] = scene_start_views;
+  if (!scene.empty()) j["scene"] = scene;
   j["wall_s"] = wall_s;
   return j.dump();
 }
@@ -75,6 +83,13 @@ ResultLine ResultLine::FromJson(const std::string& line) {
   }
   if (!j.is_object() || !j.contains("seed") || !j.contains("policy") || !j.contains("result")) {
     throw std::runtime_error("result line lacks seed, policy or result");
+  }
+  if (j.contains("schema")) {
+    const std::string schema = j.at("schema").is_string() ? j.at("schema").get<std::string>() : "";
+    if (schema != kResultSchema) {
+      throw std::runtime_error("result line has schema '" + schema + "' (this version reads " +
+                               kResultSchema + " and lines without a schema)");
+    }
   }
   ResultLine r;
   try {
@@ -93,6 +108,14 @@ ResultLine ResultLine::FromJson(const std::string& line) {
     if (j.contains("oracle_graspable") && !j.at("oracle_graspable").is_null()) {
       r.oracle_graspable = j.at("oracle_graspable").get<bool>() ? 1 : 0;
     }
+    auto tri_state = [&j](const char* key) {
+      return j.contains(key) && !j.at(key).is_null() ? (j.at(key).get<bool>() ? 1 : 0) : -1;
+    };
+    r.recognized = tri_state("recognized");
+    r.success = tri_state("success");
+    r.scene_draws = j.value("scene_draws", -1);
+    r.scene_start_views = j.value("scene_start_views", -1);
+    r.scene = j.value("scene", "");
     r.wall_s = j.value("wall_s", 0.0);
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(std::string("result line has a field of the wrong type: ") + e.what());
@@ -105,7 +128,9 @@ bool ResultLine::SameResult(const ResultLine& o) const {
          reason_kind == o.reason_kind && observations == o.observations && cost == o.cost &&
          robot_time_s == o.robot_time_s && objects == o.objects &&
          visible_fraction == o.visible_fraction && target_class == o.target_class &&
-         oracle_graspable == o.oracle_graspable;
+         oracle_graspable == o.oracle_graspable && recognized == o.recognized &&
+         success == o.success && scene_draws == o.scene_draws &&
+         scene_start_views == o.scene_start_views && scene == o.scene;
 }
 
 std::vector<ResultLine> ReadResults(const std::filesystem::path& path, int* bad_lines,

@@ -19,6 +19,11 @@ inline constexpr const char* kOutcomes[] = {
     "success", "wrong_class",      "wrong_pose", "infeasible_grasp",
     "gave_up", "budget_exhausted", "error",      "timeout"};
 
+/// The schema of the lines this version writes: version 2 added `schema` itself, `recognized`,
+/// `success`, `scene_draws`, `scene_start_views` and `scene`. A line without `schema` is
+/// version 1 and reads with those unknown.
+inline constexpr const char* kResultSchema = "vantage.result/2";
+
 struct ResultLine {
   long long seed = 0;
   std::string policy;
@@ -38,7 +43,23 @@ struct ResultLine {
   /// Whether an oracle knowing the pose could grasp the target (episode.json
   /// truth.oracle_graspable): 1 yes, 0 no, −1 unknown (results from before it was recorded).
   int oracle_graspable = -1;
+  /// The planner's estimate at stop had the true class and pose modulo symmetry (episode.json
+  /// result.recognized): 1 yes, 0 no, −1 unknown (version 1 lines, errors, timeouts).
+  int recognized = -1;
+  /// Recognized and the grasp worked (result.success): 1, 0, or −1 unknown; see Success().
+  int success = -1;
+  /// Scenes drawn / start views tried until the episode's random scene was accepted
+  /// (episode.json scene_generation); −1 unknown or a scene file.
+  int scene_draws = -1;
+  int scene_start_views = -1;
+  /// The scene file's name (episode.json inputs.scene) in a campaign over scene files, where
+  /// `seed` is the scene's index in the suite; "" for random scenes.
+  std::string scene;
   double wall_s = 0.0;  ///< the worker's wall time (not part of result comparisons)
+
+  /// The success metric: `success` when known, else (older lines) whether the outcome is
+  /// "success" — the same thing, as an outcome of success needs the grasped pose right.
+  bool Success() const { return success >= 0 ? success == 1 : result == "success"; }
 
   /// Everything but wall_s, as one compact JSON object (keys in a fixed order).
   std::string ToJsonLine() const;

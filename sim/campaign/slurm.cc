@@ -144,10 +144,17 @@ std::string SlurmArrayScript(const CampaignSpec& spec, const SlurmOptions& o,
   std::string policies;
   for (const std::string& p : spec.policies) policies += (policies.empty() ? "" : ",") + p;
   s << " --policies " << ShellQuote(policies);
-  s << " --objects " << ShellQuote(RangeText(spec.objects));
-  if (spec.visible) {
-    s << " --visible " << ShellQuote(Number(spec.visible->lo) + ".." + Number(spec.visible->hi));
+  if (!spec.suite.empty()) {
+    // The suite fixes the scenes (and refuses --objects, --visible, --graspable).
+    s << " --suite " << ShellQuote(spec.suite_file.empty() ? spec.suite : spec.suite_file);
+  } else {
+    s << " --objects " << ShellQuote(RangeText(spec.objects));
+    if (spec.visible) {
+      s << " --visible " << ShellQuote(Number(spec.visible->lo) + ".." + Number(spec.visible->hi));
+    }
+    if (spec.graspable) s << " --graspable";
   }
+  if (!spec.db.empty()) s << " --db " << ShellQuote(spec.db);
   s << " \\\n  --episode-timeout " << ShellQuote(Number(o.episode_timeout_s))
     << " --progress-every " << ShellQuote(Number(o.progress_every_s)) << " --jobs \"$jobs\"";
   s << " \\\n  --shard \"$shard/" << o.array_tasks << "\" --resume --out "

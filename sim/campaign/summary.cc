@@ -100,6 +100,8 @@ std::string KeyOf(const FailureKind& k) {
 struct PolicyStats {
   int episodes = 0;
   int successes = 0;
+  int recognized = 0;
+  int recognized_known = 0;          // episodes whose line records `recognized` (version 2)
   std::vector<double> costs;         // of finished episodes
   std::vector<double> observations;  // of finished episodes
   std::map<std::string, int> outcomes;
@@ -111,8 +113,10 @@ PolicyStats StatsOf(const std::vector<ResultLine>& results, const std::string& p
     if (r.policy != policy) continue;
     ++s.episodes;
     ++s.outcomes[r.result];
-    if (r.result == "success") {
-      ++s.successes;
+    if (r.Success()) ++s.successes;
+    if (r.recognized >= 0) {
+      ++s.recognized_known;
+      s.recognized += r.recognized;
     }
     if (Finished(r)) {
       s.costs.push_back(r.cost);
@@ -130,6 +134,9 @@ struct Paired {
   double ratio_lo = kNan, ratio_hi = kNan;  // bootstrap interval of greedy_sum / bfs_sum
   // Success: seeds with a result for both (a timeout or error is not a success).
   int both = 0, greedy_only = 0, bfs_only = 0, neither = 0;
+  // Recognized: seeds where both lines record it.
+  int rec_both = 0, rec_greedy_only = 0, rec_bfs_only = 0, rec_neither = 0;
+  int recognized_pairs() const { return rec_both + rec_greedy_only + rec_bfs_only + rec_neither; }
   // Cost on the seeds both policies succeeded on.
   std::vector<double> greedy_won_cost, bfs_won_cost;
   double won_lo = kNan, won_hi = kNan;
@@ -149,8 +156,13 @@ Paired PairGreedyBfs(const std::vector<ResultLine>& results, const SummaryOption
     const auto it = bfs.find(seed);
     if (it == bfs.end()) continue;
     const ResultLine* b = it->second;
-    const bool g_won = g->result == "success", b_won = b->result == "success";
+    const bool g_won = g->Success(), b_won = b->Success();
     ++(g_won ? (b_won ? p.both : p.greedy_only) : (b_won ? p.bfs_only : p.neither));
+    if (g->recognized >= 0 && b->recognized >= 0) {
+      const bool g_rec = g->recognized == 1, b_rec = b->recognized == 1;
+      ++(g_rec ? (b_rec ? p.rec_both : p.rec_greedy_only)
+               : (b_rec ? p.rec_bfs_only : p.rec_neither));
+    }
     if (g_won && b_won) {
       p.greedy_won_cost.push_back(g->cost);
       p.bfs_won_cost.push_back(b->cost);
@@ -191,7 +203,7 @@ nlohmann::ordered_json Breakdown(const std::vector<ResultLine>& results, KeyFn k
   for (const ResultLine& r : results) {
     auto& cell = table[key(r)][r.policy];
     ++cell.second;
-    if (r.result == "success") ++cell.first;
+    if (r.Success()) ++cell.first;
   }
   nlohmann::ordered_json out = nlohmann::ordered_json::object();
   for (const auto& [k, per_policy] : table) {
@@ -201,6 +213,36 @@ nlohmann::ordered_json Breakdown(const std::vector<ResultLine>& results, KeyFn k
     }
   }
   return out;
+}
+
+// The scene generator's effort, one entry per seed (a seed's policies share its scene).
+struct Draws {
+  int seeds = 0;
+  std::map<int, int> histogram;  // draws → seeds
+  int max_draws = 0, max_views = 0;
+  double mean_draws = kNan, mean_views = kNan;
+};
+
+Draws DrawsOf(const std::vector<ResultLine>& results) {
+  Draws d;
+  std::set<long long> seen;
+  double draws = 0.0, views = 0.0;
+  int with_views = 0;
+  for (const ResultLine& r : results) {
+    if (r.scene_draws < 0 || !seen.insert(r.seed).second) continue;
+    ++d.seeds;
+    ++d.histogram[r.scene_draws];
+    d.max_draws = std::max(d.max_draws, r.scene_draws);
+    draws += r.scene_draws;
+    if (r.scene_start_views >= 0) {
+      ++with_views;
+      views += r.scene_start_views;
+      d.max_views = std::max(d.max_views, r.scene_start_views);
+    }
+  }
+  if (d.seeds > 0) d.mean_draws = draws / d.seeds;
+  if (with_views > 0) d.mean_views = views / with_views;
+  return d;
 }
 
 double TimedEpisodes(const std::vector<ResultLine>& results, const SummaryOptions& options) {
@@ -298,6 +340,17 @@ std::string SummaryJson(std::vector<ResultLine> results, const SummaryOptions& o
     p["successes"] = s.successes;
     p["success_rate"] = s.episodes > 0 ? static_cast<double>(s.successes) / s.episodes : 0.0;
     p["success_rate_wilson95"] = {lo, hi};
+    // recognized: over the episodes that record it (null rates when none does).
+    p["recognized"] = s.recognized;
+    p["recognized_episodes"] = s.recognized_known;
+    if (s.recognized_known > 0) {
+      const auto [rlo, rhi] = WilsonInterval(s.recognized, s.recognized_known);
+      p["recognized_rate"] = static_cast<double>(s.recognized) / s.recognized_known;
+      p["recognized_rate_wilson95"] = {rlo, rhi};
+    } else {
+      p["recognized_rate"] = nullptr;
+      p["recognized_rate_wilson95"] = {nullptr, nullptr};
+    }
     p["cost_mean"] = Num(Mean(s.costs));
     p["cost_median"] = Num(Median(s.costs));
     p["observations_mean"] = Num(Mean(s.observations));
@@ -347,6 +400,15 @@ std::string SummaryJson(std::vector<ResultLine> results, const SummaryOptions& o
           {"bfs_only", paired.bfs_only},
           {"neither", paired.neither},
           {"mcnemar_exact_p", Num(McNemarExactP(paired.greedy_only, paired.bfs_only))}}},
+        {"recognized",
+         {{"paired_seeds", paired.recognized_pairs()},
+          {"both", paired.rec_both},
+          {"greedy_only", paired.rec_greedy_only},
+          {"bfs_only", paired.rec_bfs_only},
+          {"neither", paired.rec_neither},
+          {"mcnemar_exact_p", paired.recognized_pairs() > 0
+                                  ? Num(McNemarExactP(paired.rec_greedy_only, paired.rec_bfs_only))
+                                  : nlohmann::ordered_json(nullptr)}}},
         {"both_succeeded",
          {{"seeds", paired.greedy_won_cost.size()},
           {"cost_ratio", Num(wb > 0 ? wg / wb : kNan)},
@@ -371,6 +433,16 @@ std::string SummaryJson(std::vector<ResultLine> results, const SummaryOptions& o
     }
     j["throughput"] = t;
   }
+  if (const Draws d = DrawsOf(results); d.seeds > 0) {
+    nlohmann::ordered_json histogram = nlohmann::ordered_json::object();
+    for (const auto& [draws, n] : d.histogram) histogram[std::to_string(draws)] = n;
+    j["scene_generation"] = {{"seeds", d.seeds},
+                             {"draws_mean", Num(d.mean_draws)},
+                             {"draws_max", d.max_draws},
+                             {"draws_histogram", histogram},
+                             {"start_views_mean", Num(d.mean_views)},
+                             {"start_views_max", d.max_views}};
+  }
   j["by_occlusion"] =
       Breakdown(results, [](const ResultLine& r) { return OcclusionBand(r.visible_fraction); });
   j["by_objects"] =
@@ -393,16 +465,28 @@ std::string SummaryMarkdown(std::vector<ResultLine> results, const SummaryOption
   md.setf(std::ios::fixed);
   md.precision(3);
   md << "# Campaign summary\n\n" << results.size() << " episodes.\n\n";
-  md << "| policy | episodes | success | 95 % Wilson | cost mean | cost median | obs mean | obs "
-        "median |\n|---|---|---|---|---|---|---|---|\n";
+  md << "| policy | episodes | success | 95 % Wilson | recognized | 95 % Wilson | cost mean | "
+        "cost median | obs mean | obs median |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const std::string& policy : Policies(results)) {
     const PolicyStats s = StatsOf(results, policy);
     const auto [lo, hi] = WilsonInterval(s.successes, s.episodes);
     md << "| " << policy << " | " << s.episodes << " | "
        << (s.episodes > 0 ? static_cast<double>(s.successes) / s.episodes : 0.0) << " | [" << lo
-       << ", " << hi << "] | " << Mean(s.costs) << " | " << Median(s.costs) << " | "
-       << Mean(s.observations) << " | " << Median(s.observations) << " |\n";
+       << ", " << hi << "] | ";
+    if (s.recognized_known > 0) {
+      const auto [rlo, rhi] = WilsonInterval(s.recognized, s.recognized_known);
+      md << static_cast<double>(s.recognized) / s.recognized_known << " | [" << rlo << ", " << rhi
+         << "]";
+      if (s.recognized_known < s.episodes) md << " (of " << s.recognized_known << ")";
+      md << " | ";
+    } else {
+      md << "– | – | ";
+    }
+    md << Mean(s.costs) << " | " << Median(s.costs) << " | " << Mean(s.observations) << " | "
+       << Median(s.observations) << " |\n";
   }
+  md << "\nsuccess: recognized (the planner's estimate at stop has the true class and pose "
+        "modulo symmetry) and the grasp worked; recognized: whether or not a grasp existed.\n";
   const std::vector<FailureKind> kinds = FailureKinds(results, "");
   md << "\n## Failure reasons\n\n";
   if (kinds.empty()) {
@@ -434,6 +518,13 @@ std::string SummaryMarkdown(std::vector<ResultLine> results, const SummaryOption
        << "; exact McNemar p = " << McNemarExactP(paired.greedy_only, paired.bfs_only)
        << " (two-sided: the chance of a split of the discordant seeds at least this uneven if "
           "the policies were equally good).\n\n";
+    if (paired.recognized_pairs() > 0) {
+      md << "Recognized on " << paired.recognized_pairs() << " paired seeds: both "
+         << paired.rec_both << ", greedy only " << paired.rec_greedy_only << ", BFS only "
+         << paired.rec_bfs_only << ", neither " << paired.rec_neither
+         << "; exact McNemar p = " << McNemarExactP(paired.rec_greedy_only, paired.rec_bfs_only)
+         << ".\n\n";
+    }
     if (!paired.greedy_won_cost.empty()) {
       const double wg = Sum(paired.greedy_won_cost), wb = Sum(paired.bfs_won_cost);
       md << "On the " << paired.greedy_won_cost.size()
@@ -472,13 +563,25 @@ std::string SummaryMarkdown(std::vector<ResultLine> results, const SummaryOption
     }
     md << ".\n";
   }
+  if (const Draws d = DrawsOf(results); d.seeds > 0) {
+    md.precision(2);
+    md << "\nScene generation: " << d.seeds << " seeds drew " << d.mean_draws
+       << " scenes on average (at most " << d.max_draws << ") and tried " << d.mean_views
+       << " start views (at most " << d.max_views << "); seeds by draws:";
+    const char* separator = " ";
+    for (const auto& [draws, n] : d.histogram) {
+      md << separator << draws << ": " << n;
+      separator = "; ";
+    }
+    md << ".\n";
+  }
   // Success per value of a key: successes/episodes per policy.
   auto success_table = [&](const std::string& title, const std::string& column, auto key) {
     std::map<std::string, std::map<std::string, std::pair<int, int>>> cells;
     for (const ResultLine& r : results) {
       auto& cell = cells[key(r)][r.policy];
       ++cell.second;
-      if (r.result == "success") ++cell.first;
+      if (r.Success()) ++cell.first;
     }
     md << "\n## " << title << "\n\n| " << column;
     for (const std::string& policy : Policies(results)) md << " | " << policy;

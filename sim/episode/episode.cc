@@ -184,12 +184,61 @@ Json StepJson(const planner::StepRecord& r) {
               {"grasps", grasps}};
 }
 
+Json RecognitionJson(const Recognition& r) {
+  auto number = [](double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); };
+  return Json{{"source", r.source},
+              {"class", r.source == "none" ? Json(nullptr) : Json(r.class_name)},
+              {"class_right", r.class_right},
+              {"translation_error_m", number(r.translation_error_m)},
+              {"rotation_error_rad", number(r.rotation_error_rad)}};
+}
+
+Json SceneGenerationJson(const SceneRejections& g) {
+  return Json{{"draws", g.draws},
+              {"start_views", g.views},
+              {"did_not_settle", g.did_not_settle},
+              {"target_out_of_band", g.target_out_of_band},
+              {"target_refused", g.target_refused},
+              {"start_view_blocked", g.start_view_blocked},
+              {"start_view_collisions", g.start_view_collisions},
+              {"ring_collisions", g.ring_collisions}};
+}
+
 }  // namespace
 
 double RotationErrorModuloSymmetry(const planner::ObjectClass& object_class,
                                    const Eigen::Matrix3d& R_W_true,
                                    const Eigen::Matrix3d& R_W_chosen) {
   return planner::RotationModuloSymmetry(object_class, R_W_true, R_W_chosen);
+}
+
+std::optional<PoseEstimate> EstimateAtStop(const planner::Decision& decision,
+                                           const std::vector<planner::Hypothesis>& belief) {
+  if (decision.kind == planner::DecisionKind::kGrasp) {
+    return PoseEstimate{"grasp", decision.class_name, decision.X_WO};
+  }
+  const int map = planner::MostProbable(belief);
+  if (map < 0) return std::nullopt;
+  const planner::Hypothesis& h = belief[static_cast<std::size_t>(map)];
+  return PoseEstimate{"belief", h.class_name, h.X_WO};
+}
+
+Recognition ScoreRecognition(const planner::ObjectClass& truth_class,
+                             const Eigen::Isometry3d& X_WO_true,
+                             const std::optional<PoseEstimate>& estimate,
+                             const ScoringParams& tolerances) {
+  Recognition r;
+  if (!estimate) return r;
+  r.source = estimate->source;
+  r.class_name = estimate->class_name;
+  r.class_right = estimate->class_name == truth_class.name;
+  if (!r.class_right) return r;
+  r.translation_error_m = (estimate->X_WO.translation() - X_WO_true.translation()).norm();
+  r.rotation_error_rad =
+      RotationErrorModuloSymmetry(truth_class, X_WO_true.linear(), estimate->X_WO.linear());
+  r.recognized = r.translation_error_m <= tolerances.max_translation_error_m &&
+                 r.rotation_error_rad <= tolerances.max_yaw_error_rad;
+  return r;
 }
 
 PreparationCache::Entry PreparationCache::Find(const planner::ObjectDatabase& database,
@@ -243,6 +292,10 @@ planner::PerceptionParams EpisodePerceptionParams(const EpisodeOptions& options)
   planner::PerceptionParams pp = LoadParams(options.params_file).perception;
   ApplyPerceptionOptions(options, pp);
   return pp;
+}
+
+planner::DecisionParams EpisodeDecisionParams(const EpisodeOptions& options) {
+  return LoadParams(options.params_file).decision;
 }
 
 std::function<std::string(const World&, const std::string&)> GraspableTargetCondition(
@@ -591,6 +644,11 @@ EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
     }
   }
 
+  // The two metrics: recognized (the estimate at stop, grasp or not) and success.
+  const Recognition recognition =
+      ScoreRecognition(truth_class, truth.X_WO, EstimateAtStop(decision, recognizer.belief()));
+  const bool succeeded = recognition.recognized && outcome == "success";
+
   // --- episode.json ----------------------------------------------------------------------
   const int observations = static_cast<int>(recognizer.records().size());
   const double cost_total = cost_theta + cost_h + cost_0;
@@ -636,8 +694,15 @@ EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
     d["message"] = decision.message;
   }
   j["decision"] = d;
-  j["result"] = {
-      {"outcome", outcome}, {"reason", reason}, {"reason_kind", reason_kind}, {"score", score}};
+  j["result"] = {{"outcome", outcome},
+                 {"reason", reason},
+                 {"reason_kind", reason_kind},
+                 {"score", score},
+                 {"recognized", recognition.recognized},
+                 {"success", succeeded},
+                 {"recognition", RecognitionJson(recognition)}};
+  j["scene_generation"] =
+      options.scene_generation ? SceneGenerationJson(*options.scene_generation) : Json(nullptr);
   j["totals"] = {
       {"observations", observations},
       {"cost", {{"total", cost_total}, {"theta", cost_theta}, {"h", cost_h}, {"c0", cost_0}}},

@@ -10,6 +10,7 @@
 #include <functional>
 #include <future>
 #include <iosfwd>
+#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -17,16 +18,21 @@
 #include <string>
 #include <vector>
 
+#include "planner/core/hypothesis.h"
+#include "planner/decision/recognizer.h"
 #include "planner/objects/object_database.h"
 #include "planner/perception/perception.h"
 #include "sim/robot/pr2.h"
 #include "sim/world/object_catalog.h"
 #include "sim/world/scene.h"
+#include "sim/world/scene_generator.h"
 #include "sim/world/world.h"
 
 namespace vantage::sim {
 
-inline constexpr const char* kEpisodeSchema = "vantage.episode/1";
+/// Version 2 added `result.recognized`, `result.success`, `result.recognition` and
+/// `scene_generation`; readers of version 1 files take those as unknown.
+inline constexpr const char* kEpisodeSchema = "vantage.episode/2";
 
 /// The ablations a study may switch on; each is recorded in episode.json's inputs.
 inline constexpr const char* kAblations[] = {"oracle-segmentation", "no-priors", "no-symmetry"};
@@ -78,12 +84,20 @@ struct EpisodeOptions {
   /// The catalog built from the episode's database, when the caller already has one (saves
   /// loading every class's mesh again); must be ObjectCatalog::FromDatabase(database).
   const ObjectCatalog* catalog = nullptr;
+  /// How a generated scene was found (GenerateScene's draws and rejections), recorded in
+  /// episode.json's `scene_generation`; none (null there) for a scene file.
+  std::optional<SceneRejections> scene_generation;
 };
 
 /// The perception parameters an episode with these options uses (the params file's
 /// `perception:` section, threads and ablations applied), e.g. to warm a PreparationCache.
 /// @throws std::runtime_error for a params file that does not load.
 planner::PerceptionParams EpisodePerceptionParams(const EpisodeOptions& options);
+
+/// The decision parameters of the params file in `options` (defaults without one), e.g. the
+/// action grid a scene generator keeps free of objects. @throws std::runtime_error for a
+/// params file that does not load.
+planner::DecisionParams EpisodeDecisionParams(const EpisodeOptions& options);
 
 /// A RandomSceneSpec::target_condition for fair campaigns: a target is accepted only when an
 /// oracle that knew its pose could grasp it (FeasibleTrueGrasps at its settled pose, with the
@@ -116,6 +130,38 @@ struct ScoringParams {
 double RotationErrorModuloSymmetry(const planner::ObjectClass& object_class,
                                    const Eigen::Matrix3d& R_W_true,
                                    const Eigen::Matrix3d& R_W_chosen);
+
+/// What the planner believed the target was when it stopped.
+struct PoseEstimate {
+  std::string source;  ///< "grasp" (the pose it grasped) or "belief" (its most probable hypothesis)
+  std::string class_name;
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+};
+
+/// The planner's estimate at stop: the class and pose it grasped (its most probable hypothesis,
+/// refined against every scan) when it grasped; otherwise the most probable hypothesis of its
+/// final belief (planner::MostProbable), whatever made it stop; none when every hypothesis has
+/// probability 0 (or there are none).
+std::optional<PoseEstimate> EstimateAtStop(const planner::Decision& decision,
+                                           const std::vector<planner::Hypothesis>& belief);
+
+/// The `recognized` metric: the estimate at stop has the target's class and lies within the
+/// scoring tolerances of its true pose, modulo the class's symmetry (the grasp need not exist).
+struct Recognition {
+  bool recognized = false;
+  std::string source = "none";  ///< PoseEstimate::source, or "none" without an estimate
+  std::string class_name;       ///< the estimate's class ("" without one)
+  bool class_right = false;
+  /// Of the estimate against the truth, when the class is right (else NaN).
+  double translation_error_m = std::numeric_limits<double>::quiet_NaN();
+  double rotation_error_rad = std::numeric_limits<double>::quiet_NaN();
+};
+
+/// Scores an estimate against the true class (its symmetry) and pose X_WO_true.
+Recognition ScoreRecognition(const planner::ObjectClass& truth_class,
+                             const Eigen::Isometry3d& X_WO_true,
+                             const std::optional<PoseEstimate>& estimate,
+                             const ScoringParams& tolerances = {});
 
 /// Runs one episode and writes `options.out_dir/episode.json` atomically (plus snapshots and
 /// clouds on request). Prints one line per step and a summary to `log` (if not null).

@@ -1,11 +1,16 @@
 #include "sim/world/scene_generator.h"
 
 #include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
 #include <random>
 #include <sstream>
 #include <stdexcept>
 
+#include "planner/core/pose.h"
 #include "planner/core/random.h"
+#include "planner/decision/actions.h"
 #include "sim/laser/ray_scene.h"
 
 namespace vantage::sim {
@@ -26,10 +31,34 @@ int CountHits(const WorldGeometry& geometry, int body_id, const LaserParams& las
   return static_cast<int>(std::count(sweep.hit_body_id.begin(), sweep.hit_body_id.end(), body_id));
 }
 
-}  // namespace
+int BodyIdOf(const World& world, const std::string& name) {
+  for (const BodyGeometry& body : world.Geometry().bodies) {
+    if (body.kind == BodyKind::kObject && body.name == name) return body.body_id;
+  }
+  throw std::runtime_error("no object named '" + name + "' in the world");
+}
 
-std::pair<int, int> TargetVisibility(const World& world, const std::string& target,
-                                     const LaserParams& laser, int threads) {
+std::vector<Eigen::Isometry3d> LaserPoses(const World& world, const LaserParams& laser) {
+  std::vector<Eigen::Isometry3d> X_WL;
+  for (double tilt : TiltAngles(laser)) X_WL.push_back(world.LaserPose(world.view(), tilt));
+  return X_WL;
+}
+
+// Hits per body id of one noise-free sweep of the whole world from its current view.
+std::map<int, int> HitsByBody(const World& world, const LaserParams& laser, int threads) {
+  const WorldGeometry geometry = world.Geometry();
+  LaserParams exact = laser;
+  exact.noise_sigma_m = 0.0;
+  const SweepResult sweep =
+      Sweep(RayScene(geometry), geometry, exact, LaserPoses(world, laser), 0, threads);
+  std::map<int, int> hits;
+  for (int id : sweep.hit_body_id) ++hits[id];
+  return hits;
+}
+
+// Hits on `target` from the current view with every other object removed.
+int HitsAlone(const World& world, const std::string& target, const LaserParams& laser,
+              int threads) {
   const WorldGeometry geometry = world.Geometry();
   int target_id = -1;
   WorldGeometry alone;
@@ -38,10 +67,34 @@ std::pair<int, int> TargetVisibility(const World& world, const std::string& targ
     if (body.kind != BodyKind::kObject || body.name == target) alone.bodies.push_back(body);
   }
   if (target_id < 0) throw std::runtime_error("no object named '" + target + "' in the world");
-  std::vector<Eigen::Isometry3d> X_WL;
-  for (double tilt : TiltAngles(laser)) X_WL.push_back(world.LaserPose(world.view(), tilt));
-  return {CountHits(geometry, target_id, laser, X_WL, threads),
-          CountHits(alone, target_id, laser, X_WL, threads)};
+  return CountHits(alone, target_id, laser, LaserPoses(world, laser), threads);
+}
+
+}  // namespace
+
+std::pair<int, int> TargetVisibility(const World& world, const std::string& target,
+                                     const LaserParams& laser, int threads) {
+  const int target_id = BodyIdOf(world, target);
+  const std::map<int, int> hits = HitsByBody(world, laser, threads);
+  const auto it = hits.find(target_id);
+  return {it == hits.end() ? 0 : it->second, HitsAlone(world, target, laser, threads)};
+}
+
+std::string CheckVisibleBand(std::pair<double, double> band, int objects) {
+  const auto [lo, hi] = band;
+  std::ostringstream why;
+  if (!(std::isfinite(lo) && std::isfinite(hi)) || lo < 0.0 || hi > 1.0 || lo > hi) {
+    why << "the band " << lo << ".." << hi << " must lie within 0..1 with A ≤ B";
+  } else if (hi <= 0.0) {
+    why << "no target can be " << hi << " visible: it needs at least one visible point";
+  } else if (objects < 2 && hi < 1.0) {
+    why << "with " << objects
+        << " object nothing can hide the target: it is fully visible, outside " << lo << ".." << hi;
+  } else if (hi - lo < kMinBandWidth && lo < 1.0) {
+    why << "the band " << lo << ".." << hi << " is narrower than " << kMinBandWidth
+        << " (only 1..1, the fully visible target, may be a point)";
+  }
+  return why.str();
 }
 
 GeneratedScene GenerateScene(const RandomSceneSpec& spec, const ObjectCatalog& catalog,
@@ -50,6 +103,7 @@ GeneratedScene GenerateScene(const RandomSceneSpec& spec, const ObjectCatalog& c
   if (spec.objects < (spec.base ? 0 : 1)) {
     throw std::runtime_error("a random scene needs at least one object");
   }
+  if (spec.start_angles < 1) throw std::runtime_error("start_angles must be at least 1");
   const std::vector<std::string> classes = spec.classes.empty() ? catalog.names() : spec.classes;
   for (const std::string& name : classes) catalog.Find(name);  // throws for unknown classes
   if (classes.empty() && spec.objects > 0) {
@@ -57,6 +111,14 @@ GeneratedScene GenerateScene(const RandomSceneSpec& spec, const ObjectCatalog& c
   }
   if (spec.base) {
     for (const SceneObject& object : spec.base->objects) catalog.Find(object.class_name);
+  }
+  if (spec.visible && spec.target_choice == RandomSceneSpec::TargetChoice::kVisible &&
+      !(spec.base && !spec.base->target.empty())) {
+    const int objects =
+        spec.objects + (spec.base ? static_cast<int>(spec.base->objects.size()) : 0);
+    if (const std::string why = CheckVisibleBand(*spec.visible, objects); !why.empty()) {
+      throw std::runtime_error("visible band: " + why);
+    }
   }
   SceneRejections rejections;
   for (int draw = 0; draw < spec.max_draws; ++draw) {
@@ -85,70 +147,153 @@ GeneratedScene GenerateScene(const RandomSceneSpec& spec, const ObjectCatalog& c
       rejections.last_error = e.what();
       continue;
     }
-    GeneratedScene generated;
-    generated.scene = world->SettledScene();
-    generated.settle = world->build_report();
-    auto accept = [&](const std::string& target, int hits, int alone) {
-      generated.scene.target = target;
-      generated.target_points = hits;
-      generated.target_points_alone = alone;
-      generated.visible_fraction = alone > 0 ? static_cast<double>(hits) / alone : 0.0;
-      generated.rejections = rejections;
-      return generated;
-    };
-    if (scene.objects.empty()) return accept("", 0, 0);
-    if (!scene.target.empty()) {
-      const auto [hits, alone] = TargetVisibility(*world, scene.target, laser, threads);
-      return accept(scene.target, hits, alone);
-    }
-    // Try the objects as the target in a seeded order.
+    // The objects in a seeded order (drawn before the start views' order: the first view's
+    // choice is the same as when only one view was tried).
     std::vector<std::size_t> order(scene.objects.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[Pick(rng, i)]);
-    std::string refusal;  // the condition's last answer
+    // Start views: the scene's own first, then the others in a seeded order.
+    std::vector<planner::ViewPose> views{scene.start_view};
+    {
+      std::vector<planner::ViewPose> others;
+      for (int k = 1; k < spec.start_angles; ++k) {
+        others.push_back({planner::WrapAngle(scene.start_view.base_angle_rad +
+                                             2.0 * std::numbers::pi * k / spec.start_angles),
+                          scene.start_view.torso_m});
+      }
+      std::mt19937_64 view_rng(SplitMix64(seed ^ 0x57A127ULL));
+      for (std::size_t i = others.size(); i > 1; --i) {
+        std::swap(others[i - 1], others[Pick(view_rng, i)]);
+      }
+      views.insert(views.end(), others.begin(), others.end());
+    }
+    const SettleReport settle = world->build_report();
+    std::map<std::string, std::string> refusals;  // target_condition's answers (view-independent)
+    std::string refusal;                          // the condition's last answer
     auto refused = [&](const std::string& name) {
       if (!spec.target_condition) return false;
-      refusal = spec.target_condition(*world, name);
-      return !refusal.empty();
+      auto it = refusals.find(name);
+      if (it == refusals.end())
+        it = refusals.emplace(name, spec.target_condition(*world, name)).first;
+      if (!it->second.empty()) refusal = it->second;
+      return !it->second.empty();
     };
-    if (spec.target_choice == RandomSceneSpec::TargetChoice::kAny) {
-      for (std::size_t index : order) {
-        if (!refused(scene.objects[index].name)) return accept(scene.objects[index].name, 0, 0);
+    // Why the draw was rejected: the furthest any start view got (blocked < out of band <
+    // refused by the condition), with that view's message.
+    enum class Why { kNone, kBlocked, kBand, kRefused } why = Why::kNone;
+    std::string why_message;
+    std::ostringstream message;
+    auto reject_view = [&](Why view_why) {
+      if (view_why > why) {
+        why = view_why;
+        why_message = message.str();
       }
-    } else {
-      for (std::size_t index : order) {
-        const std::string& name = scene.objects[index].name;
-        const auto [hits, alone] = TargetVisibility(*world, name, laser, threads);
-        if (hits == 0 || alone == 0) continue;
-        const double fraction = static_cast<double>(hits) / alone;
-        if (spec.visible && (fraction < spec.visible->first || fraction > spec.visible->second)) {
+    };
+    for (const planner::ViewPose& view : views) {
+      ++rejections.views;
+      message.str("");
+      message << "no start view of draw " << draw << " (seed " << seed << ") was accepted; at "
+              << "base angle " << view.base_angle_rad << " rad ";
+      if (const std::vector<std::string> hit = world->PlaceRobotAt(view); !hit.empty()) {
+        ++rejections.start_view_collisions;
+        message << "the robot touches " << hit.front();
+        reject_view(Why::kBlocked);
+        continue;
+      }
+      if (spec.ring) {
+        std::string blocked;
+        for (const planner::ViewPose& v : planner::MakeActionGrid(*spec.ring, view)) {
+          if (const std::vector<std::string> hit = world->RobotCollisions(v); !hit.empty()) {
+            std::ostringstream at;
+            at << "the robot at the ring view (θ " << v.base_angle_rad << ", h " << v.torso_m
+               << ") touches " << hit.front();
+            blocked = at.str();
+            break;
+          }
+        }
+        if (!blocked.empty()) {
+          ++rejections.ring_collisions;
+          message << blocked;
+          reject_view(Why::kBlocked);
           continue;
         }
-        if (refused(name)) continue;
-        return accept(name, hits, alone);
       }
+      GeneratedScene generated;
+      auto accept = [&](const std::string& target, int hits, int alone) {
+        generated.scene = world->SettledScene();
+        generated.settle = settle;
+        generated.scene.target = target;
+        generated.target_points = hits;
+        generated.target_points_alone = alone;
+        generated.visible_fraction = alone > 0 ? static_cast<double>(hits) / alone : 0.0;
+        generated.rejections = rejections;
+        return generated;
+      };
+      if (scene.objects.empty()) return accept("", 0, 0);
+      if (!scene.target.empty()) {
+        const auto [hits, alone] = TargetVisibility(*world, scene.target, laser, threads);
+        return accept(scene.target, hits, alone);
+      }
+      refusal.clear();
+      if (spec.target_choice == RandomSceneSpec::TargetChoice::kAny) {
+        for (std::size_t index : order) {
+          if (!refused(scene.objects[index].name)) return accept(scene.objects[index].name, 0, 0);
+        }
+      } else {
+        const std::map<int, int> hits_by_body = HitsByBody(*world, laser, threads);
+        for (std::size_t index : order) {
+          const std::string& name = scene.objects[index].name;
+          const auto it = hits_by_body.find(BodyIdOf(*world, name));
+          const int hits = it == hits_by_body.end() ? 0 : it->second;
+          if (hits == 0) continue;
+          const int alone = HitsAlone(*world, name, laser, threads);
+          if (alone == 0) continue;
+          const double fraction = static_cast<double>(hits) / alone;
+          if (spec.visible && (fraction < spec.visible->first || fraction > spec.visible->second)) {
+            continue;
+          }
+          if (refused(name)) continue;
+          return accept(name, hits, alone);
+        }
+      }
+      if (!refusal.empty()) {
+        message << "no object was accepted as the target; last refusal: " << refusal;
+        reject_view(Why::kRefused);
+        // The condition does not depend on the view: when it refused every object, no other
+        // start view can do better.
+        if (refusals.size() == scene.objects.size() &&
+            std::all_of(refusals.begin(), refusals.end(),
+                        [](const auto& answer) { return !answer.second.empty(); })) {
+          break;
+        }
+        continue;
+      }
+      if (spec.visible) {
+        message << "no object had a visible fraction in [" << spec.visible->first << ", "
+                << spec.visible->second << "]";
+      } else {
+        message << "no object was visible";
+      }
+      reject_view(Why::kBand);
     }
-    std::ostringstream message;
-    message << "no object of draw " << draw << " (seed " << seed << ") ";
-    if (!refusal.empty()) {
-      ++rejections.target_refused;
-      message << "was accepted as the target; last refusal: " << refusal;
-      rejections.last_error = message.str();
-      continue;
+    switch (why) {
+      case Why::kBlocked:
+        ++rejections.start_view_blocked;
+        break;
+      case Why::kRefused:
+        ++rejections.target_refused;
+        break;
+      default:
+        ++rejections.target_out_of_band;
     }
-    ++rejections.target_out_of_band;
-    if (spec.visible) {
-      message << "had a visible fraction in [" << spec.visible->first << ", "
-              << spec.visible->second << "]";
-    } else {
-      message << "was visible from the start view";
-    }
-    rejections.last_error = message.str();
+    rejections.last_error = why_message;
   }
   std::ostringstream message;
   message << "seed " << spec.seed << ": no scene in " << rejections.draws << " draws was accepted ("
-          << rejections.did_not_settle << " did not settle, " << rejections.target_out_of_band
-          << " had no object in the visible band, " << rejections.target_refused
+          << rejections.did_not_settle << " did not settle, " << rejections.start_view_blocked
+          << " had the robot touch an object at every start view tried, "
+          << rejections.target_out_of_band << " had no object in the visible band, "
+          << rejections.target_refused
           << " had no object the target condition accepted); last: " << rejections.last_error;
   throw std::runtime_error(message.str());
 }

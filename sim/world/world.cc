@@ -32,6 +32,14 @@ constexpr double kEdgeInset_m = 0.02;      // stable spawns: the footprint stays
 // 1.8 mm in its first second.
 constexpr double kResettleTolerance_m = 1e-4;
 constexpr double kOverhangReach_m = 0.06;  // ... from this much of the object's reach
+// A drop that does not come to rest (still moving at the time-out, or creeping after the
+// contact resets) drops the objects that would not rest again, up to this many rounds, before
+// it fails: in a crowded pile one unstable object otherwise costs the whole draw (16 kitchen
+// objects on the 0.5 m table: 12 of 12 draws of seed 1 failed, nearly all by creeping).
+constexpr int kRestRedropRounds = 4;
+// Of creeping objects, those that moved at least this much in the last pass are dropped again
+// (the others move because they touch them); at least the one that moved most.
+constexpr double kRedropCreep_m = 1e-3;
 
 // A uniform double in [0, 1) from the top 53 bits: the same on every platform, unlike
 // std::uniform_real_distribution.
@@ -825,73 +833,107 @@ bool World::OnTable(int object) const {
 void World::DropAndSettle(const std::vector<int>& objects, std::mt19937_64& rng) {
   std::vector<int> pending = objects;
   SettleReport total;
-  for (int round = 0;; ++round) {
-    if (scene_.drop.orientation == DropSpec::Orientation::kStable) {
-      SpawnStable(pending, rng);
-    } else {
-      Spawn(pending, rng);
-    }
-    const SettleReport report = Settle();
-    total.steps += report.steps;
-    total.simulated_s += report.simulated_s;
-    pending.clear();
-    total.off_table.clear();
-    for (std::size_t i = 0; i < scene_.objects.size(); ++i) {
-      if (!OnTable(static_cast<int>(i))) {
-        pending.push_back(static_cast<int>(i));
-        total.off_table.push_back(scene_.objects[i].name);
-      }
-    }
-    if (pending.empty()) break;
-    std::string names;
-    for (const std::string& name : total.off_table) names += (names.empty() ? "" : ", ") + name;
-    if (scene_.drop.off_table == DropSpec::OffTable::kReject) {
-      throw SettleError("objects left the table top: " + names +
-                        " (the scene's drop.off_table is reject)");
-    }
-    if (round >= scene_.drop.max_redrops) {
-      throw SettleError("objects still off the table top after " +
-                        std::to_string(scene_.drop.max_redrops) + " redrops: " + names);
-    }
-    total.redrops += static_cast<int>(pending.size());
-  }
-  // A pile can rest on friction that its contacts' warm-started impulses hold, or creep below
-  // the settle speeds: loaded afresh (no contacts, no impulses) it slips again. So the rest is
-  // checked as a reload would see it: every contact is dropped and the objects are settled
-  // again, until a pass moves no object by kResettleTolerance_m; a pile still creeping after
-  // 3 passes did not settle.
   Impl& w = *impl_;
-  for (int pass = 0;; ++pass) {
-    std::vector<Eigen::Vector3d> before;
-    for (int b : w.object_bodies) {
-      btRigidBody& rigid = *w.bodies[static_cast<std::size_t>(b)]->rigid;
-      before.push_back(ToEigen(rigid.getWorldTransform().getOrigin()));
-      rigid.setLinearVelocity(btVector3(0, 0, 0));
-      rigid.setAngularVelocity(btVector3(0, 0, 0));
-      rigid.activate(true);
-      w.world->getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(
-          rigid.getBroadphaseHandle(), w.dispatcher.get());
+  for (int rest_round = 0;; ++rest_round) {
+    const bool may_redrop = rest_round < kRestRedropRounds;
+    bool restless = false;  // objects still moving at the time-out were put back in `pending`
+    for (int round = 0;; ++round) {
+      if (scene_.drop.orientation == DropSpec::Orientation::kStable) {
+        SpawnStable(pending, rng);
+      } else {
+        Spawn(pending, rng);
+      }
+      std::vector<int> moving;
+      const SettleReport report = Settle(may_redrop ? &moving : nullptr);
+      total.steps += report.steps;
+      total.simulated_s += report.simulated_s;
+      if (!moving.empty()) {
+        pending = moving;
+        total.rest_redrops += static_cast<int>(moving.size());
+        restless = true;
+        break;
+      }
+      pending.clear();
+      total.off_table.clear();
+      for (std::size_t i = 0; i < scene_.objects.size(); ++i) {
+        if (!OnTable(static_cast<int>(i))) {
+          pending.push_back(static_cast<int>(i));
+          total.off_table.push_back(scene_.objects[i].name);
+        }
+      }
+      if (pending.empty()) break;
+      std::string names;
+      for (const std::string& name : total.off_table) names += (names.empty() ? "" : ", ") + name;
+      if (scene_.drop.off_table == DropSpec::OffTable::kReject) {
+        throw SettleError("objects left the table top: " + names +
+                          " (the scene's drop.off_table is reject)");
+      }
+      if (round >= scene_.drop.max_redrops) {
+        throw SettleError("objects still off the table top after " +
+                          std::to_string(scene_.drop.max_redrops) + " redrops: " + names);
+      }
+      total.redrops += static_cast<int>(pending.size());
     }
-    const SettleReport report = Settle();
-    total.steps += report.steps;
-    total.simulated_s += report.simulated_s;
-    double moved = 0.0;
-    std::string creeping;
-    for (std::size_t i = 0; i < w.object_bodies.size(); ++i) {
-      const btRigidBody& rigid = *w.bodies[static_cast<std::size_t>(w.object_bodies[i])]->rigid;
-      const double d = (ToEigen(rigid.getWorldTransform().getOrigin()) - before[i]).norm();
-      moved = std::max(moved, d);
-      if (d >= kResettleTolerance_m) {
-        creeping += (creeping.empty() ? "" : ", ") + scene_.objects[i].name + " (" +
-                    Format(1e3 * d) + " mm)";
+    if (restless) continue;
+    // A pile can rest on friction that its contacts' warm-started impulses hold, or creep below
+    // the settle speeds: loaded afresh (no contacts, no impulses) it slips again. So the rest is
+    // checked as a reload would see it: every contact is dropped and the objects are settled
+    // again, until a pass moves no object by kResettleTolerance_m. A pile still creeping after
+    // 3 passes has its worst creepers dropped again (kRestRedropRounds), else did not settle.
+    std::vector<int> creepers;
+    for (int pass = 0;; ++pass) {
+      std::vector<Eigen::Vector3d> before;
+      for (int b : w.object_bodies) {
+        btRigidBody& rigid = *w.bodies[static_cast<std::size_t>(b)]->rigid;
+        before.push_back(ToEigen(rigid.getWorldTransform().getOrigin()));
+        rigid.setLinearVelocity(btVector3(0, 0, 0));
+        rigid.setAngularVelocity(btVector3(0, 0, 0));
+        rigid.activate(true);
+        w.world->getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(
+            rigid.getBroadphaseHandle(), w.dispatcher.get());
+      }
+      std::vector<int> moving;
+      const SettleReport report = Settle(may_redrop ? &moving : nullptr);
+      total.steps += report.steps;
+      total.simulated_s += report.simulated_s;
+      if (!moving.empty()) {
+        creepers = moving;
+        break;
+      }
+      double moved = 0.0;
+      int worst = -1;
+      std::vector<double> moved_by(w.object_bodies.size(), 0.0);
+      std::string creeping;
+      for (std::size_t i = 0; i < w.object_bodies.size(); ++i) {
+        const btRigidBody& rigid = *w.bodies[static_cast<std::size_t>(w.object_bodies[i])]->rigid;
+        const double d = (ToEigen(rigid.getWorldTransform().getOrigin()) - before[i]).norm();
+        moved_by[i] = d;
+        if (d > moved) {
+          moved = d;
+          worst = static_cast<int>(i);
+        }
+        if (d >= kResettleTolerance_m) {
+          creeping += (creeping.empty() ? "" : ", ") + scene_.objects[i].name + " (" +
+                      Format(1e3 * d) + " mm)";
+        }
+      }
+      if (moved < kResettleTolerance_m) break;
+      if (pass == 2) {
+        if (!may_redrop) {
+          throw SettleError("scene did not settle: still creeping after its contacts were reset " +
+                            std::string("3 times: ") + creeping + " in the last " +
+                            Format(report.simulated_s) + " s");
+        }
+        for (std::size_t i = 0; i < moved_by.size(); ++i) {
+          if (moved_by[i] >= kRedropCreep_m) creepers.push_back(static_cast<int>(i));
+        }
+        if (creepers.empty()) creepers.push_back(worst);
+        break;
       }
     }
-    if (moved < kResettleTolerance_m) break;
-    if (pass == 2) {
-      throw SettleError("scene did not settle: still creeping after its contacts were reset 3 " +
-                        std::string("times: ") + creeping + " in the last " +
-                        Format(report.simulated_s) + " s");
-    }
+    if (creepers.empty()) break;
+    pending = creepers;
+    total.rest_redrops += static_cast<int>(creepers.size());
   }
   for (int object : objects) {
     const auto o = static_cast<std::size_t>(object);
@@ -908,7 +950,9 @@ void World::DropAndSettle(const std::vector<int>& objects, std::mt19937_64& rng)
   build_report_ = total;
 }
 
-SettleReport World::Settle() {
+SettleReport World::Settle() { return Settle(nullptr); }
+
+SettleReport World::Settle(std::vector<int>* still_moving) {
   Impl& w = *impl_;
   const double dt = 1.0 / options_.step_hz;
   const int max_steps = static_cast<int>(std::ceil(options_.settle_timeout_s * options_.step_hz));
@@ -927,6 +971,19 @@ SettleReport World::Settle() {
     calm_steps = all_calm ? calm_steps + 1 : 0;
     if (calm_steps > window || w.object_bodies.empty()) break;
     if (report.steps >= max_steps) {
+      if (still_moving != nullptr) {
+        for (std::size_t i = 0; i < w.object_bodies.size(); ++i) {
+          if (!calm(*w.bodies[static_cast<std::size_t>(w.object_bodies[i])]->rigid)) {
+            still_moving->push_back(static_cast<int>(i));
+          }
+        }
+        if (still_moving->empty()) {  // calm, but not for a whole window: all of them
+          for (std::size_t i = 0; i < w.object_bodies.size(); ++i) {
+            still_moving->push_back(static_cast<int>(i));
+          }
+        }
+        break;
+      }
       std::string moving;
       for (std::size_t i = 0; i < w.object_bodies.size(); ++i) {
         const btRigidBody& rigid = *w.bodies[static_cast<std::size_t>(w.object_bodies[i])]->rigid;
@@ -1016,6 +1073,14 @@ std::vector<std::string> World::RobotCollisions(const planner::ViewPose& view) c
   std::vector<std::string> names;
   for (int b : touched) names.push_back(w.bodies[static_cast<std::size_t>(b)]->geometry.name);
   return names;
+}
+
+std::vector<std::string> World::PlaceRobotAt(const planner::ViewPose& view) {
+  std::vector<std::string> hit = RobotCollisions(view);
+  if (!hit.empty()) return hit;
+  view_ = {planner::WrapAngle(view.base_angle_rad), view.torso_m};
+  impl_->PlaceRobot(*pr2_, ring_radius_m_, view_);
+  return hit;
 }
 
 MoveResult World::CheckMove(const planner::ViewPose& target) const {

@@ -88,6 +88,9 @@ struct SettleReport {
   /// tilted on another object).
   int tilted = 0;
   int stacked = 0;  ///< dropped objects spawned on another object rather than on the table
+  /// Objects dropped again because they would not come to rest (still moving at the settle
+  /// time-out, or creeping after the contact resets), up to 4 rounds before "did not settle".
+  int rest_redrops = 0;
 };
 
 /// A drop that did not come to rest: it "did not settle" within the time-out, or objects left
@@ -187,6 +190,10 @@ class World {
   /// Names of the bodies the robot at `view` would touch (table, objects), empty when free.
   /// Not thread-safe with other calls on the same world (it poses the robot bodies in turn).
   std::vector<std::string> RobotCollisions(const planner::ViewPose& view) const;
+  /// Places the robot at `view` at once, without driving there (scene generation trying other
+  /// start views of a settled draw), when it touches nothing there; otherwise it stays where it
+  /// was. Returns the bodies it would touch at `view` (RobotCollisions), empty when it moved.
+  std::vector<std::string> PlaceRobotAt(const planner::ViewPose& view);
 
   /// What the drop and settle of World::Build did (all zero when nothing was dropped).
   const SettleReport& build_report() const { return build_report_; }
@@ -200,6 +207,9 @@ class World {
   void SpawnStable(const std::vector<int>& objects, std::mt19937_64& rng);
   void PlaceBody(int object, const Eigen::Isometry3d& X_WC);
   void DropAndSettle(const std::vector<int>& objects, std::mt19937_64& rng);
+  // Settle(), but at the time-out lists the objects still moving in `still_moving` (when not
+  // null) and returns instead of throwing.
+  SettleReport Settle(std::vector<int>* still_moving);
   bool OnTable(int object) const;
 
   std::unique_ptr<Impl> impl_;

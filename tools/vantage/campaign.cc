@@ -17,6 +17,8 @@
 #include "sim/campaign/campaign.h"
 #include "sim/campaign/failures.h"
 #include "sim/campaign/slurm.h"
+#include "sim/campaign/suite.h"
+#include "sim/world/scene_generator.h"
 #include "tools/vantage/campaign_worker.h"
 #include "tools/vantage/command.h"
 
@@ -47,6 +49,8 @@ std::vector<std::string> SplitPolicies(const std::string& text) {
 constexpr long long kMaxSeeds = 10'000'000;
 
 struct CampaignArgs {
+  std::string suite;
+  std::string db;
   std::string seeds;
   std::string policies = "greedy,bfs";
   std::string objects = "4..10";
@@ -141,13 +145,24 @@ void AddCampaignCommand(CLI::App& app, Action& action) {
   CLI::App* cmd = app.add_subcommand(
       "campaign", "run many randomized episodes (seeds × policies) in worker processes");
   auto args = std::make_shared<CampaignArgs>();
-  cmd->add_option("--seeds", args->seeds, "seed range A..B (inclusive)");
-  cmd->add_option("--policies", args->policies, "comma-separated policies")->capture_default_str();
-  cmd->add_option("--objects", args->objects, "object count range per scene")
-      ->capture_default_str();
-  cmd->add_option("--visible", args->visible, "target visible-fraction band, e.g. 0.2..0.6");
-  cmd->add_flag("--graspable", args->graspable,
-                "only targets an oracle knowing the pose could grasp (fair comparisons)");
+  cmd->add_option("--suite", args->suite,
+                  "a benchmark suite: NAME of assets/suites/NAME.yaml, or a suite file (fixes the "
+                  "scenes; --seeds and --policies override its dev seeds and policies)");
+  cmd->add_option("--seeds", args->seeds,
+                  "seed range A..B (inclusive); with a suite of scene files, scene indices");
+  CLI::Option* policies_opt =
+      cmd->add_option("--policies", args->policies, "comma-separated policies")
+          ->capture_default_str();
+  CLI::Option* objects_opt =
+      cmd->add_option("--objects", args->objects, "object count range per scene")
+          ->capture_default_str();
+  CLI::Option* visible_opt =
+      cmd->add_option("--visible", args->visible, "target visible-fraction band, e.g. 0.2..0.6");
+  CLI::Option* graspable_opt =
+      cmd->add_flag("--graspable", args->graspable,
+                    "only targets an oracle knowing the pose could grasp (fair comparisons)");
+  cmd->add_option("--db", args->db,
+                  "object database directory for every episode (default assets/objects)");
   cmd->add_option("--jobs", args->jobs, "parallel workers (default: the core count)");
   cmd->add_option("--threads-per-episode", args->threads_per_episode,
                   "threads of each episode (default: the usable cores divided by --jobs, at "
@@ -210,34 +225,83 @@ void AddCampaignCommand(CLI::App& app, Action& action) {
     };
   });
 
-  cmd->callback([&action, args, cmd] {
+  cmd->callback([&action, args, cmd, policies_opt, objects_opt, visible_opt, graspable_opt] {
     if (cmd->got_subcommand("merge")) return;
-    action = [args] {
-      if (args->seeds.empty()) throw std::runtime_error("--seeds A..B is required");
+    const bool policies_given = policies_opt->count() > 0;
+    // Options that define the scenes, refused with a suite (the suite fixes them).
+    std::string scene_option;
+    if (objects_opt->count() > 0) scene_option = "--objects";
+    if (visible_opt->count() > 0) scene_option = "--visible";
+    if (graspable_opt->count() > 0) scene_option = "--graspable";
+    action = [args, policies_given, scene_option] {
       sim::CampaignSpec spec;
-      spec.seeds = sim::ParseIntRange(args->seeds, "--seeds");
+      if (!args->suite.empty()) {
+        const sim::Suite suite = sim::FindSuite(args->suite);
+        if (!scene_option.empty()) {
+          throw std::runtime_error(scene_option + ": the suite '" + suite.name +
+                                   "' fixes the scenes; run the suite as it is, or give the "
+                                   "scene options without --suite");
+        }
+        spec = sim::SuiteCampaign(suite);
+        if (!args->seeds.empty()) {
+          spec.seeds = sim::ParseIntRange(args->seeds, "--seeds");
+          if (!suite.scenes.empty() &&
+              (spec.seeds.first < 0 || spec.seeds.last > suite.seeds.last)) {
+            throw std::runtime_error("--seeds: the suite '" + suite.name + "' has " +
+                                     std::to_string(suite.scenes.size()) +
+                                     " scene files; their indices are 0.." +
+                                     std::to_string(suite.seeds.last));
+          }
+        }
+        if (policies_given) spec.policies = SplitPolicies(args->policies);
+      } else {
+        if (args->seeds.empty()) throw std::runtime_error("--seeds A..B (or --suite) is required");
+        spec.seeds = sim::ParseIntRange(args->seeds, "--seeds");
+        spec.policies = SplitPolicies(args->policies);
+        spec.objects = sim::ParseIntRange(args->objects, "--objects");
+        if (spec.objects.first < 1) throw std::runtime_error("--objects: at least 1 object");
+        spec.graspable = args->graspable;
+        if (!args->visible.empty()) {
+          spec.visible = sim::ParseRealRange(args->visible, "--visible");
+          // A band no scene can meet is refused now, not as an error per episode.
+          const std::string why = sim::CheckVisibleBand({spec.visible->lo, spec.visible->hi},
+                                                        static_cast<int>(spec.objects.first));
+          if (!why.empty()) {
+            throw std::runtime_error("--visible " + args->visible + ": " + why +
+                                     (spec.objects.first < 2
+                                          ? " (--objects " + args->objects + " draws " +
+                                                std::to_string(spec.objects.first) + ")"
+                                          : std::string()));
+          }
+        }
+      }
       if (spec.seeds.first < 0) throw std::runtime_error("--seeds: seeds must be ≥ 0");
       if (spec.seeds.size() > kMaxSeeds) {
         throw std::runtime_error("--seeds: '" + args->seeds + "' holds more than " +
                                  std::to_string(kMaxSeeds) + " seeds");
       }
-      spec.policies = SplitPolicies(args->policies);
-      spec.objects = sim::ParseIntRange(args->objects, "--objects");
-      if (spec.objects.first < 1) throw std::runtime_error("--objects: at least 1 object");
-      spec.graspable = args->graspable;
-      if (!args->visible.empty()) {
-        spec.visible = sim::ParseRealRange(args->visible, "--visible");
-        if (spec.visible->lo < 0.0 || spec.visible->hi > 1.0) {
-          throw std::runtime_error("--visible: the band must lie within 0..1");
-        }
-      }
       std::tie(spec.shard_index, spec.shard_count) = sim::ParseShard(args->shard);
       spec.episode_args = args->episode_args;
+      if (!args->db.empty()) {
+        std::error_code ec;
+        if (!std::filesystem::is_directory(args->db, ec)) {
+          throw std::runtime_error("--db: " + args->db + " is not a directory");
+        }
+        for (const std::string& a : spec.episode_args) {
+          if (a == "--db" || a.rfind("--db=", 0) == 0) {
+            throw std::runtime_error("--db: the database is also given as --episode-arg=" + a +
+                                     "; give it once, as --db");
+          }
+        }
+        spec.db = std::filesystem::absolute(args->db).lexically_normal().string();
+      }
       sim::RunnerOptions options;
-      options.out_dir = args->out.empty() ? std::filesystem::path("campaigns") /
-                                                ("seeds-" + std::to_string(spec.seeds.first) + "-" +
-                                                 std::to_string(spec.seeds.last))
-                                          : std::filesystem::path(args->out);
+      const std::string range =
+          std::to_string(spec.seeds.first) + "-" + std::to_string(spec.seeds.last);
+      options.out_dir = !args->out.empty() ? std::filesystem::path(args->out)
+                        : spec.suite.empty()
+                            ? std::filesystem::path("campaigns") / ("seeds-" + range)
+                            : std::filesystem::path("campaigns") / (spec.suite + "-" + range);
       const std::string worker = WorkerOverride();
       options.episode_command = worker.empty() ? std::vector<std::string>{SelfExe(), "episode"}
                                                : std::vector<std::string>{worker};
@@ -245,9 +309,9 @@ void AddCampaignCommand(CLI::App& app, Action& action) {
         options.in_process = RunEpisodeCommand;
         // Loaded once in this process when there is something to run, timed with the campaign;
         // every forked worker inherits it (database, catalog, preparation).
-        options.before_workers = [episode_args = spec.episode_args] {
-          WarmEpisodeResources(episode_args);
-        };
+        std::vector<std::string> warm_args = spec.episode_args;
+        if (!spec.db.empty()) warm_args.insert(warm_args.end(), {"--db", spec.db});
+        options.before_workers = [warm_args] { WarmEpisodeResources(warm_args); };
       }
       if (args->jobs < 0) throw std::runtime_error("--jobs must be at least 1");
       options.jobs = args->jobs > 0 ? args->jobs : UsableCores();

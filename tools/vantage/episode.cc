@@ -155,15 +155,25 @@ void AddEpisodeCommand(CLI::App& app, Action& action) {
         if (!args->visible.empty()) {
           const sim::RealRange band = sim::ParseRealRange(args->visible, "--visible");
           spec.visible = std::make_pair(band.lo, band.hi);
+          if (const std::string why = sim::CheckVisibleBand(*spec.visible, args->objects);
+              !why.empty()) {
+            throw std::runtime_error("--visible " + args->visible + ": " + why);
+          }
         }
         sim::EpisodeOptions condition_options;
         if (!args->params.empty()) condition_options.params_file = args->params;
         if (args->graspable) {
           spec.target_condition = sim::GraspableTargetCondition(database, pr2, condition_options);
         }
-        const sim::GeneratedScene generated = sim::GenerateScene(
-            spec, *shared.catalog, pr2, sim::LaserPreset(args->preset), args->threads);
+        // The views the planner may visit from the start view stay clear of the clutter.
+        spec.ring = sim::EpisodeDecisionParams(condition_options).grid;
+        sim::WorldOptions world_options;
+        if (args->settle_timeout_s > 0.0) world_options.settle_timeout_s = args->settle_timeout_s;
+        const sim::GeneratedScene generated =
+            sim::GenerateScene(spec, *shared.catalog, pr2, sim::LaserPreset(args->preset),
+                               args->threads, world_options);
         scene = generated.scene;
+        options.scene_generation = generated.rejections;
         options.scene_name =
             "seed-" + std::to_string(args->seed) + (args->graspable ? "-graspable" : "");
       }

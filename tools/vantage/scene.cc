@@ -75,12 +75,19 @@ int RunScene(const SceneArgs& args) {
   const sim::SettleReport& report = generated.settle;
   std::cout << "settled " << generated.scene.objects.size() << " objects in " << report.simulated_s
             << " s simulated (" << report.steps << " steps at " << options.step_hz << " Hz, "
-            << report.redrops << " redrops, " << report.stacked << " stacked, " << report.tilted
+            << report.redrops << " redrops, " << report.rest_redrops
+            << " dropped again to come to rest, " << report.stacked << " stacked, " << report.tilted
             << " tilted)";
   if (generated.rejections.draws > 1) {
     std::cout << "; draw " << generated.rejections.draws << " (seed " << generated.scene.seed
               << "), " << generated.rejections.draws - 1
               << " redrawn: " << generated.rejections.last_error;
+  }
+  if (generated.rejections.views > 1) {
+    std::cout << "; start view " << generated.rejections.views << " tried ("
+              << generated.rejections.start_view_collisions
+              << " with the robot touching an object, " << generated.rejections.ring_collisions
+              << " with a view of the ring touching one)";
   }
   std::cout << "\n";
   if (!generated.scene.target.empty()) {

@@ -312,7 +312,7 @@ TEST(EpisodeArgv, PassesThreadsUnlessTheEpisodeArgsSetThem) {
   options.episode_command = {"vantage", "episode"};
   options.out_dir = "/c";
   options.episode_threads = 1;
-  const WorkItem item{7, "bfs", 5};
+  const WorkItem item{7, "bfs", 5, ""};
   const std::vector<std::string> expected = {
       "vantage",   "episode",   "--seed", "7",     "--policy",
       "bfs",       "--objects", "5",      "--out", "/c/episodes/seed-7-bfs",

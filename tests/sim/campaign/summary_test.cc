@@ -236,5 +236,110 @@ TEST(SummaryJson, SeparatesScenesAnOracleCouldNotWin) {
   EXPECT_EQ(ResultLine::FromJson(results[3].ToJsonLine()).oracle_graspable, -1);
 }
 
+// Hand-made records: recognized counts whether or not a grasp existed; success needs both.
+TEST(SummaryJson, ReportsRecognizedAndSuccessPerPolicyAndPaired) {
+  std::vector<ResultLine> results;
+  auto add = [&](long long seed, const std::string& policy, const std::string& result,
+                 int recognized) {
+    ResultLine r = Line(seed, policy, result, 2.0);
+    r.recognized = recognized;
+    r.success = recognized == 1 && result == "success" ? 1 : 0;
+    results.push_back(r);
+  };
+  // greedy: recognized 3 of 4 (one gave up for want of a grasp), success 2.
+  add(0, "greedy", "success", 1);
+  add(1, "greedy", "success", 1);
+  add(2, "greedy", "gave_up", 1);
+  add(3, "greedy", "wrong_pose", 0);
+  // bfs: recognized 1 of 4.
+  add(0, "bfs", "success", 1);
+  add(1, "bfs", "budget_exhausted", 0);
+  add(2, "bfs", "gave_up", 0);
+  add(3, "bfs", "wrong_class", 0);
+  const auto j = nlohmann::json::parse(SummaryJson(results, {}));
+  const auto& greedy = j["policies"]["greedy"];
+  EXPECT_EQ(greedy["successes"], 2);
+  EXPECT_EQ(greedy["recognized"], 3);
+  EXPECT_EQ(greedy["recognized_episodes"], 4);
+  EXPECT_DOUBLE_EQ(greedy["recognized_rate"].get<double>(), 0.75);
+  const auto [lo, hi] = WilsonInterval(3, 4);
+  EXPECT_DOUBLE_EQ(greedy["recognized_rate_wilson95"][0].get<double>(), lo);
+  EXPECT_DOUBLE_EQ(greedy["recognized_rate_wilson95"][1].get<double>(), hi);
+  EXPECT_DOUBLE_EQ(j["policies"]["bfs"]["recognized_rate"].get<double>(), 0.25);
+  const auto& rec = j["greedy_vs_bfs"]["recognized"];
+  EXPECT_EQ(rec["both"], 1);
+  EXPECT_EQ(rec["greedy_only"], 2);
+  EXPECT_EQ(rec["bfs_only"], 0);
+  EXPECT_EQ(rec["neither"], 1);
+  EXPECT_DOUBLE_EQ(rec["mcnemar_exact_p"].get<double>(), McNemarExactP(2, 0));
+  EXPECT_EQ(j["greedy_vs_bfs"]["success"]["greedy_only"], 1);
+  const std::string md = SummaryMarkdown(results, {});
+  EXPECT_NE(md.find("| greedy | 4 | 0.500 | ["), std::string::npos) << md;
+  EXPECT_NE(md.find("Recognized on 4 paired seeds: both 1, greedy only 2"), std::string::npos)
+      << md;
+  // A recorded success of 0 wins over the outcome's name (the two agree in real episodes).
+  results[0].success = 0;
+  EXPECT_EQ(nlohmann::json::parse(SummaryJson(results, {}))["policies"]["greedy"]["successes"], 1);
+}
+
+TEST(SummaryJson, OlderResultsWithoutTheMetricsStillLoad) {
+  // A version-1 line: no schema, recognized, success or draws.
+  const ResultLine old = ResultLine::FromJson(
+      R"({"seed":4,"policy":"greedy","result":"success","reason":"","observations":2,)"
+      R"("cost":3.5,"objects":5,"visible_fraction":0.4,"wall_s":1.0})");
+  EXPECT_EQ(old.recognized, -1);
+  EXPECT_EQ(old.success, -1);
+  EXPECT_TRUE(old.Success());
+  EXPECT_EQ(old.scene_draws, -1);
+  ResultLine failed = old;
+  failed.seed = 5;
+  failed.result = "gave_up";
+  EXPECT_FALSE(failed.Success());
+  const auto j = nlohmann::json::parse(SummaryJson({old, failed}, {}));
+  EXPECT_EQ(j["policies"]["greedy"]["successes"], 1);
+  EXPECT_EQ(j["policies"]["greedy"]["recognized_episodes"], 0);
+  EXPECT_TRUE(j["policies"]["greedy"]["recognized_rate"].is_null());
+  EXPECT_FALSE(j.contains("scene_generation"));
+  EXPECT_NE(SummaryMarkdown({old, failed}, {}).find("| – | – |"), std::string::npos);
+  // A version-2 line round-trips every new field; an unknown schema is refused.
+  ResultLine v2 = old;
+  v2.recognized = 1;
+  v2.success = 0;
+  v2.scene_draws = 3;
+  v2.scene_start_views = 17;
+  v2.scene = "paper_scene_2";
+  const std::string text = v2.ToJsonLine();
+  EXPECT_EQ(text.rfind(R"({"schema":"vantage.result/2",)", 0), 0U) << text;
+  const ResultLine back = ResultLine::FromJson(text);
+  EXPECT_TRUE(back.SameResult(v2));
+  EXPECT_EQ(back.scene, "paper_scene_2");
+  EXPECT_FALSE(back.SameResult(old));
+  EXPECT_THROW(ResultLine::FromJson(R"({"schema":"vantage.result/9","seed":1,"policy":"greedy",)"
+                                    R"("result":"success"})"),
+               std::runtime_error);
+}
+
+TEST(SummaryJson, ReportsTheSceneGeneratorsDrawsOncePerSeed) {
+  std::vector<ResultLine> results;
+  for (long long seed = 0; seed < 4; ++seed) {
+    for (const char* policy : {"greedy", "bfs"}) {
+      ResultLine r = Line(seed, policy, "success", 1.0);
+      r.scene_draws = seed == 3 ? 2 : 1;
+      r.scene_start_views = seed == 3 ? 9 : 1 + static_cast<int>(seed);
+      results.push_back(r);
+    }
+  }
+  const auto j = nlohmann::json::parse(SummaryJson(results, {}));
+  const auto& g = j["scene_generation"];
+  EXPECT_EQ(g["seeds"], 4);
+  EXPECT_DOUBLE_EQ(g["draws_mean"].get<double>(), 1.25);
+  EXPECT_EQ(g["draws_max"], 2);
+  EXPECT_EQ(g["draws_histogram"]["1"], 3);
+  EXPECT_EQ(g["draws_histogram"]["2"], 1);
+  EXPECT_DOUBLE_EQ(g["start_views_mean"].get<double>(), 15.0 / 4.0);
+  EXPECT_EQ(g["start_views_max"], 9);
+  EXPECT_NE(SummaryMarkdown(results, {}).find("seeds by draws: 1: 3; 2: 1."), std::string::npos);
+}
+
 }  // namespace
 }  // namespace vantage::sim

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
 
 #include "planner/objects/pose_distance.h"
@@ -98,6 +99,87 @@ TEST(TurnSymmetryOrder, OnlyPartsAboutTheSameLineCount) {
   about_x.axis_O = Eigen::Vector3d::UnitX();
   EXPECT_EQ(planner::TurnSymmetryOrder(ClassWithLabels({about_x}, {0}), z, o), 1);
   EXPECT_EQ(planner::TurnSymmetryOrder(ClassWithLabels({}, {}), z, o), 1);
+}
+
+Eigen::Isometry3d PoseAt(double x, double y, double yaw) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Yaw(yaw);
+  X.translation() = Eigen::Vector3d(x, y, 0.75);
+  return X;
+}
+
+planner::Hypothesis Hyp(const std::string& class_name, const Eigen::Isometry3d& X_WO, double p) {
+  planner::Hypothesis h;
+  h.class_name = class_name;
+  h.X_WO = X_WO;
+  h.p = p;
+  return h;
+}
+
+// The estimate at stop: the grasped pose when the planner grasped, else its most probable
+// hypothesis, else none.
+TEST(EstimateAtStop, GraspedPoseElseMostProbableHypothesis) {
+  const std::vector<planner::Hypothesis> belief = {Hyp("mug", PoseAt(0.1, 0, 0), 0.2),
+                                                   Hyp("cup", PoseAt(0.0, 0, 0), 0.5),
+                                                   Hyp("bowl", PoseAt(0.0, 0.1, 0), 0.3)};
+  planner::Decision give_up;
+  give_up.kind = planner::DecisionKind::kGiveUp;
+  const auto from_belief = EstimateAtStop(give_up, belief);
+  ASSERT_TRUE(from_belief);
+  EXPECT_EQ(from_belief->source, "belief");
+  EXPECT_EQ(from_belief->class_name, "cup");
+  planner::Decision grasp;
+  grasp.kind = planner::DecisionKind::kGrasp;
+  grasp.class_name = "mug";
+  grasp.X_WO = PoseAt(0.3, 0.0, 1.0);
+  const auto grasped = EstimateAtStop(grasp, belief);
+  ASSERT_TRUE(grasped);
+  EXPECT_EQ(grasped->source, "grasp");
+  EXPECT_EQ(grasped->class_name, "mug");
+  EXPECT_TRUE(grasped->X_WO.isApprox(grasp.X_WO));
+  std::vector<planner::Hypothesis> vetoed = belief;
+  for (planner::Hypothesis& h : vetoed) h.p = 0.0;
+  EXPECT_FALSE(EstimateAtStop(give_up, vetoed));
+  EXPECT_FALSE(EstimateAtStop(give_up, {}));
+}
+
+// Recognized: the right class within 2 cm and 15° modulo the class's symmetry.
+TEST(ScoreRecognition, ClassAndPoseModuloSymmetryWithinTheScoringTolerances) {
+  const auto revolution = Def(1, planner::SymmetryType::kRevolution);
+  const auto none = Def(0, planner::SymmetryType::kNone);
+  planner::ObjectClass cup = ClassWithLabels({revolution}, {1, 1});
+  cup.name = "cup";
+  planner::ObjectClass mug = ClassWithLabels({none, revolution}, {1, 0});
+  mug.name = "mug";
+  const Eigen::Isometry3d truth = PoseAt(0.1, 0.2, 0.5);
+  auto estimate = [](const std::string& c, const Eigen::Isometry3d& X) {
+    return std::optional<PoseEstimate>(PoseEstimate{"belief", c, X});
+  };
+  // A cup turned by any yaw is the same cup.
+  Recognition r = ScoreRecognition(cup, truth, estimate("cup", PoseAt(0.11, 0.21, 2.5)));
+  EXPECT_TRUE(r.recognized);
+  EXPECT_EQ(r.source, "belief");
+  EXPECT_NEAR(r.translation_error_m, std::sqrt(2.0) * 0.01, 1e-12);
+  EXPECT_NEAR(r.rotation_error_rad, 0.0, 1e-12);
+  // 2.5 cm off: not recognized.
+  EXPECT_FALSE(ScoreRecognition(cup, truth, estimate("cup", PoseAt(0.125, 0.2, 0.5))).recognized);
+  // A mug's handle makes yaw count: 14° passes, 16° does not.
+  const double deg = std::numbers::pi / 180.0;
+  EXPECT_TRUE(
+      ScoreRecognition(mug, truth, estimate("mug", PoseAt(0.1, 0.2, 0.5 + 14 * deg))).recognized);
+  r = ScoreRecognition(mug, truth, estimate("mug", PoseAt(0.1, 0.2, 0.5 + 16 * deg)));
+  EXPECT_FALSE(r.recognized);
+  EXPECT_TRUE(r.class_right);
+  EXPECT_NEAR(r.rotation_error_rad, 16 * deg, 1e-9);
+  // The wrong class at the true pose, and no estimate at all.
+  r = ScoreRecognition(mug, truth, estimate("cup", truth));
+  EXPECT_FALSE(r.recognized);
+  EXPECT_FALSE(r.class_right);
+  EXPECT_EQ(r.class_name, "cup");
+  EXPECT_TRUE(std::isnan(r.translation_error_m));
+  r = ScoreRecognition(mug, truth, std::nullopt);
+  EXPECT_FALSE(r.recognized);
+  EXPECT_EQ(r.source, "none");
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "planner/decision/actions.h"
 #include "tests/sim/world/world_fixtures.h"
 
 namespace vantage::sim {
@@ -123,6 +124,52 @@ TEST(SceneGeneratorTest, BadInputFailsAtOnce) {
   spec.base = tight;
   spec.objects = 10;
   EXPECT_THAT(GenerateError(spec), HasSubstr("drop region too small for 10 objects"));
+}
+
+TEST(CheckVisibleBand, RefusesBandsNoSceneCanMeet) {
+  EXPECT_EQ(CheckVisibleBand({0.2, 0.7}, 4), "");
+  EXPECT_EQ(CheckVisibleBand({1.0, 1.0}, 1), "");  // the fully visible point
+  EXPECT_EQ(CheckVisibleBand({0.9, 1.0}, 1), "");
+  EXPECT_THAT(CheckVisibleBand({0.2, 0.7}, 1), HasSubstr("with 1 object nothing can hide"));
+  EXPECT_THAT(CheckVisibleBand({0.0, 0.0}, 5), HasSubstr("at least one visible point"));
+  EXPECT_THAT(CheckVisibleBand({0.5, 0.52}, 5), HasSubstr("narrower than 0.05"));
+  EXPECT_THAT(CheckVisibleBand({-0.1, 0.5}, 5), HasSubstr("must lie within 0..1"));
+  EXPECT_THAT(CheckVisibleBand({0.5, 1.5}, 5), HasSubstr("must lie within 0..1"));
+}
+
+TEST(SceneGeneratorTest, AnImpossibleBandIsRefusedBeforeAnyDraw) {
+  RandomSceneSpec spec;
+  spec.objects = 1;
+  spec.visible = std::make_pair(0.2, 0.7);
+  WorldOptions never;
+  never.settle_timeout_s = 0.0001;  // a draw would fail differently
+  const std::string error = GenerateError(spec, never);
+  EXPECT_THAT(error, HasSubstr("visible band: with 1 object nothing can hide the target"));
+}
+
+// An ordinary band request: some start view of some draw shows a target in the band, and the
+// scene the episode rebuilds from the file gives the same visibility from its start view.
+TEST(SceneGeneratorTest, ABandRequestFindsATargetInTheBand) {
+  for (std::uint64_t seed : {1U, 2U, 3U}) {
+    RandomSceneSpec spec;
+    spec.seed = seed;
+    spec.objects = 5;
+    spec.visible = std::make_pair(0.2, 0.7);
+    const GeneratedScene g = GenerateScene(spec, Shapes(), Pr2(), LaserPreset("pr2"), 2);
+    EXPECT_GE(g.visible_fraction, 0.2) << seed;
+    EXPECT_LE(g.visible_fraction, 0.7) << seed;
+    EXPECT_GE(g.rejections.views, 1);
+    EXPECT_GE(g.rejections.draws, 1);
+    const World world = World::Build(g.scene, Shapes(), Pr2());
+    EXPECT_NEAR(world.view().base_angle_rad, g.scene.start_view.base_angle_rad, 1e-12);
+    const auto [hits, alone] = TargetVisibility(world, g.scene.target, LaserPreset("pr2"), 1);
+    EXPECT_EQ(hits, g.target_points) << seed;
+    EXPECT_EQ(alone, g.target_points_alone) << seed;
+    for (const planner::ViewPose& v :
+         planner::MakeActionGrid(planner::ActionGridParams{}, g.scene.start_view)) {
+      EXPECT_TRUE(world.RobotCollisions(v).empty()) << seed;
+    }
+  }
 }
 
 }  // namespace
