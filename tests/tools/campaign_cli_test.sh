@@ -172,6 +172,63 @@ check "report: plots written" 0 '' test -s "$tmp/sl/report/success.png" -a -s "$
 check "report: the failure's snapshot from its shard" 0 \
   '<img src="shards/shard-3/episodes/seed-3-greedy/step_0.png"' cat "$tmp/sl/report.html"
 
+# --- benchmark suites and --db -------------------------------------------------------------------
+check "--suite occluded, 2 of its dev seeds" 0 '4 ran, 0 already done, of 4' \
+  "$vantage" campaign --suite occluded --seeds 0..1 --jobs 2 --out "$tmp/suite"
+check "campaign.json records the suite and its version" 0 '"name": "occluded",' cat "$tmp/suite/campaign.json"
+check "... version" 0 '"version": 1,' cat "$tmp/suite/campaign.json"
+check "the suite's band and graspable reach the episodes" 0 ' --visible 0.2..0.7 --graspable ' \
+  cat "$tmp/suite/episodes/seed-1-bfs/worker.log"
+check "the suite's policies" 0 '' test -s "$tmp/suite/episodes/seed-0-greedy/worker.log" -a \
+  -s "$tmp/suite/episodes/seed-0-bfs/worker.log"
+check "--policies overrides the suite's" 0 '2 ran' \
+  "$vantage" campaign --suite occluded --seeds 0..1 --policies greedy --out "$tmp/suite-greedy"
+check "--resume without the suite names it" 1 '--suite: \(none\) vs occluded version 1' \
+  "$vantage" campaign --seeds 0..1 --policies greedy,bfs --visible 0.2..0.7 --graspable \
+  --out "$tmp/suite" --resume
+check "--resume with the suite has nothing to do" 0 '0 ran, 4 already done' \
+  "$vantage" campaign --suite occluded --seeds 0..1 --out "$tmp/suite" --resume
+check "a suite fixes the scenes: --objects refused" 1 \
+  "vantage: error: --objects: the suite 'occluded' fixes the scenes" \
+  "$vantage" campaign --suite occluded --seeds 0..1 --objects 4..6 --out "$tmp/x-suite"
+check "... --visible refused" 1 "--visible: the suite 'heavy' fixes the scenes" \
+  "$vantage" campaign --suite heavy --visible 0.1..0.5 --out "$tmp/x-suite"
+check "... --graspable refused" 1 "--graspable: the suite 'visible' fixes the scenes" \
+  "$vantage" campaign --suite visible --graspable --out "$tmp/x-suite"
+check "an unknown suite names the known ones" 1 \
+  "--suite: no suite named 'nosuch' .*\(known: heavy, occluded, paper, visible\)" \
+  "$vantage" campaign --suite nosuch --out "$tmp/x-suite"
+printf 'suite: bad\nversion: 1\nseeds: 0..3\nobjects: 4..6\npolicies: [greedy]\nwidth: 3\n' >"$tmp/bad.yaml"
+check "a bad suite file names its line and field" 1 "bad.yaml:6: width: unknown key" \
+  "$vantage" campaign --suite "$tmp/bad.yaml" --out "$tmp/x-suite"
+check "nothing written for a refused suite" 1 '' test -e "$tmp/x-suite"
+check "--suite paper runs its four scene files" 0 '8 ran, 0 already done, of 8' \
+  "$vantage" campaign --suite paper --jobs 2 --out "$tmp/paper"
+check "... scene i as seed i, with --scene" 0 ' --scene [^ ]*/assets/scenes/paper_scene_3.yaml --policy bfs' \
+  cat "$tmp/paper/episodes/seed-2-bfs/worker.log"
+check "... results name the scene" 0 '"seed":2,"policy":"greedy".*"scene":"paper_scene_3"' \
+  cat "$tmp/paper/results.jsonl"
+check "... campaign.json lists the scene files" 0 'paper_scene_4.yaml' cat "$tmp/paper/campaign.json"
+check "--seeds beyond the paper suite's scenes" 1 "--seeds: the suite 'paper' has 4 scene files" \
+  "$vantage" campaign --suite paper --seeds 2..4 --out "$tmp/x-paper"
+mkdir -p "$tmp/db"
+check "--db passes the database to every episode" 0 '1 ran' \
+  "$vantage" campaign --seeds 0..0 --policies greedy --db "$tmp/db" --out "$tmp/withdb"
+check "... on its command line" 0 " --db $tmp/db " cat "$tmp/withdb/episodes/seed-0-greedy/worker.log"
+check "... recorded in campaign.json" 0 "\"db\": \"$tmp/db\"" cat "$tmp/withdb/campaign.json"
+check "--resume with another --db names it" 1 "--db: \(default\) vs $tmp/db" \
+  "$vantage" campaign --seeds 0..0 --policies greedy --out "$tmp/withdb" --resume
+check "--db that is not a directory" 1 "--db: $tmp/afile-db is not a directory" \
+  "$vantage" campaign --seeds 0..0 --policies greedy --db "$tmp/afile-db" --out "$tmp/x-db"
+check "--db twice (also as an episode argument)" 1 'give it once, as --db' \
+  "$vantage" campaign --seeds 0..0 --policies greedy --db "$tmp/db" --episode-arg=--db=/x --out "$tmp/x-db"
+check "an impossible visible band is refused before the campaign, naming the option" 1 \
+  'vantage: error: --visible 0.2..0.7: with 1 object nothing can hide the target.*\(--objects 1..3 draws 1\)' \
+  "$vantage" campaign --seeds 0..3 --policies greedy --objects 1..3 --visible 0.2..0.7 --out "$tmp/x-band"
+check "... a band narrower than 0.05" 1 '--visible 0.5..0.51: the band 0.5..0.51 is narrower than 0.05' \
+  "$vantage" campaign --seeds 0..3 --policies greedy --visible 0.5..0.51 --out "$tmp/x-band"
+check "nothing written for the refused band" 1 '' test -e "$tmp/x-band"
+
 # --- bad input ------------------------------------------------------------------------------------
 c=("$vantage" campaign --policies greedy,bfs)
 check "reversed seed range" 1 "vantage: error: --seeds: '5..2' is empty \(B < A\)" "${c[@]}" --seeds 5..2 --out "$tmp/x1"

@@ -255,7 +255,9 @@ void AddCampaignCommand(CLI::App& app, Action& action) {
         }
         if (policies_given) spec.policies = SplitPolicies(args->policies);
       } else {
-        if (args->seeds.empty()) throw std::runtime_error("--seeds A..B (or --suite) is required");
+        if (args->seeds.empty()) {
+          throw std::runtime_error("--seeds A..B is required (or --suite NAME)");
+        }
         spec.seeds = sim::ParseIntRange(args->seeds, "--seeds");
         spec.policies = SplitPolicies(args->policies);
         spec.objects = sim::ParseIntRange(args->objects, "--objects");
@@ -263,6 +265,9 @@ void AddCampaignCommand(CLI::App& app, Action& action) {
         spec.graspable = args->graspable;
         if (!args->visible.empty()) {
           spec.visible = sim::ParseRealRange(args->visible, "--visible");
+          if (spec.visible->lo < 0.0 || spec.visible->hi > 1.0) {
+            throw std::runtime_error("--visible: the band must lie within 0..1");
+          }
           // A band no scene can meet is refused now, not as an error per episode.
           const std::string why = sim::CheckVisibleBand({spec.visible->lo, spec.visible->hi},
                                                         static_cast<int>(spec.objects.first));

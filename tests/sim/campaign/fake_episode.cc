@@ -19,18 +19,22 @@ int main(int argc, char** argv) {
   long long seed = -1, crash_seed = -1, hang_seed = -1, fail_seed = -1;
   int objects = 0, sleep_ms = 0;
   bool snapshots = false;
-  std::string policy, out;
+  std::string policy, out, scene;
   for (int i = 1; i < argc; ++i) {
     if (std::string(argv[i]) == "--snapshots") snapshots = true;
   }
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i];
-    if (key == "--snapshots") {
+    if (key == "--snapshots" || key == "--graspable") {
       --i;  // a flag: the next argument is a key
       continue;
     }
     const std::string value = argv[i + 1];
     if (key == "--seed") seed = std::stoll(value);
+    if (key == "--scene") {  // a suite of scene files: the scene stands for seed 0
+      seed = 0;
+      scene = std::filesystem::path(value).stem().string();
+    }
     if (key == "--policy") policy = value;
     if (key == "--objects") objects = std::stoi(value);
     if (key == "--out") out = value;
@@ -58,7 +62,10 @@ int main(int argc, char** argv) {
   const bool bfs = policy == "bfs";
   nlohmann::ordered_json j;
   j["schema"] = "vantage.episode/1";
-  j["inputs"] = {{"seed", seed}, {"policy", policy}, {"objects", objects}};
+  j["inputs"] = {{"scene", scene.empty() ? "seed-" + std::to_string(seed) : scene},
+                 {"seed", seed},
+                 {"policy", policy},
+                 {"objects", objects}};
   j["truth"] = {{"visible_fraction", 0.1 * static_cast<double>(seed % 10)}};
   const bool success = seed % 4 != 3;
   j["result"] = {{"outcome", success ? "success" : "gave_up"},
