@@ -293,8 +293,10 @@ GeneratedScene GenerateScene(const RandomSceneSpec& spec, const ObjectCatalog& c
           << rejections.did_not_settle << " did not settle, " << rejections.start_view_blocked
           << " had the robot touch an object at every start view tried, "
           << rejections.target_out_of_band << " had no object in the visible band, "
-          << rejections.target_refused
-          << " had no object the target condition accepted); last: " << rejections.last_error;
+          << rejections.target_refused << " had no object the target condition accepted; "
+          << rejections.views << " start views tried: " << rejections.start_view_collisions
+          << " with the robot touching an object, " << rejections.ring_collisions
+          << " with a view of its ring touching one); last: " << rejections.last_error;
   throw std::runtime_error(message.str());
 }
 

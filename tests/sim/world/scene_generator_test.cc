@@ -3,6 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <numbers>
+
+#include "planner/core/pose.h"
 #include "planner/decision/actions.h"
 #include "tests/sim/world/world_fixtures.h"
 
@@ -170,6 +173,85 @@ TEST(SceneGeneratorTest, ABandRequestFindsATargetInTheBand) {
       EXPECT_TRUE(world.RobotCollisions(v).empty()) << seed;
     }
   }
+}
+
+// A table with a can on it and a box on the floor where the robot stands at base angle 0 (the
+// default ring, 0.884 m): every view within about 0.4 rad of 0 touches it.
+Scene PostScene(double start_angle_rad) {
+  Scene scene;
+  scene.seed = 4;
+  scene.start_view = {start_angle_rad, 0.1};
+  SceneObject can{"can", "test_cylinder", Eigen::Isometry3d::Identity(), std::nullopt};
+  can.X_WO->translation() = Eigen::Vector3d(0.0, 0.0, 0.75);
+  SceneObject post{"post", "test_box", Eigen::Isometry3d::Identity(), std::nullopt};
+  post.X_WO->translation() = Eigen::Vector3d(DefaultRingRadius(scene.table), 0.0, 0.0);
+  scene.objects = {can, post};
+  scene.target = "can";
+  return scene;
+}
+
+TEST(SceneGeneratorTest, AStartViewWhoseRingTouchesAnObjectIsRefusedForAnother) {
+  RandomSceneSpec spec;
+  spec.seed = 4;
+  spec.objects = 0;
+  spec.base = PostScene(0.9);  // free itself; its ring (0.9 ± 1.2 rad) passes the post
+  spec.start_angles = 2;       // then 0.9 + π
+  const GeneratedScene g = GenerateScene(spec, Shapes(), Pr2(), LaserPreset("pr2"), 1);
+  EXPECT_NEAR(g.scene.start_view.base_angle_rad, planner::WrapAngle(0.9 + std::numbers::pi), 1e-12);
+  EXPECT_EQ(g.rejections.views, 2);
+  EXPECT_EQ(g.rejections.ring_collisions, 1);
+  EXPECT_EQ(g.rejections.start_view_collisions, 0);
+  EXPECT_EQ(g.scene.target, "can");
+  EXPECT_GT(g.target_points, 0);
+  const World world = World::Build(g.scene, Shapes(), Pr2());
+  for (const planner::ViewPose& v :
+       planner::MakeActionGrid(planner::ActionGridParams{}, g.scene.start_view)) {
+    EXPECT_TRUE(world.RobotCollisions(v).empty()) << v.base_angle_rad << " " << v.torso_m;
+  }
+  // The start view alone, or without the ring check, is kept.
+  spec.ring.reset();
+  EXPECT_NEAR(
+      GenerateScene(spec, Shapes(), Pr2(), LaserPreset("pr2"), 1).scene.start_view.base_angle_rad,
+      0.9, 1e-12);
+  spec.ring = planner::ActionGridParams{};
+  spec.start_angles = 1;
+  spec.max_draws = 1;
+  const std::string error = GenerateError(spec);
+  EXPECT_THAT(error, HasSubstr("1 had the robot touch an object at every start view tried"));
+  EXPECT_THAT(error, HasSubstr("the robot at the ring view"));
+  EXPECT_THAT(error, HasSubstr("touches post"));
+}
+
+TEST(SceneGeneratorTest, AStartViewWhereTheRobotTouchesAnObjectIsRefused) {
+  // The robot at the post: PlaceRobotAt refuses and leaves it where it was.
+  World world = World::Build(PostScene(std::numbers::pi), Shapes(), Pr2());
+  EXPECT_EQ(world.PlaceRobotAt({0.0, 0.1}), std::vector<std::string>{"post"});
+  EXPECT_NEAR(world.view().base_angle_rad, std::numbers::pi, 1e-12);
+  EXPECT_TRUE(world.PlaceRobotAt({2.0, 0.1}).empty());
+  EXPECT_NEAR(world.view().base_angle_rad, 2.0, 1e-12);
+
+  RandomSceneSpec spec;
+  spec.seed = 4;
+  spec.objects = 0;
+  spec.base = PostScene(std::numbers::pi);
+  planner::ActionGridParams ring;  // views π and π ± π: the first start view's ring meets the post
+  ring.base_step_rad = std::numbers::pi;
+  ring.base_steps_each_side = 1;
+  ring.torso_levels_m = {0.1};
+  spec.ring = ring;
+  spec.start_angles = 2;  // then π + π: the post's own place
+  spec.max_draws = 1;
+  const std::string error = GenerateError(spec);
+  EXPECT_THAT(error, HasSubstr("1 had the robot touch an object at every start view tried"));
+  EXPECT_THAT(error, HasSubstr("2 start views tried: 1 with the robot touching an object, 1 "
+                               "with a view of its ring touching one"));
+  EXPECT_THAT(error, HasSubstr("touches post"));
+  // The ring check, once with a small step, accepts the first start view.
+  ring.base_step_rad = 0.2;
+  spec.ring = ring;
+  const GeneratedScene g = GenerateScene(spec, Shapes(), Pr2(), LaserPreset("pr2"), 1);
+  EXPECT_NEAR(g.scene.start_view.base_angle_rad, planner::WrapAngle(std::numbers::pi), 1e-12);
+  EXPECT_EQ(g.rejections.views, 1);
 }
 
 }  // namespace
