@@ -18,6 +18,7 @@
 #include "sim/campaign/failures.h"
 #include "sim/campaign/slurm.h"
 #include "sim/campaign/suite.h"
+#include "sim/world/scene.h"
 #include "sim/world/scene_generator.h"
 #include "tools/vantage/campaign_worker.h"
 #include "tools/vantage/command.h"
@@ -233,7 +234,15 @@ void AddCampaignCommand(CLI::App& app, Action& action) {
     if (objects_opt->count() > 0) scene_option = "--objects";
     if (visible_opt->count() > 0) scene_option = "--visible";
     if (graspable_opt->count() > 0) scene_option = "--graspable";
-    action = [args, policies_given, scene_option] {
+    // Counts given explicitly must be usable: 0 used to mean "the default" silently.
+    const auto given = [cmd](const char* name) { return cmd->get_option(name)->count() > 0; };
+    const bool jobs_given = given("--jobs"), threads_given = given("--threads-per-episode"),
+               tasks_given = given("--array-tasks");
+    action = [args, policies_given, scene_option, jobs_given, threads_given, tasks_given] {
+      if (jobs_given) CheckOptionRange("--jobs", args->jobs, 1, false, 1024);
+      if (threads_given)
+        CheckOptionRange("--threads-per-episode", args->threads_per_episode, 1, false, 256);
+      if (tasks_given) CheckOptionRange("--array-tasks", args->array_tasks, 1, false, 10000);
       sim::CampaignSpec spec;
       if (!args->suite.empty()) {
         const sim::Suite suite = sim::FindSuite(args->suite);
@@ -262,6 +271,11 @@ void AddCampaignCommand(CLI::App& app, Action& action) {
         spec.policies = SplitPolicies(args->policies);
         spec.objects = sim::ParseIntRange(args->objects, "--objects");
         if (spec.objects.first < 1) throw std::runtime_error("--objects: at least 1 object");
+        if (spec.objects.last > sim::kMaxSceneObjects) {
+          throw std::runtime_error("--objects: " + args->objects + " goes beyond the " +
+                                   std::to_string(sim::kMaxSceneObjects) +
+                                   " objects a scene holds");
+        }
         spec.graspable = args->graspable;
         if (!args->visible.empty()) {
           spec.visible = sim::ParseRealRange(args->visible, "--visible");
