@@ -66,6 +66,26 @@ planner::PlannerParams LoadedParams(const EpisodeOptions& options) {
   return options.params ? *options.params : planner::LoadPlannerParams(options.params_file);
 }
 
+Json RecognitionJson(const Recognition& r) {
+  auto number = [](double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); };
+  return Json{{"source", r.source},
+              {"class", r.source == "none" ? Json(nullptr) : Json(r.class_name)},
+              {"class_right", r.class_right},
+              {"translation_error_m", number(r.translation_error_m)},
+              {"rotation_error_rad", number(r.rotation_error_rad)}};
+}
+
+Json SceneGenerationJson(const SceneRejections& g) {
+  return Json{{"draws", g.draws},
+              {"start_views", g.views},
+              {"did_not_settle", g.did_not_settle},
+              {"target_out_of_band", g.target_out_of_band},
+              {"target_refused", g.target_refused},
+              {"start_view_blocked", g.start_view_blocked},
+              {"start_view_collisions", g.start_view_collisions},
+              {"ring_collisions", g.ring_collisions}};
+}
+
 }  // namespace
 
 double RotationErrorModuloSymmetry(const planner::ObjectClass& object_class,
@@ -74,11 +94,44 @@ double RotationErrorModuloSymmetry(const planner::ObjectClass& object_class,
   return planner::RotationModuloSymmetry(object_class, R_W_true, R_W_chosen);
 }
 
+std::optional<PoseEstimate> EstimateAtStop(const planner::Decision& decision,
+                                           const std::vector<planner::Hypothesis>& belief) {
+  if (decision.kind == planner::DecisionKind::kGrasp) {
+    return PoseEstimate{"grasp", decision.class_name, decision.X_WO};
+  }
+  const int map = planner::MostProbable(belief);
+  if (map < 0) return std::nullopt;
+  const planner::Hypothesis& h = belief[static_cast<std::size_t>(map)];
+  return PoseEstimate{"belief", h.class_name, h.X_WO};
+}
+
+Recognition ScoreRecognition(const planner::ObjectClass& truth_class,
+                             const Eigen::Isometry3d& X_WO_true,
+                             const std::optional<PoseEstimate>& estimate,
+                             const ScoringParams& tolerances) {
+  Recognition r;
+  if (!estimate) return r;
+  r.source = estimate->source;
+  r.class_name = estimate->class_name;
+  r.class_right = estimate->class_name == truth_class.name;
+  if (!r.class_right) return r;
+  r.translation_error_m = (estimate->X_WO.translation() - X_WO_true.translation()).norm();
+  r.rotation_error_rad =
+      RotationErrorModuloSymmetry(truth_class, X_WO_true.linear(), estimate->X_WO.linear());
+  r.recognized = r.translation_error_m <= tolerances.max_translation_error_m &&
+                 r.rotation_error_rad <= tolerances.max_yaw_error_rad;
+  return r;
+}
+
 planner::PerceptionParams EpisodePerceptionParams(const EpisodeOptions& options) {
   planner::RunSettings settings;
   settings.threads = options.threads;
   settings.ablations = Ablations(options, /*strict=*/false);
   return planner::ApplyRunSettings(LoadedParams(options), settings).perception;
+}
+
+planner::DecisionParams EpisodeDecisionParams(const EpisodeOptions& options) {
+  return LoadedParams(options).decision;
 }
 
 std::function<std::string(const World&, const std::string&)> GraspableTargetCondition(
@@ -395,9 +448,17 @@ const EpisodeSummary& Episode::Result() {
   if (!done_) throw std::logic_error("Episode::Result: the episode is not over");
   if (!summary_) {
     Score();
+    Recognize();
     Write();
   }
   return *summary_;
+}
+
+// The recognized metric: the planner's estimate at stop (the grasped pose, else its most
+// probable hypothesis) against the truth, whatever the outcome.
+void Episode::Recognize() {
+  recognition_ = ScoreRecognition(*truth_class_, truth_.X_WO,
+                                  EstimateAtStop(decision_, recognizer_->belief()));
 }
 
 void Episode::Score() {
@@ -509,8 +570,15 @@ void Episode::Write() {
   }
   j["steps"] = steps_;
   j["decision"] = planner::DecisionJson(decision_);
-  j["result"] = {
-      {"outcome", outcome_}, {"reason", reason_}, {"reason_kind", reason_kind_}, {"score", score_}};
+  j["result"] = {{"outcome", outcome_},
+                 {"reason", reason_},
+                 {"reason_kind", reason_kind_},
+                 {"score", score_},
+                 {"recognized", recognition_.recognized},
+                 {"success", recognition_.recognized && outcome_ == "success"},
+                 {"recognition", RecognitionJson(recognition_)}};
+  j["scene_generation"] =
+      options_.scene_generation ? SceneGenerationJson(*options_.scene_generation) : Json(nullptr);
   j["totals"] = {
       {"observations", observations},
       {"cost", {{"total", cost_total}, {"theta", cost_theta_}, {"h", cost_h_}, {"c0", cost_0_}}},

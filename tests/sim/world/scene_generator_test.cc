@@ -3,6 +3,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <numbers>
+
+#include "planner/core/pose.h"
+#include "planner/decision/actions.h"
 #include "tests/sim/world/world_fixtures.h"
 
 namespace vantage::sim {
@@ -123,6 +127,131 @@ TEST(SceneGeneratorTest, BadInputFailsAtOnce) {
   spec.base = tight;
   spec.objects = 10;
   EXPECT_THAT(GenerateError(spec), HasSubstr("drop region too small for 10 objects"));
+}
+
+TEST(CheckVisibleBand, RefusesBandsNoSceneCanMeet) {
+  EXPECT_EQ(CheckVisibleBand({0.2, 0.7}, 4), "");
+  EXPECT_EQ(CheckVisibleBand({1.0, 1.0}, 1), "");  // the fully visible point
+  EXPECT_EQ(CheckVisibleBand({0.9, 1.0}, 1), "");
+  EXPECT_THAT(CheckVisibleBand({0.2, 0.7}, 1), HasSubstr("with 1 object nothing can hide"));
+  EXPECT_THAT(CheckVisibleBand({0.0, 0.0}, 5), HasSubstr("at least one visible point"));
+  EXPECT_THAT(CheckVisibleBand({0.5, 0.52}, 5), HasSubstr("narrower than 0.05"));
+  EXPECT_THAT(CheckVisibleBand({-0.1, 0.5}, 5), HasSubstr("must lie within 0..1"));
+  EXPECT_THAT(CheckVisibleBand({0.5, 1.5}, 5), HasSubstr("must lie within 0..1"));
+}
+
+TEST(SceneGeneratorTest, AnImpossibleBandIsRefusedBeforeAnyDraw) {
+  RandomSceneSpec spec;
+  spec.objects = 1;
+  spec.visible = std::make_pair(0.2, 0.7);
+  WorldOptions never;
+  never.settle_timeout_s = 0.0001;  // a draw would fail differently
+  const std::string error = GenerateError(spec, never);
+  EXPECT_THAT(error, HasSubstr("visible band: with 1 object nothing can hide the target"));
+}
+
+// An ordinary band request: some start view of some draw shows a target in the band, and the
+// scene the episode rebuilds from the file gives the same visibility from its start view.
+TEST(SceneGeneratorTest, ABandRequestFindsATargetInTheBand) {
+  for (std::uint64_t seed : {1U, 2U, 3U}) {
+    RandomSceneSpec spec;
+    spec.seed = seed;
+    spec.objects = 5;
+    spec.visible = std::make_pair(0.2, 0.7);
+    const GeneratedScene g = GenerateScene(spec, Shapes(), Pr2(), LaserPreset("pr2"), 2);
+    EXPECT_GE(g.visible_fraction, 0.2) << seed;
+    EXPECT_LE(g.visible_fraction, 0.7) << seed;
+    EXPECT_GE(g.rejections.views, 1);
+    EXPECT_GE(g.rejections.draws, 1);
+    const World world = World::Build(g.scene, Shapes(), Pr2());
+    EXPECT_NEAR(world.view().base_angle_rad, g.scene.start_view.base_angle_rad, 1e-12);
+    const auto [hits, alone] = TargetVisibility(world, g.scene.target, LaserPreset("pr2"), 1);
+    EXPECT_EQ(hits, g.target_points) << seed;
+    EXPECT_EQ(alone, g.target_points_alone) << seed;
+    for (const planner::ViewPose& v :
+         planner::MakeActionGrid(planner::ActionGridParams{}, g.scene.start_view)) {
+      EXPECT_TRUE(world.RobotCollisions(v).empty()) << seed;
+    }
+  }
+}
+
+// A table with a can on it and a box on the floor where the robot stands at base angle 0 (the
+// default ring, 0.884 m): every view within about 0.4 rad of 0 touches it.
+Scene PostScene(double start_angle_rad) {
+  Scene scene;
+  scene.seed = 4;
+  scene.start_view = {start_angle_rad, 0.1};
+  SceneObject can{"can", "test_cylinder", Eigen::Isometry3d::Identity(), std::nullopt};
+  can.X_WO->translation() = Eigen::Vector3d(0.0, 0.0, 0.75);
+  SceneObject post{"post", "test_box", Eigen::Isometry3d::Identity(), std::nullopt};
+  post.X_WO->translation() = Eigen::Vector3d(DefaultRingRadius(scene.table), 0.0, 0.0);
+  scene.objects = {can, post};
+  scene.target = "can";
+  return scene;
+}
+
+TEST(SceneGeneratorTest, AStartViewWhoseRingTouchesAnObjectIsRefusedForAnother) {
+  RandomSceneSpec spec;
+  spec.seed = 4;
+  spec.objects = 0;
+  spec.base = PostScene(0.9);  // free itself; its ring (0.9 ± 1.2 rad) passes the post
+  spec.start_angles = 2;       // then 0.9 + π
+  const GeneratedScene g = GenerateScene(spec, Shapes(), Pr2(), LaserPreset("pr2"), 1);
+  EXPECT_NEAR(g.scene.start_view.base_angle_rad, planner::WrapAngle(0.9 + std::numbers::pi), 1e-12);
+  EXPECT_EQ(g.rejections.views, 2);
+  EXPECT_EQ(g.rejections.ring_collisions, 1);
+  EXPECT_EQ(g.rejections.start_view_collisions, 0);
+  EXPECT_EQ(g.scene.target, "can");
+  EXPECT_GT(g.target_points, 0);
+  const World world = World::Build(g.scene, Shapes(), Pr2());
+  for (const planner::ViewPose& v :
+       planner::MakeActionGrid(planner::ActionGridParams{}, g.scene.start_view)) {
+    EXPECT_TRUE(world.RobotCollisions(v).empty()) << v.base_angle_rad << " " << v.torso_m;
+  }
+  // The start view alone, or without the ring check, is kept.
+  spec.ring.reset();
+  EXPECT_NEAR(
+      GenerateScene(spec, Shapes(), Pr2(), LaserPreset("pr2"), 1).scene.start_view.base_angle_rad,
+      0.9, 1e-12);
+  spec.ring = planner::ActionGridParams{};
+  spec.start_angles = 1;
+  spec.max_draws = 1;
+  const std::string error = GenerateError(spec);
+  EXPECT_THAT(error, HasSubstr("1 had the robot touch an object at every start view tried"));
+  EXPECT_THAT(error, HasSubstr("the robot at the ring view"));
+  EXPECT_THAT(error, HasSubstr("touches post"));
+}
+
+TEST(SceneGeneratorTest, AStartViewWhereTheRobotTouchesAnObjectIsRefused) {
+  // The robot at the post: PlaceRobotAt refuses and leaves it where it was.
+  World world = World::Build(PostScene(std::numbers::pi), Shapes(), Pr2());
+  EXPECT_EQ(world.PlaceRobotAt({0.0, 0.1}), std::vector<std::string>{"post"});
+  EXPECT_NEAR(world.view().base_angle_rad, std::numbers::pi, 1e-12);
+  EXPECT_TRUE(world.PlaceRobotAt({2.0, 0.1}).empty());
+  EXPECT_NEAR(world.view().base_angle_rad, 2.0, 1e-12);
+
+  RandomSceneSpec spec;
+  spec.seed = 4;
+  spec.objects = 0;
+  spec.base = PostScene(std::numbers::pi);
+  planner::ActionGridParams ring;  // views π and π ± π: the first start view's ring meets the post
+  ring.base_step_rad = std::numbers::pi;
+  ring.base_steps_each_side = 1;
+  ring.torso_levels_m = {0.1};
+  spec.ring = ring;
+  spec.start_angles = 2;  // then π + π: the post's own place
+  spec.max_draws = 1;
+  const std::string error = GenerateError(spec);
+  EXPECT_THAT(error, HasSubstr("1 had the robot touch an object at every start view tried"));
+  EXPECT_THAT(error, HasSubstr("2 start views tried: 1 with the robot touching an object, 1 "
+                               "with a view of its ring touching one"));
+  EXPECT_THAT(error, HasSubstr("touches post"));
+  // The ring check, once with a small step, accepts the first start view.
+  ring.base_step_rad = 0.2;
+  spec.ring = ring;
+  const GeneratedScene g = GenerateScene(spec, Shapes(), Pr2(), LaserPreset("pr2"), 1);
+  EXPECT_NEAR(g.scene.start_view.base_angle_rad, planner::WrapAngle(std::numbers::pi), 1e-12);
+  EXPECT_EQ(g.rejections.views, 1);
 }
 
 }  // namespace
