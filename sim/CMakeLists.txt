@@ -6,6 +6,9 @@ file(GLOB_RECURSE sim_headers CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.h
 # needs no physics, so its tests (and the CI's sanitizer run of them) build without the rest.
 file(GLOB campaign_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/campaign/*.cc")
 file(GLOB campaign_headers CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/campaign/*.h")
+# The suites check scene files and visible bands against the world: they stay in vantage_sim.
+list(REMOVE_ITEM campaign_sources "${CMAKE_CURRENT_SOURCE_DIR}/campaign/suite.cc")
+list(REMOVE_ITEM campaign_headers "${CMAKE_CURRENT_SOURCE_DIR}/campaign/suite.h")
 list(REMOVE_ITEM sim_sources ${campaign_sources})
 list(REMOVE_ITEM sim_headers ${campaign_headers})
 add_library(vantage_campaign ${campaign_sources} ${campaign_headers})
