@@ -12,7 +12,8 @@ set_target_properties(vantage_python_bridge PROPERTIES CXX_VISIBILITY_PRESET hid
 vantage_strict(vantage_python_bridge)
 
 set(package_dir "${PROJECT_BINARY_DIR}/python/vantage")
-pybind11_add_module(vantage_python_module MODULE module/module.cc)
+# NO_EXTRAS: no LTO (a serial link of every static library) and no strip; the build stays quick.
+pybind11_add_module(vantage_python_module MODULE NO_EXTRAS module/module.cc)
 set_target_properties(vantage_python_module PROPERTIES OUTPUT_NAME _vantage
                                                        LIBRARY_OUTPUT_DIRECTORY "${package_dir}")
 target_link_libraries(vantage_python_module PRIVATE vantage_episode_command vantage_python_bridge)
