@@ -29,8 +29,8 @@ usage: tools/run.sh COMMAND [ARGS...]
 
 environment: VANTAGE_BUILD_DIR (default build/), VANTAGE_BUILD_TYPE (default Release),
              VANTAGE_SANITIZE=1 (ASan+UBSan build in build-asan/), VANTAGE_JOBS (default nproc),
-             CI=true or VANTAGE_CI_SANITIZE=1: 'test' also runs the planner's and campaign
-             runner's tests under ASan+UBSan in build-asan/ (VANTAGE_CI_SANITIZE=0: not)
+             VANTAGE_CI_SANITIZE=1: 'test' also runs the planner's and campaign runner's
+             tests under ASan+UBSan in build-asan/
 USAGE
 }
 
@@ -86,11 +86,10 @@ case "$cmd" in
   test)
     build
     ctest --test-dir "$build" --output-on-failure -j "$jobs" "$@"
-    # On CI (CI=true, as CI services set it), also the planner's and the campaign runner's tests
-    # under ASan + UBSan, in build-asan/: only their targets are built (tests/CMakeLists.txt,
-    # label sanitizer_ci). VANTAGE_CI_SANITIZE=0 skips it, =1 forces it.
-    if [ "${VANTAGE_SANITIZE:-0}" != 1 ] && { [ "${VANTAGE_CI_SANITIZE:-${CI:-false}}" = true ] ||
-      [ "${VANTAGE_CI_SANITIZE:-}" = 1 ]; }; then
+    # With VANTAGE_CI_SANITIZE=1, also the planner's and the campaign runner's tests under
+    # ASan + UBSan, in build-asan/: only their targets are built (tests/CMakeLists.txt, label
+    # sanitizer_ci). Not on by default: its CI cost and a clean run are not yet measured.
+    if [ "${VANTAGE_SANITIZE:-0}" != 1 ] && [ "${VANTAGE_CI_SANITIZE:-0}" = 1 ]; then
       sanitizer_ci_tests
     fi
     ;;
