@@ -88,6 +88,9 @@ ResultLine ResultLine::FromJson(const std::string& line) {
     });
     throw std::runtime_error(std::string(binary ? "binary data, not JSON" : "not JSON") +
                              " (byte " + std::to_string(e.byte) + ")");
+  } catch (const nlohmann::json::exception&) {
+    // The parser's other refusals, e.g. a number beyond a double (1e318).
+    throw std::runtime_error("not JSON: a number out of range");
   }
   if (!j.is_object() || !j.contains("seed") || !j.contains("policy") || !j.contains("result")) {
     throw std::runtime_error("not a result line (no seed, policy or result)");
