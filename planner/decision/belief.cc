@@ -281,6 +281,29 @@ bool ViolatesFewerPriors(const Hypothesis& hypothesis, const HypothesisGeometry&
   return violations < limit;
 }
 
+std::vector<FreeSpaceWitness> FreeSpaceWitnesses(const Hypothesis& hypothesis,
+                                                 const Observation& observation,
+                                                 const BeliefParams& params) {
+  std::vector<FreeSpaceWitness> out;
+  const HypothesisGeometry geometry = MakeHypothesisGeometry(hypothesis, params);
+  const Eigen::Vector3d& sensor = observation.sensor_origin_W;
+  const DepthImage image(hypothesis, geometry, sensor);
+  if (!image.valid()) return out;
+  for (const bool table : {true, false}) {
+    const DirectionIndex witnesses(sensor,
+                                   {table ? &observation.table_W : &observation.obstacle_W});
+    witnesses.ForEachNear(image.axis(), image.MaxAngleRad(), [&](const Eigen::Vector3d& q) {
+      const int cell = image.CellOf(q);
+      if (cell < 0) return;
+      const double range = (q - sensor).norm();
+      if (image.solid(cell) < range - params.free_space_margin_m) {
+        out.push_back({q, range - image.solid(cell), table});
+      }
+    });
+  }
+  return out;
+}
+
 BeliefUpdate UpdateBelief(std::vector<Hypothesis> belief, const Observation& observation,
                           const BeliefParams& params, BeliefCache* cache, int num_threads) {
   BeliefUpdate out;
@@ -317,8 +340,15 @@ BeliefUpdate UpdateBelief(std::vector<Hypothesis> belief, const Observation& obs
   }
   const PrimitiveSet primitives(observation.primitives);
   const double cell = std::max(params.visibility_radius_m / 1.5, 1e-3);
-  const decision::PointGrid target_grid(observation.target_W, cell);
-  std::vector<Eigen::Vector3d> explained = observation.target_W;
+  // What a predicted-visible point is matched against (the fitness' predicted → observed
+  // direction): the target's points, and with table_explains the table's (a container's inner
+  // bottom lies in the table band). What explains it for prior (b): those and the obstacles'.
+  std::vector<Eigen::Vector3d> surface = observation.target_W;
+  if (params.table_explains) {
+    surface.insert(surface.end(), observation.table_W.begin(), observation.table_W.end());
+  }
+  const decision::PointGrid target_grid(surface, cell);
+  std::vector<Eigen::Vector3d> explained = std::move(surface);
   explained.insert(explained.end(), observation.obstacle_W.begin(), observation.obstacle_W.end());
   const decision::PointGrid explained_grid(explained, cell);
   const DirectionIndex witnesses(observation.sensor_origin_W,

@@ -62,6 +62,7 @@ std::string ResultLine::ToJsonLine() const {
   j["visible_fraction"] = visible_fraction;
   j["target_class"] = target_class;
   if (oracle_graspable >= 0) j["oracle_graspable"] = oracle_graspable == 1;
+  if (truth_probe) j["truth_probe"] = truth_probe->ToJson();
   j["wall_s"] = wall_s;
   return j.dump();
 }
@@ -93,6 +94,7 @@ ResultLine ResultLine::FromJson(const std::string& line) {
     if (j.contains("oracle_graspable") && !j.at("oracle_graspable").is_null()) {
       r.oracle_graspable = j.at("oracle_graspable").get<bool>() ? 1 : 0;
     }
+    if (j.contains("truth_probe")) r.truth_probe = TruthProbeTotals::FromJson(j.at("truth_probe"));
     r.wall_s = j.value("wall_s", 0.0);
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(std::string("result line has a field of the wrong type: ") + e.what());
@@ -105,7 +107,7 @@ bool ResultLine::SameResult(const ResultLine& o) const {
          reason_kind == o.reason_kind && observations == o.observations && cost == o.cost &&
          robot_time_s == o.robot_time_s && objects == o.objects &&
          visible_fraction == o.visible_fraction && target_class == o.target_class &&
-         oracle_graspable == o.oracle_graspable;
+         oracle_graspable == o.oracle_graspable && truth_probe == o.truth_probe;
 }
 
 std::vector<ResultLine> ReadResults(const std::filesystem::path& path, int* bad_lines,

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/campaign/truth_probe_summary.h"
+
 namespace vantage::sim {
 
 /// Outcomes an episode or its worker can end with. The first seven are the episode's own
@@ -38,6 +40,9 @@ struct ResultLine {
   /// Whether an oracle knowing the pose could grasp the target (episode.json
   /// truth.oracle_graspable): 1 yes, 0 no, −1 unknown (results from before it was recorded).
   int oracle_graspable = -1;
+  /// The episode's truth-probe totals (episode.json "truth_probe"); nullopt for results from
+  /// before the probe or from the runner's own outcomes.
+  std::optional<TruthProbeTotals> truth_probe;
   double wall_s = 0.0;  ///< the worker's wall time (not part of result comparisons)
 
   /// Everything but wall_s, as one compact JSON object (keys in a fixed order).

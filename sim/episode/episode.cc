@@ -4,10 +4,13 @@
 
 #include <yaml-cpp/yaml.h>
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <future>
 #include <iomanip>
+#include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <numeric>
@@ -20,14 +23,17 @@
 #include "planner/core/random.h"
 #include "planner/decision/actions.h"
 #include "planner/decision/params_yaml.h"
+#include "planner/decision/point_grid.h"
 #include "planner/decision/policy.h"
 #include "planner/decision/recognizer.h"
 #include "planner/objects/pose_distance.h"
 #include "planner/perception/params.h"
 #include "planner/perception/perception.h"
 #include "planner/perception/refine.h"
+#include "planner/perception/track.h"
 #include "sim/core/version.h"
 #include "sim/episode/grasp_check.h"
+#include "sim/episode/truth_probe.h"
 #include "sim/laser/laser.h"
 #include "sim/laser/pcd_io.h"
 #include "sim/laser/ray_scene.h"
@@ -123,6 +129,15 @@ Json WeightJson(const planner::WeightRecord& w) {
               {"prior_turn_rad", w.prior_turn_rad}};
 }
 
+Json TrackingJson(const planner::StepRecord& r) {
+  Json moves = Json::array();
+  for (const planner::StepRecord::Move& m : r.moves) {
+    moves.push_back(
+        Json{{"hypothesis", m.index}, {"moved_m", m.moved_m}, {"turned_rad", m.turned_rad}});
+  }
+  return Json{{"refined", r.tracked}, {"moved", moves}, {"births", r.births}};
+}
+
 Json StepJson(const planner::StepRecord& r) {
   Json hypotheses = Json::array();
   for (const planner::HypothesisRecord& h : r.hypotheses) {
@@ -162,6 +177,7 @@ Json StepJson(const planner::StepRecord& r) {
                 {"absorbed_points", r.absorbed_points}}},
               {"class_fitness_m", fitness},
               {"candidate_classes", r.candidate_classes},
+              {"tracking", TrackingJson(r)},
               {"belief_updated", r.belief_updated},
               {"mass", r.mass},
               {"f", r.utility},
@@ -182,6 +198,53 @@ Json StepJson(const planner::StepRecord& r) {
               {"policy_reason", r.policy_reason},
               {"refused_moves", refused},
               {"grasps", grasps}};
+}
+
+// What the sim knows of a sweep's points (the truth probe's diagnosis): the body each hit,
+// looked up by the point's exact coordinates, as segmentation copies them, and the nearest scan
+// point. The tables are built at the first question (most steps ask none); `sweep` and `world`
+// must outlive the result.
+// Only the scan points within 0.6 m of `center_W` are searched (the grid is dense).
+ScanTruth MakeScanTruth(const SweepResult& sweep, const World& world, int target_body,
+                        const Eigen::Vector3d& center_W) {
+  struct Tables {
+    std::map<std::array<double, 3>, std::string> body;
+    std::vector<Eigen::Vector3d> near;
+    std::unique_ptr<planner::decision::PointGrid> grid;
+  };
+  auto tables = std::make_shared<Tables>();
+  auto build = [tables, &sweep, &world, target_body, center_W] {
+    if (tables->grid) return;
+    std::map<int, std::string> kind_of_body;
+    for (const BodyGeometry& b : world.Geometry().bodies) {
+      kind_of_body[b.body_id] = b.body_id == target_body      ? "target"
+                                : b.kind == BodyKind::kObject ? "object"
+                                : b.kind == BodyKind::kTable  ? "table"
+                                : b.kind == BodyKind::kRobot  ? "robot"
+                                                              : "floor";
+    }
+    for (size_t i = 0; i < sweep.scan.p_W.size() && i < sweep.hit_body_id.size(); ++i) {
+      const Eigen::Vector3d& p = sweep.scan.p_W[i];
+      const auto it = kind_of_body.find(sweep.hit_body_id[i]);
+      tables->body[{p.x(), p.y(), p.z()}] = it != kind_of_body.end() ? it->second : "unknown";
+      if ((p - center_W).norm() < 0.6) tables->near.push_back(p);
+    }
+    tables->grid = std::make_unique<planner::decision::PointGrid>(tables->near, 0.01);
+  };
+  ScanTruth truth;
+  truth.body_at = [tables, build](const Eigen::Vector3d& q) {
+    build();
+    const auto it = tables->body.find({q.x(), q.y(), q.z()});
+    return it != tables->body.end() ? it->second : std::string("unknown");
+  };
+  truth.nearest = [tables, build](const Eigen::Vector3d& q,
+                                  double radius_m) -> std::optional<Eigen::Vector3d> {
+    build();
+    const planner::decision::PointGrid::Hit hit = tables->grid->Nearest(q, radius_m);
+    if (hit.index < 0) return std::nullopt;
+    return tables->near[hit.index];
+  };
+  return truth;
 }
 
 }  // namespace
@@ -419,7 +482,22 @@ EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
     return planner::RefineHypothesis(h, observation, database.classes(),
                                      preparations.Get(database, pp), pp, max_move_m, max_turn_rad);
   };
+  perception.track = [&](const std::vector<planner::Hypothesis>& belief,
+                         const std::vector<int>& which,
+                         const std::vector<Eigen::Isometry3d>& born_W,
+                         const planner::Observation& observation, double max_move_m,
+                         double max_turn_rad) {
+    return planner::TrackHypotheses(belief, which, born_W, observation, database.classes(),
+                                    preparations.Get(database, pp), pp, max_move_m, max_turn_rad);
+  };
   const std::string policy_name = policy->name();
+  // The truth probe's hypothesis (never given to the planner).
+  const auto truth_class_it =
+      std::find_if(database.classes().begin(), database.classes().end(),
+                   [&](const planner::ObjectClass& c) { return c.name == truth.class_name; });
+  const planner::Hypothesis truth_hypothesis = TruthHypothesis(
+      truth_class, static_cast<int>(truth_class_it - database.classes().begin()), truth.X_WO);
+  std::vector<TruthProbeStep> probes;
   planner::Recognizer recognizer(database.classes(), hint_W, dp, std::move(policy), perception);
   // A view the robot cannot drive to (it would hit an object on the way) is not chosen: the
   // policy picks again among the others (the step records the refused ones).
@@ -457,6 +535,15 @@ EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
                 {"sweep_s", info.duration_s}}}};
     head.update(step);
     head["decision"] = std::string(planner::ToString(decision.kind));
+    const planner::Observation* observed = recognizer.last_observation();
+    const ScanTruth scan_truth =
+        MakeScanTruth(current, world, target_body, truth.X_WO.translation());
+    probes.push_back(
+        record.belief_updated && observed != nullptr
+            ? ProbeTruth(truth_hypothesis, truth_class, *observed, recognizer.belief(),
+                         recognizer.params().belief, {}, &scan_truth)
+            : ProbeTruthWithoutUpdate(truth_hypothesis, truth_class, recognizer.belief()));
+    head["truth_probe"] = TruthProbeJson(probes.back());
 
     if (options.clouds) {
       WriteLabeledPcd(options.out_dir / ("step_" + std::to_string(k) + ".pcd"), current.scan,
@@ -624,6 +711,7 @@ EpisodeSummary RunEpisode(const Scene& scene, const EpisodeOptions& options,
     j["truth"]["objects"].push_back(
         Json{{"name", o.name}, {"class", o.class_name}, {"X_WO", PoseJson(o.X_WO)}});
   }
+  j["truth_probe"] = TruthProbeSummaryJson(probes);
   j["steps"] = steps;
   Json d{{"kind", std::string(planner::ToString(decision.kind))}};
   if (decision.kind == planner::DecisionKind::kGrasp) {

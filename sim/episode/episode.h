@@ -26,7 +26,7 @@
 
 namespace vantage::sim {
 
-inline constexpr const char* kEpisodeSchema = "vantage.episode/1";
+inline constexpr const char* kEpisodeSchema = "vantage.episode/2";
 
 /// The ablations a study may switch on; each is recorded in episode.json's inputs.
 inline constexpr const char* kAblations[] = {"oracle-segmentation", "no-priors", "no-symmetry"};
