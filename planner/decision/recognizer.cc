@@ -160,9 +160,14 @@ void Recognizer::TrackBelief(const Observation& observation, StepRecord& record)
       belief_cache_.geometries[i] = MakeHypothesisGeometry(belief_[i], params_.belief, spacing);
       belief_cache_.turned[i].clear();
     }
+    // The expected-utility model is an approximation already (thinned query points, an 8 mm
+    // dead band in every distance): a member that moved by less than 4 mm and 0.05 rad keeps
+    // its place in it, which spares a rebuild of the model at nearly every step (ICP settles
+    // most hypotheses by about a millimetre). The belief update always uses the new pose.
+    const bool far = tracked[k].moved_m > 0.004 || tracked[k].turned_rad > 0.05;
     model_member_moved =
         model_member_moved ||
-        std::find(model_members_.begin(), model_members_.end(), i) != model_members_.end();
+        (far && std::find(model_members_.begin(), model_members_.end(), i) != model_members_.end());
   }
   if (model_member_moved) model_.reset();
 }

@@ -1,8 +1,10 @@
 #include "planner/perception/track.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "planner/core/pose.h"
+#include "planner/perception/cloud_ops.h"
 #include "planner/perception/parallel.h"
 #include "planner/perception/registration.h"
 
@@ -18,6 +20,36 @@ void MoveHypothesis(Hypothesis& h, const Eigen::Isometry3d& X_WO) {
   h.X_WO = X_WO;
 }
 
+namespace {
+
+// PrepareTarget without the FPFH features: ICP and the fitness read only the points and their
+// normals, and the features of every scan's target points cost more than the refinements.
+RegistrationTarget TrackingTarget(const Observation& observation, const PerceptionParams& params) {
+  RegistrationTarget target;
+  Eigen::Vector3d n = observation.table_plane_W.head<3>();
+  const double norm = n.norm();
+  if (!(norm > 0.0) || observation.target_W.empty()) return target;
+  n /= norm;
+  const double d = observation.table_plane_W(3) / norm;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (const auto& p : observation.target_W) centroid += p;
+  centroid /= static_cast<double>(observation.target_W.size());
+  target.X_WT.linear() =
+      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), n).toRotationMatrix();
+  target.X_WT.translation() = centroid - (n.dot(centroid) + d) * n;
+  const Eigen::Isometry3d X_TW = target.X_WT.inverse();
+  std::vector<Eigen::Vector3d> p_T;
+  p_T.reserve(observation.target_W.size());
+  for (const auto& p : observation.target_W) p_T.push_back(X_TW * p);
+  target.p_T = perception::VoxelCentroids(p_T, params.registration_voxel_m);
+  target.n_T = perception::EstimateNormals(target.p_T, params.normal_radius_m,
+                                           {X_TW * observation.sensor_origin_W});
+  for (const auto& p : target.p_T) target.top_m = std::max(target.top_m, p.z());
+  return target;
+}
+
+}  // namespace
+
 std::vector<TrackedPose> TrackHypotheses(
     const std::vector<Hypothesis>& belief, const std::vector<int>& which,
     const std::vector<Eigen::Isometry3d>& born_W, const Observation& observation,
@@ -25,7 +57,7 @@ std::vector<TrackedPose> TrackHypotheses(
     const PerceptionParams& params, double max_move_m, double max_turn_rad) {
   std::vector<TrackedPose> out(which.size());
   if (observation.target_W.size() < 3) return out;
-  const RegistrationTarget target = PrepareTarget(observation, params);
+  const RegistrationTarget target = TrackingTarget(observation, params);
   if (target.p_T.size() < 3) return out;
   const Eigen::Isometry3d X_TW = target.X_WT.inverse();
   perception::ParallelFor(static_cast<int>(which.size()), params.threads, [&](int k) {
