@@ -251,15 +251,16 @@ TEST(WeighHypothesis, TableSeenThroughTheBodyViolatesFreeSpace) {
 // and at a quarter-sector turn towards the truth (−11.25°) the priors hold, so with
 // sector_priors it keeps its fitness weight; without them it is penalised. A hypothesis with no
 // sector (sector_rad 0) is judged at its own pose either way.
-// An open cup on the table (z = 0.75): outer wall, rim, inner wall and the inner bottom 4 mm
-// above the table, sampled every ~5 mm, outward normals (the inside's face the axis and up).
+// A wide open cup on the table (z = 0.75): outer wall, rim, inner wall and the inner bottom
+// 4 mm above the table, sampled every ~5 mm, outward normals (the inside's face the axis and up).
+constexpr double kCupRadius = 0.06, kCupHeight = 0.05;
 Hypothesis OpenCup(const Eigen::Vector3d& base) {
   Hypothesis h;
   h.class_name = "open_cup";
   h.class_index = 0;
-  const double r_out = 0.04, r_in = 0.036, height = 0.095, floor_z = 0.004;
-  for (int k = 0; k < 48; ++k) {
-    const double a = 2.0 * std::numbers::pi * k / 48.0;
+  const double r_out = kCupRadius, r_in = kCupRadius - 0.004, height = kCupHeight, floor_z = 0.004;
+  for (int k = 0; k < 72; ++k) {
+    const double a = 2.0 * std::numbers::pi * k / 72.0;
     const Eigen::Vector3d radial(std::cos(a), std::sin(a), 0.0);
     for (double z = 0.0025; z < height; z += 0.005) {
       h.cloud_W.push_back(base + r_out * radial + Eigen::Vector3d(0, 0, z));
@@ -289,7 +290,7 @@ TEST(UpdateBelief, ACupsInnerBottomFiledAsTableStillExplainsTheTruePose) {
   // cup's own predicted-visible points, split that way, plus bare table around it.
   const Eigen::Vector3d base(0.0, 0.0, 0.75);
   const Hypothesis cup = OpenCup(base);
-  const Eigen::Vector3d sensor(-0.5, 0.0, 1.6);
+  const Eigen::Vector3d sensor(-0.35, 0.0, 1.6);
   BeliefParams params;
   const HypothesisGeometry g = MakeHypothesisGeometry(cup, params);
   const std::vector<std::uint8_t> visible =
@@ -303,9 +304,16 @@ TEST(UpdateBelief, ACupsInnerBottomFiledAsTableStillExplainsTheTruePose) {
     (in_band ? o.table_W : o.target_W).push_back(cup.cloud_W[i]);
     bottom += in_band;
   }
+  // The bare table the sensor sees: not under the cup, not in its shadow.
   for (double x = -0.3; x <= 0.3; x += 0.01) {
     for (double y = -0.3; y <= 0.3; y += 0.01) {
-      if (std::hypot(x, y) > 0.045) o.table_W.emplace_back(x, y, 0.75);
+      const Eigen::Vector3d q(x, y, 0.75);
+      bool seen = std::hypot(x, y) > kCupRadius + 0.005;
+      for (int k = 0; k <= 40 && seen; ++k) {
+        const Eigen::Vector3d r = q + (sensor - q) * (k / 40.0);
+        seen = !(r.z() < 0.75 + kCupHeight && std::hypot(r.x(), r.y()) < kCupRadius + 0.001);
+      }
+      if (seen) o.table_W.push_back(q);
     }
   }
   ASSERT_GT(bottom, 20);  // the inner bottom is in view
