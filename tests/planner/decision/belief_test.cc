@@ -246,6 +246,45 @@ TEST(WeighHypothesis, TableSeenThroughTheBodyViolatesFreeSpace) {
   EXPECT_TRUE(r.free_space);
 }
 
+TEST(WeighHypothesis, TableSeenThroughANarrowSlotIsNotSeenThroughTheBody) {
+  // A wall (x = 0, facing the sensor at x = −1; points every 1 cm) with one column of points
+  // missing: a slot 2 cm wide between the columns at y = ±1 cm. The splat's growth closes it in
+  // the depth image, but no template point lies on a ray through it, so table points seen
+  // through the slot (as through a handle's loop) are not witnesses; those behind the wall are.
+  const BeliefParams params = Eq13Params();
+  Hypothesis h;
+  h.class_name = "slotted_wall";
+  for (int i = -5; i <= 5; ++i) {
+    if (i == 0) continue;
+    for (int j = 0; j <= 10; ++j) {
+      h.cloud_W.emplace_back(0.0, 0.01 * i, 0.75 + 0.01 * j);
+      h.normals_W.emplace_back(-1, 0, 0);
+    }
+  }
+  h.p = 0.5;
+  const Eigen::Vector3d s(-1.0, 0.0, 0.8);
+  Observation o = SensorAt(s);
+  for (int k = 0; k < 15; ++k) {
+    const double z = 0.77 + 0.004 * k;
+    // Through the slot (y = 0 at the wall), 30 cm behind it ...
+    const Eigen::Vector3d through(0.0, 0.0, z);
+    o.table_W.push_back(s + 1.3 * (through - s));
+    // ... and behind the wall's solid part (y = 3 cm at the wall).
+    const Eigen::Vector3d behind(0.0, 0.03, z);
+    o.table_W.push_back(s + 1.3 * (behind - s));
+  }
+  const WeightRecord r = UpdateBelief({h}, o, params).weights[0];
+  EXPECT_EQ(r.free_space_points, 15);
+  EXPECT_TRUE(r.free_space);
+  const std::vector<FreeSpaceWitness> listed = FreeSpaceWitnesses(h, o, params);
+  ASSERT_EQ(listed.size(), 15u);
+  for (const FreeSpaceWitness& w : listed) {
+    EXPECT_GT(w.p_W.y(), 0.02);  // only those behind the solid part
+    EXPECT_NEAR(w.behind_m, 0.3, 0.02);
+    EXPECT_TRUE(w.table);
+  }
+}
+
 // A mug's symmetric pose 17° from the truth (one of 8, 45° apart) has its handle where the
 // sensor saw the table and nothing: its own pose violates priors. It stands for its 45° sector,
 // and at a quarter-sector turn towards the truth (−11.25°) the priors hold, so with
