@@ -31,6 +31,7 @@ target_compile_definitions(vantage_test_support INTERFACE
                            VANTAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            VANTAGE_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
+add_subdirectory(common)
 add_subdirectory(planner)
 add_subdirectory(sim)
 add_subdirectory(tools)

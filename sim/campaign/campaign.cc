@@ -22,8 +22,8 @@
 #include <stdexcept>
 #include <thread>
 
-#include "planner/core/atomic_file.h"
-#include "planner/core/random.h"
+#include "common/atomic_file.h"
+#include "common/random.h"
 #include "sim/campaign/process.h"
 #include "sim/campaign/summary.h"
 
@@ -333,7 +333,7 @@ std::vector<WorkItem> PlanItems(const CampaignSpec& spec) {
     const auto span = static_cast<std::uint64_t>(spec.objects.size());
     const int objects = static_cast<int>(
         spec.objects.first +
-        static_cast<long long>(SplitMix64(static_cast<std::uint64_t>(seed)) % span));
+        static_cast<long long>(common::SplitMix64(static_cast<std::uint64_t>(seed)) % span));
     for (const std::string& policy : spec.policies) items.push_back({seed, policy, objects});
   }
   return items;
@@ -441,8 +441,8 @@ void WriteSummary(const std::filesystem::path& dir,
   options.timed_episodes = episodes;
   options.jobs = std::max(1, options.jobs);
   if (timed_dirs.size() > 1) options.shards = timed;
-  WriteFileAtomically(dir / "summary.json", SummaryJson(results, options));
-  WriteFileAtomically(dir / "summary.md", SummaryMarkdown(results, options));
+  common::WriteFileAtomically(dir / "summary.json", SummaryJson(results, options));
+  common::WriteFileAtomically(dir / "summary.md", SummaryMarkdown(results, options));
 }
 
 CampaignReport RunCampaign(const CampaignSpec& spec, const RunnerOptions& options) {
@@ -467,7 +467,7 @@ CampaignReport RunCampaign(const CampaignSpec& spec, const RunnerOptions& option
                                diff + " (this run vs the stored campaign.json)");
     }
   } else {
-    WriteFileAtomically(spec_path, spec.ToJson());
+    common::WriteFileAtomically(spec_path, spec.ToJson());
   }
 
   // What is done already. Lines that do not parse (a torn write) are rewritten away.
@@ -479,7 +479,7 @@ CampaignReport RunCampaign(const CampaignSpec& spec, const RunnerOptions& option
   if (bad_lines > 0) {
     std::string text;
     for (const ResultLine& r : existing) text += r.ToJsonLine() + "\n";
-    WriteFileAtomically(results_path, text);
+    common::WriteFileAtomically(results_path, text);
     valid_bytes = text.size();
   }
   ResultAppender appender(results_path, valid_bytes);
@@ -670,10 +670,10 @@ int MergeCampaigns(const std::vector<std::filesystem::path>& dirs,
     }
   }
   const CampaignLock lock(out_dir);
-  WriteFileAtomically(out_dir / "campaign.json", merged_spec->ToJson());
+  common::WriteFileAtomically(out_dir / "campaign.json", merged_spec->ToJson());
   std::string text;
   for (const ResultLine& r : all) text += r.ToJsonLine() + "\n";
-  WriteFileAtomically(out_dir / "results.jsonl", text);
+  common::WriteFileAtomically(out_dir / "results.jsonl", text);
   WriteSummary(out_dir, dirs);
   return static_cast<int>(merged.size());
 }

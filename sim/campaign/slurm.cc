@@ -17,7 +17,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "planner/core/atomic_file.h"
+#include "common/atomic_file.h"
 #include "sim/campaign/process.h"
 
 namespace vantage::sim {
@@ -232,15 +232,15 @@ SlurmPlan PrepareSlurmCampaign(const CampaignSpec& spec, SlurmOptions& o) {
     if (!st.complete()) plan.indices.push_back(st.index);
   }
   if (stored_tasks == 0) {
-    WriteFileAtomically(spec_path, spec.ToJson());
+    common::WriteFileAtomically(spec_path, spec.ToJson());
     nlohmann::ordered_json a;
     a["array_tasks"] = o.array_tasks;
     a["job_ids"] = nlohmann::ordered_json::array();
-    WriteFileAtomically(ArrayJsonPath(out), a.dump(2) + "\n");
+    common::WriteFileAtomically(ArrayJsonPath(out), a.dump(2) + "\n");
   }
   plan.script = out / "slurm" / "campaign.sbatch";
   if (!plan.indices.empty()) {
-    WriteFileAtomically(plan.script, SlurmArrayScript(spec, o, plan.indices));
+    common::WriteFileAtomically(plan.script, SlurmArrayScript(spec, o, plan.indices));
     std::filesystem::permissions(plan.script, std::filesystem::perms::owner_exec,
                                  std::filesystem::perm_options::add, ec);
   }
@@ -277,7 +277,7 @@ std::string SubmitSlurmArray(const SlurmPlan& plan, const SlurmOptions& o) {
   }
   nlohmann::ordered_json a = nlohmann::ordered_json::parse(ReadTextFile(ArrayJsonPath(o.out_dir)));
   a["job_ids"].push_back(id);
-  WriteFileAtomically(ArrayJsonPath(o.out_dir), a.dump(2) + "\n");
+  common::WriteFileAtomically(ArrayJsonPath(o.out_dir), a.dump(2) + "\n");
   return id;
 }
 

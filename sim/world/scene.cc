@@ -10,7 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "planner/core/atomic_file.h"
+#include "common/atomic_file.h"
 
 namespace vantage::sim {
 namespace {
@@ -348,7 +348,7 @@ std::string SceneToYaml(const Scene& scene) {
 }
 
 void SaveScene(const Scene& scene, const std::filesystem::path& path) {
-  WriteFileAtomically(path, SceneToYaml(scene));
+  common::WriteFileAtomically(path, SceneToYaml(scene));
 }
 
 }  // namespace vantage::sim

@@ -5,7 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "planner/core/random.h"
+#include "common/random.h"
 #include "sim/laser/ray_scene.h"
 
 namespace vantage::sim {
@@ -61,8 +61,9 @@ GeneratedScene GenerateScene(const RandomSceneSpec& spec, const ObjectCatalog& c
   SceneRejections rejections;
   for (int draw = 0; draw < spec.max_draws; ++draw) {
     ++rejections.draws;
-    const std::uint64_t seed = draw == 0 ? spec.seed : SplitMix64(spec.seed * 1000003ULL + draw);
-    std::mt19937_64 rng(SplitMix64(seed ^ 0x5CE11E5ULL));
+    const std::uint64_t seed =
+        draw == 0 ? spec.seed : common::SplitMix64(spec.seed * 1000003ULL + draw);
+    std::mt19937_64 rng(common::SplitMix64(seed ^ 0x5CE11E5ULL));
     Scene scene;
     if (spec.base) {
       scene = *spec.base;

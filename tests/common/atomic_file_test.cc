@@ -1,4 +1,4 @@
-#include "planner/core/atomic_file.h"
+#include "common/atomic_file.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace vantage {
+namespace vantage::common {
 namespace {
 
 class AtomicFileTest : public ::testing::Test {
@@ -71,4 +71,4 @@ TEST_F(AtomicFileTest, TargetThatIsADirectoryFailsCleanly) {
 }
 
 }  // namespace
-}  // namespace vantage
+}  // namespace vantage::common

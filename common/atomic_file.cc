@@ -1,4 +1,4 @@
-#include "planner/core/atomic_file.h"
+#include "common/atomic_file.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace vantage {
+namespace vantage::common {
 
 void WriteFileAtomically(const std::filesystem::path& path, std::string_view contents) {
   const std::filesystem::path dir =
@@ -54,4 +54,4 @@ void WriteFileAtomically(const std::filesystem::path& path, std::string_view con
   }
 }
 
-}  // namespace vantage
+}  // namespace vantage::common
