@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Plots of vantage episodes (episode.json, schema vantage.episode/1).
+"""Plots of vantage episodes (episode.json, schemas vantage.episode/1 and /2).
 
   tools/plot_episode.py runs/X/episode.json                 # X/utility.png, X/probabilities.png
   tools/plot_episode.py --compare greedy.json bfs.json --out cost.png
@@ -25,8 +25,9 @@ def load(path):
             episode = json.load(f)
     except (OSError, ValueError) as e:
         sys.exit(f"plot_episode: cannot read {path}: {e}")
-    if episode.get("schema") != "vantage.episode/1":
-        sys.exit(f"plot_episode: {path}: field 'schema' is not vantage.episode/1")
+    # Version 2 adds result and scene-generation fields; the fields plotted are in both.
+    if episode.get("schema") not in ("vantage.episode/1", "vantage.episode/2"):
+        sys.exit(f"plot_episode: {path}: field 'schema' is not vantage.episode/1 or /2")
     return episode
 
 

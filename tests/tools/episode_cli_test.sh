@@ -96,6 +96,16 @@ if a != b:
     sys.exit(1)
 PY
 
+# --- the plots the default episode writes (tools/plot_episode.py reads this episode.json) --------
+check "an episode with --plots" 0 "$vantage" episode --scene "$root/assets/scenes/paper_scene_4.yaml" \
+  --max-observations 1 --plots --out "$tmp/plots"
+for png in utility.png probabilities.png; do
+  if [ -s "$tmp/plots/$png" ]; then echo "ok   --plots wrote $png"; else
+    echo "FAIL --plots wrote no $png"
+    failures=$((failures + 1))
+  fi
+done
+
 if [ "$failures" -ne 0 ]; then
   echo "$failures check(s) failed"
   exit 1
