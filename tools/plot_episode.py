@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Plots of vantage episodes (episode.json, schemas vantage.episode/1 and /2).
+"""Plots of vantage episodes (episode.json, schemas vantage.episode/1 to /3).
 
   tools/plot_episode.py runs/X/episode.json                 # X/utility.png, X/probabilities.png
   tools/plot_episode.py --compare greedy.json bfs.json --out cost.png
@@ -26,8 +26,8 @@ def load(path):
     except (OSError, ValueError) as e:
         sys.exit(f"plot_episode: cannot read {path}: {e}")
     # Version 2 adds result and scene-generation fields; the fields plotted are in both.
-    if episode.get("schema") not in ("vantage.episode/1", "vantage.episode/2"):
-        sys.exit(f"plot_episode: {path}: field 'schema' is not vantage.episode/1 or /2")
+    if episode.get("schema") not in ("vantage.episode/1", "vantage.episode/2", "vantage.episode/3"):
+        sys.exit(f"plot_episode: {path}: field 'schema' is not vantage.episode/1, /2 or /3")
     return episode
 
 

@@ -108,9 +108,43 @@ int CollisionPoints(const Hypothesis& hypothesis, const HypothesisGeometry& geom
   return count;
 }
 
+// Per image cell, the nearest range of the template points that project into that very cell
+// (no splat growth); +inf where none does. Cells are the image's (PointCell).
+class DirectDepth {
+ public:
+  DirectDepth(const Hypothesis& hypothesis, const DepthImage& image,
+              const Eigen::Vector3d& sensor) {
+    if (!image.valid()) return;
+    int top = -1;
+    for (size_t i = 0; i < hypothesis.cloud_W.size(); ++i) top = std::max(top, image.PointCell(i));
+    depth_.assign(static_cast<size_t>(top + 1), std::numeric_limits<float>::infinity());
+    for (size_t i = 0; i < hypothesis.cloud_W.size(); ++i) {
+      const int cell = image.PointCell(i);
+      if (cell < 0) continue;
+      float& d = depth_[static_cast<size_t>(cell)];
+      d = std::min(d, static_cast<float>((hypothesis.cloud_W[i] - sensor).norm()));
+    }
+  }
+  float at(int cell) const {
+    return cell >= 0 && static_cast<size_t>(cell) < depth_.size()
+               ? depth_[static_cast<size_t>(cell)]
+               : std::numeric_limits<float>::infinity();
+  }
+
+ private:
+  std::vector<float> depth_;
+};
+
 // Table and obstacle points seen through φ's body (prior (c)); counting stops at `stop` > 0.
-int FreeSpacePoints(const DepthImage& image, const DirectionIndex& witnesses,
-                    const Eigen::Vector3d& sensor, const BeliefParams& params, int stop) {
+// A witness counts when it lies more than the margin behind φ's eroded surface (`solid`, so
+// rays grazing the silhouette do not count) and behind a template point that projects into its
+// own cell: the splat's growth closes openings narrower than two cells (a mug handle's loop
+// seen obliquely, the crescent of a pitcher's inner bottom seen past its rim), and the table
+// seen through such an opening is not seen through φ's body.
+int FreeSpacePoints(const DepthImage& image, const DirectDepth& direct,
+                    const DirectionIndex& witnesses, const Eigen::Vector3d& sensor,
+                    const BeliefParams& params, int stop,
+                    std::vector<FreeSpaceWitness>* listed = nullptr, bool table = false) {
   if (!image.valid()) return 0;
   int count = 0;
   // Only the table and obstacle points seen within the image's cone can lie behind φ.
@@ -119,7 +153,11 @@ int FreeSpacePoints(const DepthImage& image, const DirectionIndex& witnesses,
     const int cell = image.CellOf(q);
     if (cell < 0) return;
     const double range = (q - sensor).norm();
-    if (image.solid(cell) < range - params.free_space_margin_m) ++count;
+    const double limit = range - params.free_space_margin_m;
+    if (image.solid(cell) < limit && direct.at(cell) < limit) {
+      ++count;
+      if (listed != nullptr) listed->push_back({q, range - image.solid(cell), table});
+    }
   });
   return count;
 }
@@ -221,7 +259,8 @@ WeightRecord WeighHypothesis(const Hypothesis& hypothesis, const HypothesisGeome
     r.visibility = VisibilityViolated(unexplained, visible_count, params);
     r.collision_points = CollisionPoints(hypothesis, geometry, observation, params, -1);
     r.collision = r.collision_points >= params.collision_min_points;
-    r.free_space_points = FreeSpacePoints(image, witnesses, sensor, params, -1);
+    r.free_space_points = FreeSpacePoints(image, DirectDepth(hypothesis, image, sensor), witnesses,
+                                          sensor, params, -1);
     r.free_space = r.free_space_points >= params.free_space_min_points;
   }
   double w = r.fitness_weight;
@@ -273,12 +312,28 @@ bool ViolatesFewerPriors(const Hypothesis& hypothesis, const HypothesisGeometry&
     return false;
   }
   // (c) free space.
-  if (FreeSpacePoints(image, witnesses, sensor, params, params.free_space_min_points) >=
-          params.free_space_min_points &&
+  if (FreeSpacePoints(image, DirectDepth(hypothesis, image, sensor), witnesses, sensor, params,
+                      params.free_space_min_points) >= params.free_space_min_points &&
       ++violations >= limit) {
     return false;
   }
   return violations < limit;
+}
+
+std::vector<FreeSpaceWitness> FreeSpaceWitnesses(const Hypothesis& hypothesis,
+                                                 const Observation& observation,
+                                                 const BeliefParams& params) {
+  std::vector<FreeSpaceWitness> out;
+  const HypothesisGeometry geometry = MakeHypothesisGeometry(hypothesis, params);
+  const Eigen::Vector3d& sensor = observation.sensor_origin_W;
+  const DepthImage image(hypothesis, geometry, sensor);
+  const DirectDepth direct(hypothesis, image, sensor);
+  for (const bool table : {true, false}) {
+    const DirectionIndex witnesses(sensor,
+                                   {table ? &observation.table_W : &observation.obstacle_W});
+    FreeSpacePoints(image, direct, witnesses, sensor, params, -1, &out, table);
+  }
+  return out;
 }
 
 BeliefUpdate UpdateBelief(std::vector<Hypothesis> belief, const Observation& observation,
@@ -317,8 +372,15 @@ BeliefUpdate UpdateBelief(std::vector<Hypothesis> belief, const Observation& obs
   }
   const PrimitiveSet primitives(observation.primitives);
   const double cell = std::max(params.visibility_radius_m / 1.5, 1e-3);
-  const decision::PointGrid target_grid(observation.target_W, cell);
-  std::vector<Eigen::Vector3d> explained = observation.target_W;
+  // What a predicted-visible point is matched against (the fitness' predicted → observed
+  // direction): the target's points, and with table_explains the table's (a container's inner
+  // bottom lies in the table band). What explains it for prior (b): those and the obstacles'.
+  std::vector<Eigen::Vector3d> surface = observation.target_W;
+  if (params.table_explains) {
+    surface.insert(surface.end(), observation.table_W.begin(), observation.table_W.end());
+  }
+  const decision::PointGrid target_grid(surface, cell);
+  std::vector<Eigen::Vector3d> explained = std::move(surface);
   explained.insert(explained.end(), observation.obstacle_W.begin(), observation.obstacle_W.end());
   const decision::PointGrid explained_grid(explained, cell);
   const DirectionIndex witnesses(observation.sensor_origin_W,

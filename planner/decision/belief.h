@@ -75,7 +75,9 @@ double Mass(const std::vector<Hypothesis>& belief);
 double Utility(const std::vector<Hypothesis>& belief);
 
 /// The weight of one hypothesis for one observation (eq. 13–14), without touching p.
-/// `target_grid` indexes observation.target_W, `explained_grid` its target and obstacle points,
+/// `target_grid` indexes the points a predicted-visible point is matched against (the
+/// observation's target points, and its table points with BeliefParams::table_explains),
+/// `explained_grid` those and the obstacle points,
 /// `witnesses` its table and obstacle points by direction from the sensor (free-space prior).
 /// `with_fitness` = false leaves the fitness out (fitness_m 0, fitness_weight 1): the priors only.
 WeightRecord WeighHypothesis(const Hypothesis& hypothesis, const HypothesisGeometry& geometry,
@@ -94,6 +96,20 @@ bool ViolatesFewerPriors(const Hypothesis& hypothesis, const HypothesisGeometry&
                          const Observation& observation, const PrimitiveSet& primitives,
                          const decision::PointGrid& explained_grid, const DirectionIndex& witnesses,
                          const BeliefParams& params, int limit);
+
+/// A table or obstacle point that prior (c) counts against a hypothesis: observed more than
+/// free_space_margin_m behind its surface along the ray from the sensor.
+struct FreeSpaceWitness {
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  double behind_m = 0.0;  ///< how far behind the hypothesis' (eroded) surface
+  bool table = false;     ///< from observation.table_W (else obstacle_W)
+};
+
+/// The points prior (c) counts for `hypothesis` (the same test as WeighHypothesis, listed
+/// instead of counted; for diagnosis: the truth probe asks what they really are).
+std::vector<FreeSpaceWitness> FreeSpaceWitnesses(const Hypothesis& hypothesis,
+                                                 const Observation& observation,
+                                                 const BeliefParams& params);
 
 /// What UpdateBelief keeps of a belief from one observation to the next. The hypotheses never
 /// move, so their view-independent geometry (and that of the sector-turned copies the prior

@@ -20,6 +20,10 @@ std::optional<std::string> Validate(const DecisionParams& p) {
   if (!(p.utility_threshold > 0.0 && p.utility_threshold < 1.0)) {
     return Describe("utility_threshold", p.utility_threshold, "is outside (0, 1)");
   }
+  if (!(p.certain_min_fitness_weight >= 0.0 && p.certain_min_fitness_weight <= 1.0)) {
+    return Describe("certain_min_fitness_weight", p.certain_min_fitness_weight,
+                    "is outside [0, 1]");
+  }
   const BeliefParams& b = p.belief;
   if (!positive(b.fitness_threshold_m)) {
     return Describe("belief.fitness_threshold_m", b.fitness_threshold_m, "must be > 0");

@@ -45,6 +45,14 @@ struct BeliefParams {
   double splat_spacing_factor = 1.0;        ///< z-buffer cell = factor × template point spacing
   double depth_tolerance_m = 0.005;         ///< base depth slack of the self-occlusion test
   double occlusion_start_offset_m = 0.002;  ///< rays to the sensor start this far off the surface
+  /// Observed table points count as observed surface where a hypothesis predicts one: they
+  /// explain predicted-visible points for the visibility prior (b) and are matched by the
+  /// fitness' predicted → observed direction. The inner bottom of a cup, bowl, pan or pot lies
+  /// a few mm above the table, inside the table band, so segmentation files it as table; without
+  /// this the true pose of an open container seen from above lost points to "nothing seen
+  /// there" (the truth probe: 42 % of a frying pan's predicted points, 7–9 % of a cup's).
+  /// false: only target and obstacle points explain (the earlier rule).
+  bool table_explains = true;
   // (a) collision: observed obstacle points deeper than the margin inside φ.
   double collision_margin_m = 0.01;
   int collision_min_points = 5;
@@ -100,6 +108,24 @@ enum class TerminationRule {
   /// spread the survivors are: with ~140 hypotheses from 4–7 candidate classes, the priors of
   /// the first view alone took f past 0.9 in paper scenes 1–3 while cup and mug still tied.
   kUtilityAndAgreement,
+  /// The belief is certain: the hypotheses whose pose agrees with the MAP's (as for
+  /// kUtilityAndAgreement) hold ≥ Q of the normalised mass, and the MAP explained this step's
+  /// observation (no prior violated, fitness weight ≥ certain_min_fitness_weight); f is not
+  /// asked. f = 1 − M measures pruned mass, not certainty: a belief of one class's symmetric
+  /// copies that all fit never loses mass (real weights stay near 1), so f stays near 0 while
+  /// the pose is known.
+  kAgreement,
+};
+
+/// What greedy does when no candidate view has Δ_f > min_gain while the belief is unresolved
+/// and budget remains.
+enum class ZeroGainFallback {
+  kGiveUp,  ///< GiveUp(nothing_informative) (the paper's greedy)
+  /// The view farthest in base angle from every observed view per unit cost (ties: the lower
+  /// candidate index): Δ_f = 0 comes from a model in which a hypothesis predicts its own
+  /// observation perfectly, which the real weights (≈ 0.9) never do, so it says nothing about
+  /// whether a new side of the object would tell the hypotheses apart.
+  kExplore,
 };
 
 struct DecisionParams {
@@ -109,7 +135,10 @@ struct DecisionParams {
   CostParams cost;
   GraspParams grasp;
   TargetTrackingParams tracking;
-  TerminationRule termination = TerminationRule::kUtilityAndAgreement;
+  TerminationRule termination = TerminationRule::kAgreement;
+  /// kAgreement: the MAP's fitness weight in this step's update must be at least this.
+  double certain_min_fitness_weight = 0.5;
+  ZeroGainFallback zero_gain_fallback = ZeroGainFallback::kExplore;
   double agreement_position_m = 0.02;         ///< kUtilityAndAgreement: the scoring tolerances
   double agreement_angle_rad = 0.2617993878;  ///< 15°
   double utility_threshold = 0.9;             ///< Q, in (0, 1)
@@ -132,6 +161,23 @@ struct DecisionParams {
   /// the target points of every scan (planner/perception/refine.h); kept only when it lowers
   /// the fitness and stays within these bounds (a larger jump is another hypothesis).
   bool refine_map_pose = true;
+  /// Every later step refines each living hypothesis (p ≥ gain_min_relative_p of the most
+  /// probable) by ICP against the target points of every scan so far, within track_max_move_m
+  /// and track_max_turn_rad of its pose at birth (planner/perception/track.h). false: the
+  /// hypotheses stay where the first scan put them.
+  bool track_hypotheses = true;
+  double track_max_move_m = 0.03;
+  double track_max_turn_rad = 0.35;
+  /// Births: at a later step, when no living hypothesis explains the update's observation well
+  /// (the best fitness weight is below birth_fitness_weight, or every p is 0), the database is
+  /// registered again against the target points of every scan so far, and each new hypothesis
+  /// that agrees with no living one (agreement_position_m, agreement_angle_rad) joins the
+  /// belief with the mean p of the living ones (1/N of the newborns when none lives), then is
+  /// weighed against this observation like the rest. A fragment that became a whole object, or
+  /// a class that fits far better than anything in the belief, gets its hypotheses instead of
+  /// the belief emptying.
+  bool births = true;
+  double birth_fitness_weight = 0.5;
   double refine_max_move_m = 0.03;
   double refine_max_turn_rad = 0.5;
   int num_threads = 2;     ///< action selection threads; results do not depend on it

@@ -55,24 +55,45 @@ Field MakeTop(T DecisionParams::*member) {
 }
 
 Field TerminationField() {
-  return Field{[](DecisionParams& p, const YAML::Node& node) {
-                 const std::string rule = node.as<std::string>();
-                 if (rule == "utility") {
-                   p.termination = TerminationRule::kUtility;
-                 } else if (rule == "grasp-share") {
-                   p.termination = TerminationRule::kGraspShare;
-                 } else if (rule == "utility+agreement") {
-                   p.termination = TerminationRule::kUtilityAndAgreement;
-                 } else {
-                   throw std::runtime_error("'" + rule +
-                                            "' is not utility, utility+agreement or grasp-share");
-                 }
-               },
-               [](const DecisionParams& p, YAML::Emitter& out) {
-                 out << (p.termination == TerminationRule::kUtility      ? "utility"
-                         : p.termination == TerminationRule::kGraspShare ? "grasp-share"
-                                                                         : "utility+agreement");
-               }};
+  return Field{
+      [](DecisionParams& p, const YAML::Node& node) {
+        const std::string rule = node.as<std::string>();
+        if (rule == "utility") {
+          p.termination = TerminationRule::kUtility;
+        } else if (rule == "grasp-share") {
+          p.termination = TerminationRule::kGraspShare;
+        } else if (rule == "utility+agreement") {
+          p.termination = TerminationRule::kUtilityAndAgreement;
+        } else if (rule == "agreement") {
+          p.termination = TerminationRule::kAgreement;
+        } else {
+          throw std::runtime_error("'" + rule +
+                                   "' is not agreement, utility, utility+agreement or grasp-share");
+        }
+      },
+      [](const DecisionParams& p, YAML::Emitter& out) {
+        out << (p.termination == TerminationRule::kUtility      ? "utility"
+                : p.termination == TerminationRule::kGraspShare ? "grasp-share"
+                : p.termination == TerminationRule::kAgreement  ? "agreement"
+                                                                : "utility+agreement");
+      }};
+}
+
+Field ZeroGainFallbackField() {
+  return Field{
+      [](DecisionParams& p, const YAML::Node& node) {
+        const std::string rule = node.as<std::string>();
+        if (rule == "explore") {
+          p.zero_gain_fallback = ZeroGainFallback::kExplore;
+        } else if (rule == "give-up") {
+          p.zero_gain_fallback = ZeroGainFallback::kGiveUp;
+        } else {
+          throw std::runtime_error("'" + rule + "' is not explore or give-up");
+        }
+      },
+      [](const DecisionParams& p, YAML::Emitter& out) {
+        out << (p.zero_gain_fallback == ZeroGainFallback::kExplore ? "explore" : "give-up");
+      }};
 }
 
 // Section name → field name → accessor. The top level has section "".
@@ -86,6 +107,8 @@ const std::map<std::string, std::map<std::string, Field>>& Fields() {
   static const std::map<std::string, std::map<std::string, Field>> fields = {
       {"",
        {{"termination", TerminationField()},
+        {"zero_gain_fallback", ZeroGainFallbackField()},
+        {"certain_min_fitness_weight", MakeTop(&D::certain_min_fitness_weight)},
         {"utility_threshold", MakeTop(&D::utility_threshold)},
         {"max_observations", MakeTop(&D::max_observations)},
         {"min_gain", MakeTop(&D::min_gain)},
@@ -97,6 +120,11 @@ const std::map<std::string, std::map<std::string, Field>>& Fields() {
         {"agreement_position_m", MakeTop(&D::agreement_position_m)},
         {"agreement_angle_rad", MakeTop(&D::agreement_angle_rad)},
         {"refine_map_pose", MakeTop(&D::refine_map_pose)},
+        {"track_hypotheses", MakeTop(&D::track_hypotheses)},
+        {"track_max_move_m", MakeTop(&D::track_max_move_m)},
+        {"track_max_turn_rad", MakeTop(&D::track_max_turn_rad)},
+        {"births", MakeTop(&D::births)},
+        {"birth_fitness_weight", MakeTop(&D::birth_fitness_weight)},
         {"refine_max_move_m", MakeTop(&D::refine_max_move_m)},
         {"refine_max_turn_rad", MakeTop(&D::refine_max_turn_rad)}}},
       {"belief",
@@ -105,6 +133,7 @@ const std::map<std::string, std::map<std::string, Field>>& Fields() {
         {"max_correspondence_m", MakeField(&D::belief, &B::max_correspondence_m)},
         {"prior_penalty", MakeField(&D::belief, &B::prior_penalty)},
         {"use_priors", MakeField(&D::belief, &B::use_priors)},
+        {"table_explains", MakeField(&D::belief, &B::table_explains)},
         {"max_incidence_rad", MakeField(&D::belief, &B::max_incidence_rad)},
         {"min_splat_m", MakeField(&D::belief, &B::min_splat_m)},
         {"splat_spacing_factor", MakeField(&D::belief, &B::splat_spacing_factor)},

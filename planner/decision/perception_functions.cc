@@ -1,6 +1,7 @@
 #include "planner/decision/perception_functions.h"
 
 #include "planner/perception/refine.h"
+#include "planner/perception/track.h"
 
 namespace vantage::planner {
 
@@ -17,6 +18,13 @@ PerceptionFunctions MakePerceptionFunctions(const std::vector<ObjectClass>& clas
   f.refine = [&classes, &prepared, &params](const Hypothesis& h, const Observation& observation,
                                             double max_move_m, double max_turn_rad) {
     return RefineHypothesis(h, observation, classes, prepared, params, max_move_m, max_turn_rad);
+  };
+  f.track = [&classes, &prepared, &params](
+                const std::vector<Hypothesis>& belief, const std::vector<int>& which,
+                const std::vector<Eigen::Isometry3d>& born_W, const Observation& observation,
+                double max_move_m, double max_turn_rad) {
+    return TrackHypotheses(belief, which, born_W, observation, classes, prepared, params,
+                           max_move_m, max_turn_rad);
   };
   return f;
 }
@@ -37,6 +45,13 @@ PerceptionFunctions MakePerceptionFunctions(const ObjectDatabase& database,
                                                 double max_move_m, double max_turn_rad) {
     return RefineHypothesis(h, observation, database.classes(), preparations.Get(database, params),
                             params, max_move_m, max_turn_rad);
+  };
+  f.track = [&database, &preparations, params](
+                const std::vector<Hypothesis>& belief, const std::vector<int>& which,
+                const std::vector<Eigen::Isometry3d>& born_W, const Observation& observation,
+                double max_move_m, double max_turn_rad) {
+    return TrackHypotheses(belief, which, born_W, observation, database.classes(),
+                           preparations.Get(database, params), params, max_move_m, max_turn_rad);
   };
   return f;
 }

@@ -128,6 +128,98 @@ Decision Recognizer::Finish(StepRecord& record, Decision decision) {
   return decision;
 }
 
+void Recognizer::TrackBelief(const Observation& observation, StepRecord& record) {
+  double p_max = 0.0;
+  for (const Hypothesis& h : belief_) {
+    if (std::isfinite(h.p)) p_max = std::max(p_max, h.p);
+  }
+  const double cut = params_.gain_min_relative_p * p_max;
+  std::vector<int> which;
+  for (size_t i = 0; i < belief_.size(); ++i) {
+    if (std::isfinite(belief_[i].p) && belief_[i].p > 0.0 && belief_[i].p >= cut) {
+      which.push_back(static_cast<int>(i));
+    }
+  }
+  if (which.empty()) return;
+  Observation combined = observation;
+  combined.target_W = all_target_W_;
+  combined.target_W.insert(combined.target_W.end(), observation.target_W.begin(),
+                           observation.target_W.end());
+  const std::vector<TrackedPose> tracked = perception_.track(
+      belief_, which, born_W_, combined, params_.track_max_move_m, params_.track_max_turn_rad);
+  record.tracked = static_cast<int>(which.size());
+  const bool cached = belief_cache_.geometries.size() == belief_.size();
+  bool model_member_moved = false;
+  for (size_t k = 0; k < which.size() && k < tracked.size(); ++k) {
+    if (!tracked[k].moved) continue;
+    const int i = which[k];
+    MoveHypothesis(belief_[i], tracked[k].X_WO);
+    record.moves.push_back({i, tracked[k].moved_m, tracked[k].turned_rad});
+    if (cached) {
+      const double spacing = belief_cache_.geometries[i].spacing_m;
+      belief_cache_.geometries[i] = MakeHypothesisGeometry(belief_[i], params_.belief, spacing);
+      belief_cache_.turned[i].clear();
+    }
+    // The expected-utility model is an approximation already (thinned query points, an 8 mm
+    // dead band in every distance): a member that moved by less than 4 mm and 0.05 rad keeps
+    // its place in it, which spares a rebuild of the model at nearly every step (ICP settles
+    // most hypotheses by about a millimetre). The belief update always uses the new pose.
+    const bool far = tracked[k].moved_m > 0.004 || tracked[k].turned_rad > 0.05;
+    model_member_moved =
+        model_member_moved ||
+        (far && std::find(model_members_.begin(), model_members_.end(), i) != model_members_.end());
+  }
+  if (model_member_moved) model_.reset();
+}
+
+void Recognizer::GiveBirth(const Observation& observation, std::vector<WeightRecord>& weights,
+                           StepRecord& record) {
+  double best_weight = 0.0, living_p = 0.0;
+  int living = 0;
+  for (size_t i = 0; i < belief_.size(); ++i) {
+    if (!(std::isfinite(belief_[i].p) && belief_[i].p > 0.0)) continue;
+    ++living;
+    living_p += belief_[i].p;
+    if (weights[i].weighed) best_weight = std::max(best_weight, weights[i].weight);
+  }
+  if (living > 0 && best_weight >= params_.birth_fitness_weight) return;
+  Observation combined = observation;
+  combined.target_W = all_target_W_;
+  HypothesisSet set = perception_.hypothesize(combined);
+  if (set.status != PerceptionStatus::kOk) return;
+  std::vector<Hypothesis> newborns;
+  for (Hypothesis& h : set.hypotheses) {
+    const ObjectClass* c = h.class_index >= 0 && h.class_index < static_cast<int>(classes_->size())
+                               ? &(*classes_)[h.class_index]
+                               : nullptr;
+    bool known = false;
+    for (const Hypothesis& o : belief_) {
+      if (!(std::isfinite(o.p) && o.p > 0.0) || o.class_index != h.class_index) continue;
+      const double d = (o.X_WO.translation() - h.X_WO.translation()).norm();
+      const double a =
+          c != nullptr ? RotationModuloSymmetry(*c, o.X_WO.linear(), h.X_WO.linear())
+                       : Eigen::AngleAxisd(o.X_WO.linear().transpose() * h.X_WO.linear()).angle();
+      if (d <= params_.agreement_position_m && a <= params_.agreement_angle_rad) {
+        known = true;
+        break;
+      }
+    }
+    if (!known) newborns.push_back(std::move(h));
+  }
+  if (newborns.empty()) return;
+  const double p = living > 0 ? living_p / living : 1.0 / static_cast<double>(newborns.size());
+  for (Hypothesis& h : newborns) h.p = p;
+  BeliefUpdate update =
+      UpdateBelief(std::move(newborns), observation, params_.belief, nullptr, params_.num_threads);
+  record.births = static_cast<int>(update.belief.size());
+  for (size_t k = 0; k < update.belief.size(); ++k) {
+    born_W_.push_back(update.belief[k].X_WO);
+    belief_.push_back(std::move(update.belief[k]));
+    weights.push_back(update.weights[k]);
+  }
+  model_.reset();
+}
+
 Decision Recognizer::Step(const Scan& scan, const ViewPose& view) {
   if (std::optional<Decision> final_decision = Observe(scan, view)) return *final_decision;
   return Select();
@@ -214,7 +306,13 @@ std::optional<Decision> Recognizer::Perceive(const Scan& scan, const ViewPose& v
     record.primitives = static_cast<int>(o.primitives.size());
   };
   if (segmented) record_observation();
-  if (started_) return std::nullopt;
+  if (started_) {
+    // Later scans: the living hypotheses follow the evidence (Algorithm 1 lines 7–8).
+    if (segmented && params_.track_hypotheses && perception_.track) {
+      TrackBelief(segmentation.observation, record);
+    }
+    return std::nullopt;
+  }
   if (!segmented) {
     return GiveUp(GiveUpReason::kPerceptionFailed, "first scan: " + segmentation.message);
   }
@@ -236,6 +334,8 @@ std::optional<Decision> Recognizer::Perceive(const Scan& scan, const ViewPose& v
     return GiveUp(GiveUpReason::kNoHypotheses, "first scan: " + why);
   }
   belief_ = std::move(set.hypotheses);
+  born_W_.clear();
+  for (const Hypothesis& h : belief_) born_W_.push_back(h.X_WO);
   // The first scan too: the hint's cluster may be only part of the target (a bowl's near wall
   // and its far inside can part), and the rest, filed as obstacles, would veto every
   // hypothesis through the priors. The new hypotheses say where the target is.
@@ -262,6 +362,9 @@ std::vector<double> Recognizer::Update(const Segmentation& segmentation, StepRec
     all_target_W_.insert(all_target_W_.end(), segmentation.observation.target_W.begin(),
                          segmentation.observation.target_W.end());
     record.belief_updated = true;
+    if (params_.births && record.step > 0) {
+      GiveBirth(segmentation.observation, weights, record);
+    }
   } else {
     for (size_t i = 0; i < belief_.size(); ++i) {
       weights[i].p_before = weights[i].p_after = std::max(belief_[i].p, 0.0);
@@ -374,13 +477,22 @@ std::optional<Decision> Recognizer::Terminate(StepRecord& record,
           : nullptr;
   const double q = params_.utility_threshold;
   bool agreed = true;
-  if (params_.termination == TerminationRule::kUtilityAndAgreement && record.utility >= q) {
+  const bool certain_rule = params_.termination == TerminationRule::kAgreement;
+  if ((params_.termination == TerminationRule::kUtilityAndAgreement && record.utility >= q) ||
+      certain_rule) {
     record.pose_agreement = PoseAgreement(map, map_class, normalised);
     agreed = record.pose_agreement >= q;
   }
-  if ((params_.termination == TerminationRule::kUtility ||
-       params_.termination == TerminationRule::kUtilityAndAgreement) &&
-      record.utility >= q && agreed) {
+  // kAgreement: the MAP must also have explained this step's observation.
+  const WeightRecord& map_weight = record.hypotheses[record.map_index].weight;
+  const bool map_explains = record.belief_updated && map_weight.weighed &&
+                            map_weight.PenaltyReasons().empty() &&
+                            map_weight.fitness_weight >= params_.certain_min_fitness_weight;
+  const bool fire = certain_rule ? agreed && map_explains
+                                 : (params_.termination == TerminationRule::kUtility ||
+                                    params_.termination == TerminationRule::kUtilityAndAgreement) &&
+                                       record.utility >= q && agreed;
+  if (fire) {
     if (map_class == nullptr) {
       return GiveUp(GiveUpReason::kNoFeasibleGrasp,
                     "the most probable hypothesis names no class of the database");
@@ -391,7 +503,8 @@ std::optional<Decision> Recognizer::Terminate(StepRecord& record,
       if (g.feasible) return grasp_decision(chosen, g);
     }
     return GiveUp(GiveUpReason::kNoFeasibleGrasp,
-                  "f >= Q but no grasp of " + map.class_name + " is feasible");
+                  (certain_rule ? "the belief is certain" : "f >= Q") +
+                      std::string(" but no grasp of ") + map.class_name + " is feasible");
   }
   if (params_.termination == TerminationRule::kGraspShare && map_class != nullptr) {
     const Hypothesis chosen = RefinedMap(map, record);
@@ -403,7 +516,11 @@ std::optional<Decision> Recognizer::Terminate(StepRecord& record,
     // Why the termination rule did not fire: f below Q, or (f reached Q) the hypotheses
     // holding the mass did not agree on one pose, or no grasp was shared enough.
     std::string why = "f = " + std::to_string(record.utility) + " < Q";
-    if (record.utility >= q) {
+    if (certain_rule) {
+      why = "the pose agreement = " + std::to_string(record.pose_agreement) +
+            (agreed ? " >= Q but the most probable hypothesis did not explain the last view"
+                    : " < Q");
+    } else if (record.utility >= q) {
       why = params_.termination == TerminationRule::kGraspShare
                 ? "f = " + std::to_string(record.utility) +
                       " but the best grasp's share = " + std::to_string(record.grasp_share) + " < Q"

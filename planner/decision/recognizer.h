@@ -8,15 +8,20 @@
 ///   Step(scan, view):
 ///     Observe(scan, view):
 ///       1. Perceive: segment (target = cluster nearest the hint) and, on the first scan only,
-///          generate the hypotheses (p = 1/N); later scans reuse them (the world frame is fixed)
+///          generate the hypotheses (p = 1/N); later scans refine each living hypothesis by ICP
+///          against every scan's target points (track_hypotheses; Algorithm 1 lines 7–8)
 ///       2. Update: the belief update (UpdateBelief, eq. 13–15) against this observation;
-///          f = 1 − M
-///       3. Terminate: empty belief → GiveUp; f ≥ Q (or the grasp-share rule) → Grasp the MAP
-///          hypothesis with its first feasible grasp, or GiveUp if it has none; the observation
-///          budget → GiveUp
+///          f = 1 − M; then, when nothing living explains the view, births from a new
+///          registration (births)
+///       3. Terminate: empty belief → GiveUp; the rule (default: the belief is certain, pose
+///          agreement ≥ Q and the MAP explains the view; or f ≥ Q, with or without agreement, or
+///          the grasp-share rule) → Grasp the MAP hypothesis with its first feasible grasp, or
+///          GiveUp if it has none; the observation budget → GiveUp
 ///       4. Candidates: the action grid around the first view minus the views already observed;
 ///          Δ_f for each (ExpectedUtilityModel) when the policy wants it
-///     Select(): the policy picks one → MoveTo, or none → GiveUp(nothing informative)
+///     Select(): the policy picks one → MoveTo, or none → GiveUp(nothing informative); greedy
+///       with every Δ_f = 0 first falls back to the view farthest from the observed ones
+///       (zero_gain_fallback)
 ///
 /// Never throws for data: failures are GiveUp decisions with a reason. Construction with
 /// invalid parameters throws (std::invalid_argument naming the field); so does calling the
@@ -43,6 +48,7 @@
 #include "planner/objects/object_database.h"
 #include "planner/perception/perception.h"
 #include "planner/perception/refine.h"
+#include "planner/perception/track.h"
 
 namespace vantage::planner {
 
@@ -59,6 +65,14 @@ struct PerceptionFunctions {
   std::function<RefinedHypothesis(const Hypothesis& h, const Observation& observation,
                                   double max_move_m, double max_turn_rad)>
       refine;
+  /// Optional: per-step tracking (planner/perception/track.h): refines belief[i] for each i in
+  /// `which` against `observation` (target_W: every scan's target points so far), within the
+  /// bounds from born_W[i]. One result per entry of `which`.
+  std::function<std::vector<TrackedPose>(
+      const std::vector<Hypothesis>& belief, const std::vector<int>& which,
+      const std::vector<Eigen::Isometry3d>& born_W, const Observation& observation,
+      double max_move_m, double max_turn_rad)>
+      track;
 };
 
 enum class DecisionKind { kMoveTo, kGrasp, kGiveUp };
@@ -132,6 +146,18 @@ struct StepRecord {
   /// registration fitness (m, by class name) and the candidates (fitness < e_T).
   std::vector<std::pair<std::string, double>> class_fitness_m;
   std::vector<std::string> candidate_classes;
+  /// Later steps with DecisionParams::track_hypotheses: hypotheses refined against the
+  /// accumulated target points before the update, and those that moved (belief index, how far).
+  int tracked = 0;
+  struct Move {
+    int index = -1;
+    double moved_m = 0.0;
+    double turned_rad = 0.0;
+  };
+  std::vector<Move> moves;
+  /// Hypotheses born at this step from a new registration (DecisionParams::births), appended
+  /// to the belief; 0 when none (the rule did not fire, or nothing new registered).
+  int births = 0;
   bool belief_updated = false;
   std::vector<HypothesisRecord> hypotheses;
   double mass = 0.0;
@@ -227,6 +253,14 @@ class Recognizer {
   };
 
   Decision Finish(StepRecord& record, Decision decision);
+  /// Per-step tracking of the living hypotheses against every scan's target points and this
+  /// one's (`observation`); moved hypotheses get fresh cached geometry, and the expected-utility
+  /// model is rebuilt when one of its members moved.
+  void TrackBelief(const Observation& observation, StepRecord& record);
+  /// Births (DecisionParams::births) after this step's update: new hypotheses from registering
+  /// every scan's target points, weighed against `observation` and appended to the belief.
+  void GiveBirth(const Observation& observation, std::vector<WeightRecord>& weights,
+                 StepRecord& record);
   // The stages of Observe (Algorithm 1); each fills its part of `record`.
   std::optional<Decision> Perceive(const Scan& scan, const ViewPose& view, StepRecord& record,
                                    Segmentation& segmentation);
@@ -259,6 +293,7 @@ class Recognizer {
   std::vector<ViewPose> grid_;
   std::vector<ViewPose> visited_;
   std::vector<Hypothesis> belief_;
+  std::vector<Eigen::Isometry3d> born_W_;  ///< each hypothesis' pose when it was generated
   Observation last_observation_;
   bool have_observation_ = false;
   std::vector<Eigen::Vector3d> all_target_W_;    ///< every segmented scan's target points

@@ -18,6 +18,16 @@ Json WeightJson(const WeightRecord& w) {
               {"prior_turn_rad", w.prior_turn_rad}};
 }
 
+// Per-step tracking (track_hypotheses) and births.
+Json TrackingJson(const StepRecord& r) {
+  Json moves = Json::array();
+  for (const StepRecord::Move& m : r.moves) {
+    moves.push_back(
+        Json{{"hypothesis", m.index}, {"moved_m", m.moved_m}, {"turned_rad", m.turned_rad}});
+  }
+  return Json{{"refined", r.tracked}, {"moved", moves}, {"births", r.births}};
+}
+
 Json HypothesesJson(const std::vector<HypothesisRecord>& records) {
   Json hypotheses = Json::array();
   for (const HypothesisRecord& h : records) {
@@ -85,6 +95,7 @@ Json StepRecordJson(const StepRecord& r) {
                 {"absorbed_points", r.absorbed_points}}},
               {"class_fitness_m", fitness},
               {"candidate_classes", r.candidate_classes},
+              {"tracking", TrackingJson(r)},
               {"belief_updated", r.belief_updated},
               {"mass", r.mass},
               {"f", r.utility},

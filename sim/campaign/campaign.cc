@@ -668,6 +668,8 @@ ResultLine ReadEpisodeResult(const std::filesystem::path& episode_dir, const Wor
     if (j.contains("truth") && j["truth"].contains("oracle_graspable")) {
       r.oracle_graspable = j["truth"]["oracle_graspable"].get<bool>() ? 1 : 0;
     }
+    field = "truth_probe";
+    if (j.contains("truth_probe")) r.truth_probe = TruthProbeTotals::FromJson(j["truth_probe"]);
     field = "inputs.objects";
     if (j.contains("inputs") && j["inputs"].contains("objects")) {
       r.objects = j["inputs"]["objects"].get<int>();

@@ -72,6 +72,7 @@ std::string ResultLine::ToJsonLine() const {
   if (scene_draws >= 0) j["scene_draws"] = scene_draws;
   if (scene_start_views >= 0) j["scene_start_views"] = scene_start_views;
   if (!scene.empty()) j["scene"] = scene;
+  if (truth_probe) j["truth_probe"] = truth_probe->ToJson();
   j["wall_s"] = wall_s;
   if (environmental) j["environmental"] = true;
   return j.dump();
@@ -97,9 +98,9 @@ ResultLine ResultLine::FromJson(const std::string& line) {
   }
   if (j.contains("schema")) {
     const std::string schema = j.at("schema").is_string() ? j.at("schema").get<std::string>() : "";
-    if (schema != kResultSchema) {
+    if (schema != kResultSchema && schema != "vantage.result/2") {
       throw std::runtime_error("result line has schema '" + schema + "' (this version reads " +
-                               kResultSchema + " and lines without a schema)");
+                               kResultSchema + ", vantage.result/2 and lines without a schema)");
     }
   }
   ResultLine r;
@@ -146,6 +147,8 @@ ResultLine ResultLine::FromJson(const std::string& line) {
     r.scene_draws = j.value("scene_draws", -1);
     r.scene_start_views = j.value("scene_start_views", -1);
     r.scene = j.value("scene", "");
+    field = "truth_probe";
+    if (j.contains("truth_probe")) r.truth_probe = TruthProbeTotals::FromJson(j.at("truth_probe"));
     field = "wall_s";
     r.wall_s = j.value("wall_s", 0.0);
     field = "environmental";
@@ -193,7 +196,8 @@ bool ResultLine::SameResult(const ResultLine& o) const {
          visible_fraction == o.visible_fraction && target_class == o.target_class &&
          oracle_graspable == o.oracle_graspable && environmental == o.environmental &&
          recognized == o.recognized && success == o.success && scene_draws == o.scene_draws &&
-         scene_start_views == o.scene_start_views && scene == o.scene;
+         scene_start_views == o.scene_start_views && scene == o.scene &&
+         truth_probe == o.truth_probe;
 }
 
 ResultsFile ReadResultsFile(const std::filesystem::path& path) {

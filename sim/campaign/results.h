@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/campaign/truth_probe_summary.h"
+
 namespace vantage::sim {
 
 /// Outcomes an episode or its worker can end with. The first seven are the episode's own
@@ -20,9 +22,10 @@ inline constexpr const char* kOutcomes[] = {
     "gave_up", "budget_exhausted", "error",      "timeout"};
 
 /// The schema of the lines this version writes: version 2 added `schema` itself, `recognized`,
-/// `success`, `scene_draws`, `scene_start_views` and `scene`. A line without `schema` is
-/// version 1 and reads with those unknown.
-inline constexpr const char* kResultSchema = "vantage.result/2";
+/// `success`, `scene_draws`, `scene_start_views` and `scene`; version 3 added `truth_probe`.
+/// A line without `schema` is version 1 and reads with those unknown; a version 2 line reads
+/// without a truth probe.
+inline constexpr const char* kResultSchema = "vantage.result/3";
 
 struct ResultLine {
   long long seed = 0;
@@ -55,6 +58,9 @@ struct ResultLine {
   /// The scene file's name (episode.json inputs.scene) in a campaign over scene files, where
   /// `seed` is the scene's index in the suite; "" for random scenes.
   std::string scene;
+  /// The episode's truth-probe totals (episode.json "truth_probe"); nullopt for results from
+  /// before the probe or from the runner's own outcomes.
+  std::optional<TruthProbeTotals> truth_probe;
   double wall_s = 0.0;  ///< the worker's wall time (not part of result comparisons)
   /// The worker failed for a reason outside the episode (the disk full, a signal a user or the
   /// system sent): not a result of the method, redone by `--resume`. Written to results.jsonl

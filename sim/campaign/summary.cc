@@ -323,6 +323,20 @@ double Median(std::vector<double> values) {
   return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
+namespace {
+
+// The truth-probe totals of `policy`'s episodes that carry them, in seed order.
+std::vector<const TruthProbeTotals*> ProbeTotalsOf(const std::vector<ResultLine>& results,
+                                                   const std::string& policy) {
+  std::vector<const TruthProbeTotals*> out;
+  for (const ResultLine& r : results) {
+    if (r.policy == policy && r.truth_probe) out.push_back(&*r.truth_probe);
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string SummaryJson(std::vector<ResultLine> results, const SummaryOptions& options) {
   SortResults(results);
   nlohmann::ordered_json j;
@@ -367,6 +381,7 @@ std::string SummaryJson(std::vector<ResultLine> results, const SummaryOptions& o
                            {"seeds", k.seeds}};
     }
     p["failure_reasons"] = reasons;
+    p["truth_probe"] = TruthProbeAggregate(ProbeTotalsOf(results, policy));
     policies[policy] = p;
   }
   j["policies"] = policies;
@@ -493,6 +508,18 @@ std::string SummaryMarkdown(std::vector<ResultLine> results, const SummaryOption
   }
   md << "\nsuccess: recognized (the planner's estimate at stop has the true class and pose "
         "modulo symmetry) and the grasp worked; recognized: whether or not a grasp existed.\n";
+  std::string probe_rows;
+  for (const std::string& policy : Policies(results)) {
+    probe_rows +=
+        TruthProbeMarkdownRow(policy, TruthProbeAggregate(ProbeTotalsOf(results, policy)));
+  }
+  if (!probe_rows.empty()) {
+    md << "\n## Truth probe\n\nThe true hypothesis weighed at every view with the planner's own "
+          "weight function: how often each prior vetoed it (share of views, share of episodes "
+          "with at least one veto), its median fitness weight, and whether the belief held it "
+          "(within 2 cm and 15° modulo symmetry).\n\n"
+       << TruthProbeMarkdownHeader() << probe_rows;
+  }
   const std::vector<FailureKind> kinds = FailureKinds(results, "");
   md << "\n## Failure reasons\n\n";
   if (kinds.empty()) {

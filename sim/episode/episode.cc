@@ -3,9 +3,12 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <iomanip>
+#include <map>
+#include <memory>
 #include <numbers>
 #include <ostream>
 #include <sstream>
@@ -13,10 +16,12 @@
 
 #include "planner/core/atomic_file.h"
 #include "planner/core/random.h"
+#include "planner/decision/point_grid.h"
 #include "planner/decision/record_json.h"
 #include "planner/planner.h"
 #include "sim/core/version.h"
 #include "sim/episode/grasp_check.h"
+#include "sim/episode/truth_probe.h"
 #include "sim/laser/laser.h"
 #include "sim/laser/pcd_io.h"
 #include "sim/laser/ray_scene.h"
@@ -84,6 +89,53 @@ Json SceneGenerationJson(const SceneRejections& g) {
               {"start_view_blocked", g.start_view_blocked},
               {"start_view_collisions", g.start_view_collisions},
               {"ring_collisions", g.ring_collisions}};
+}
+
+// What the sim knows of a sweep's points (the truth probe's diagnosis): the body each hit,
+// looked up by the point's exact coordinates, as segmentation copies them, and the nearest scan
+// point. The tables are built at the first question (most steps ask none); `sweep` and `world`
+// must outlive the result.
+// Only the scan points within 0.6 m of `center_W` are searched (the grid is dense).
+ScanTruth MakeScanTruth(const SweepResult& sweep, const World& world, int target_body,
+                        const Eigen::Vector3d& center_W) {
+  struct Tables {
+    std::map<std::array<double, 3>, std::string> body;
+    std::vector<Eigen::Vector3d> near;
+    std::unique_ptr<planner::decision::PointGrid> grid;
+  };
+  auto tables = std::make_shared<Tables>();
+  auto build = [tables, &sweep, &world, target_body, center_W] {
+    if (tables->grid) return;
+    std::map<int, std::string> kind_of_body;
+    for (const BodyGeometry& b : world.Geometry().bodies) {
+      kind_of_body[b.body_id] = b.body_id == target_body      ? "target"
+                                : b.kind == BodyKind::kObject ? "object"
+                                : b.kind == BodyKind::kTable  ? "table"
+                                : b.kind == BodyKind::kRobot  ? "robot"
+                                                              : "floor";
+    }
+    for (size_t i = 0; i < sweep.scan.p_W.size() && i < sweep.hit_body_id.size(); ++i) {
+      const Eigen::Vector3d& p = sweep.scan.p_W[i];
+      const auto it = kind_of_body.find(sweep.hit_body_id[i]);
+      tables->body[{p.x(), p.y(), p.z()}] = it != kind_of_body.end() ? it->second : "unknown";
+      if ((p - center_W).norm() < 0.6) tables->near.push_back(p);
+    }
+    tables->grid = std::make_unique<planner::decision::PointGrid>(tables->near, 0.01);
+  };
+  ScanTruth truth;
+  truth.body_at = [tables, build](const Eigen::Vector3d& q) {
+    build();
+    const auto it = tables->body.find({q.x(), q.y(), q.z()});
+    return it != tables->body.end() ? it->second : std::string("unknown");
+  };
+  truth.nearest = [tables, build](const Eigen::Vector3d& q,
+                                  double radius_m) -> std::optional<Eigen::Vector3d> {
+    build();
+    const planner::decision::PointGrid::Hit hit = tables->grid->Nearest(q, radius_m);
+    if (hit.index < 0) return std::nullopt;
+    return tables->near[hit.index];
+  };
+  return truth;
 }
 
 }  // namespace
@@ -216,6 +268,11 @@ void Episode::SetUpWorld() {
       TargetVisibility(*world_, scene_.target, laser_, options_.threads);
   visible_fraction_ = alone_hits > 0 ? static_cast<double>(visible_hits) / alone_hits : 0.0;
   truth_class_ = &database_.Find(truth_.class_name);
+  const auto& classes = database_.classes();
+  const auto class_it = std::find_if(classes.begin(), classes.end(),
+                                     [&](const auto& c) { return c.name == truth_.class_name; });
+  truth_hypothesis_ =
+      TruthHypothesis(*truth_class_, static_cast<int>(class_it - classes.begin()), truth_.X_WO);
   // Whether the episode can be won at all: a grasp an oracle knowing the pose could take.
   const auto t_scoring = Clock::now();
   // The static bodies as the episode starts; the final grasp check reuses them while no object
@@ -354,6 +411,16 @@ void Episode::CompleteStep(const planner::Decision& decision) {
                            {"update_s", record.timings.update_s},
                            {"selection_s", record.timings.selection_s}});
   Json head = StepHead(k, view_, record, decision);
+  // The truth probe, after the planner's update (never given to the planner).
+  const planner::Observation* observed = recognizer_->last_observation();
+  const ScanTruth scan_truth =
+      MakeScanTruth(current_, *world_, target_body_, truth_.X_WO.translation());
+  probes_.push_back(
+      record.belief_updated && observed != nullptr
+          ? ProbeTruth(truth_hypothesis_, *truth_class_, *observed, recognizer_->belief(),
+                       params_.decision.belief, {}, &scan_truth)
+          : ProbeTruthWithoutUpdate(truth_hypothesis_, *truth_class_, recognizer_->belief()));
+  head["truth_probe"] = TruthProbeJson(probes_.back());
   WriteStepFiles(k);
   LogStep(k, view_, record, decision);
   if (decision.kind != planner::DecisionKind::kMoveTo) {
@@ -568,6 +635,7 @@ void Episode::Write() {
     j["truth"]["objects"].push_back(
         Json{{"name", o.name}, {"class", o.class_name}, {"X_WO", planner::PoseJson(o.X_WO)}});
   }
+  j["truth_probe"] = TruthProbeSummaryJson(probes_);
   j["steps"] = steps_;
   j["decision"] = planner::DecisionJson(decision_);
   j["result"] = {{"outcome", outcome_},

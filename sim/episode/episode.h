@@ -24,6 +24,7 @@
 #include "planner/decision/record_json.h"
 #include "planner/planner.h"
 #include "sim/episode/grasp_check.h"
+#include "sim/episode/truth_probe.h"
 #include "sim/laser/laser.h"
 #include "sim/robot/pr2.h"
 #include "sim/world/object_catalog.h"
@@ -36,8 +37,10 @@ namespace vantage::sim {
 class SnapshotRenderer;
 
 /// Version 2 added `result.recognized`, `result.success`, `result.recognition` and
-/// `scene_generation`; readers of version 1 files take those as unknown.
-inline constexpr const char* kEpisodeSchema = "vantage.episode/2";
+/// `scene_generation`; version 3 added `truth_probe` (the true hypothesis weighed at every step,
+/// never given to the planner), each step's `truth` and `tracking` records and the termination
+/// rule `agreement`/`certain`; readers of older files take those as unknown.
+inline constexpr const char* kEpisodeSchema = "vantage.episode/3";
 
 /// The ablations a study may switch on; each is recorded in episode.json's inputs.
 inline constexpr const char* kAblations[] = {"oracle-segmentation", "no-priors", "no-symmetry"};
@@ -252,6 +255,9 @@ class Episode {
   std::vector<ObjectState> objects_;
   ObjectState truth_;
   const planner::ObjectClass* truth_class_ = nullptr;
+  // The truth probe (truth_probe.h): the true hypothesis and each step's probe.
+  planner::Hypothesis truth_hypothesis_;
+  std::vector<TruthProbeStep> probes_;
   double visible_fraction_ = 0.0;
   std::optional<GraspChecker> start_checker_;
   std::vector<std::string> oracle_grasp_;

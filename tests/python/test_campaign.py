@@ -48,7 +48,7 @@ def test_examples_in_a_campaign(tmp_path):
 def test_a_policy_that_raises_and_one_that_sleeps(tmp_path):
     out = tmp_path / "c"
     raises = f"py:{POLICIES}/misbehaving.py:RaisesOnSeed1"
-    sleeps = f"py:{POLICIES}/misbehaving.py:SleepsOnSeed0"
+    sleeps = f"py:{POLICIES}/misbehaving.py:SleepsOnSeed1"
     # Long enough for an episode on a busy machine; the sleeping one sleeps an hour.
     status, output = campaign(out, [raises, sleeps], "0..1", "--episode-timeout", 60)
     assert status == 0, output
@@ -62,8 +62,8 @@ def test_a_policy_that_raises_and_one_that_sleeps(tmp_path):
     )
     log = (out / "episodes" / "seed-1-raises_on_seed_1" / "worker.log").read_text()
     assert "Traceback (most recent call last)" in log and "misbehaving.py" in log, log
-    assert rows[(0, "sleeps_on_seed_0")]["result"] == "timeout"
-    for key in [(0, "raises_on_seed_1"), (1, "sleeps_on_seed_0")]:
+    assert rows[(1, "sleeps_on_seed_1")]["result"] == "timeout"
+    for key in [(0, "raises_on_seed_1"), (0, "sleeps_on_seed_1")]:
         assert rows[key]["result"] not in ("error", "timeout"), rows[key]
 
 

@@ -26,7 +26,7 @@ def test_seed_episode_equals_the_cli(tmp_path):
     assert without_timings(record) == without_timings(cli)
     # The returned record is the file written to out.
     assert record == read_json(tmp_path / "py" / "episode.json")
-    assert record["schema"] == "vantage.episode/2"
+    assert record["schema"] == "vantage.episode/3"
     assert record["inputs"]["policy"] == "bfs" and record["inputs"]["seed"] == 3
 
 

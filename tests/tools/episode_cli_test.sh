@@ -86,7 +86,7 @@ check "episode.json is identical apart from timings" 0 python3 - "$tmp/t1/episod
 import json, sys
 a, b = (json.load(open(p)) for p in sys.argv[1:3])
 for d in (a, b):
-    assert d["schema"] == "vantage.episode/2", d["schema"]
+    assert d["schema"] == "vantage.episode/3", d["schema"]
     assert d["timings"]["threads"] in (1, 2)
     del d["timings"]
 if a != b:

@@ -246,11 +246,132 @@ TEST(WeighHypothesis, TableSeenThroughTheBodyViolatesFreeSpace) {
   EXPECT_TRUE(r.free_space);
 }
 
+TEST(WeighHypothesis, TableSeenThroughANarrowSlotIsNotSeenThroughTheBody) {
+  // A wall (x = 0, facing the sensor at x = −1; points every 1 cm) with one column of points
+  // missing: a slot 2 cm wide between the columns at y = ±1 cm. The splat's growth closes it in
+  // the depth image, but no template point lies on a ray through it, so table points seen
+  // through the slot (as through a handle's loop) are not witnesses; those behind the wall are.
+  const BeliefParams params = Eq13Params();
+  Hypothesis h;
+  h.class_name = "slotted_wall";
+  for (int i = -5; i <= 5; ++i) {
+    if (i == 0) continue;
+    for (int j = 0; j <= 10; ++j) {
+      h.cloud_W.emplace_back(0.0, 0.01 * i, 0.75 + 0.01 * j);
+      h.normals_W.emplace_back(-1, 0, 0);
+    }
+  }
+  h.p = 0.5;
+  const Eigen::Vector3d s(-1.0, 0.0, 0.8);
+  Observation o = SensorAt(s);
+  for (int k = 0; k < 15; ++k) {
+    const double z = 0.77 + 0.004 * k;
+    // Through the slot (y = 0 at the wall), 30 cm behind it ...
+    const Eigen::Vector3d through(0.0, 0.0, z);
+    o.table_W.push_back(s + 1.3 * (through - s));
+    // ... and behind the wall's solid part (y = 3 cm at the wall).
+    const Eigen::Vector3d behind(0.0, 0.03, z);
+    o.table_W.push_back(s + 1.3 * (behind - s));
+  }
+  const WeightRecord r = UpdateBelief({h}, o, params).weights[0];
+  EXPECT_EQ(r.free_space_points, 15);
+  EXPECT_TRUE(r.free_space);
+  const std::vector<FreeSpaceWitness> listed = FreeSpaceWitnesses(h, o, params);
+  ASSERT_EQ(listed.size(), 15u);
+  for (const FreeSpaceWitness& w : listed) {
+    EXPECT_GT(w.p_W.y(), 0.02);  // only those behind the solid part
+    EXPECT_NEAR(w.behind_m, 0.3, 0.02);
+    EXPECT_TRUE(w.table);
+  }
+}
+
 // A mug's symmetric pose 17° from the truth (one of 8, 45° apart) has its handle where the
 // sensor saw the table and nothing: its own pose violates priors. It stands for its 45° sector,
 // and at a quarter-sector turn towards the truth (−11.25°) the priors hold, so with
 // sector_priors it keeps its fitness weight; without them it is penalised. A hypothesis with no
 // sector (sector_rad 0) is judged at its own pose either way.
+// A wide open cup on the table (z = 0.75): outer wall, rim, inner wall and the inner bottom
+// 4 mm above the table, sampled every ~5 mm, outward normals (the inside's face the axis and up).
+constexpr double kCupRadius = 0.06, kCupHeight = 0.05;
+Hypothesis OpenCup(const Eigen::Vector3d& base) {
+  Hypothesis h;
+  h.class_name = "open_cup";
+  h.class_index = 0;
+  const double r_out = kCupRadius, r_in = kCupRadius - 0.004, height = kCupHeight, floor_z = 0.004;
+  for (int k = 0; k < 72; ++k) {
+    const double a = 2.0 * std::numbers::pi * k / 72.0;
+    const Eigen::Vector3d radial(std::cos(a), std::sin(a), 0.0);
+    for (double z = 0.0025; z < height; z += 0.005) {
+      h.cloud_W.push_back(base + r_out * radial + Eigen::Vector3d(0, 0, z));
+      h.normals_W.push_back(radial);
+      if (z > floor_z) {
+        h.cloud_W.push_back(base + r_in * radial + Eigen::Vector3d(0, 0, z));
+        h.normals_W.push_back(-radial);
+      }
+    }
+    h.cloud_W.push_back(base + 0.5 * (r_out + r_in) * radial + Eigen::Vector3d(0, 0, height));
+    h.normals_W.push_back(Eigen::Vector3d::UnitZ());
+  }
+  for (double x = -r_in; x <= r_in; x += 0.005) {
+    for (double y = -r_in; y <= r_in; y += 0.005) {
+      if (std::hypot(x, y) > r_in - 0.002) continue;
+      h.cloud_W.push_back(base + Eigen::Vector3d(x, y, floor_z));
+      h.normals_W.push_back(Eigen::Vector3d::UnitZ());
+    }
+  }
+  h.p = 0.5;
+  return h;
+}
+
+TEST(UpdateBelief, ACupsInnerBottomFiledAsTableStillExplainsTheTruePose) {
+  // Seen from high above, the laser sees the cup's inside and its bottom; segmentation files
+  // the bottom (4 mm above the table, within the table band) as table. The observation is the
+  // cup's own predicted-visible points, split that way, plus bare table around it.
+  const Eigen::Vector3d base(0.0, 0.0, 0.75);
+  const Hypothesis cup = OpenCup(base);
+  const Eigen::Vector3d sensor(-0.35, 0.0, 1.6);
+  BeliefParams params;
+  const HypothesisGeometry g = MakeHypothesisGeometry(cup, params);
+  const std::vector<std::uint8_t> visible =
+      PredictVisible(cup, g, sensor, PrimitiveSet({}), params, nullptr);
+  Observation o = SensorAt(sensor);
+  o.table_plane_W = Eigen::Vector4d(0, 0, 1, -0.75);
+  int bottom = 0;
+  for (size_t i = 0; i < visible.size(); ++i) {
+    if (!visible[i]) continue;
+    const bool in_band = cup.cloud_W[i].z() < 0.75 + 0.008;
+    (in_band ? o.table_W : o.target_W).push_back(cup.cloud_W[i]);
+    bottom += in_band;
+  }
+  // The bare table the sensor sees: not under the cup, not in its shadow.
+  for (double x = -0.3; x <= 0.3; x += 0.01) {
+    for (double y = -0.3; y <= 0.3; y += 0.01) {
+      const Eigen::Vector3d q(x, y, 0.75);
+      bool seen = std::hypot(x, y) > kCupRadius + 0.005;
+      for (int k = 0; k <= 40 && seen; ++k) {
+        const Eigen::Vector3d r = q + (sensor - q) * (k / 40.0);
+        seen = !(r.z() < 0.75 + kCupHeight && std::hypot(r.x(), r.y()) < kCupRadius + 0.001);
+      }
+      if (seen) o.table_W.push_back(q);
+    }
+  }
+  ASSERT_GT(bottom, 20);  // the inner bottom is in view
+  const BeliefUpdate now = UpdateBelief({cup}, o, params);
+  EXPECT_EQ(now.weights[0].PenaltyReasons(), "");
+  EXPECT_GT(now.weights[0].fitness_weight, 0.95);
+  // The earlier rule: only target and obstacle points explain, so the bottom is "seen empty".
+  BeliefParams before = params;
+  before.table_explains = false;
+  const BeliefUpdate old = UpdateBelief({cup}, o, before);
+  EXPECT_TRUE(old.weights[0].visibility);
+  EXPECT_LT(old.weights[0].fitness_weight, now.weights[0].fitness_weight);
+  // The rule still removes a wrong pose: the cup 3 cm aside predicts a rim where none was seen
+  // and cannot explain the observed rim.
+  const BeliefUpdate aside =
+      UpdateBelief({OpenCup(base + Eigen::Vector3d(0.0, 0.03, 0.0))}, o, params);
+  EXPECT_NE(aside.weights[0].PenaltyReasons(), "");
+}
+
 TEST(UpdateBelief, ASymmetricPoseIsJudgedOverItsSector) {
   const double truth = 0.5;
   const Eigen::Isometry3d X_true = testing::PoseOnTable(0.0, 0.0, truth);

@@ -63,7 +63,11 @@ TEST(DecisionParamsYaml, ErrorsNameTheFileAndField) {
             std::string::npos);
   EXPECT_NE(ErrorOf("utility_threshold: high").find("decision.utility_threshold"),
             std::string::npos);
-  EXPECT_NE(ErrorOf("termination: sometimes").find("is not utility"), std::string::npos);
+  EXPECT_NE(ErrorOf("termination: sometimes").find("is not agreement, utility"), std::string::npos);
+  EXPECT_NE(ErrorOf("zero_gain_fallback: maybe").find("is not explore or give-up"),
+            std::string::npos);
+  EXPECT_EQ(ErrorOf("termination: agreement"), "");
+  EXPECT_EQ(ErrorOf("zero_gain_fallback: give-up"), "");
   EXPECT_NE(ErrorOf("utility_threshold: 1.5").find("outside (0, 1)"), std::string::npos);
   EXPECT_NE(ErrorOf("belief: {fitness_tolerance_m: -0.001}").find("fitness_tolerance_m"),
             std::string::npos);

@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "planner/core/pose.h"
 #include "planner/decision/actions.h"
 #include "planner/decision/perception_functions.h"
 #include "tests/planner/decision/decision_fixtures.h"
@@ -414,15 +415,80 @@ TEST(Recognizer, RandomPolicyIsSeeded) {
 }
 
 TEST(Recognizer, GivesUpWhenNothingIsInformative) {
+  // The paper's rules: f ≥ Q (never, p stays near 1) and give up when every Δ_f is 0.
   Scene scene;
   scene.hypotheses = {scene.hypotheses[1]};  // one hypothesis: no view can prune another
   scene.hypotheses[0].p = 1.0;
-  Recognizer r(scene.classes, {0, 0, 0.8}, Params(), MakeGreedyPolicy(), scene.Perception());
+  DecisionParams params = Params();
+  params.termination = TerminationRule::kUtilityAndAgreement;
+  params.zero_gain_fallback = ZeroGainFallback::kGiveUp;
+  Recognizer r(scene.classes, {0, 0, 0.8}, params, MakeGreedyPolicy(), scene.Perception());
   const Decision d = r.Step(ScanAt(kStart), kStart);
   EXPECT_EQ(d.kind, DecisionKind::kGiveUp);
   EXPECT_EQ(d.reason, GiveUpReason::kNothingInformative);
   for (const auto& a : r.records()[0].actions) EXPECT_EQ(a.gain, 0.0);
   ExpectFinite(r.records()[0]);
+}
+
+TEST(Recognizer, ACertainBeliefGrasps) {
+  // One hypothesis, the true mug, that explains the view: the belief is certain though f ≈ 0.
+  Scene scene;
+  scene.hypotheses = {scene.hypotheses[1]};
+  scene.hypotheses[0].p = 1.0;
+  Recognizer r(scene.classes, {0, 0, 0.8}, Params(), MakeGreedyPolicy(), scene.Perception());
+  const Decision d = r.Step(ScanAt(kStart), kStart);
+  ASSERT_EQ(d.kind, DecisionKind::kGrasp) << d.message;
+  EXPECT_EQ(d.class_name, "mug");
+  EXPECT_LT(r.records()[0].utility, 0.5);
+  EXPECT_DOUBLE_EQ(r.records()[0].pose_agreement, 1.0);
+  // The same belief where the mug does not explain the view (turned so that its handle stands
+  // where the laser sees table): not certain, so no grasp.
+  Scene wrong;
+  wrong.hypotheses = {wrong.hypotheses[3]};  // 90° off
+  wrong.hypotheses[0].p = 1.0;
+  Recognizer w(wrong.classes, {0, 0, 0.8}, Params(), MakeGreedyPolicy(), wrong.Perception());
+  const Decision dw = w.Step(ScanAt(kStart), kStart);
+  EXPECT_NE(dw.kind, DecisionKind::kGrasp);
+  EXPECT_NE(w.records()[0].hypotheses[0].weight.PenaltyReasons(), "");
+}
+
+TEST(Recognizer, ZeroGainFallsBackToTheFarthestViewPerCost) {
+  // Two classes of the same shape: no view can tell them apart (every Δ_f is 0) and the belief
+  // stays split, so it is not certain. Greedy then looks from the view farthest in base angle
+  // from the observed ones per unit cost instead of giving up.
+  Scene scene;
+  scene.classes.push_back(scene.classes[0]);
+  scene.classes[2].name = "cup_twin";
+  Hypothesis twin = scene.hypotheses[0];
+  twin.class_name = "cup_twin";
+  twin.class_index = 2;
+  scene.hypotheses = {scene.hypotheses[0], twin};
+  for (Hypothesis& h : scene.hypotheses) h.p = 0.5;
+  Scene cup_scene(0.0, /*handle=*/false);
+  cup_scene.classes = scene.classes;
+  cup_scene.hypotheses = scene.hypotheses;
+  Recognizer r(cup_scene.classes, {0, 0, 0.8}, Params(), MakeGreedyPolicy(),
+               cup_scene.Perception());
+  const Decision d = r.Step(ScanAt(kStart), kStart);
+  ASSERT_EQ(d.kind, DecisionKind::kMoveTo) << d.message;
+  const StepRecord& r0 = r.records()[0];
+  for (const auto& a : r0.actions) EXPECT_EQ(a.gain, 0.0);
+  EXPECT_NE(r0.policy_reason.find("zero_gain_fallback"), std::string::npos);
+  double best = -1.0;
+  for (const auto& a : r0.actions) {
+    best = std::max(
+        best, std::abs(AngleDifference(a.view.base_angle_rad, kStart.base_angle_rad)) / a.cost);
+  }
+  const auto& chosen = r0.actions[r0.chosen_action];
+  EXPECT_DOUBLE_EQ(
+      std::abs(AngleDifference(chosen.view.base_angle_rad, kStart.base_angle_rad)) / chosen.cost,
+      best);
+  EXPECT_GT(std::abs(AngleDifference(chosen.view.base_angle_rad, kStart.base_angle_rad)), 0.5);
+  // With the paper's rule it gives up.
+  DecisionParams paper = Params();
+  paper.zero_gain_fallback = ZeroGainFallback::kGiveUp;
+  Recognizer g(cup_scene.classes, {0, 0, 0.8}, paper, MakeGreedyPolicy(), cup_scene.Perception());
+  EXPECT_EQ(g.Step(ScanAt(kStart), kStart).reason, GiveUpReason::kNothingInformative);
 }
 
 TEST(Recognizer, BadInputIsAStatus) {

@@ -21,11 +21,14 @@ class RaisesOnSeed1:
         return state.candidates[0]
 
 
-class SleepsOnSeed0:
-    name = "sleeps_on_seed_0"
+class SleepsOnSeed1:
+    """Sleeps on seed 1, the seed whose episode RaisesOnSeed1 shows to reach choose() (an
+    episode whose first view makes the belief certain never asks its policy)."""
+
+    name = "sleeps_on_seed_1"
 
     def choose(self, state):
-        if state.seed == 0:
+        if state.seed == 1:
             time.sleep(3600)
         return state.candidates[0]
 

@@ -1,4 +1,5 @@
 #include "sim/campaign/summary.h"
+#include "sim/campaign/truth_probe_summary.h"
 
 #include <gtest/gtest.h>
 
@@ -309,7 +310,7 @@ TEST(SummaryJson, OlderResultsWithoutTheMetricsStillLoad) {
   v2.scene_start_views = 17;
   v2.scene = "paper_scene_2";
   const std::string text = v2.ToJsonLine();
-  EXPECT_EQ(text.rfind(R"({"schema":"vantage.result/2",)", 0), 0U) << text;
+  EXPECT_EQ(text.rfind(R"({"schema":"vantage.result/3",)", 0), 0U) << text;
   const ResultLine back = ResultLine::FromJson(text);
   EXPECT_TRUE(back.SameResult(v2));
   EXPECT_EQ(back.scene, "paper_scene_2");
@@ -317,6 +318,25 @@ TEST(SummaryJson, OlderResultsWithoutTheMetricsStillLoad) {
   EXPECT_THROW(ResultLine::FromJson(R"({"schema":"vantage.result/9","seed":1,"policy":"greedy",)"
                                     R"("result":"success"})"),
                std::runtime_error);
+  // Version 2 lines (before the truth probe) still read, without a probe.
+  const ResultLine v2_line = ResultLine::FromJson(
+      R"({"schema":"vantage.result/2","seed":1,"policy":"greedy","result":"success"})");
+  EXPECT_FALSE(v2_line.truth_probe.has_value());
+  // Version 3: the truth probe's totals round-trip and take part in the comparison.
+  ResultLine v3 = v2;
+  TruthProbeTotals probe;
+  probe.views = 3;
+  probe.vetoes[2] = 1;
+  probe.any_veto = 1;
+  probe.fitness_weights = {0.5, 0.9, 0.95};
+  probe.generated = true;
+  probe.final_rank = 2;
+  v3.truth_probe = probe;
+  const ResultLine v3_back = ResultLine::FromJson(v3.ToJsonLine());
+  ASSERT_TRUE(v3_back.truth_probe.has_value());
+  EXPECT_TRUE(*v3_back.truth_probe == probe);
+  EXPECT_TRUE(v3_back.SameResult(v3));
+  EXPECT_FALSE(v3_back.SameResult(v2));
 }
 
 TEST(SummaryJson, ReportsTheSceneGeneratorsDrawsOncePerSeed) {
