@@ -87,6 +87,15 @@ std::optional<std::string> Validate(const DecisionParams& p) {
   if (!non_negative(p.refine_max_move_m) || !non_negative(p.refine_max_turn_rad)) {
     return std::string("refine_max_move_m and refine_max_turn_rad must be >= 0");
   }
+  if (!(p.track_max_move_m >= 0.0 && p.track_max_move_m <= 0.5)) {
+    return Describe("track_max_move_m", p.track_max_move_m, "is outside [0, 0.5] m");
+  }
+  if (!(p.track_max_turn_rad >= 0.0 && p.track_max_turn_rad <= 3.2)) {
+    return Describe("track_max_turn_rad", p.track_max_turn_rad, "is outside [0, 3.2] rad");
+  }
+  if (!(p.birth_fitness_weight >= 0.0 && p.birth_fitness_weight <= 1.0)) {
+    return Describe("birth_fitness_weight", p.birth_fitness_weight, "is outside [0, 1]");
+  }
   if (p.max_observations < 1 || p.max_observations > 1000) {
     return Describe("max_observations", p.max_observations, "is outside [1, 1000]");
   }

@@ -88,6 +88,14 @@ TEST(DecisionParamsYaml, RefusesNonFiniteAndUnboundedValues) {
             std::string::npos);
   EXPECT_NE(ErrorOf("max_observations: 1000000").find("is outside [1, 1000]"), std::string::npos);
   EXPECT_EQ(ErrorOf("grid: {base_steps_each_side: 100}\nmax_observations: 1000"), "");
+  // The tracking and birth parameters: bounded moves, weights in [0, 1].
+  EXPECT_NE(ErrorOf("track_max_move_m: 2").find("track_max_move_m"), std::string::npos);
+  EXPECT_NE(ErrorOf("track_max_turn_rad: -0.1").find("track_max_turn_rad"), std::string::npos);
+  EXPECT_NE(ErrorOf("birth_fitness_weight: 1.5").find("birth_fitness_weight"), std::string::npos);
+  EXPECT_NE(ErrorOf("certain_min_fitness_weight: -1").find("certain_min_fitness_weight"),
+            std::string::npos);
+  EXPECT_EQ(ErrorOf("track_max_move_m: 0.05\ntrack_max_turn_rad: 0.5\nbirth_fitness_weight: 0"),
+            "");
 }
 
 }  // namespace
