@@ -218,7 +218,8 @@ RegistrationModel PrepareModel(const ObjectClass& object_class, int class_index,
   return model;
 }
 
-RegistrationTarget PrepareTarget(const Observation& observation, const PerceptionParams& params) {
+RegistrationTarget PrepareTargetGeometry(const Observation& observation,
+                                         const PerceptionParams& params) {
   RegistrationTarget target;
   Eigen::Vector3d n = observation.table_plane_W.head<3>();
   const double norm = n.norm();
@@ -238,8 +239,14 @@ RegistrationTarget PrepareTarget(const Observation& observation, const Perceptio
   target.p_T = perception::VoxelCentroids(p_T, params.registration_voxel_m);
   target.n_T = perception::EstimateNormals(target.p_T, params.normal_radius_m,
                                            {X_TW * observation.sensor_origin_W});
-  target.features = perception::ComputeFpfh(target.p_T, target.n_T, params.fpfh_radius_m);
   for (const auto& p : target.p_T) target.top_m = std::max(target.top_m, p.z());
+  return target;
+}
+
+RegistrationTarget PrepareTarget(const Observation& observation, const PerceptionParams& params) {
+  RegistrationTarget target = PrepareTargetGeometry(observation, params);
+  if (!(observation.table_plane_W.head<3>().norm() > 0.0)) return target;
+  target.features = perception::ComputeFpfh(target.p_T, target.n_T, params.fpfh_radius_m);
   target.footprint_diameter_m = FootprintDiameter(target.p_T);
   return target;
 }

@@ -73,6 +73,10 @@ struct RegistrationTarget {
 
 /// Voxel-filters the observation's target (registration_voxel_m) and computes its features.
 RegistrationTarget PrepareTarget(const Observation& observation, const PerceptionParams& params);
+/// PrepareTarget's frame, points, normals and top without the FPFH features and the footprint
+/// diameter: what ICP and the fitness read (per-step tracking).
+RegistrationTarget PrepareTargetGeometry(const Observation& observation,
+                                         const PerceptionParams& params);
 
 /// The outcome of registering one (class, stable pose).
 struct PlanarRegistration {

@@ -25,27 +25,8 @@ namespace {
 // PrepareTarget without the FPFH features: ICP and the fitness read only the points and their
 // normals, and the features of every scan's target points cost more than the refinements.
 RegistrationTarget TrackingTarget(const Observation& observation, const PerceptionParams& params) {
-  RegistrationTarget target;
-  Eigen::Vector3d n = observation.table_plane_W.head<3>();
-  const double norm = n.norm();
-  if (!(norm > 0.0) || observation.target_W.empty()) return target;
-  n /= norm;
-  const double d = observation.table_plane_W(3) / norm;
-  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  for (const auto& p : observation.target_W) centroid += p;
-  centroid /= static_cast<double>(observation.target_W.size());
-  target.X_WT.linear() =
-      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), n).toRotationMatrix();
-  target.X_WT.translation() = centroid - (n.dot(centroid) + d) * n;
-  const Eigen::Isometry3d X_TW = target.X_WT.inverse();
-  std::vector<Eigen::Vector3d> p_T;
-  p_T.reserve(observation.target_W.size());
-  for (const auto& p : observation.target_W) p_T.push_back(X_TW * p);
-  target.p_T = perception::VoxelCentroids(p_T, params.registration_voxel_m);
-  target.n_T = perception::EstimateNormals(target.p_T, params.normal_radius_m,
-                                           {X_TW * observation.sensor_origin_W});
-  for (const auto& p : target.p_T) target.top_m = std::max(target.top_m, p.z());
-  return target;
+  if (observation.target_W.empty()) return RegistrationTarget{};
+  return PrepareTargetGeometry(observation, params);
 }
 
 }  // namespace
