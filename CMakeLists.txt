@@ -16,6 +16,7 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(VantageOptions)
 include(VantageDependencies)
 
+add_subdirectory(common)
 add_subdirectory(planner)
 add_subdirectory(sim)
 add_subdirectory(python)

@@ -5,7 +5,7 @@ file(GLOB_RECURSE planner_headers CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}
 
 add_library(vantage_planner ${planner_sources} ${planner_headers})
 target_include_directories(vantage_planner PUBLIC "${PROJECT_SOURCE_DIR}")
-target_link_libraries(vantage_planner PUBLIC vantage_pcl Eigen3::Eigen yaml-cpp
+target_link_libraries(vantage_planner PUBLIC vantage_common vantage_pcl Eigen3::Eigen yaml-cpp
                                              nlohmann_json::nlohmann_json Threads::Threads)
 # The checkout, for the default object database (assets/objects; VANTAGE_OBJECT_DB overrides it).
 # On that file alone, so the other objects stay the same for every checkout (a shared ccache).
@@ -20,6 +20,7 @@ add_custom_command(
   COMMAND "${CMAKE_COMMAND}" "-DSOURCES=${planner_sources};${planner_headers}" "-DSTAMP=${stamp}"
           -P "${PROJECT_SOURCE_DIR}/cmake/CheckPlannerIncludes.cmake"
   DEPENDS ${planner_sources} ${planner_headers} "${PROJECT_SOURCE_DIR}/cmake/CheckPlannerIncludes.cmake"
+          "${PROJECT_SOURCE_DIR}/cmake/CheckIncludes.cmake"
   COMMENT "Checking that planner/ includes no sim-side headers"
   VERBATIM)
 add_custom_target(vantage_planner_include_check DEPENDS "${stamp}")

@@ -28,7 +28,7 @@ endfunction()
 # runner's (results.jsonl, campaign.json, the Slurm script, child processes and signals). Their
 # libraries build without Bullet, urdfdom, assimp and OSMesa, which keeps that build short; the
 # simulator's tests run sanitized with VANTAGE_SANITIZE=1 tools/run.sh test.
-set(vantage_sanitizer_ci_tests "^(planner_|sim_campaign_)")
+set(vantage_sanitizer_ci_tests "^(common_|planner_|sim_campaign_)")
 add_custom_target(sanitizer_ci_tests)
 
 # vantage_bench(SOURCE LIBS...): a Google Benchmark binary, built by default, not run by ctest.
@@ -48,6 +48,7 @@ target_compile_definitions(vantage_test_support INTERFACE
                            VANTAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            VANTAGE_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
+add_subdirectory(common)
 add_subdirectory(planner)
 add_subdirectory(sim)
 add_subdirectory(tools)

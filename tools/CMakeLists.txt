@@ -14,8 +14,10 @@ list(REMOVE_ITEM vantage_cli_sources "${CMAKE_CURRENT_SOURCE_DIR}/vantage/episod
      "${CMAKE_CURRENT_SOURCE_DIR}/vantage/python_tool.cc"
      "${CMAKE_CURRENT_SOURCE_DIR}/vantage/run_command.cc")
 add_executable(vantage ${vantage_cli_sources})
-target_link_libraries(vantage PRIVATE vantage_episode_command vantage_sim vantage_planner
-                                      vantage_python_bridge pybind11::embed CLI11::CLI11)
+# The `objects` and `perceive` commands are the ones that use vantage_objects.
+target_link_libraries(vantage PRIVATE vantage_episode_command vantage_sim vantage_objects
+                                      vantage_campaign vantage_planner vantage_python_bridge
+                                      pybind11::embed CLI11::CLI11)
 target_compile_definitions(vantage PRIVATE VANTAGE_VERSION="${PROJECT_VERSION}"
                                           VANTAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 vantage_strict(vantage)

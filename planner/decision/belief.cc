@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "planner/decision/parallel.h"
+#include "common/parallel.h"
 
 namespace vantage::planner {
 namespace {
@@ -306,10 +306,10 @@ BeliefUpdate UpdateBelief(std::vector<Hypothesis> belief, const Observation& obs
       }
       measured.push_back(first);
     }
-    decision::ParallelFor(n, num_threads, [&](int i) {
+    common::ParallelFor(n, num_threads, [&](int i) {
       if (measured[i] == i) kept.geometries[i] = MakeHypothesisGeometry(belief[i], params);
     });
-    decision::ParallelFor(n, num_threads, [&](int i) {
+    common::ParallelFor(n, num_threads, [&](int i) {
       if (measured[i] == i) return;
       kept.geometries[i] =
           MakeHypothesisGeometry(belief[i], params, kept.geometries[measured[i]].spacing_m);
@@ -325,7 +325,7 @@ BeliefUpdate UpdateBelief(std::vector<Hypothesis> belief, const Observation& obs
                                  {&observation.table_W, &observation.obstacle_W});
 
   out.weights.resize(belief.size());
-  decision::ParallelFor(n, num_threads, [&](int i) {
+  common::ParallelFor(n, num_threads, [&](int i) {
     if (!(std::isfinite(belief[i].p) && belief[i].p > 0.0)) {
       WeightRecord dead;
       dead.weighed = false;

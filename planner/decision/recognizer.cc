@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/check.h"
 #include "planner/decision/actions.h"
 #include "planner/decision/target_tracking.h"
 #include "planner/objects/pose_distance.h"
@@ -501,12 +502,14 @@ std::vector<ActionGain> Recognizer::candidate_actions() const {
 bool Recognizer::gains_computed() const { return pending_ && !pending_->gains.empty(); }
 
 Decision Recognizer::FinishPending(Decision decision) {
+  VANTAGE_CHECK(pending_);
   StepRecord record = std::move(pending_->record);
   pending_.reset();
   return Finish(record, std::move(decision));
 }
 
 std::optional<Decision> Recognizer::TryCandidate(int c) {
+  VANTAGE_CHECK(pending_ && c >= 0 && c < static_cast<int>(pending_->candidates.size()));
   PendingStep& step = *pending_;
   const ViewPose target = grid_[step.candidates[c]];
   std::string refused = move_check_ ? move_check_(target) : std::string();

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "common/parallel.h"
 #include "planner/decision/actions.h"
-#include "planner/decision/parallel.h"
 
 namespace vantage::planner {
 
@@ -351,7 +351,7 @@ ExpectedUtilityModel::ExpectedUtilityModel(const std::vector<Hypothesis>& hypoth
     : hypotheses_(hypotheses), params_(params) {
   const int n = static_cast<int>(hypotheses.size());
   geometries_.resize(hypotheses.size());
-  decision::ParallelFor(n, num_threads, [&](int i) {
+  common::ParallelFor(n, num_threads, [&](int i) {
     const bool known = geometries.size() == hypotheses.size() && geometries[i] != nullptr;
     geometries_[i] = known ? *geometries[i] : MakeHypothesisGeometry(hypotheses[i], params_);
   });
@@ -393,13 +393,13 @@ ExpectedUtilityModel::ExpectedUtilityModel(const std::vector<Hypothesis>& hypoth
     }
   }
   wide_grids_.resize(h);
-  decision::ParallelFor(static_cast<int>(h), num_threads, [&](int x) {
+  common::ParallelFor(static_cast<int>(h), num_threads, [&](int x) {
     wide_grids_[x] = decision::PointGrid(*clouds[x], std::max(c, 1e-4));
   });
   std::vector<const decision::PointGrid*> grids(h);
   for (size_t y = 0; y < h; ++y) grids[y] = &geometries_[slots_[y]].grid;
   const PairNeighbourBlocks blocks(clouds, std::max(c / 3.0, 1e-4));
-  decision::ParallelFor(blocks.cells(), num_threads, [&](int cell) {
+  common::ParallelFor(blocks.cells(), num_threads, [&](int cell) {
     blocks.Block(
         cell, c, stride_, near, grids,
         [&](int x, int i, int y, int count, const double* distance, const std::int32_t* index) {
@@ -474,7 +474,7 @@ std::vector<ActionGain> ExpectedUtilityModel::EvaluateSensors(
     // Per view and live hypothesis: the prediction's mask and its visible point count.
     std::vector<std::vector<std::uint8_t>> masks(static_cast<size_t>(views) * h);
     std::vector<int> counts(static_cast<size_t>(views) * h, 0);
-    decision::ParallelFor(views * h, num_threads, [&](int item) {
+    common::ParallelFor(views * h, num_threads, [&](int item) {
       const int a = item / h, x = item % h;
       const int i = slots_[live[x]];
       masks[item] = PredictVisible(belief[i], geometries_[i], sensors_W[first + a], primitives,
@@ -487,7 +487,7 @@ std::vector<ActionGain> ExpectedUtilityModel::EvaluateSensors(
     std::vector<std::vector<std::uint64_t>> seen(static_cast<size_t>(h));
     std::vector<CoarseOccupancy> coarse(static_cast<size_t>(h));
     std::vector<int> queries(static_cast<size_t>(views) * h, 0);
-    decision::ParallelFor(h, num_threads, [&](int x) {
+    common::ParallelFor(h, num_threads, [&](int x) {
       const int i = slots_[live[x]];
       const size_t n = belief[i].cloud_W.size();
       seen[x].assign(n, 0);
@@ -513,7 +513,7 @@ std::vector<ActionGain> ExpectedUtilityModel::EvaluateSensors(
     std::vector<double> sum(hh * views, 0.0);
     std::vector<int> unexplained(hh * views, 0);
     std::vector<int> unshaped(hh * views, 0);
-    decision::ParallelFor(static_cast<int>(hh), num_threads, [&](int pair) {
+    common::ParallelFor(static_cast<int>(hh), num_threads, [&](int pair) {
       const int x = pair / h, y = pair % h;
       if (x == y) return;
       const auto& cloud_x = belief[slots_[live[x]]].cloud_W;

@@ -9,7 +9,7 @@
 #include <numeric>
 #include <stdexcept>
 
-#include "planner/perception/parallel.h"
+#include "common/parallel.h"
 #include "planner/perception/point_grid.h"
 
 namespace vantage::planner::perception {
@@ -139,7 +139,7 @@ std::vector<Eigen::Vector3d> EstimateNormals(const std::vector<Eigen::Vector3d>&
   // Blocks of points per task: one point is too little work to hand out alone.
   constexpr std::size_t kBlock = 256;
   const int blocks = static_cast<int>((points.size() + kBlock - 1) / kBlock);
-  ParallelFor(blocks, threads, [&](int block) {
+  common::ParallelFor(blocks, threads, [&](int block) {
     const std::size_t end = std::min(points.size(), (static_cast<std::size_t>(block) + 1) * kBlock);
     for (std::size_t i = static_cast<std::size_t>(block) * kBlock; i < end; ++i) {
       const Eigen::Vector3d& view = viewpoints.size() == 1 ? viewpoints[0] : viewpoints[i];

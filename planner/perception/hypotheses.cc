@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "planner/perception/parallel.h"
+#include "common/parallel.h"
 #include "planner/perception/perception.h"
 
 namespace vantage::planner {
@@ -32,8 +32,8 @@ PreparedDatabase PrepareDatabase(const std::vector<ObjectClass>& classes,
                                  const PerceptionParams& params) {
   PreparedDatabase prepared;
   prepared.models.resize(classes.size());
-  perception::ParallelFor(static_cast<int>(classes.size()), params.threads,
-                          [&](int c) { prepared.models[c] = PrepareModel(classes[c], c, params); });
+  common::ParallelFor(static_cast<int>(classes.size()), params.threads,
+                      [&](int c) { prepared.models[c] = PrepareModel(classes[c], c, params); });
   return prepared;
 }
 
@@ -72,7 +72,7 @@ HypothesisSet GenerateHypotheses(const Observation& observation,
   }
   out.registrations.resize(tasks.size());
   const std::uint64_t view_seed = Mix(params.seed, target.p_T.size());
-  perception::ParallelFor(static_cast<int>(tasks.size()), params.threads, [&](int k) {
+  common::ParallelFor(static_cast<int>(tasks.size()), params.threads, [&](int k) {
     const auto [c, s] = tasks[k];
     out.registrations[k] =
         RegisterPlanar(target, prepared.models[c], s, params, Mix(Mix(view_seed, c), s));

@@ -12,7 +12,7 @@
 #include <filesystem>
 #include <string>
 
-#include "planner/core/atomic_file.h"
+#include "common/atomic_file.h"
 
 namespace vantage::planner {
 
@@ -47,7 +47,7 @@ std::string PcdFileBytes(const pcl::PointCloud<PointT>& cloud) {
 /// Writes PcdFileBytes(cloud) to `path` atomically. @throws std::runtime_error naming the path.
 template <typename PointT>
 void WritePcdAtomically(const std::filesystem::path& path, const pcl::PointCloud<PointT>& cloud) {
-  WriteFileAtomically(path, PcdFileBytes(cloud));
+  common::WriteFileAtomically(path, PcdFileBytes(cloud));
 }
 
 }  // namespace vantage::planner

@@ -7,8 +7,8 @@
 #include <random>
 #include <vector>
 
+#include "common/parallel.h"
 #include "planner/perception/cloud_ops.h"
-#include "planner/perception/parallel.h"
 
 namespace vantage::planner {
 namespace {
@@ -190,7 +190,7 @@ Best Ransac(const Context& ctx, const PerceptionParams& params, std::mt19937_64&
   std::vector<Model> models(samples.size());
   std::vector<std::size_t> support(samples.size(), 0);
   std::vector<char> valid(samples.size(), 0);
-  perception::ParallelFor(iterations, params.threads, [&](int it) {
+  common::ParallelFor(iterations, params.threads, [&](int it) {
     const auto [i, j] = samples[it];
     if (i == j) return;
     Model m;

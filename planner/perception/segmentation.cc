@@ -20,8 +20,8 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "common/parallel.h"
 #include "planner/perception/cloud_ops.h"
-#include "planner/perception/parallel.h"
 #include "planner/perception/perception.h"
 #include "planner/perception/point_grid.h"
 #include "planner/perception/primitives.h"
@@ -75,7 +75,7 @@ std::vector<Plane> FindPlanes(const std::vector<Eigen::Vector3d>& points, const 
     }
     std::vector<Eigen::Vector4d> candidate(samples.size(), Eigen::Vector4d::Zero());
     std::vector<std::size_t> support(samples.size(), 0);
-    perception::ParallelFor(iterations, params.threads, [&](int it) {
+    common::ParallelFor(iterations, params.threads, [&](int it) {
       const Eigen::Vector3d& a = points[samples[it][0]];
       const Eigen::Vector3d& b = points[samples[it][1]];
       const Eigen::Vector3d& c = points[samples[it][2]];

@@ -17,7 +17,7 @@
 #include <thread>
 #include <vector>
 
-#include "planner/core/atomic_file.h"
+#include "common/atomic_file.h"
 #include "python/bridge/policy_bridge.h"
 #include "sim/campaign/process.h"
 #include "tools/vantage/episode_args.h"

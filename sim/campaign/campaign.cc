@@ -22,8 +22,8 @@
 #include <stdexcept>
 #include <thread>
 
-#include "planner/core/atomic_file.h"
-#include "planner/core/random.h"
+#include "common/atomic_file.h"
+#include "common/random.h"
 #include "sim/campaign/process.h"
 #include "sim/campaign/summary.h"
 
@@ -343,7 +343,7 @@ std::size_t ApplyAudit(const std::filesystem::path& dir, const ResultsAudit& aud
     const auto size = std::filesystem::file_size(results_path, ec);
     return ec ? 0 : static_cast<std::size_t>(size) - audit.torn_text.size();
   }
-  WriteFileAtomically(results_path, kept);
+  common::WriteFileAtomically(results_path, kept);
   return kept.size();
 }
 
@@ -599,7 +599,7 @@ std::vector<WorkItem> PlanItems(const CampaignSpec& spec) {
     const auto span = static_cast<std::uint64_t>(spec.objects.size());
     const int objects = static_cast<int>(
         spec.objects.first +
-        static_cast<long long>(SplitMix64(static_cast<std::uint64_t>(seed)) % span));
+        static_cast<long long>(common::SplitMix64(static_cast<std::uint64_t>(seed)) % span));
     for (const std::string& policy : spec.policies) items.push_back({seed, policy, objects, ""});
   }
   return items;
@@ -734,8 +734,8 @@ void WriteSummary(const std::filesystem::path& dir,
   options.timed_episodes = episodes;
   options.jobs = std::max(1, options.jobs);
   if (timed_dirs.size() > 1) options.shards = timed;
-  WriteFileAtomically(dir / "summary.json", SummaryJson(results, options));
-  WriteFileAtomically(dir / "summary.md", SummaryMarkdown(results, options));
+  common::WriteFileAtomically(dir / "summary.json", SummaryJson(results, options));
+  common::WriteFileAtomically(dir / "summary.md", SummaryMarkdown(results, options));
 }
 
 ResultsAudit AuditResults(const CampaignSpec& spec, const std::filesystem::path& results_path) {
@@ -867,7 +867,7 @@ CampaignReport RunCampaign(const CampaignSpec& spec, const RunnerOptions& option
         "to results.rejected.jsonl and redo their episodes");
   }
   MakeDirectory(out / "episodes");
-  if (!stored) WriteFileAtomically(spec_path, spec.ToJson());
+  if (!stored) common::WriteFileAtomically(spec_path, spec.ToJson());
   std::size_t valid_bytes = ApplyAudit(out, audit, options.progress);
   ResultAppender appender(results_path, valid_bytes);
 
@@ -1070,10 +1070,10 @@ int MergeCampaigns(const std::vector<std::filesystem::path>& dirs,
     }
   }
   const CampaignLock lock(out_dir);
-  WriteFileAtomically(out_dir / "campaign.json", merged_spec->ToJson());
+  common::WriteFileAtomically(out_dir / "campaign.json", merged_spec->ToJson());
   std::string text;
   for (const ResultLine& r : all) text += r.ToJsonLine() + "\n";
-  WriteFileAtomically(out_dir / "results.jsonl", text);
+  common::WriteFileAtomically(out_dir / "results.jsonl", text);
   WriteSummary(out_dir, dirs);
   return static_cast<int>(merged.size());
 }

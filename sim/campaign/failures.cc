@@ -14,7 +14,7 @@
 #include <thread>
 #include <tuple>
 
-#include "planner/core/atomic_file.h"
+#include "common/atomic_file.h"
 #include "sim/campaign/campaign.h"
 #include "sim/campaign/process.h"
 #include "sim/campaign/summary.h"
@@ -207,7 +207,7 @@ std::vector<FailureSnapshot> SnapshotFailures(const std::filesystem::path& dir,
                                  {"reproduced", s.reproduced},
                                  {"note", s.note}});
   }
-  WriteFileAtomically(root / "index.json", index.dump(2) + "\n");
+  common::WriteFileAtomically(root / "index.json", index.dump(2) + "\n");
   return snapshots;
 }
 

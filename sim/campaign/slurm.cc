@@ -17,7 +17,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "planner/core/atomic_file.h"
+#include "common/atomic_file.h"
 #include "sim/campaign/process.h"
 
 namespace vantage::sim {
@@ -261,15 +261,15 @@ SlurmPlan PrepareSlurmCampaign(const CampaignSpec& spec, SlurmOptions& o) {
   // The script first: an option it refuses leaves nothing behind.
   const std::string script = plan.indices.empty() ? "" : SlurmArrayScript(spec, o, plan.indices);
   if (stored_tasks == 0) {
-    WriteFileAtomically(spec_path, spec.ToJson());
+    common::WriteFileAtomically(spec_path, spec.ToJson());
     nlohmann::ordered_json a;
     a["array_tasks"] = o.array_tasks;
     a["job_ids"] = nlohmann::ordered_json::array();
-    WriteFileAtomically(ArrayJsonPath(out), a.dump(2) + "\n");
+    common::WriteFileAtomically(ArrayJsonPath(out), a.dump(2) + "\n");
   }
   plan.script = out / "slurm" / "campaign.sbatch";
   if (!plan.indices.empty()) {
-    WriteFileAtomically(plan.script, script);
+    common::WriteFileAtomically(plan.script, script);
     std::filesystem::permissions(plan.script, std::filesystem::perms::owner_exec,
                                  std::filesystem::perm_options::add, ec);
   }
@@ -324,7 +324,7 @@ std::string SubmitSlurmArray(const SlurmPlan& plan, const SlurmOptions& o) {
     throw std::runtime_error(ArrayJsonPath(o.out_dir).string() + ": field 'job_ids': " + e.what() +
                              " (job " + id + " was submitted)");
   }
-  WriteFileAtomically(ArrayJsonPath(o.out_dir), a.dump(2) + "\n");
+  common::WriteFileAtomically(ArrayJsonPath(o.out_dir), a.dump(2) + "\n");
   return id;
 }
 

@@ -11,8 +11,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "planner/core/atomic_file.h"
-#include "planner/core/random.h"
+#include "common/atomic_file.h"
+#include "common/random.h"
 #include "planner/decision/record_json.h"
 #include "planner/planner.h"
 #include "sim/core/version.h"
@@ -38,7 +38,7 @@ double Since(Clock::time_point t0) {
 
 // splitmix64 of (seed, index): each sweep's noise seed.
 std::uint64_t SweepSeed(std::uint64_t seed, int index) {
-  return SplitMix64(seed * 0x100000001B3ULL + static_cast<std::uint64_t>(index) + 1);
+  return common::SplitMix64(seed * 0x100000001B3ULL + static_cast<std::uint64_t>(index) + 1);
 }
 
 std::string ViewText(const planner::ViewPose& v) {
@@ -87,6 +87,24 @@ Json SceneGenerationJson(const SceneRejections& g) {
 }
 
 }  // namespace
+
+std::string_view ToString(Outcome outcome) {
+  switch (outcome) {
+    case Outcome::kSuccess:
+      return "success";
+    case Outcome::kWrongClass:
+      return "wrong_class";
+    case Outcome::kWrongPose:
+      return "wrong_pose";
+    case Outcome::kInfeasibleGrasp:
+      return "infeasible_grasp";
+    case Outcome::kGaveUp:
+      return "gave_up";
+    case Outcome::kBudgetExhausted:
+      return "budget_exhausted";
+  }
+  return "unknown";
+}
 
 double RotationErrorModuloSymmetry(const planner::ObjectClass& object_class,
                                    const Eigen::Matrix3d& R_W_true,
@@ -430,7 +448,7 @@ bool Episode::Drive(const planner::ViewPose& from, const planner::Decision& deci
       {"reason", move.reason},
       {"cost", {{"theta", cost.theta}, {"h", cost.h}, {"c0", cost.c0}, {"total", cost.total}}}};
   if (!move.ok) {
-    outcome_ = "gave_up";
+    outcome_ = Outcome::kGaveUp;
     reason_ = "the sim refused the move to " + ViewText(decision.view) + ": " + move.reason;
     reason_kind_ = "move_refused";
     return false;
@@ -462,10 +480,11 @@ void Episode::Recognize() {
 }
 
 void Episode::Score() {
-  if (!outcome_.empty()) return;  // the sim refused a move
+  if (outcome_) return;  // the sim refused a move
   if (decision_.kind == planner::DecisionKind::kGiveUp) {
-    outcome_ = decision_.reason == planner::GiveUpReason::kBudgetExhausted ? "budget_exhausted"
-                                                                           : "gave_up";
+    outcome_ = decision_.reason == planner::GiveUpReason::kBudgetExhausted
+                   ? Outcome::kBudgetExhausted
+                   : Outcome::kGaveUp;
     reason_ = std::string(planner::ToString(decision_.reason)) + ": " + decision_.message;
     reason_kind_ = std::string(planner::ToString(decision_.reason));
     return;
@@ -473,7 +492,7 @@ void Episode::Score() {
   const bool class_right = decision_.class_name == truth_.class_name;
   score_["class_right"] = class_right;
   if (!class_right) {
-    outcome_ = "wrong_class";
+    outcome_ = Outcome::kWrongClass;
     reason_ = "chose " + decision_.class_name + ", the target is a " + truth_.class_name;
     reason_kind_ = "wrong_class";
     return;
@@ -490,7 +509,7 @@ void Episode::Score() {
     std::ostringstream s;
     s << std::fixed << std::setprecision(3) << "pose off by " << translation_m * 100.0 << " cm and "
       << rotation_rad * 180.0 / std::numbers::pi << "° modulo symmetry (tolerance 2 cm, 15°)";
-    outcome_ = "wrong_pose";
+    outcome_ = Outcome::kWrongPose;
     reason_ = s.str();
     reason_kind_ = off_m && off_rad ? "position_and_rotation" : (off_m ? "position" : "rotation");
     return;
@@ -521,7 +540,7 @@ void Episode::ScoreGrasp() {
                      {"collisions", check.collisions},
                      {"left_finger_contact", check.left_finger_contact},
                      {"right_finger_contact", check.right_finger_contact}};
-  outcome_ = check.feasible ? "success" : "infeasible_grasp";
+  outcome_ = check.feasible ? Outcome::kSuccess : Outcome::kInfeasibleGrasp;
   reason_ = check.reason;
   if (!check.feasible) {
     reason_kind_ = check.collisions.empty() ? "no_finger_contact" : "gripper_collision";
@@ -570,12 +589,12 @@ void Episode::Write() {
   }
   j["steps"] = steps_;
   j["decision"] = planner::DecisionJson(decision_);
-  j["result"] = {{"outcome", outcome_},
+  j["result"] = {{"outcome", std::string(ToString(*outcome_))},
                  {"reason", reason_},
                  {"reason_kind", reason_kind_},
                  {"score", score_},
                  {"recognized", recognition_.recognized},
-                 {"success", recognition_.recognized && outcome_ == "success"},
+                 {"success", recognition_.recognized && *outcome_ == Outcome::kSuccess},
                  {"recognition", RecognitionJson(recognition_)}};
   j["scene_generation"] =
       options_.scene_generation ? SceneGenerationJson(*options_.scene_generation) : Json(nullptr);
@@ -591,17 +610,17 @@ void Episode::Write() {
       {"total_s", Since(t_start_)}, {"threads", options_.threads}, {"steps", step_timings_}};
 
   EpisodeSummary summary;
-  summary.outcome = outcome_;
+  summary.outcome = *outcome_;
   summary.reason = reason_;
   summary.observations = observations;
   summary.cost = cost_total;
   summary.robot_time_s = motion_s_ + sweep_s_;
   if (!options_.out_dir.empty()) {
     summary.episode_json = options_.out_dir / "episode.json";
-    WriteFileAtomically(summary.episode_json, j.dump(2) + "\n");
+    common::WriteFileAtomically(summary.episode_json, j.dump(2) + "\n");
   }
   if (log_ != nullptr) {
-    *log_ << "result " << outcome_ << (reason_.empty() ? "" : " (" + reason_ + ")")
+    *log_ << "result " << ToString(*outcome_) << (reason_.empty() ? "" : " (" + reason_ + ")")
           << "  observations " << observations << "  cost " << std::fixed << std::setprecision(3)
           << cost_total << "  robot time " << std::setprecision(1) << summary.robot_time_s
           << " s  wall " << Since(t_start_) << " s\n";

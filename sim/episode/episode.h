@@ -17,6 +17,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "planner/core/hypothesis.h"
@@ -98,11 +99,23 @@ planner::DecisionParams EpisodeDecisionParams(const EpisodeOptions& options);
 std::function<std::string(const World&, const std::string&)> GraspableTargetCondition(
     const planner::ObjectDatabase& database, const Pr2Model& pr2, const EpisodeOptions& options);
 
+/// How an episode ended, scored against ground truth.
+enum class Outcome {
+  kSuccess,          ///< right class, pose within tolerance, the grasp feasible
+  kWrongClass,       ///< grasped as another class
+  kWrongPose,        ///< right class, pose off by more than ScoringParams' tolerances
+  kInfeasibleGrasp,  ///< right class and pose, but the gripper collides or misses the target
+  kGaveUp,           ///< the planner gave up, or the sim refused a move
+  kBudgetExhausted,  ///< max_observations scans without reaching the threshold
+};
+/// success | wrong_class | wrong_pose | infeasible_grasp | gave_up | budget_exhausted (as
+/// episode.json's result.outcome; a campaign adds `error` for an episode that failed to run).
+std::string_view ToString(Outcome outcome);
+
 /// What the caller prints and a campaign reads (the full story is in episode.json).
 struct EpisodeSummary {
-  std::string outcome;  ///< success | wrong_class | wrong_pose | infeasible_grasp | gave_up |
-                        ///< budget_exhausted | error
-  std::string reason;   ///< why, for every outcome but success
+  Outcome outcome = Outcome::kGaveUp;
+  std::string reason;  ///< why, for every outcome but success
   int observations = 0;
   double cost = 0.0;
   double robot_time_s = 0.0;
@@ -278,7 +291,8 @@ class Episode {
   double settle_s_ = 0.0, scoring_s_ = 0.0;
 
   // Scoring and writing.
-  std::string outcome_, reason_;
+  std::optional<Outcome> outcome_;  // set by a refused move or by scoring
+  std::string reason_;
   std::string reason_kind_;  // a stable category of the reason (no numbers): what campaigns group
   planner::Json score_;      // null unless the planner grasped
   Recognition recognition_;  // the recognized metric (Recognize)

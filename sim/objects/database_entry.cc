@@ -9,7 +9,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "planner/core/atomic_file.h"
+#include "common/atomic_file.h"
 #include "sim/core/mesh_io.h"
 #include "sim/objects/grasps.h"
 #include "sim/objects/mesh_tools.h"
@@ -413,7 +413,7 @@ void WriteDatabaseEntry(const DatabaseEntry& entry, const fs::path& class_dir) {
     y += "    quaternion_OG_wxyz: " + Vec(Wxyz(g.X_OG.linear()), 6) + "\n";
     y += "    opening_m: " + Num(g.opening_m, 4) + "\n";
   }
-  WriteFileAtomically(class_dir / "object.yaml", y);
+  common::WriteFileAtomically(class_dir / "object.yaml", y);
 }
 
 fs::path InstallDatabaseEntry(const DatabaseEntry& entry, const fs::path& db_dir) {

@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
-#include "planner/core/atomic_file.h"
+#include "common/atomic_file.h"
 
 namespace vantage::sim {
 
@@ -631,7 +631,7 @@ void WriteObj(const TriangleMesh& mesh, const std::string& path, const std::stri
     std::snprintf(line, sizeof(line), "f %u %u %u\n", t[0] + 1, t[1] + 1, t[2] + 1);
     out += line;
   }
-  WriteFileAtomically(path, out);
+  common::WriteFileAtomically(path, out);
 }
 
 void AppendMesh(const TriangleMesh& part, TriangleMesh& mesh) {

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "planner/core/atomic_file.h"
+#include "common/atomic_file.h"
 #include "sim/objects/database_entry.h"
 #include "sim/objects/grasps.h"
 
@@ -77,7 +77,7 @@ void WritePngFile(const std::filesystem::path& path, const Canvas& canvas) {
     throw std::runtime_error(path.string() + ": cannot encode PNG");
   }
   bytes.resize(size);
-  WriteFileAtomically(path, bytes);
+  common::WriteFileAtomically(path, bytes);
 }
 
 }  // namespace

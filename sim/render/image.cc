@@ -6,7 +6,7 @@
 #include <memory>
 #include <stdexcept>
 
-#include "planner/core/atomic_file.h"
+#include "common/atomic_file.h"
 
 namespace vantage::sim {
 
@@ -80,7 +80,7 @@ Image ReadPng(const std::filesystem::path& path) {
 }
 
 void WritePng(const std::filesystem::path& path, const Image& image) {
-  WriteFileAtomically(path, EncodePng(image));
+  common::WriteFileAtomically(path, EncodePng(image));
 }
 
 }  // namespace vantage::sim

@@ -10,7 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "planner/core/atomic_file.h"
+#include "common/atomic_file.h"
 #include "planner/core/input_file.h"
 
 namespace vantage::sim {
@@ -361,7 +361,7 @@ std::string SceneToYaml(const Scene& scene) {
 }
 
 void SaveScene(const Scene& scene, const std::filesystem::path& path) {
-  WriteFileAtomically(path, SceneToYaml(scene));
+  common::WriteFileAtomically(path, SceneToYaml(scene));
 }
 
 }  // namespace vantage::sim

@@ -8,8 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/random.h"
 #include "planner/core/pose.h"
-#include "planner/core/random.h"
 #include "planner/decision/actions.h"
 #include "sim/laser/ray_scene.h"
 
@@ -130,8 +130,9 @@ GeneratedScene GenerateScene(const RandomSceneSpec& spec, const ObjectCatalog& c
   SceneRejections rejections;
   for (int draw = 0; draw < spec.max_draws; ++draw) {
     ++rejections.draws;
-    const std::uint64_t seed = draw == 0 ? spec.seed : SplitMix64(spec.seed * 1000003ULL + draw);
-    std::mt19937_64 rng(SplitMix64(seed ^ 0x5CE11E5ULL));
+    const std::uint64_t seed =
+        draw == 0 ? spec.seed : common::SplitMix64(spec.seed * 1000003ULL + draw);
+    std::mt19937_64 rng(common::SplitMix64(seed ^ 0x5CE11E5ULL));
     Scene scene;
     if (spec.base) {
       scene = *spec.base;
@@ -168,7 +169,7 @@ GeneratedScene GenerateScene(const RandomSceneSpec& spec, const ObjectCatalog& c
                                              2.0 * std::numbers::pi * k / spec.start_angles),
                           scene.start_view.torso_m});
       }
-      std::mt19937_64 view_rng(SplitMix64(seed ^ 0x57A127ULL));
+      std::mt19937_64 view_rng(common::SplitMix64(seed ^ 0x57A127ULL));
       for (std::size_t i = others.size(); i > 1; --i) {
         std::swap(others[i - 1], others[Pick(view_rng, i)]);
       }

@@ -85,7 +85,7 @@ void BM_PaperSceneEpisode(benchmark::State& state, const std::string& scene_file
   // CPU time of every thread per episode: less sensitive than wall time to a busy machine.
   state.counters["cpu_s"] = (ProcessCpuSeconds() - cpu_before) / state.iterations();
   state.counters["observations"] = summary.observations;
-  state.counters["success"] = summary.outcome == "success" ? 1.0 : 0.0;
+  state.counters["success"] = summary.outcome == Outcome::kSuccess ? 1.0 : 0.0;
   std::ifstream in(summary.episode_json);
   const nlohmann::json j = nlohmann::json::parse(in);
   for (const char* key : {"settle_s", "scan_s", "perception_s", "decision_s"}) {

@@ -1,5 +1,4 @@
 vantage_test(planner/core/pose_test.cc vantage_planner)
-vantage_test(planner/core/atomic_file_test.cc vantage_planner)
 vantage_test(planner/core/pcd_check_test.cc vantage_planner)
 vantage_test(planner/core/input_file_test.cc vantage_planner)
 vantage_test(planner/perception/params_test.cc vantage_planner)

@@ -16,6 +16,15 @@ add_test(NAME tools.planner_include_check_accepts_clean
          COMMAND "${CMAKE_COMMAND}" "-DSOURCES=${PROJECT_SOURCE_DIR}/planner/core/pose.cc"
                  -P "${PROJECT_SOURCE_DIR}/cmake/CheckPlannerIncludes.cmake")
 
+# The common include rule: common/ includes neither planner/ nor sim/.
+add_test(NAME tools.common_include_check_rejects_planner
+         COMMAND "${CMAKE_COMMAND}" "-DSOURCES=${tools_dir}/fixtures/common_with_planner.cc.txt"
+                 -P "${PROJECT_SOURCE_DIR}/cmake/CheckCommonIncludes.cmake")
+set_tests_properties(tools.common_include_check_rejects_planner PROPERTIES WILL_FAIL TRUE)
+add_test(NAME tools.common_include_check_accepts_clean
+         COMMAND "${CMAKE_COMMAND}" "-DSOURCES=${PROJECT_SOURCE_DIR}/common/atomic_file.cc"
+                 -P "${PROJECT_SOURCE_DIR}/cmake/CheckCommonIncludes.cmake")
+
 add_test(NAME tools.cli COMMAND bash "${tools_dir}/cli_test.sh" "$<TARGET_FILE:vantage>"
                                 "${PROJECT_SOURCE_DIR}")
 

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "planner/core/atomic_file.h"
+#include "common/atomic_file.h"
 #include "planner/objects/object_database.h"
 #include "planner/perception/pcd_io.h"
 #include "planner/perception/perception.h"
@@ -85,7 +85,7 @@ int Run(const Options& o) {
   const auto finish = [&](planner::PerceptionStatus status, const std::string& message) {
     out["status"] = std::string(planner::ToString(status));
     if (!message.empty()) out["message"] = message;
-    WriteFileAtomically(o.out, out.dump(2) + "\n");
+    common::WriteFileAtomically(o.out, out.dump(2) + "\n");
     if (status != planner::PerceptionStatus::kOk) {
       std::cerr << "vantage: error: " << o.cloud << ": " << planner::ToString(status) << ": "
                 << message << " (status written to " << o.out << ")\n";

@@ -108,11 +108,13 @@ TEST(Episode, ChosenViewsReproduceThePolicysEpisode) {
 TEST(Episode, CallersPolicyFactory) {
   EpisodeOptions options = Options("no-such-policy");
   options.make_policy = [] { return planner::MakeNamedPolicy("bfs"); };
+  options.max_observations = 1;  // one scan: the record is complete at once
   Episode episode(PaperScene(), options, Shared().database, Shared().pr2);
   episode.Reset();
-  while (!episode.Done()) episode.Step();
-  episode.Result();
+  ASSERT_TRUE(episode.Done());
+  EXPECT_EQ(episode.Result().outcome, Outcome::kBudgetExhausted);
   EXPECT_EQ(episode.record()["inputs"]["policy"], "bfs");
+  EXPECT_EQ(episode.record()["result"]["outcome"], "budget_exhausted");
   EXPECT_THROW(Episode(PaperScene(), Options("no-such-policy"), Shared().database, Shared().pr2),
                std::runtime_error);
 }

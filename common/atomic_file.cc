@@ -1,4 +1,4 @@
-#include "planner/core/atomic_file.h"
+#include "common/atomic_file.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -10,7 +10,7 @@
 #include <string>
 #include <system_error>
 
-namespace vantage {
+namespace vantage::common {
 
 void WriteFileAtomically(const std::filesystem::path& path, std::string_view contents) {
   const std::filesystem::path dir =
@@ -61,4 +61,4 @@ void WriteFileAtomically(const std::filesystem::path& path, std::string_view con
   }
 }
 
-}  // namespace vantage
+}  // namespace vantage::common

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <string_view>
 
-namespace vantage {
+namespace vantage::common {
 
 /// Writes `contents` to `path` atomically (temp file + fsync + rename in the same directory).
 /// The parent directory must exist.
@@ -17,4 +17,4 @@ namespace vantage {
 ///         directory is missing. The target is then left as it was and no temporary remains.
 void WriteFileAtomically(const std::filesystem::path& path, std::string_view contents);
 
-}  // namespace vantage
+}  // namespace vantage::common

@@ -1,4 +1,4 @@
-#include "planner/core/atomic_file.h"
+#include "common/atomic_file.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <system_error>
 
-namespace vantage {
+namespace vantage::common {
 namespace {
 
 class AtomicFileTest : public ::testing::Test {
@@ -102,4 +102,4 @@ TEST_F(AtomicFileTest, FailuresCarryTheirErrno) {
 }
 
 }  // namespace
-}  // namespace vantage
+}  // namespace vantage::common

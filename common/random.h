@@ -7,7 +7,7 @@
 
 #include <cstdint>
 
-namespace vantage {
+namespace vantage::common {
 
 /// The SplitMix64 finaliser (Steele, Lea and Flood 2014): a bijection of 64-bit words that
 /// spreads nearby inputs far apart.
@@ -18,4 +18,4 @@ inline std::uint64_t SplitMix64(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
-}  // namespace vantage
+}  // namespace vantage::common

@@ -1,0 +1,2 @@
+vantage_test(common/atomic_file_test.cc vantage_common)
+vantage_test(common/parallel_test.cc vantage_common)
