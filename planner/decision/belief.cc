@@ -16,7 +16,7 @@ double Finite(double v) { return std::isfinite(v) ? v : 0.0; }
 // whole box (q lies inside it), which finds the same nearest point a full scan would.
 double SignedDistance(const Hypothesis& h, const HypothesisGeometry& g, const Eigen::Vector3d& q,
                       double radius_m) {
-  decision::PointGrid::Hit hit = g.grid.Nearest(q, radius_m);
+  common::PointGrid::Hit hit = g.grid.Nearest(q, radius_m);
   if (hit.index < 0) {
     const double everything = (g.box_W.max() - g.box_W.min()).norm() + (q - g.center_W).norm();
     hit = g.grid.Nearest(q, 2.0 * everything + radius_m);
@@ -128,8 +128,8 @@ int FreeSpacePoints(const DepthImage& image, const DirectionIndex& witnesses,
 
 WeightRecord WeighHypothesis(const Hypothesis& hypothesis, const HypothesisGeometry& geometry,
                              const Observation& observation, const PrimitiveSet& primitives,
-                             const decision::PointGrid& target_grid,
-                             const decision::PointGrid& explained_grid,
+                             const common::PointGrid& target_grid,
+                             const common::PointGrid& explained_grid,
                              const DirectionIndex& witnesses, const BeliefParams& params,
                              bool with_fitness) {
   WeightRecord r;
@@ -150,7 +150,8 @@ WeightRecord WeighHypothesis(const Hypothesis& hypothesis, const HypothesisGeome
       if (visible[i]) visible_points.push_back(hypothesis.cloud_W[i]);
     }
   }
-  const decision::PointGrid visible_grid(visible_points, geometry.grid.cell_m());
+  const common::PointGrid visible_grid(visible_points, geometry.grid.cell_m(),
+                                       common::kManyQueries);
 
   // Fitness (eq. 13): observed → predicted and predicted → observed.
   // A neighbour nearer than the dead band adds exactly 0 to a sum and, the band lying inside
@@ -168,7 +169,7 @@ WeightRecord WeighHypothesis(const Hypothesis& hypothesis, const HypothesisGeome
     if (near_first && visible_grid.AnyWithin(o, near_m)) {
       explained = true;
     } else if (with_fitness) {
-      const decision::PointGrid::Hit hit = visible_grid.Nearest(o, c);
+      const common::PointGrid::Hit hit = visible_grid.Nearest(o, c);
       sum_obs += std::max((hit.index >= 0 ? hit.distance_m : c) - tol, 0.0);
       explained = hit.index >= 0 && hit.distance_m <= params.visibility_radius_m;
     }
@@ -187,7 +188,7 @@ WeightRecord WeighHypothesis(const Hypothesis& hypothesis, const HypothesisGeome
     if (near_first && target_grid.AnyWithin(hypothesis.cloud_W[i], near_m)) {
       explained = true;
     } else if (with_fitness) {
-      const decision::PointGrid::Hit hit = target_grid.Nearest(hypothesis.cloud_W[i], c);
+      const common::PointGrid::Hit hit = target_grid.Nearest(hypothesis.cloud_W[i], c);
       sum_pred += std::max((hit.index >= 0 ? hit.distance_m : c) - tol, 0.0);
       explained = hit.index >= 0 && hit.distance_m <= params.visibility_radius_m;
     }
@@ -233,7 +234,7 @@ WeightRecord WeighHypothesis(const Hypothesis& hypothesis, const HypothesisGeome
 
 bool ViolatesFewerPriors(const Hypothesis& hypothesis, const HypothesisGeometry& geometry,
                          const Observation& observation, const PrimitiveSet& primitives,
-                         const decision::PointGrid& explained_grid, const DirectionIndex& witnesses,
+                         const common::PointGrid& explained_grid, const DirectionIndex& witnesses,
                          const BeliefParams& params, int limit) {
   if (!params.use_priors) return 0 < limit;
   int violations = 0;
@@ -317,10 +318,10 @@ BeliefUpdate UpdateBelief(std::vector<Hypothesis> belief, const Observation& obs
   }
   const PrimitiveSet primitives(observation.primitives);
   const double cell = std::max(params.visibility_radius_m / 1.5, 1e-3);
-  const decision::PointGrid target_grid(observation.target_W, cell);
+  const common::PointGrid target_grid(observation.target_W, cell, common::kManyQueries);
   std::vector<Eigen::Vector3d> explained = observation.target_W;
   explained.insert(explained.end(), observation.obstacle_W.begin(), observation.obstacle_W.end());
-  const decision::PointGrid explained_grid(explained, cell);
+  const common::PointGrid explained_grid(std::move(explained), cell, common::kManyQueries);
   const DirectionIndex witnesses(observation.sensor_origin_W,
                                  {&observation.table_W, &observation.obstacle_W});
 

@@ -80,8 +80,8 @@ double Utility(const std::vector<Hypothesis>& belief);
 /// `with_fitness` = false leaves the fitness out (fitness_m 0, fitness_weight 1): the priors only.
 WeightRecord WeighHypothesis(const Hypothesis& hypothesis, const HypothesisGeometry& geometry,
                              const Observation& observation, const PrimitiveSet& primitives,
-                             const decision::PointGrid& target_grid,
-                             const decision::PointGrid& explained_grid,
+                             const common::PointGrid& target_grid,
+                             const common::PointGrid& explained_grid,
                              const DirectionIndex& witnesses, const BeliefParams& params,
                              bool with_fitness = true);
 
@@ -92,7 +92,7 @@ WeightRecord WeighHypothesis(const Hypothesis& hypothesis, const HypothesisGeome
 /// `explained_grid` and `witnesses` as for WeighHypothesis.
 bool ViolatesFewerPriors(const Hypothesis& hypothesis, const HypothesisGeometry& geometry,
                          const Observation& observation, const PrimitiveSet& primitives,
-                         const decision::PointGrid& explained_grid, const DirectionIndex& witnesses,
+                         const common::PointGrid& explained_grid, const DirectionIndex& witnesses,
                          const BeliefParams& params, int limit);
 
 /// What UpdateBelief keeps of a belief from one observation to the next. The hypotheses never

@@ -17,7 +17,8 @@ HypothesisGeometry MakeHypothesisGeometry(const Hypothesis& hypothesis, const Be
   HypothesisGeometry g;
   const auto& cloud = hypothesis.cloud_W;
   // Cells of a third of the correspondence radius: a query usually touches 27 small cells.
-  g.grid = decision::PointGrid(cloud, std::max(params.max_correspondence_m / 3.0, 1e-4));
+  g.grid = common::PointGrid(cloud, std::max(params.max_correspondence_m / 3.0, 1e-4),
+                             common::kManyQueries);
   g.box_W.setEmpty();
   for (const auto& p : cloud) g.box_W.extend(p);
   if (cloud.empty()) {
@@ -32,7 +33,7 @@ HypothesisGeometry MakeHypothesisGeometry(const Hypothesis& hypothesis, const Be
     // Median nearest-neighbour spacing (the point itself is the first hit).
     std::vector<double> spacing;
     spacing.reserve(cloud.size());
-    decision::PointGrid::Hit hits[2];
+    common::PointGrid::Hit hits[2];
     for (const auto& p : cloud) {
       if (g.grid.KNearest(p, params.max_correspondence_m, 2, hits) == 2)
         spacing.push_back(hits[1].distance_m);

@@ -10,16 +10,16 @@
 #include <cstdint>
 #include <vector>
 
+#include "common/point_grid.h"
 #include "planner/core/hypothesis.h"
 #include "planner/core/primitive.h"
 #include "planner/decision/params.h"
-#include "planner/decision/point_grid.h"
 
 namespace vantage::planner {
 
 /// What the decision step keeps of a hypothesis independently of any view.
 struct HypothesisGeometry {
-  decision::PointGrid grid;  ///< over cloud_W, cell = max_correspondence_m / 3
+  common::PointGrid grid;  ///< over cloud_W, cell = max_correspondence_m / 3
   Eigen::Vector3d center_W = Eigen::Vector3d::Zero();  ///< centre of the bounding box
   double radius_m = 0.0;                               ///< bounding-sphere radius about center_W
   double spacing_m = 0.0;     ///< median distance between neighbouring template points

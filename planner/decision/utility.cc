@@ -96,7 +96,7 @@ class PairNeighbourBlocks {
   template <typename Emit>
   void Block(int cell, double r, const std::vector<int>& stride,
              const std::vector<std::vector<int>>& near,
-             const std::vector<const decision::PointGrid*>& grids, Emit&& emit) const;
+             const std::vector<const common::PointGrid*>& grids, Emit&& emit) const;
 
  private:
   struct Entry {
@@ -132,7 +132,7 @@ PairNeighbourBlocks::PairNeighbourBlocks(
     }
   }
   if (finite == 0) return;
-  const decision::GridShape shape = decision::ShapeGrid(hi - lo, cell_m_, kMaxCells);
+  const common::GridShape shape = common::ShapeGrid(hi - lo, cell_m_, kMaxCells);
   cell_m_ = shape.cell_m;
   inv_cell_ = shape.inv_cell;
   origin_ = lo;
@@ -171,7 +171,7 @@ PairNeighbourBlocks::PairNeighbourBlocks(
 template <typename Emit>
 void PairNeighbourBlocks::Block(int cell, double r, const std::vector<int>& stride,
                                 const std::vector<std::vector<int>>& near,
-                                const std::vector<const decision::PointGrid*>& grids,
+                                const std::vector<const common::PointGrid*>& grids,
                                 Emit&& emit) const {
   const std::int32_t first = start_[cell], last = start_[cell + 1];
   bool any_query = false;
@@ -218,7 +218,7 @@ void PairNeighbourBlocks::Block(int cell, double r, const std::vector<int>& stri
   const double r2 = r * r;
   double d2[kK], distance[kK];
   std::int32_t index[kK];
-  decision::PointGrid::Hit hits[kK];
+  common::PointGrid::Hit hits[kK];
   for (std::int32_t e = first; e < last; ++e) {
     const Entry& query = entries_[e];
     if (query.index % stride[query.slot] != 0) continue;
@@ -394,9 +394,9 @@ ExpectedUtilityModel::ExpectedUtilityModel(const std::vector<Hypothesis>& hypoth
   }
   wide_grids_.resize(h);
   common::ParallelFor(static_cast<int>(h), num_threads, [&](int x) {
-    wide_grids_[x] = decision::PointGrid(*clouds[x], std::max(c, 1e-4));
+    wide_grids_[x] = common::PointGrid(*clouds[x], std::max(c, 1e-4), common::kManyQueries);
   });
-  std::vector<const decision::PointGrid*> grids(h);
+  std::vector<const common::PointGrid*> grids(h);
   for (size_t y = 0; y < h; ++y) grids[y] = &geometries_[slots_[y]].grid;
   const PairNeighbourBlocks blocks(clouds, std::max(c / 3.0, 1e-4));
   common::ParallelFor(blocks.cells(), num_threads, [&](int cell) {
@@ -519,7 +519,7 @@ std::vector<ActionGain> ExpectedUtilityModel::EvaluateSensors(
       const auto& cloud_x = belief[slots_[live[x]]].cloud_W;
       const std::uint64_t* seen_x = seen[x].data();
       const std::uint64_t* seen_y = seen[y].data();
-      const decision::PointGrid& grid_y = wide_grids_[live[y]];
+      const common::PointGrid& grid_y = wide_grids_[live[y]];
       const size_t base = PairOffset(live[x], live[y]);
       const size_t stride = static_cast<size_t>(stride_[live[x]]);
       double s[kViewsPerPass] = {};

@@ -127,7 +127,7 @@ class ExpectedUtilityModel {
   std::vector<int> stride_;                     ///< per slot: every stride-th point is a query
   /// Per slot its whole cloud in cells of max_correspondence_m, for the masked queries (the
   /// geometry's finer grid walks many empty cells at that radius).
-  std::vector<decision::PointGrid> wide_grids_;
+  std::vector<common::PointGrid> wide_grids_;
   std::vector<size_t> pair_offset_;    ///< into neighbours_ / counts_, per slot pair
   std::vector<Neighbour> neighbours_;  ///< kNeighbours per point per pair
   std::vector<std::uint8_t> counts_;   ///< entries used per query point per pair

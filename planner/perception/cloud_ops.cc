@@ -10,7 +10,7 @@
 #include <stdexcept>
 
 #include "common/parallel.h"
-#include "planner/perception/point_grid.h"
+#include "common/point_grid.h"
 
 namespace vantage::planner::perception {
 namespace {
@@ -135,7 +135,7 @@ std::vector<Eigen::Vector3d> EstimateNormals(const std::vector<Eigen::Vector3d>&
   std::vector<Eigen::Vector3d> normals(points.size(), Eigen::Vector3d::UnitZ());
   if (surface_variation != nullptr) surface_variation->assign(points.size(), 0.0);
   if (points.empty()) return normals;
-  const PointGrid grid(points, radius_m);
+  const common::PointGrid grid(points, radius_m);
   // Blocks of points per task: one point is too little work to hand out alone.
   constexpr std::size_t kBlock = 256;
   const int blocks = static_cast<int>((points.size() + kBlock - 1) / kBlock);

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "planner/perception/point_grid.h"
+#include "common/point_grid.h"
 
 namespace vantage::planner::perception {
 
@@ -58,7 +58,7 @@ std::vector<Fpfh> ComputeFpfh(const std::vector<Eigen::Vector3d>& points,
   std::vector<Fpfh> spfh(n, Fpfh::Zero());
   std::vector<Fpfh> out(n, Fpfh::Zero());
   if (n == 0) return out;
-  const PointGrid grid(points, radius_m);
+  const common::PointGrid grid(points, radius_m);
   std::vector<std::vector<std::pair<int, float>>> neighbours(n);
   for (std::size_t i = 0; i < n; ++i) {
     grid.ForEachWithin(points[i], radius_m, [&](int j, double d2) {

@@ -12,8 +12,8 @@
 namespace vantage::planner {
 namespace {
 
+using common::PointGrid;
 using perception::Fpfh;
-using perception::PointGrid;
 
 // Cell of the near-neighbour tables: 4 mm puts a looked-up point within ~3.5 mm of the nearest,
 // along the surface mostly, which point-to-plane ICP does not feel.
@@ -190,7 +190,7 @@ RegistrationModel PrepareModel(const ObjectClass& object_class, int class_index,
     // Every query of this grid (ICP, SAC-IA scores, fitness) has a radius of at most the
     // larger of the fitness cap and the ICP gate: the reach mask answers far queries at once.
     const double reach = std::max(params.fitness_cap_m, params.icp_max_distance_m);
-    pose.template_P = PointGrid(std::move(all_P), cell, reach);
+    pose.template_P = PointGrid(std::move(all_P), cell, {.reach_m = reach});
     pose.near_P = perception::NearTable(pose.template_P, kNearCell_m, reach);
     // Axes of revolution that stand vertical in this pose: turning about them is planar.
     for (const SymmetryDef& sym : object_class.symmetries) {
@@ -268,9 +268,9 @@ PlanarRegistration EvaluatePlanarPose(const RegistrationTarget& target,
   int inliers = 0;
   std::vector<int> labels;
   for (const auto& p : target.p_T) {
-    double dist = cap;
-    const int j = pm.template_P.Nearest(pose.ToModel(p), cap, &dist);
-    if (j < 0) dist = cap;
+    const PointGrid::Hit hit = pm.template_P.Nearest(pose.ToModel(p), cap);
+    const int j = hit.index;
+    const double dist = j < 0 ? cap : hit.distance_m;
     sum += std::min(dist, cap);
     if (j >= 0 && dist <= params.correspondence_distance_m) {
       ++inliers;

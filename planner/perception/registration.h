@@ -16,12 +16,13 @@
 #include <string>
 #include <vector>
 
+#include "common/point_grid.h"
 #include "planner/core/observation.h"
 #include "planner/core/pose.h"
 #include "planner/objects/object_database.h"
 #include "planner/perception/fpfh.h"
+#include "planner/perception/near_table.h"
 #include "planner/perception/params.h"
-#include "planner/perception/point_grid.h"
 
 namespace vantage::planner {
 
@@ -33,7 +34,7 @@ struct RegistrationModel {
   struct PoseModel {
     int stable_pose_index = -1;
     Eigen::Isometry3d X_PO = Eigen::Isometry3d::Identity();
-    perception::PointGrid template_P;          ///< every template point, in P
+    common::PointGrid template_P;              ///< every template point, in P
     std::vector<Eigen::Vector3d> normal_P;     ///< their outward unit normals, in P
     perception::NearTable near_P;              ///< O(1) near-neighbour table for ICP, SAC-IA
     std::vector<Eigen::Vector3d> feature_p_P;  ///< feature points, in P

@@ -21,15 +21,15 @@
 #include <unordered_set>
 
 #include "common/parallel.h"
+#include "common/point_grid.h"
 #include "planner/perception/cloud_ops.h"
 #include "planner/perception/perception.h"
-#include "planner/perception/point_grid.h"
 #include "planner/perception/primitives.h"
 
 namespace vantage::planner {
 namespace {
 
-using perception::PointGrid;
+using common::PointGrid;
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 struct Plane {
@@ -849,7 +849,7 @@ int JoinAcrossShadows(const std::vector<Eigen::Vector3d>& points_W,
     for (std::size_t c = 0; c < all.size() && !changed; ++c) {
       if (static_cast<int>(c) == target || all[c].empty()) continue;
       const bool near = std::any_of(all[c].begin(), all[c].end(),
-                                    [&](int k) { return grid.Nearest(p[k], reach) >= 0; });
+                                    [&](int k) { return grid.AnyWithin(p[k], reach); });
       if (!near) continue;
       const int alone = filled(all[c], group, nullptr);
       std::vector<int> joined = all[target];

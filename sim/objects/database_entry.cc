@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "common/atomic_file.h"
+#include "common/point_grid.h"
 #include "sim/core/mesh_io.h"
 #include "sim/objects/grasps.h"
 #include "sim/objects/mesh_tools.h"
@@ -243,7 +244,7 @@ DatabaseEntry BuildDatabaseEntry(ObjectModel model, const EntryOptions& options)
   // Vertices too: thin features (a rim) must not slip between samples.
   dense_points.insert(dense_points.end(), entry.mesh.vertices_M.begin(),
                       entry.mesh.vertices_M.end());
-  const PointGrid grid(dense_points, 0.01);
+  const common::PointGrid grid(dense_points, 0.01);
   const MeshRaycaster rays(entry.mesh);
   GraspTarget target;
   target.mesh = &entry.mesh;

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "common/point_grid.h"
 #include "planner/objects/object_database.h"
 #include "sim/core/triangle_mesh.h"
 #include "sim/objects/mesh_tools.h"
@@ -50,7 +51,7 @@ struct GraspOptions {
 struct GraspTarget {
   const TriangleMesh* mesh = nullptr;
   const MeshRaycaster* rays = nullptr;
-  const PointGrid* dense = nullptr;
+  const common::PointGrid* dense = nullptr;
   /// Whether a point on the merged mesh's surface is really on the object's surface (not a
   /// face of one shell buried inside another). Null: every surface point is.
   std::function<bool(const Eigen::Vector3d& p_O, std::uint32_t triangle)> on_surface;

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/point_grid.h"
 #include "sim/core/mesh_io.h"
 #include "sim/objects/generator.h"
 #include "sim/objects/mesh_tools.h"
@@ -280,7 +281,7 @@ DatabaseEntry ImportMesh(const std::filesystem::path& mesh_file, const ImportOpt
        SampleSurface(mesh, static_cast<std::size_t>(2.0 * area / (spacing * spacing)), rng)) {
     dense.push_back(sp.p_M);
   }
-  auto surface = std::make_shared<PointGrid>(dense, 0.005);
+  auto surface = std::make_shared<common::PointGrid>(dense, 0.005);
   const auto box = BoundingBox(mesh);
   const double radius = 0.5 * std::max(box[1].x() - box[0].x(), box[1].y() - box[0].y());
   const double tol = 0.004 + 0.02 * 2.0 * radius;
@@ -318,7 +319,7 @@ DatabaseEntry ImportMesh(const std::filesystem::path& mesh_file, const ImportOpt
     const Eigen::Vector3d shift(axis.point_O.x(), axis.point_O.y(), 0.0);
     for (auto& v : mesh.vertices_M) v -= shift;
     for (auto& p : dense) p -= shift;
-    surface = std::make_shared<PointGrid>(dense, 0.005);
+    surface = std::make_shared<common::PointGrid>(dense, 0.005);
     axis.point_O -= shift;
     part.mesh = mesh;
   }
@@ -342,7 +343,7 @@ DatabaseEntry ImportMesh(const std::filesystem::path& mesh_file, const ImportOpt
     // Label by neighbourhood: a point is invariant when most points within 8 mm are.
     const std::vector<bool> flags =
         SmoothFlags(dense, InvariantPoints(dense, *surface, axis, order, tol), 0.008);
-    auto invariant = std::make_shared<PointGrid>(
+    auto invariant = std::make_shared<common::PointGrid>(
         [&] {
           std::vector<Eigen::Vector3d> yes;
           for (std::size_t i = 0; i < dense.size(); ++i) {
@@ -354,9 +355,11 @@ DatabaseEntry ImportMesh(const std::filesystem::path& mesh_file, const ImportOpt
     // A template point takes the label of the nearest dense sample, by comparing its distance
     // to the invariant ones with its distance to all.
     model.labeler = [surface, invariant](const Eigen::Vector3d& p, const Eigen::Vector3d&) {
-      const auto all = surface->NearestDistance(p, 0.02);
-      const auto yes = invariant->NearestDistance(p, 0.02);
-      return (yes && all && *yes <= *all + 1e-12) ? kLabelRevolution : kLabelAsymmetric;
+      const common::PointGrid::Hit all = surface->Nearest(p, 0.02);
+      const common::PointGrid::Hit yes = invariant->Nearest(p, 0.02);
+      return (yes.index >= 0 && all.index >= 0 && yes.distance_m <= all.distance_m + 1e-12)
+                 ? kLabelRevolution
+                 : kLabelAsymmetric;
     };
   }
   progress("symmetry and labels");

@@ -112,34 +112,6 @@ class MeshRaycaster {
   Eigen::Vector3d box_min_, box_max_;
 };
 
-/// Points hashed into a uniform grid, for radius and box queries.
-class PointGrid {
- public:
-  PointGrid(std::vector<Eigen::Vector3d> points, double cell_m);
-
-  /// Distance from `q` to the nearest point, or nullopt when none lies within `max_m`.
-  std::optional<double> NearestDistance(const Eigen::Vector3d& q, double max_m) const;
-  /// Number of points within `radius_m` of `q`.
-  int CountInBall(const Eigen::Vector3d& q, double radius_m) const;
-  /// Whether any point lies inside the box {X·[x, y, z] : lo ≤ (x, y, z) ≤ hi} (X maps box
-  /// coordinates into the grid's frame).
-  bool AnyInBox(const Eigen::Isometry3d& X, const Eigen::Vector3d& lo,
-                const Eigen::Vector3d& hi) const;
-  const std::vector<Eigen::Vector3d>& points() const { return points_; }
-
- private:
-  std::int64_t Key(std::int64_t i, std::int64_t j, std::int64_t k) const;
-  Eigen::Vector3i CellOf(const Eigen::Vector3d& p) const;
-  template <typename F>
-  void ForEachIn(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, F f) const;
-
-  std::vector<Eigen::Vector3d> points_;
-  double cell_m_;
-  Eigen::Vector3d origin_;
-  std::vector<std::int64_t> sorted_keys_;    // one per point, sorted
-  std::vector<std::uint32_t> sorted_index_;  // point index per sorted key
-};
-
 /// Writes a mesh as Wavefront OBJ ("v x y z" with 6 decimals, "f a b c", 1-based), atomically.
 void WriteObj(const TriangleMesh& mesh, const std::string& path, const std::string& comment);
 

@@ -133,7 +133,7 @@ Axis FitRevolutionAxis(const std::vector<Eigen::Vector3d>& points_O,
 }
 
 std::vector<bool> InvariantPoints(const std::vector<Eigen::Vector3d>& points_O,
-                                  const PointGrid& surface, const Axis& axis, int order,
+                                  const common::PointGrid& surface, const Axis& axis, int order,
                                   double tol_m) {
   std::vector<double> angles;
   int allowed_misses = 0;
@@ -155,7 +155,7 @@ std::vector<bool> InvariantPoints(const std::vector<Eigen::Vector3d>& points_O,
     int misses = 0;
     for (const Eigen::Matrix3d& R : rotations) {
       const Eigen::Vector3d p = axis.point_O + R * (points_O[i] - axis.point_O);
-      if (!surface.NearestDistance(p, tol_m)) ++misses;
+      if (!surface.AnyWithin(p, tol_m)) ++misses;
       if (misses > allowed_misses) break;
     }
     invariant[i] = misses <= allowed_misses;
@@ -170,19 +170,19 @@ std::vector<bool> SmoothFlags(const std::vector<Eigen::Vector3d>& points_O,
   for (std::size_t i = 0; i < points_O.size(); ++i) {
     if (flags[i]) flagged.push_back(points_O[i]);
   }
-  const PointGrid all_grid(points_O, radius_m);
-  const PointGrid flagged_grid(flagged, radius_m);
+  const common::PointGrid all_grid(points_O, radius_m);
+  const common::PointGrid flagged_grid(flagged, radius_m);
   std::vector<bool> out(points_O.size());
   for (std::size_t i = 0; i < points_O.size(); ++i) {
-    const int total = all_grid.CountInBall(points_O[i], radius_m);
-    const int yes = flagged_grid.CountInBall(points_O[i], radius_m);
+    const int total = all_grid.CountWithin(points_O[i], radius_m);
+    const int yes = flagged_grid.CountWithin(points_O[i], radius_m);
     out[i] = 2 * yes > total || (2 * yes == total && flags[i]);
   }
   return out;
 }
 
 DetectedSymmetry DetectSymmetry(const std::vector<Eigen::Vector3d>& points_O,
-                                const PointGrid& surface, double tol_m,
+                                const common::PointGrid& surface, double tol_m,
                                 double min_revolution_fraction) {
   if (points_O.size() < 10) return DetectedSymmetry{};
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();

@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "common/point_grid.h"
 #include "planner/objects/object_database.h"
 #include "sim/objects/mesh_tools.h"
 
@@ -39,7 +40,7 @@ inline constexpr double kNFoldFraction = 0.9;
 /// rotated about `axis`: for a revolution (order 0), by each of kRevolutionTestAngles_deg (at
 /// most one may miss); for order n ≥ 2, by every multiple of 2π/n.
 std::vector<bool> InvariantPoints(const std::vector<Eigen::Vector3d>& points_O,
-                                  const PointGrid& surface, const Axis& axis, int order,
+                                  const common::PointGrid& surface, const Axis& axis, int order,
                                   double tol_m);
 
 /// Replaces each flag by the majority among the points within `radius_m` (itself included):
@@ -69,7 +70,7 @@ struct DetectedSymmetry {
 /// For a revolution, `rest_order` says whether the remaining points repeat n-fold (80% of them
 /// invariant).
 DetectedSymmetry DetectSymmetry(const std::vector<Eigen::Vector3d>& points_O,
-                                const PointGrid& surface, double tol_m,
+                                const common::PointGrid& surface, double tol_m,
                                 double min_revolution_fraction = 0.6);
 
 }  // namespace vantage::sim

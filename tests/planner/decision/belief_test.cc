@@ -102,8 +102,10 @@ TEST(WeighHypothesis, FitnessEqualsTheBruteForceFormula) {
     }
     const HypothesisGeometry g = MakeHypothesisGeometry(h, params);
     const PrimitiveSet primitives(o.primitives);
-    const decision::PointGrid target_grid(o.target_W, params.visibility_radius_m / 1.5);
-    const decision::PointGrid explained_grid(o.target_W, params.visibility_radius_m / 1.5);
+    const common::PointGrid target_grid(o.target_W, params.visibility_radius_m / 1.5,
+                                        common::kManyQueries);
+    const common::PointGrid explained_grid(o.target_W, params.visibility_radius_m / 1.5,
+                                           common::kManyQueries);
     const DirectionIndex witnesses(sensor, {&o.table_W, &o.obstacle_W});
     const WeightRecord r =
         WeighHypothesis(h, g, o, primitives, target_grid, explained_grid, witnesses, params);
@@ -416,8 +418,10 @@ TEST(ViolatesFewerPriors, AgreesWithCountingEveryPrior) {
     std::vector<Eigen::Vector3d> explained = o.target_W;
     explained.insert(explained.end(), o.obstacle_W.begin(), o.obstacle_W.end());
     BeliefParams params;
-    const decision::PointGrid target_grid(o.target_W, params.visibility_radius_m / 1.5);
-    const decision::PointGrid explained_grid(explained, params.visibility_radius_m / 1.5);
+    const common::PointGrid target_grid(o.target_W, params.visibility_radius_m / 1.5,
+                                        common::kManyQueries);
+    const common::PointGrid explained_grid(explained, params.visibility_radius_m / 1.5,
+                                           common::kManyQueries);
     const DirectionIndex witnesses(o.sensor_origin_W, {&o.table_W, &o.obstacle_W});
     for (int variant = 0; variant < 4; ++variant) {
       // Thresholds from the defaults to ones a few points decide.

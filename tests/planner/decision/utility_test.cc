@@ -380,7 +380,7 @@ TEST(ExpectedUtilityModel, NeighbourListsMatchThePerPairSearch) {
             for (int row = 0; row < rows; ++row) {
               const Eigen::Vector3d& q = cloud_x[static_cast<size_t>(row) * stride];
               const auto got = model.Neighbours(x, y, row);
-              decision::PointGrid::Hit hits[ExpectedUtilityModel::kNeighbours];
+              common::PointGrid::Hit hits[ExpectedUtilityModel::kNeighbours];
               const int expected = skipped ? 0 : gy.grid.KNearest(q, c, k, hits);
               ASSERT_EQ(static_cast<int>(got.size()), expected)
                   << "seed " << seed << " x " << x << " y " << y << " row " << row;

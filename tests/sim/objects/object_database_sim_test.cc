@@ -12,6 +12,7 @@
 #include <random>
 #include <sstream>
 
+#include "common/point_grid.h"
 #include "planner/objects/object_database.h"
 #include "sim/core/convert.h"
 #include "sim/objects/database_entry.h"
@@ -251,7 +252,7 @@ TEST(GraspCheckTest, RejectsGraspsThatCannotHold) {
   std::vector<Eigen::Vector3d> dense;
   for (const SurfacePoint& s : SampleSurface(mesh, 60000, rng)) dense.push_back(s.p_M);
   dense.insert(dense.end(), mesh.vertices_M.begin(), mesh.vertices_M.end());
-  const PointGrid grid(dense, 0.01);
+  const common::PointGrid grid(dense, 0.01);
   GraspTarget target;
   target.mesh = &mesh;
   target.rays = &rays;

@@ -16,10 +16,10 @@
 #include <random>
 #include <sstream>
 
+#include "common/point_grid.h"
 #include "planner/objects/object_database.h"
 #include "planner/objects/pose_distance.h"
 #include "planner/perception/perception.h"
-#include "planner/perception/point_grid.h"
 #include "sim/laser/laser.h"
 #include "sim/robot/pr2.h"
 #include "sim/world/object_catalog.h"
@@ -106,9 +106,9 @@ struct CaseResult {
 // Segmentation voxel-filters the scan (centroids): each filtered point is attributed to the
 // body of the nearest laser point within 1 cm.
 void ScoreSegmentation(const Sweep1& sweep, const planner::Observation& obs, CaseResult* r) {
-  const planner::perception::PointGrid grid(sweep.scan.p_W, 0.01);
+  const common::PointGrid grid(sweep.scan.p_W, 0.01);
   const auto body_of = [&](const Eigen::Vector3d& q) {
-    const int j = grid.Nearest(q, 0.01);
+    const int j = grid.Nearest(q, 0.01).index;
     return j < 0 ? -1 : sweep.body[j];
   };
   int target_in = 0, target_all = 0, occluder_in = 0, occluder_all = 0;

@@ -1,5 +1,6 @@
-// PointGrid and the cloud operations, cross-checked against brute force on seeded random data.
-#include "planner/perception/point_grid.h"
+// The near table and the cloud operations, cross-checked against brute force on seeded random
+// data.
+#include "planner/perception/near_table.h"
 
 #include <gtest/gtest.h>
 
@@ -22,39 +23,6 @@ std::vector<Eigen::Vector3d> RandomPoints(int n, double scale, std::uint64_t see
   return out;
 }
 
-TEST(PointGrid, NearestAndRadiusSearchEqualBruteForce) {
-  const auto points = RandomPoints(3000, 0.2, 1);
-  const auto queries = RandomPoints(500, 0.25, 2);
-  for (const double cell : {0.004, 0.01, 0.05}) {
-    const PointGrid grid(points, cell);
-    for (const auto& q : queries) {
-      for (const double r : {0.003, 0.012, 0.04}) {
-        int brute = -1;
-        double brute_d = r;
-        std::vector<int> within;
-        for (int i = 0; i < static_cast<int>(points.size()); ++i) {
-          const double d = (points[i] - q).norm();
-          if (d <= brute_d) {
-            brute_d = d;
-            brute = i;
-          }
-          if (d <= r) within.push_back(i);
-        }
-        double d = -1;
-        const int got = grid.Nearest(q, r, &d);
-        ASSERT_EQ(got, brute) << "cell " << cell << " r " << r;
-        if (got >= 0) {
-          EXPECT_DOUBLE_EQ(d, brute_d);
-        }
-        std::vector<int> found;
-        grid.ForEachWithin(q, r, [&](int i, double) { found.push_back(i); });
-        std::sort(found.begin(), found.end());
-        EXPECT_EQ(found, within);
-      }
-    }
-  }
-}
-
 // The near table by its definition: per cell within reach of some point, the point nearest the
 // cell's centre (squared distances compared as floats, ties to the lower index); the table's
 // origin is the points' lower corner less the reach.
@@ -64,7 +32,7 @@ TEST(NearTable, HoldsTheNearestPointToEachCellCentre) {
     std::vector<Eigen::Vector3d> points = RandomPoints(150, 0.03, seed);
     for (int i = 0; i < 40; ++i) points.push_back(points[static_cast<size_t>(i) * 3]);
     const double cell = 0.004, reach = 0.02;
-    const PointGrid grid(points, cell, reach);
+    const common::PointGrid grid(points, cell, {.reach_m = reach});
     const NearTable table(grid, cell, reach);
     Eigen::Vector3d lo = grid.points().front();
     for (const auto& p : grid.points()) lo = lo.cwiseMin(p);
@@ -79,7 +47,7 @@ TEST(NearTable, HoldsTheNearestPointToEachCellCentre) {
       const Eigen::Vector3d centre = origin + cell * (f + 0.5).matrix();
       int best = -1;
       float best_d2 = std::numeric_limits<float>::infinity();
-      for (int i = 0; i < grid.size(); ++i) {
+      for (int i = 0; i < static_cast<int>(grid.size()); ++i) {
         const double d2 = (centre - grid.points()[i]).squaredNorm();
         if (d2 <= reach * reach && static_cast<float>(d2) < best_d2) {
           best_d2 = static_cast<float>(d2);
@@ -99,16 +67,6 @@ TEST(NearTable, HoldsTheNearestPointToEachCellCentre) {
     EXPECT_GT(found, 500);
     EXPECT_GT(empty, 100);
   }
-}
-
-TEST(PointGrid, SparseFallbackForHugeExtents) {
-  // Two points 10 km apart with 1 mm cells: far more cells than the dense limit.
-  const PointGrid grid({{0, 0, 0}, {10000, 0, 0}, {0.0005, 0, 0}}, 0.001);
-  double d = 0;
-  EXPECT_EQ(grid.Nearest({10000.0002, 0, 0}, 0.01, &d), 1);
-  EXPECT_NEAR(d, 0.0002, 1e-9);
-  EXPECT_EQ(grid.Nearest({0.0004, 0, 0}, 0.01), 2);
-  EXPECT_EQ(grid.Nearest({5000, 0, 0}, 0.01), -1);
 }
 
 TEST(CloudOps, VoxelCentroidsAverageEachVoxel) {
