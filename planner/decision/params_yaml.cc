@@ -5,20 +5,18 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <functional>
 #include <map>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <vector>
 
+#include "common/yaml_fields.h"
+
 namespace vantage::planner {
 namespace {
 
-struct Field {
-  std::function<void(DecisionParams&, const YAML::Node&)> read;
-  std::function<void(const DecisionParams&, YAML::Emitter&)> write;
-};
+using Field = common::YamlField<DecisionParams>;
 
 // A value of type T from `node`; every number must be finite (NaN passed the range checks of
 // Validate, which compare, and infinity is no length), a list at most 64 long.
@@ -40,18 +38,12 @@ T Read(const YAML::Node& node) {
 
 template <typename Section, typename T>
 Field MakeField(Section DecisionParams::*section, T Section::*member) {
-  return Field{[section, member](DecisionParams& p, const YAML::Node& node) {
-                 (p.*section).*member = Read<T>(node);
-               },
-               [section, member](const DecisionParams& p, YAML::Emitter& out) {
-                 out << (p.*section).*member;
-               }};
+  return common::BindYamlField(section, member, Read<T>);
 }
 
 template <typename T>
 Field MakeTop(T DecisionParams::*member) {
-  return Field{[member](DecisionParams& p, const YAML::Node& node) { p.*member = Read<T>(node); },
-               [member](const DecisionParams& p, YAML::Emitter& out) { out << p.*member; }};
+  return common::BindYamlField(member, Read<T>);
 }
 
 Field TerminationField() {
@@ -76,14 +68,14 @@ Field TerminationField() {
 }
 
 // Section name → field name → accessor. The top level has section "".
-const std::map<std::string, std::map<std::string, Field>>& Fields() {
+const std::map<std::string, common::YamlFields<DecisionParams>>& Fields() {
   using D = DecisionParams;
   using B = BeliefParams;
   using G = ActionGridParams;
   using C = CostParams;
   using R = GraspParams;
   using T = TargetTrackingParams;
-  static const std::map<std::string, std::map<std::string, Field>> fields = {
+  static const std::map<std::string, common::YamlFields<DecisionParams>> fields = {
       {"",
        {{"termination", TerminationField()},
         {"utility_threshold", MakeTop(&D::utility_threshold)},
@@ -200,10 +192,7 @@ std::string ToYaml(const DecisionParams& params) {
   out << YAML::BeginMap;
   for (const auto& [section, fields] : Fields()) {
     if (!section.empty()) out << YAML::Key << section << YAML::Value << YAML::BeginMap;
-    for (const auto& [name, field] : fields) {
-      out << YAML::Key << name << YAML::Value;
-      field.write(params, out);
-    }
+    common::EmitYamlFields(fields, params, out);
     if (!section.empty()) out << YAML::EndMap;
   }
   out << YAML::EndMap;

@@ -4,25 +4,22 @@
 
 #include <cmath>
 #include <fstream>
-#include <functional>
 #include <map>
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
 
+#include "common/yaml_fields.h"
 #include "planner/core/input_file.h"
 
 namespace vantage::planner {
 namespace {
 
-// One row per field: name, reader, writer, and the range a value must lie in (checked when
+// One row per field (common::YamlFields), with the range a value must lie in (checked when
 // read; README "Perception parameters" lists them). Every number must be finite; the upper
 // bounds keep the work one file can ask for bounded (RANSAC and ICP iterations, poses per
 // axis, threads): a request beyond them is refused, not attempted.
-struct Field {
-  std::function<void(PerceptionParams&, const YAML::Node&)> read;
-  std::function<void(const PerceptionParams&, YAML::Emitter&)> write;
-};
+using Field = common::YamlField<PerceptionParams>;
 
 std::string Range(double lo, bool lo_open, double hi) {
   std::ostringstream s;
@@ -32,20 +29,17 @@ std::string Range(double lo, bool lo_open, double hi) {
 
 template <typename T>
 Field MakeField(T PerceptionParams::*member, double lo, bool lo_open, double hi) {
-  return Field{
-      [member, lo, lo_open, hi](PerceptionParams& p, const YAML::Node& node) {
-        T value{};
-        if (!node.IsScalar() || !YAML::convert<T>::decode(node, value)) {
-          throw std::invalid_argument(std::is_floating_point_v<T> ? "not a number"
-                                                                  : "not an integer");
-        }
-        const double v = static_cast<double>(value);
-        if (!std::isfinite(v) || v < lo || (lo_open && v == lo) || v > hi) {
-          throw std::invalid_argument("must be finite and lie in " + Range(lo, lo_open, hi));
-        }
-        p.*member = value;
-      },
-      [member](const PerceptionParams& p, YAML::Emitter& out) { out << p.*member; }};
+  return common::BindYamlField(member, [lo, lo_open, hi](const YAML::Node& node) {
+    T value{};
+    if (!node.IsScalar() || !YAML::convert<T>::decode(node, value)) {
+      throw std::invalid_argument(std::is_floating_point_v<T> ? "not a number" : "not an integer");
+    }
+    const double v = static_cast<double>(value);
+    if (!std::isfinite(v) || v < lo || (lo_open && v == lo) || v > hi) {
+      throw std::invalid_argument("must be finite and lie in " + Range(lo, lo_open, hi));
+    }
+    return value;
+  });
 }
 
 // Shorthands: lengths in m up to 10 m, angles in degrees up to 90 or 180, shares up to 1,
@@ -62,9 +56,9 @@ constexpr double kMaxLength_m = 10.0;
 constexpr double kMaxPoints = 1e7;
 constexpr double kMaxIterations = 1e5;
 
-const std::map<std::string, Field>& Fields() {
+const common::YamlFields<PerceptionParams>& Fields() {
   using P = PerceptionParams;
-  static const std::map<std::string, Field> fields = {
+  static const common::YamlFields<PerceptionParams> fields = {
       {"voxel_m", NonNegative(&P::voxel_m, 1.0)},
       {"table_distance_m", Positive(&P::table_distance_m, 1.0)},
       {"table_ransac_iterations", Positive(&P::table_ransac_iterations, kMaxIterations)},
@@ -163,10 +157,7 @@ std::string ToYaml(const PerceptionParams& params) {
   YAML::Emitter out;
   out.SetDoublePrecision(17);
   out << YAML::BeginMap;
-  for (const auto& [name, field] : Fields()) {
-    out << YAML::Key << name << YAML::Value;
-    field.write(params, out);
-  }
+  common::EmitYamlFields(Fields(), params, out);
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

@@ -1,0 +1,53 @@
+#pragma once
+/// @file
+/// Parameter structs read from and written to YAML through one table of named fields: each row
+/// binds a name to a member (or to a member of a section struct) and says how a YAML node becomes
+/// its value. The perception and decision parameters use it; each keeps its own value rules
+/// (ranges, finiteness, list lengths) and its own messages.
+
+#include <yaml-cpp/yaml.h>
+
+#include <functional>
+#include <map>
+#include <string>
+
+namespace vantage::common {
+
+/// One row: how a node is read into `Params` (throwing with the reason, without the field's
+/// name, which the caller adds) and how the value is written back.
+template <typename Params>
+struct YamlField {
+  std::function<void(Params&, const YAML::Node&)> read;
+  std::function<void(const Params&, YAML::Emitter&)> write;
+};
+
+/// The rows by name, in the order ToYaml writes them.
+template <typename Params>
+using YamlFields = std::map<std::string, YamlField<Params>>;
+
+/// A row for `member`, whose value `decode(node)` makes (or throws).
+template <typename Params, typename T, typename Decode>
+YamlField<Params> BindYamlField(T Params::*member, Decode decode) {
+  return {[member, decode](Params& p, const YAML::Node& node) { p.*member = decode(node); },
+          [member](const Params& p, YAML::Emitter& out) { out << p.*member; }};
+}
+
+/// A row for `member` of the section struct `section`, whose value `decode(node)` makes.
+template <typename Params, typename Section, typename T, typename Decode>
+YamlField<Params> BindYamlField(Section Params::*section, T Section::*member, Decode decode) {
+  return {[section, member, decode](Params& p, const YAML::Node& node) {
+            (p.*section).*member = decode(node);
+          },
+          [section, member](const Params& p, YAML::Emitter& out) { out << (p.*section).*member; }};
+}
+
+/// Writes every row of `fields` as a key and its value, in the table's order.
+template <typename Params>
+void EmitYamlFields(const YamlFields<Params>& fields, const Params& params, YAML::Emitter& out) {
+  for (const auto& [name, field] : fields) {
+    out << YAML::Key << name << YAML::Value;
+    field.write(params, out);
+  }
+}
+
+}  // namespace vantage::common
