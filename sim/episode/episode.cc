@@ -18,7 +18,6 @@
 #include "sim/core/version.h"
 #include "sim/episode/grasp_check.h"
 #include "sim/laser/laser.h"
-#include "sim/laser/pcd_io.h"
 #include "sim/laser/ray_scene.h"
 #include "sim/render/image.h"
 #include "sim/render/snapshot.h"
@@ -400,8 +399,7 @@ Json Episode::StepHead(int k, const planner::ViewPose& view, const planner::Step
 void Episode::WriteStepFiles(int k) {
   if (options_.out_dir.empty()) return;
   if (options_.clouds) {
-    WriteLabeledPcd(options_.out_dir / ("step_" + std::to_string(k) + ".pcd"), current_.scan,
-                    current_.hit_body_id);
+    WriteSweepPcd(options_.out_dir / ("step_" + std::to_string(k) + ".pcd"), current_);
   }
   if (!options_.snapshots) return;
   const auto tr = Clock::now();

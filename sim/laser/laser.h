@@ -15,6 +15,7 @@
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -98,6 +99,11 @@ struct SweepResult {
   int misses = 0;                ///< rays with no surface within [range_min_m, range_max_m]
   double duration_s = 0.0;       ///< simulated sweep duration (lines / line_rate_hz)
 };
+
+/// Writes the sweep's points with their sensor origins and hit body ids (as the labels) to a
+/// labelled PCD file (planner/perception/pcd_io.h), atomically.
+/// @throws std::runtime_error naming the path when it cannot be written.
+void WriteSweepPcd(const std::filesystem::path& path, const SweepResult& sweep);
 
 /// Sweeps the laser once: for line j, beam i, casts from X_WL_per_line[j]'s origin along its
 /// rotation times BeamDirection_L(i) over [range_min_m, range_max_m]; a hit on a kRobot body

@@ -43,7 +43,6 @@
 #include "planner/perception/params.h"
 #include "planner/perception/pcd_io.h"
 #include "sim/campaign/results.h"
-#include "sim/laser/pcd_io.h"
 #include "sim/robot/package_paths.h"
 #include "sim/robot/robot_model.h"
 #include "sim/world/scene.h"
@@ -202,7 +201,7 @@ std::map<std::string, Reader> MakeReaders(const fs::path& source, const fs::path
       }
     };
     attempt([&] { planner::LoadPcdPoints(pcd_file); });
-    attempt([&] { sim::ReadLabeledPcd(pcd_file); });
+    attempt([&] { planner::ReadLabeledPcd(pcd_file); });
     attempt([&] { planner::ReadTemplateCloud(pcd_file); });
     if (!first_error.empty()) throw std::runtime_error(first_error);
   };

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "sim/laser/pcd_io.h"
+#include "planner/perception/pcd_io.h"
 #include "sim/render/snapshot.h"
 #include "tools/vantage/command.h"
 #include "tools/vantage/scene_view.h"
@@ -50,9 +50,9 @@ void AddRenderCommand(CLI::App& app, Action& action) {
         throw std::invalid_argument("--size: expected whole pixels, got '" + args->size + "'");
       }
       sim::SnapshotOverlays overlays;
-      sim::LabeledCloud cloud;
+      planner::LabeledCloud cloud;
       if (!args->cloud.empty()) {
-        cloud = sim::ReadLabeledPcd(args->cloud);  // refuses NaN and infinite points
+        cloud = planner::ReadLabeledPcd(args->cloud);  // refuses NaN and infinite points
         if (cloud.p_W.empty()) {
           std::cerr << "vantage: warning: " << args->cloud << " holds no points; none drawn\n";
         }

@@ -1,5 +1,5 @@
 // `vantage scan`: one sweep of the tilting laser in a scene's settled world, written as a
-// labelled PCD (sim/laser/pcd_io.h).
+// labelled PCD (planner/perception/pcd_io.h, written by sim::WriteSweepPcd).
 
 #include <iostream>
 #include <memory>
@@ -8,7 +8,6 @@
 
 #include "planner/objects/object_database.h"
 #include "sim/laser/laser.h"
-#include "sim/laser/pcd_io.h"
 #include "sim/robot/pr2.h"
 #include "sim/world/object_catalog.h"
 #include "sim/world/scene.h"
@@ -72,7 +71,7 @@ void AddScanCommand(CLI::App& app, Action& action) {
           args->seed >= 0 ? static_cast<std::uint64_t>(args->seed) : sw.scene.seed;
       sim::SweepResult sweep = sim::Sweep(rays, geometry, laser, X_WL, seed, args->threads);
       sweep.scan.view = sw.world->view();
-      sim::WriteLabeledPcd(args->out, sweep.scan, sweep.hit_body_id);
+      sim::WriteSweepPcd(args->out, sweep);
 
       const int target_id = TargetBodyId(geometry, sw.scene.target);
       int target_points = 0;

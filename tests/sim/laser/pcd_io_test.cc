@@ -1,4 +1,4 @@
-#include "sim/laser/pcd_io.h"
+#include "planner/perception/pcd_io.h"
 
 #include <gtest/gtest.h>
 
@@ -34,9 +34,9 @@ TEST(LabeledPcd, RoundTripsASweepWithOriginsAndLabels) {
   const SweepResult sweep = Sweep(geometry, params, poses, 3, 1);
   ASSERT_GT(sweep.scan.p_W.size(), 1000U);
   const std::filesystem::path file = TempDir() / "sweep.pcd";
-  WriteLabeledPcd(file, sweep.scan, sweep.hit_body_id);
+  planner::WriteLabeledPcd(file, sweep.scan, sweep.hit_body_id);
   EXPECT_FALSE(std::filesystem::exists(file.string() + ".tmp"));
-  const LabeledCloud back = ReadLabeledPcd(file);
+  const planner::LabeledCloud back = planner::ReadLabeledPcd(file);
   ASSERT_EQ(back.p_W.size(), sweep.scan.p_W.size());
   for (std::size_t i = 0; i < back.p_W.size(); ++i) {
     EXPECT_LT((back.p_W[i] - sweep.scan.p_W[i]).norm(), 1e-6);
@@ -46,14 +46,14 @@ TEST(LabeledPcd, RoundTripsASweepWithOriginsAndLabels) {
   // The header names the fields; writing again gives the same bytes.
   const std::string bytes = Slurp(file);
   EXPECT_NE(bytes.find("FIELDS x y z vp_x vp_y vp_z label"), std::string::npos);
-  WriteLabeledPcd(file, sweep.scan, sweep.hit_body_id);
+  planner::WriteLabeledPcd(file, sweep.scan, sweep.hit_body_id);
   EXPECT_TRUE(Slurp(file) == bytes);
 }
 
 TEST(LabeledPcd, WritesAnEmptyCloud) {
   const std::filesystem::path file = TempDir() / "empty.pcd";
-  WriteLabeledPcd(file, planner::Scan{}, {});
-  EXPECT_TRUE(ReadLabeledPcd(file).p_W.empty());
+  planner::WriteLabeledPcd(file, planner::Scan{}, {});
+  EXPECT_TRUE(planner::ReadLabeledPcd(file).p_W.empty());
 }
 
 TEST(LabeledPcd, WritesThroughNoSymlinkPlantedAtItsTemporaryOrTarget) {
@@ -67,12 +67,12 @@ TEST(LabeledPcd, WritesThroughNoSymlinkPlantedAtItsTemporaryOrTarget) {
   planner::Scan scan;
   scan.p_W = {{0.1, 0.2, 0.3}};
   scan.origin_W = {{0.0, 0.0, 1.0}};
-  WriteLabeledPcd(file, scan, {4});
+  planner::WriteLabeledPcd(file, scan, {4});
   EXPECT_EQ(Slurp(victim), "precious");
-  EXPECT_EQ(ReadLabeledPcd(file).label, std::vector<int>{4});
+  EXPECT_EQ(planner::ReadLabeledPcd(file).label, std::vector<int>{4});
   std::filesystem::remove(file);
   std::filesystem::create_symlink(victim, file);
-  WriteLabeledPcd(file, scan, {4});
+  planner::WriteLabeledPcd(file, scan, {4});
   EXPECT_EQ(Slurp(victim), "precious");
   EXPECT_FALSE(std::filesystem::is_symlink(file));
   std::filesystem::remove_all(dir);
@@ -82,12 +82,12 @@ TEST(LabeledPcd, RejectsBadInput) {
   planner::Scan scan;
   scan.p_W = {Eigen::Vector3d::Zero()};
   scan.origin_W = {Eigen::Vector3d::Zero()};
-  EXPECT_THROW(WriteLabeledPcd(TempDir() / "bad.pcd", scan, {}), std::invalid_argument);
-  EXPECT_THROW(WriteLabeledPcd("/nonexistent-dir/x.pcd", scan, {1}), std::runtime_error);
-  EXPECT_THROW(ReadLabeledPcd("/nonexistent-dir/x.pcd"), std::runtime_error);
+  EXPECT_THROW(planner::WriteLabeledPcd(TempDir() / "bad.pcd", scan, {}), std::invalid_argument);
+  EXPECT_THROW(planner::WriteLabeledPcd("/nonexistent-dir/x.pcd", scan, {1}), std::runtime_error);
+  EXPECT_THROW(planner::ReadLabeledPcd("/nonexistent-dir/x.pcd"), std::runtime_error);
   const std::filesystem::path junk = TempDir() / "junk.pcd";
   std::ofstream(junk) << "not a pcd\n";
-  EXPECT_THROW(ReadLabeledPcd(junk), std::runtime_error);
+  EXPECT_THROW(planner::ReadLabeledPcd(junk), std::runtime_error);
 }
 
 }  // namespace
