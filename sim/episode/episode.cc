@@ -47,20 +47,6 @@ std::string ViewText(const planner::ViewPose& v) {
   return s.str();
 }
 
-// The options' ablations as the planner's enums: every name must be known when `strict`, else
-// unknown ones are left out (for callers that only want the parameters; the episode checks).
-std::vector<planner::Ablation> Ablations(const EpisodeOptions& options, bool strict) {
-  std::vector<planner::Ablation> out;
-  for (const std::string& name : options.ablations) {
-    try {
-      out.push_back(planner::ParseAblation(name));
-    } catch (const std::runtime_error&) {
-      if (strict) throw;
-    }
-  }
-  return out;
-}
-
 planner::PlannerParams LoadedParams(const EpisodeOptions& options) {
   return options.params ? *options.params : planner::LoadPlannerParams(options.params_file);
 }
@@ -105,6 +91,30 @@ std::string_view ToString(Outcome outcome) {
   return "unknown";
 }
 
+std::string ToString(ReasonKind kind, planner::GiveUpReason give_up) {
+  switch (kind) {
+    case ReasonKind::kNone:
+      return "";
+    case ReasonKind::kMoveRefused:
+      return "move_refused";
+    case ReasonKind::kGaveUp:
+      return std::string(planner::ToString(give_up));
+    case ReasonKind::kWrongClass:
+      return "wrong_class";
+    case ReasonKind::kPosition:
+      return "position";
+    case ReasonKind::kRotation:
+      return "rotation";
+    case ReasonKind::kPositionAndRotation:
+      return "position_and_rotation";
+    case ReasonKind::kNoFingerContact:
+      return "no_finger_contact";
+    case ReasonKind::kGripperCollision:
+      return "gripper_collision";
+  }
+  return "unknown";
+}
+
 double RotationErrorModuloSymmetry(const planner::ObjectClass& object_class,
                                    const Eigen::Matrix3d& R_W_true,
                                    const Eigen::Matrix3d& R_W_chosen) {
@@ -143,7 +153,7 @@ Recognition ScoreRecognition(const planner::ObjectClass& truth_class,
 planner::PerceptionParams EpisodePerceptionParams(const EpisodeOptions& options) {
   planner::RunSettings settings;
   settings.threads = options.threads;
-  settings.ablations = Ablations(options, /*strict=*/false);
+  settings.ablations = options.ablations;
   return planner::ApplyRunSettings(LoadedParams(options), settings).perception;
 }
 
@@ -185,7 +195,7 @@ Episode::Episode(const Scene& scene, EpisodeOptions options,
       options_.make_policy ? options_.make_policy() : planner::MakeNamedPolicy(options_.policy);
   if (!policy_) throw std::runtime_error("the policy factory made no policy");
   planner::RunSettings settings;
-  settings.ablations = Ablations(options_, /*strict=*/true);
+  settings.ablations = options_.ablations;
   if (scene_.target.empty()) throw std::runtime_error("the scene names no target object");
   if (!options_.out_dir.empty()) {
     std::error_code ec;
@@ -448,7 +458,7 @@ bool Episode::Drive(const planner::ViewPose& from, const planner::Decision& deci
   if (!move.ok) {
     outcome_ = Outcome::kGaveUp;
     reason_ = "the sim refused the move to " + ViewText(decision.view) + ": " + move.reason;
-    reason_kind_ = "move_refused";
+    reason_kind_ = ReasonKind::kMoveRefused;
     return false;
   }
   cost_theta_ += cost.theta;
@@ -484,7 +494,7 @@ void Episode::Score() {
                    ? Outcome::kBudgetExhausted
                    : Outcome::kGaveUp;
     reason_ = std::string(planner::ToString(decision_.reason)) + ": " + decision_.message;
-    reason_kind_ = std::string(planner::ToString(decision_.reason));
+    reason_kind_ = ReasonKind::kGaveUp;
     return;
   }
   const bool class_right = decision_.class_name == truth_.class_name;
@@ -492,7 +502,7 @@ void Episode::Score() {
   if (!class_right) {
     outcome_ = Outcome::kWrongClass;
     reason_ = "chose " + decision_.class_name + ", the target is a " + truth_.class_name;
-    reason_kind_ = "wrong_class";
+    reason_kind_ = ReasonKind::kWrongClass;
     return;
   }
   const double translation_m = (decision_.X_WO.translation() - truth_.X_WO.translation()).norm();
@@ -509,7 +519,9 @@ void Episode::Score() {
       << rotation_rad * 180.0 / std::numbers::pi << "° modulo symmetry (tolerance 2 cm, 15°)";
     outcome_ = Outcome::kWrongPose;
     reason_ = s.str();
-    reason_kind_ = off_m && off_rad ? "position_and_rotation" : (off_m ? "position" : "rotation");
+    reason_kind_ = off_m && off_rad ? ReasonKind::kPositionAndRotation
+                   : off_m          ? ReasonKind::kPosition
+                                    : ReasonKind::kRotation;
     return;
   }
   ScoreGrasp();
@@ -541,7 +553,8 @@ void Episode::ScoreGrasp() {
   outcome_ = check.feasible ? Outcome::kSuccess : Outcome::kInfeasibleGrasp;
   reason_ = check.reason;
   if (!check.feasible) {
-    reason_kind_ = check.collisions.empty() ? "no_finger_contact" : "gripper_collision";
+    reason_kind_ =
+        check.collisions.empty() ? ReasonKind::kNoFingerContact : ReasonKind::kGripperCollision;
   }
 }
 
@@ -555,13 +568,16 @@ void Episode::Write() {
   const std::string perception_yaml =
       options_.params_file || options_.params ? planner::ToYaml(loaded_.perception) : std::string();
   Json& j = record_;
+  std::vector<std::string> ablation_names;
+  for (const planner::Ablation a : options_.ablations)
+    ablation_names.emplace_back(planner::ToString(a));
   j["schema"] = kEpisodeSchema;
   j["inputs"] = {{"scene", options_.scene_name},
                  {"seed", scene_.seed},
                  {"objects", scene_.objects.size()},
                  {"target", scene_.target},
                  {"policy", policy_name_},
-                 {"ablations", options_.ablations},
+                 {"ablations", ablation_names},
                  {"max_observations", dp.max_observations},
                  {"laser_preset", laser_.preset},
                  {"utility_threshold", dp.utility_threshold},
@@ -589,7 +605,7 @@ void Episode::Write() {
   j["decision"] = planner::DecisionJson(decision_);
   j["result"] = {{"outcome", std::string(ToString(*outcome_))},
                  {"reason", reason_},
-                 {"reason_kind", reason_kind_},
+                 {"reason_kind", ToString(reason_kind_, decision_.reason)},
                  {"score", score_},
                  {"recognized", recognition_.recognized},
                  {"success", recognition_.recognized && *outcome_ == Outcome::kSuccess},

@@ -40,9 +40,6 @@ class SnapshotRenderer;
 /// `scene_generation`; readers of version 1 files take those as unknown.
 inline constexpr const char* kEpisodeSchema = "vantage.episode/2";
 
-/// The ablations a study may switch on; each is recorded in episode.json's inputs.
-inline constexpr const char* kAblations[] = {"oracle-segmentation", "no-priors", "no-symmetry"};
-
 /// The planner's cache of database preparations (planner/perception/preparation_cache.h).
 using PreparationCache = planner::PreparationCache;
 
@@ -62,7 +59,9 @@ struct EpisodeOptions {
   bool snapshots = false;    ///< step_K.png per observation
   bool clouds = false;       ///< step_K.pcd per observation
   int max_observations = 0;  ///< 0: the decision parameters' default
-  std::vector<std::string> ablations;
+  /// The studies' switches (planner::ParseAblation at the command line); each is recorded by
+  /// name in episode.json's inputs.
+  std::vector<planner::Ablation> ablations;
   int threads = 2;  ///< laser, registration, action selection; never in outputs
   std::string laser_preset = "pr2";
   int snapshot_width_px = 640;
@@ -111,6 +110,24 @@ enum class Outcome {
 /// success | wrong_class | wrong_pose | infeasible_grasp | gave_up | budget_exhausted (as
 /// episode.json's result.outcome; a campaign adds `error` for an episode that failed to run).
 std::string_view ToString(Outcome outcome);
+
+/// The stable category of an episode's reason (no numbers in it): what campaigns group
+/// failures by.
+enum class ReasonKind {
+  kNone,                 ///< a success gives no reason
+  kMoveRefused,          ///< the sim refused a move (outcome gave_up)
+  kGaveUp,               ///< the planner gave up: its GiveUpReason is the kind's name
+  kWrongClass,           ///< outcome wrong_class
+  kPosition,             ///< wrong_pose: the position is off
+  kRotation,             ///< wrong_pose: the rotation is off
+  kPositionAndRotation,  ///< wrong_pose: both are off
+  kNoFingerContact,      ///< infeasible_grasp: a finger touches nothing
+  kGripperCollision,     ///< infeasible_grasp: the gripper collides
+};
+/// As episode.json's result.reason_kind: "" | move_refused | the planner's give-up reason
+/// (planner::ToString(give_up), for kGaveUp) | wrong_class | position | rotation |
+/// position_and_rotation | no_finger_contact | gripper_collision.
+std::string ToString(ReasonKind kind, planner::GiveUpReason give_up);
 
 /// What the caller prints and a campaign reads (the full story is in episode.json).
 struct EpisodeSummary {
@@ -293,9 +310,9 @@ class Episode {
   // Scoring and writing.
   std::optional<Outcome> outcome_;  // set by a refused move or by scoring
   std::string reason_;
-  std::string reason_kind_;  // a stable category of the reason (no numbers): what campaigns group
-  planner::Json score_;      // null unless the planner grasped
-  Recognition recognition_;  // the recognized metric (Recognize)
+  ReasonKind reason_kind_ = ReasonKind::kNone;  // what campaigns group
+  planner::Json score_;                         // null unless the planner grasped
+  Recognition recognition_;                     // the recognized metric (Recognize)
   planner::Json record_;
   std::optional<EpisodeSummary> summary_;
 };

@@ -69,7 +69,13 @@ void WarmEpisodeResources(const std::vector<std::string>& episode_args) {
   sim::EpisodeOptions options;
   const std::vector<std::string> params = FlagValues(episode_args, "--params");
   if (!params.empty()) options.params_file = params.back();
-  options.ablations = FlagValues(episode_args, "--ablate");
+  // Unknown names are left out here: the episode itself refuses them.
+  for (const std::string& name : FlagValues(episode_args, "--ablate")) {
+    try {
+      options.ablations.push_back(planner::ParseAblation(name));
+    } catch (const std::runtime_error&) {
+    }
+  }
   shared.preparations.Get(*shared.database, sim::EpisodePerceptionParams(options));
 }
 
@@ -103,13 +109,15 @@ sim::EpisodeSummary RunEpisodeArgs(const EpisodeArgs& args, std::ostream* log,
   }
   // What the database preparation depends on is known before anything is loaded.
   // The params file is read once, here; every later use takes the loaded copy.
+  std::vector<planner::Ablation> ablations;
+  for (const std::string& name : args.ablations) ablations.push_back(planner::ParseAblation(name));
   std::optional<std::filesystem::path> params_file;
   if (!args.params.empty()) params_file = args.params;
   std::optional<planner::PlannerParams> loaded;
   if (params_file) loaded = planner::LoadPlannerParams(params_file);
   sim::EpisodeOptions early;
   early.params = loaded;
-  early.ablations = args.ablations;
+  early.ablations = ablations;
   early.threads = args.threads;
   const planner::PerceptionParams perception = sim::EpisodePerceptionParams(early);
   Resources& shared = SharedResources(args.db, &perception);
@@ -161,7 +169,7 @@ sim::EpisodeSummary RunEpisodeArgs(const EpisodeArgs& args, std::ostream* log,
   options.max_observations = args.max_observations;
   options.threads = args.threads;
   options.settle_timeout_s = args.settle_timeout_s;
-  options.ablations = args.ablations;
+  options.ablations = ablations;
   options.laser_preset = args.preset;
   if (!make_policy) return sim::RunEpisode(scene, options, database, pr2, log);
   // An outside policy also sees the belief, the latest scan and f, read from the episode.
