@@ -7,11 +7,16 @@ find_package(Threads REQUIRED)
 
 # --- planner side: PCL and Eigen (plus the file formats the planner reads) -------------------
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(PCL 1.12 REQUIRED COMPONENTS common io kdtree search features registration
-                                          sample_consensus segmentation filters)
+# The planner uses PCL's point types and PCD I/O only (its searches, features and registration
+# are its own): vantage_pcl links pcl_common and pcl_io. PCL's features are found for one test
+# that cross-checks the FPFH pair features against PCL's (vantage_pcl_features).
+find_package(PCL 1.12 REQUIRED COMPONENTS common io features)
 add_library(vantage_pcl INTERFACE)
 target_include_directories(vantage_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
-target_link_libraries(vantage_pcl INTERFACE ${PCL_LIBRARIES} Eigen3::Eigen)
+target_link_libraries(vantage_pcl INTERFACE ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES}
+                                            Eigen3::Eigen)
+add_library(vantage_pcl_features INTERFACE)
+target_link_libraries(vantage_pcl_features INTERFACE vantage_pcl ${PCL_FEATURES_LIBRARIES})
 # PCL_DEFINITIONS carries flags such as -march=...; we keep only the -D definitions so that
 # alignment and instruction set match Debian's baseline x86-64 build of PCL.
 foreach(def IN LISTS PCL_DEFINITIONS)
