@@ -9,8 +9,6 @@
 #include <stdexcept>
 #include <thread>
 
-#include "planner/perception/pcd_io.h"
-
 namespace vantage::sim {
 
 LaserParams Pr2LaserParams() { return LaserParams{}; }
@@ -280,10 +278,6 @@ SweepResult Sweep(const WorldGeometry& geometry, const LaserParams& params,
                   int threads) {
   const RayScene scene(geometry, RayBackend::kBvh);
   return Sweep(scene, geometry, params, X_WL_per_line, seed, threads);
-}
-
-void WriteSweepPcd(const std::filesystem::path& path, const SweepResult& sweep) {
-  planner::WriteLabeledPcd(path, sweep.scan, sweep.hit_body_id);
 }
 
 }  // namespace vantage::sim
