@@ -10,6 +10,8 @@
 #include <random>
 #include <vector>
 
+#include "tests/common/random_points.h"
+
 namespace vantage::common {
 namespace {
 
@@ -19,13 +21,7 @@ std::vector<PointGridOptions> Layouts() {
           PointGridOptions{.reach_m = 0.05, .empty_shells = true}};
 }
 
-std::vector<Eigen::Vector3d> RandomPoints(int n, double scale, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(-scale, scale);
-  std::vector<Eigen::Vector3d> out;
-  for (int i = 0; i < n; ++i) out.emplace_back(u(rng), u(rng), 0.3 * u(rng));
-  return out;
-}
+using vantage::testing::RandomPoints;
 
 // (Each layout with fewer trials than one layout had alone: the four cover as many.)
 TEST(PointGrid, MatchesBruteForceInEveryLayout) {

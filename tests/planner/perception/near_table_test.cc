@@ -11,17 +11,12 @@
 #include <random>
 
 #include "planner/perception/cloud_ops.h"
+#include "tests/common/random_points.h"
 
 namespace vantage::planner::perception {
 namespace {
 
-std::vector<Eigen::Vector3d> RandomPoints(int n, double scale, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(-scale, scale);
-  std::vector<Eigen::Vector3d> out;
-  for (int i = 0; i < n; ++i) out.emplace_back(u(rng), u(rng), 0.3 * u(rng));
-  return out;
-}
+using vantage::testing::RandomPoints;
 
 // The near table by its definition: per cell within reach of some point, the point nearest the
 // cell's centre (squared distances compared as floats, ties to the lower index); the table's
