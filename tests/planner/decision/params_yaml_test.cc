@@ -63,7 +63,11 @@ TEST(DecisionParamsYaml, ErrorsNameTheFileAndField) {
             std::string::npos);
   EXPECT_NE(ErrorOf("utility_threshold: high").find("decision.utility_threshold"),
             std::string::npos);
-  EXPECT_NE(ErrorOf("termination: sometimes").find("is not utility"), std::string::npos);
+  EXPECT_NE(ErrorOf("termination: sometimes").find("is not agreement, utility"), std::string::npos);
+  EXPECT_NE(ErrorOf("zero_gain_fallback: maybe").find("is not explore or give-up"),
+            std::string::npos);
+  EXPECT_EQ(ErrorOf("termination: agreement"), "");
+  EXPECT_EQ(ErrorOf("zero_gain_fallback: give-up"), "");
   EXPECT_NE(ErrorOf("utility_threshold: 1.5").find("outside (0, 1)"), std::string::npos);
   EXPECT_NE(ErrorOf("belief: {fitness_tolerance_m: -0.001}").find("fitness_tolerance_m"),
             std::string::npos);
@@ -84,6 +88,14 @@ TEST(DecisionParamsYaml, RefusesNonFiniteAndUnboundedValues) {
             std::string::npos);
   EXPECT_NE(ErrorOf("max_observations: 1000000").find("is outside [1, 1000]"), std::string::npos);
   EXPECT_EQ(ErrorOf("grid: {base_steps_each_side: 100}\nmax_observations: 1000"), "");
+  // The tracking and birth parameters: bounded moves, weights in [0, 1].
+  EXPECT_NE(ErrorOf("track_max_move_m: 2").find("track_max_move_m"), std::string::npos);
+  EXPECT_NE(ErrorOf("track_max_turn_rad: -0.1").find("track_max_turn_rad"), std::string::npos);
+  EXPECT_NE(ErrorOf("birth_fitness_weight: 1.5").find("birth_fitness_weight"), std::string::npos);
+  EXPECT_NE(ErrorOf("certain_min_fitness_weight: -1").find("certain_min_fitness_weight"),
+            std::string::npos);
+  EXPECT_EQ(ErrorOf("track_max_move_m: 0.05\ntrack_max_turn_rad: 0.5\nbirth_fitness_weight: 0"),
+            "");
 }
 
 }  // namespace
