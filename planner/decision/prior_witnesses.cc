@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "planner/decision/point_grid.h"
+#include "common/point_grid.h"
 #include "planner/decision/prediction.h"
 
 namespace vantage::planner {
@@ -19,7 +19,9 @@ std::vector<Eigen::Vector3d> UnexplainedPredictedPoints(const Hypothesis& hypoth
   if (params.table_explains) {
     explaining.insert(explaining.end(), observation.table_W.begin(), observation.table_W.end());
   }
-  const decision::PointGrid grid(explaining, std::max(params.visibility_radius_m / 1.5, 1e-3));
+  const common::PointGrid grid(std::move(explaining),
+                               std::max(params.visibility_radius_m / 1.5, 1e-3),
+                               common::kManyQueries);
   std::vector<Eigen::Vector3d> out;
   for (size_t i = 0; i < visible.size(); ++i) {
     if (visible[i] && !grid.AnyWithin(hypothesis.cloud_W[i], params.visibility_radius_m)) {

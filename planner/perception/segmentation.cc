@@ -20,16 +20,16 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "common/parallel.h"
+#include "common/point_grid.h"
 #include "planner/perception/cloud_ops.h"
-#include "planner/perception/parallel.h"
 #include "planner/perception/perception.h"
-#include "planner/perception/point_grid.h"
 #include "planner/perception/primitives.h"
 
 namespace vantage::planner {
 namespace {
 
-using perception::PointGrid;
+using common::PointGrid;
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 struct Plane {
@@ -75,7 +75,7 @@ std::vector<Plane> FindPlanes(const std::vector<Eigen::Vector3d>& points, const 
     }
     std::vector<Eigen::Vector4d> candidate(samples.size(), Eigen::Vector4d::Zero());
     std::vector<std::size_t> support(samples.size(), 0);
-    perception::ParallelFor(iterations, params.threads, [&](int it) {
+    common::ParallelFor(iterations, params.threads, [&](int it) {
       const Eigen::Vector3d& a = points[samples[it][0]];
       const Eigen::Vector3d& b = points[samples[it][1]];
       const Eigen::Vector3d& c = points[samples[it][2]];
@@ -849,7 +849,7 @@ int JoinAcrossShadows(const std::vector<Eigen::Vector3d>& points_W,
     for (std::size_t c = 0; c < all.size() && !changed; ++c) {
       if (static_cast<int>(c) == target || all[c].empty()) continue;
       const bool near = std::any_of(all[c].begin(), all[c].end(),
-                                    [&](int k) { return grid.Nearest(p[k], reach) >= 0; });
+                                    [&](int k) { return grid.AnyWithin(p[k], reach); });
       if (!near) continue;
       const int alone = filled(all[c], group, nullptr);
       std::vector<int> joined = all[target];

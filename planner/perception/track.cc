@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/parallel.h"
 #include "planner/core/pose.h"
 #include "planner/perception/cloud_ops.h"
-#include "planner/perception/parallel.h"
 #include "planner/perception/registration.h"
 
 namespace vantage::planner {
@@ -41,7 +41,7 @@ std::vector<TrackedPose> TrackHypotheses(
   const RegistrationTarget target = TrackingTarget(observation, params);
   if (target.p_T.size() < 3) return out;
   const Eigen::Isometry3d X_TW = target.X_WT.inverse();
-  perception::ParallelFor(static_cast<int>(which.size()), params.threads, [&](int k) {
+  common::ParallelFor(static_cast<int>(which.size()), params.threads, [&](int k) {
     const int i = which[k];
     const Hypothesis& h = belief[i];
     if (h.class_index < 0 || h.class_index >= static_cast<int>(prepared.models.size()) ||

@@ -14,16 +14,15 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "planner/core/atomic_file.h"
-#include "planner/core/random.h"
-#include "planner/decision/point_grid.h"
+#include "common/atomic_file.h"
+#include "common/point_grid.h"
+#include "common/random.h"
 #include "planner/decision/record_json.h"
 #include "planner/planner.h"
 #include "sim/core/version.h"
 #include "sim/episode/grasp_check.h"
 #include "sim/episode/truth_probe.h"
 #include "sim/laser/laser.h"
-#include "sim/laser/pcd_io.h"
 #include "sim/laser/ray_scene.h"
 #include "sim/render/image.h"
 #include "sim/render/snapshot.h"
@@ -43,7 +42,7 @@ double Since(Clock::time_point t0) {
 
 // splitmix64 of (seed, index): each sweep's noise seed.
 std::uint64_t SweepSeed(std::uint64_t seed, int index) {
-  return SplitMix64(seed * 0x100000001B3ULL + static_cast<std::uint64_t>(index) + 1);
+  return common::SplitMix64(seed * 0x100000001B3ULL + static_cast<std::uint64_t>(index) + 1);
 }
 
 std::string ViewText(const planner::ViewPose& v) {
@@ -51,20 +50,6 @@ std::string ViewText(const planner::ViewPose& v) {
   s << std::fixed << std::setprecision(3) << "(θ " << v.base_angle_rad << ", h " << v.torso_m
     << ")";
   return s.str();
-}
-
-// The options' ablations as the planner's enums: every name must be known when `strict`, else
-// unknown ones are left out (for callers that only want the parameters; the episode checks).
-std::vector<planner::Ablation> Ablations(const EpisodeOptions& options, bool strict) {
-  std::vector<planner::Ablation> out;
-  for (const std::string& name : options.ablations) {
-    try {
-      out.push_back(planner::ParseAblation(name));
-    } catch (const std::runtime_error&) {
-      if (strict) throw;
-    }
-  }
-  return out;
 }
 
 planner::PlannerParams LoadedParams(const EpisodeOptions& options) {
@@ -101,7 +86,7 @@ ScanTruth MakeScanTruth(const SweepResult& sweep, const World& world, int target
   struct Tables {
     std::map<std::array<double, 3>, std::string> body;
     std::vector<Eigen::Vector3d> near;
-    std::unique_ptr<planner::decision::PointGrid> grid;
+    std::unique_ptr<common::PointGrid> grid;
   };
   auto tables = std::make_shared<Tables>();
   auto build = [tables, &sweep, &world, target_body, center_W] {
@@ -120,7 +105,7 @@ ScanTruth MakeScanTruth(const SweepResult& sweep, const World& world, int target
       tables->body[{p.x(), p.y(), p.z()}] = it != kind_of_body.end() ? it->second : "unknown";
       if ((p - center_W).norm() < 0.6) tables->near.push_back(p);
     }
-    tables->grid = std::make_unique<planner::decision::PointGrid>(tables->near, 0.01);
+    tables->grid = std::make_unique<common::PointGrid>(tables->near, 0.01, common::kManyQueries);
   };
   ScanTruth truth;
   truth.body_at = [tables, build](const Eigen::Vector3d& q) {
@@ -131,7 +116,7 @@ ScanTruth MakeScanTruth(const SweepResult& sweep, const World& world, int target
   truth.nearest = [tables, build](const Eigen::Vector3d& q,
                                   double radius_m) -> std::optional<Eigen::Vector3d> {
     build();
-    const planner::decision::PointGrid::Hit hit = tables->grid->Nearest(q, radius_m);
+    const common::PointGrid::Hit hit = tables->grid->Nearest(q, radius_m);
     if (hit.index < 0) return std::nullopt;
     return tables->near[hit.index];
   };
@@ -139,6 +124,48 @@ ScanTruth MakeScanTruth(const SweepResult& sweep, const World& world, int target
 }
 
 }  // namespace
+
+std::string_view ToString(Outcome outcome) {
+  switch (outcome) {
+    case Outcome::kSuccess:
+      return "success";
+    case Outcome::kWrongClass:
+      return "wrong_class";
+    case Outcome::kWrongPose:
+      return "wrong_pose";
+    case Outcome::kInfeasibleGrasp:
+      return "infeasible_grasp";
+    case Outcome::kGaveUp:
+      return "gave_up";
+    case Outcome::kBudgetExhausted:
+      return "budget_exhausted";
+  }
+  return "unknown";
+}
+
+std::string ToString(ReasonKind kind, planner::GiveUpReason give_up) {
+  switch (kind) {
+    case ReasonKind::kNone:
+      return "";
+    case ReasonKind::kMoveRefused:
+      return "move_refused";
+    case ReasonKind::kGaveUp:
+      return std::string(planner::ToString(give_up));
+    case ReasonKind::kWrongClass:
+      return "wrong_class";
+    case ReasonKind::kPosition:
+      return "position";
+    case ReasonKind::kRotation:
+      return "rotation";
+    case ReasonKind::kPositionAndRotation:
+      return "position_and_rotation";
+    case ReasonKind::kNoFingerContact:
+      return "no_finger_contact";
+    case ReasonKind::kGripperCollision:
+      return "gripper_collision";
+  }
+  return "unknown";
+}
 
 double RotationErrorModuloSymmetry(const planner::ObjectClass& object_class,
                                    const Eigen::Matrix3d& R_W_true,
@@ -178,7 +205,7 @@ Recognition ScoreRecognition(const planner::ObjectClass& truth_class,
 planner::PerceptionParams EpisodePerceptionParams(const EpisodeOptions& options) {
   planner::RunSettings settings;
   settings.threads = options.threads;
-  settings.ablations = Ablations(options, /*strict=*/false);
+  settings.ablations = options.ablations;
   return planner::ApplyRunSettings(LoadedParams(options), settings).perception;
 }
 
@@ -220,7 +247,7 @@ Episode::Episode(const Scene& scene, EpisodeOptions options,
       options_.make_policy ? options_.make_policy() : planner::MakeNamedPolicy(options_.policy);
   if (!policy_) throw std::runtime_error("the policy factory made no policy");
   planner::RunSettings settings;
-  settings.ablations = Ablations(options_, /*strict=*/true);
+  settings.ablations = options_.ablations;
   if (scene_.target.empty()) throw std::runtime_error("the scene names no target object");
   if (!options_.out_dir.empty()) {
     std::error_code ec;
@@ -449,8 +476,7 @@ Json Episode::StepHead(int k, const planner::ViewPose& view, const planner::Step
 void Episode::WriteStepFiles(int k) {
   if (options_.out_dir.empty()) return;
   if (options_.clouds) {
-    WriteLabeledPcd(options_.out_dir / ("step_" + std::to_string(k) + ".pcd"), current_.scan,
-                    current_.hit_body_id);
+    WriteSweepPcd(options_.out_dir / ("step_" + std::to_string(k) + ".pcd"), current_);
   }
   if (!options_.snapshots) return;
   const auto tr = Clock::now();
@@ -497,9 +523,9 @@ bool Episode::Drive(const planner::ViewPose& from, const planner::Decision& deci
       {"reason", move.reason},
       {"cost", {{"theta", cost.theta}, {"h", cost.h}, {"c0", cost.c0}, {"total", cost.total}}}};
   if (!move.ok) {
-    outcome_ = "gave_up";
+    outcome_ = Outcome::kGaveUp;
     reason_ = "the sim refused the move to " + ViewText(decision.view) + ": " + move.reason;
-    reason_kind_ = "move_refused";
+    reason_kind_ = ReasonKind::kMoveRefused;
     return false;
   }
   cost_theta_ += cost.theta;
@@ -529,20 +555,21 @@ void Episode::Recognize() {
 }
 
 void Episode::Score() {
-  if (!outcome_.empty()) return;  // the sim refused a move
+  if (outcome_) return;  // the sim refused a move
   if (decision_.kind == planner::DecisionKind::kGiveUp) {
-    outcome_ = decision_.reason == planner::GiveUpReason::kBudgetExhausted ? "budget_exhausted"
-                                                                           : "gave_up";
+    outcome_ = decision_.reason == planner::GiveUpReason::kBudgetExhausted
+                   ? Outcome::kBudgetExhausted
+                   : Outcome::kGaveUp;
     reason_ = std::string(planner::ToString(decision_.reason)) + ": " + decision_.message;
-    reason_kind_ = std::string(planner::ToString(decision_.reason));
+    reason_kind_ = ReasonKind::kGaveUp;
     return;
   }
   const bool class_right = decision_.class_name == truth_.class_name;
   score_["class_right"] = class_right;
   if (!class_right) {
-    outcome_ = "wrong_class";
+    outcome_ = Outcome::kWrongClass;
     reason_ = "chose " + decision_.class_name + ", the target is a " + truth_.class_name;
-    reason_kind_ = "wrong_class";
+    reason_kind_ = ReasonKind::kWrongClass;
     return;
   }
   const double translation_m = (decision_.X_WO.translation() - truth_.X_WO.translation()).norm();
@@ -557,9 +584,11 @@ void Episode::Score() {
     std::ostringstream s;
     s << std::fixed << std::setprecision(3) << "pose off by " << translation_m * 100.0 << " cm and "
       << rotation_rad * 180.0 / std::numbers::pi << "° modulo symmetry (tolerance 2 cm, 15°)";
-    outcome_ = "wrong_pose";
+    outcome_ = Outcome::kWrongPose;
     reason_ = s.str();
-    reason_kind_ = off_m && off_rad ? "position_and_rotation" : (off_m ? "position" : "rotation");
+    reason_kind_ = off_m && off_rad ? ReasonKind::kPositionAndRotation
+                   : off_m          ? ReasonKind::kPosition
+                                    : ReasonKind::kRotation;
     return;
   }
   ScoreGrasp();
@@ -588,10 +617,11 @@ void Episode::ScoreGrasp() {
                      {"collisions", check.collisions},
                      {"left_finger_contact", check.left_finger_contact},
                      {"right_finger_contact", check.right_finger_contact}};
-  outcome_ = check.feasible ? "success" : "infeasible_grasp";
+  outcome_ = check.feasible ? Outcome::kSuccess : Outcome::kInfeasibleGrasp;
   reason_ = check.reason;
   if (!check.feasible) {
-    reason_kind_ = check.collisions.empty() ? "no_finger_contact" : "gripper_collision";
+    reason_kind_ =
+        check.collisions.empty() ? ReasonKind::kNoFingerContact : ReasonKind::kGripperCollision;
   }
 }
 
@@ -605,13 +635,16 @@ void Episode::Write() {
   const std::string perception_yaml =
       options_.params_file || options_.params ? planner::ToYaml(loaded_.perception) : std::string();
   Json& j = record_;
+  std::vector<std::string> ablation_names;
+  for (const planner::Ablation a : options_.ablations)
+    ablation_names.emplace_back(planner::ToString(a));
   j["schema"] = kEpisodeSchema;
   j["inputs"] = {{"scene", options_.scene_name},
                  {"seed", scene_.seed},
                  {"objects", scene_.objects.size()},
                  {"target", scene_.target},
                  {"policy", policy_name_},
-                 {"ablations", options_.ablations},
+                 {"ablations", ablation_names},
                  {"max_observations", dp.max_observations},
                  {"laser_preset", laser_.preset},
                  {"utility_threshold", dp.utility_threshold},
@@ -638,12 +671,12 @@ void Episode::Write() {
   j["truth_probe"] = TruthProbeSummaryJson(probes_);
   j["steps"] = steps_;
   j["decision"] = planner::DecisionJson(decision_);
-  j["result"] = {{"outcome", outcome_},
+  j["result"] = {{"outcome", std::string(ToString(*outcome_))},
                  {"reason", reason_},
-                 {"reason_kind", reason_kind_},
+                 {"reason_kind", ToString(reason_kind_, decision_.reason)},
                  {"score", score_},
                  {"recognized", recognition_.recognized},
-                 {"success", recognition_.recognized && outcome_ == "success"},
+                 {"success", recognition_.recognized && *outcome_ == Outcome::kSuccess},
                  {"recognition", RecognitionJson(recognition_)}};
   j["scene_generation"] =
       options_.scene_generation ? SceneGenerationJson(*options_.scene_generation) : Json(nullptr);
@@ -659,17 +692,17 @@ void Episode::Write() {
       {"total_s", Since(t_start_)}, {"threads", options_.threads}, {"steps", step_timings_}};
 
   EpisodeSummary summary;
-  summary.outcome = outcome_;
+  summary.outcome = *outcome_;
   summary.reason = reason_;
   summary.observations = observations;
   summary.cost = cost_total;
   summary.robot_time_s = motion_s_ + sweep_s_;
   if (!options_.out_dir.empty()) {
     summary.episode_json = options_.out_dir / "episode.json";
-    WriteFileAtomically(summary.episode_json, j.dump(2) + "\n");
+    common::WriteFileAtomically(summary.episode_json, j.dump(2) + "\n");
   }
   if (log_ != nullptr) {
-    *log_ << "result " << outcome_ << (reason_.empty() ? "" : " (" + reason_ + ")")
+    *log_ << "result " << ToString(*outcome_) << (reason_.empty() ? "" : " (" + reason_ + ")")
           << "  observations " << observations << "  cost " << std::fixed << std::setprecision(3)
           << cost_total << "  robot time " << std::setprecision(1) << summary.robot_time_s
           << " s  wall " << Since(t_start_) << " s\n";

@@ -17,6 +17,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "planner/core/hypothesis.h"
@@ -42,9 +43,6 @@ class SnapshotRenderer;
 /// rule `agreement`/`certain`; readers of older files take those as unknown.
 inline constexpr const char* kEpisodeSchema = "vantage.episode/3";
 
-/// The ablations a study may switch on; each is recorded in episode.json's inputs.
-inline constexpr const char* kAblations[] = {"oracle-segmentation", "no-priors", "no-symmetry"};
-
 /// The planner's cache of database preparations (planner/perception/preparation_cache.h).
 using PreparationCache = planner::PreparationCache;
 
@@ -64,7 +62,9 @@ struct EpisodeOptions {
   bool snapshots = false;    ///< step_K.png per observation
   bool clouds = false;       ///< step_K.pcd per observation
   int max_observations = 0;  ///< 0: the decision parameters' default
-  std::vector<std::string> ablations;
+  /// The studies' switches (planner::ParseAblation at the command line); each is recorded by
+  /// name in episode.json's inputs.
+  std::vector<planner::Ablation> ablations;
   int threads = 2;  ///< laser, registration, action selection; never in outputs
   std::string laser_preset = "pr2";
   int snapshot_width_px = 640;
@@ -101,11 +101,41 @@ planner::DecisionParams EpisodeDecisionParams(const EpisodeOptions& options);
 std::function<std::string(const World&, const std::string&)> GraspableTargetCondition(
     const planner::ObjectDatabase& database, const Pr2Model& pr2, const EpisodeOptions& options);
 
+/// How an episode ended, scored against ground truth.
+enum class Outcome {
+  kSuccess,          ///< right class, pose within tolerance, the grasp feasible
+  kWrongClass,       ///< grasped as another class
+  kWrongPose,        ///< right class, pose off by more than ScoringParams' tolerances
+  kInfeasibleGrasp,  ///< right class and pose, but the gripper collides or misses the target
+  kGaveUp,           ///< the planner gave up, or the sim refused a move
+  kBudgetExhausted,  ///< max_observations scans without reaching the threshold
+};
+/// success | wrong_class | wrong_pose | infeasible_grasp | gave_up | budget_exhausted (as
+/// episode.json's result.outcome; a campaign adds `error` for an episode that failed to run).
+std::string_view ToString(Outcome outcome);
+
+/// The stable category of an episode's reason (no numbers in it): what campaigns group
+/// failures by.
+enum class ReasonKind {
+  kNone,                 ///< a success gives no reason
+  kMoveRefused,          ///< the sim refused a move (outcome gave_up)
+  kGaveUp,               ///< the planner gave up: its GiveUpReason is the kind's name
+  kWrongClass,           ///< outcome wrong_class
+  kPosition,             ///< wrong_pose: the position is off
+  kRotation,             ///< wrong_pose: the rotation is off
+  kPositionAndRotation,  ///< wrong_pose: both are off
+  kNoFingerContact,      ///< infeasible_grasp: a finger touches nothing
+  kGripperCollision,     ///< infeasible_grasp: the gripper collides
+};
+/// As episode.json's result.reason_kind: "" | move_refused | the planner's give-up reason
+/// (planner::ToString(give_up), for kGaveUp) | wrong_class | position | rotation |
+/// position_and_rotation | no_finger_contact | gripper_collision.
+std::string ToString(ReasonKind kind, planner::GiveUpReason give_up);
+
 /// What the caller prints and a campaign reads (the full story is in episode.json).
 struct EpisodeSummary {
-  std::string outcome;  ///< success | wrong_class | wrong_pose | infeasible_grasp | gave_up |
-                        ///< budget_exhausted | error
-  std::string reason;   ///< why, for every outcome but success
+  Outcome outcome = Outcome::kGaveUp;
+  std::string reason;  ///< why, for every outcome but success
   int observations = 0;
   double cost = 0.0;
   double robot_time_s = 0.0;
@@ -284,10 +314,11 @@ class Episode {
   double settle_s_ = 0.0, scoring_s_ = 0.0;
 
   // Scoring and writing.
-  std::string outcome_, reason_;
-  std::string reason_kind_;  // a stable category of the reason (no numbers): what campaigns group
-  planner::Json score_;      // null unless the planner grasped
-  Recognition recognition_;  // the recognized metric (Recognize)
+  std::optional<Outcome> outcome_;  // set by a refused move or by scoring
+  std::string reason_;
+  ReasonKind reason_kind_ = ReasonKind::kNone;  // what campaigns group
+  planner::Json score_;                         // null unless the planner grasped
+  Recognition recognition_;                     // the recognized metric (Recognize)
   planner::Json record_;
   std::optional<EpisodeSummary> summary_;
 };

@@ -9,7 +9,8 @@
 #include <random>
 #include <stdexcept>
 
-#include "planner/core/atomic_file.h"
+#include "common/atomic_file.h"
+#include "common/point_grid.h"
 #include "sim/core/mesh_io.h"
 #include "sim/objects/grasps.h"
 #include "sim/objects/mesh_tools.h"
@@ -243,7 +244,7 @@ DatabaseEntry BuildDatabaseEntry(ObjectModel model, const EntryOptions& options)
   // Vertices too: thin features (a rim) must not slip between samples.
   dense_points.insert(dense_points.end(), entry.mesh.vertices_M.begin(),
                       entry.mesh.vertices_M.end());
-  const PointGrid grid(dense_points, 0.01);
+  const common::PointGrid grid(dense_points, 0.01);
   const MeshRaycaster rays(entry.mesh);
   GraspTarget target;
   target.mesh = &entry.mesh;
@@ -413,7 +414,7 @@ void WriteDatabaseEntry(const DatabaseEntry& entry, const fs::path& class_dir) {
     y += "    quaternion_OG_wxyz: " + Vec(Wxyz(g.X_OG.linear()), 6) + "\n";
     y += "    opening_m: " + Num(g.opening_m, 4) + "\n";
   }
-  WriteFileAtomically(class_dir / "object.yaml", y);
+  common::WriteFileAtomically(class_dir / "object.yaml", y);
 }
 
 fs::path InstallDatabaseEntry(const DatabaseEntry& entry, const fs::path& db_dir) {

@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
-#include "planner/core/atomic_file.h"
+#include "common/atomic_file.h"
 
 namespace vantage::sim {
 
@@ -524,99 +524,6 @@ bool MeshRaycaster::Inside(const Eigen::Vector3d& p_M) const {
   return (crossings % 2) == 1;
 }
 
-PointGrid::PointGrid(std::vector<Eigen::Vector3d> points, double cell_m)
-    : points_(std::move(points)), cell_m_(cell_m) {
-  origin_ = Eigen::Vector3d::Constant(1e9);
-  for (const auto& p : points_) origin_ = origin_.cwiseMin(p);
-  if (points_.empty()) origin_.setZero();
-  std::vector<std::pair<std::int64_t, std::uint32_t>> keyed;
-  keyed.reserve(points_.size());
-  for (std::size_t i = 0; i < points_.size(); ++i) {
-    const Eigen::Vector3i c = CellOf(points_[i]);
-    keyed.emplace_back(Key(c.x(), c.y(), c.z()), static_cast<std::uint32_t>(i));
-  }
-  std::sort(keyed.begin(), keyed.end());
-  for (const auto& [k, i] : keyed) {
-    sorted_keys_.push_back(k);
-    sorted_index_.push_back(i);
-  }
-}
-
-std::int64_t PointGrid::Key(std::int64_t i, std::int64_t j, std::int64_t k) const {
-  return (i + (1 << 20)) * (std::int64_t{1} << 42) + (j + (1 << 20)) * (std::int64_t{1} << 21) +
-         (k + (1 << 20));
-}
-
-Eigen::Vector3i PointGrid::CellOf(const Eigen::Vector3d& p) const {
-  const Eigen::Vector3d c = ((p - origin_) / cell_m_).array().floor();
-  return c.cast<int>();
-}
-
-template <typename F>
-void PointGrid::ForEachIn(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, F f) const {
-  const Eigen::Vector3i a = CellOf(lo);
-  const Eigen::Vector3i b = CellOf(hi);
-  for (int i = a.x(); i <= b.x(); ++i) {
-    for (int j = a.y(); j <= b.y(); ++j) {
-      for (int k = a.z(); k <= b.z(); ++k) {
-        const std::int64_t key = Key(i, j, k);
-        auto it = std::lower_bound(sorted_keys_.begin(), sorted_keys_.end(), key);
-        for (; it != sorted_keys_.end() && *it == key; ++it) {
-          if (f(points_[sorted_index_[it - sorted_keys_.begin()]])) return;
-        }
-      }
-    }
-  }
-}
-
-std::optional<double> PointGrid::NearestDistance(const Eigen::Vector3d& q, double max_m) const {
-  double best = max_m * max_m;
-  bool found = false;
-  ForEachIn(q - Eigen::Vector3d::Constant(max_m), q + Eigen::Vector3d::Constant(max_m),
-            [&](const Eigen::Vector3d& p) {
-              const double d = (p - q).squaredNorm();
-              if (d <= best) {
-                best = d;
-                found = true;
-              }
-              return false;
-            });
-  if (!found) return std::nullopt;
-  return std::sqrt(best);
-}
-
-int PointGrid::CountInBall(const Eigen::Vector3d& q, double radius_m) const {
-  int count = 0;
-  const double r2 = radius_m * radius_m;
-  ForEachIn(q - Eigen::Vector3d::Constant(radius_m), q + Eigen::Vector3d::Constant(radius_m),
-            [&](const Eigen::Vector3d& p) {
-              if ((p - q).squaredNorm() <= r2) ++count;
-              return false;
-            });
-  return count;
-}
-
-bool PointGrid::AnyInBox(const Eigen::Isometry3d& X, const Eigen::Vector3d& lo,
-                         const Eigen::Vector3d& hi) const {
-  Eigen::Vector3d wlo = Eigen::Vector3d::Constant(1e9);
-  Eigen::Vector3d whi = Eigen::Vector3d::Constant(-1e9);
-  for (int c = 0; c < 8; ++c) {
-    const Eigen::Vector3d corner((c & 1) ? hi.x() : lo.x(), (c & 2) ? hi.y() : lo.y(),
-                                 (c & 4) ? hi.z() : lo.z());
-    const Eigen::Vector3d w = X * corner;
-    wlo = wlo.cwiseMin(w);
-    whi = whi.cwiseMax(w);
-  }
-  const Eigen::Isometry3d X_inv = X.inverse();
-  bool any = false;
-  ForEachIn(wlo, whi, [&](const Eigen::Vector3d& p) {
-    const Eigen::Vector3d b = X_inv * p;
-    if ((b.array() >= lo.array()).all() && (b.array() <= hi.array()).all()) any = true;
-    return any;
-  });
-  return any;
-}
-
 void WriteObj(const TriangleMesh& mesh, const std::string& path, const std::string& comment) {
   std::string out;
   out.reserve(mesh.vertices_M.size() * 40 + mesh.triangles.size() * 24);
@@ -631,7 +538,7 @@ void WriteObj(const TriangleMesh& mesh, const std::string& path, const std::stri
     std::snprintf(line, sizeof(line), "f %u %u %u\n", t[0] + 1, t[1] + 1, t[2] + 1);
     out += line;
   }
-  WriteFileAtomically(path, out);
+  common::WriteFileAtomically(path, out);
 }
 
 void AppendMesh(const TriangleMesh& part, TriangleMesh& mesh) {
