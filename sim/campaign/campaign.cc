@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <ostream>
@@ -34,6 +35,8 @@ using Clock = std::chrono::steady_clock;
 
 // Shards of one campaign at most (a shard holds whole seeds; a campaign at most 10^7 of them).
 constexpr long long kMaxShards = 10'000'000;
+constexpr long long kMaxInt = std::numeric_limits<int>::max();
+constexpr long long kMaxInteger = std::numeric_limits<long long>::max();
 
 long long ParseInteger(const std::string& text, const std::string& what, const std::string& all) {
   std::size_t used = 0;
@@ -474,7 +477,8 @@ CampaignSpec CampaignSpec::FromJson(const std::string& text, const std::string& 
       throw std::runtime_error("unsupported schema");
     }
     field = "seeds";
-    s.seeds = {j.at("seeds").at(0).get<long long>(), j.at("seeds").at(1).get<long long>()};
+    s.seeds = {JsonInteger(j.at("seeds").at(0), 0, kMaxInteger),
+               JsonInteger(j.at("seeds").at(1), 0, kMaxInteger)};
     field = "policies";
     s.policies = j.at("policies").get<std::vector<std::string>>();
     field = "policy_sources";
@@ -482,7 +486,8 @@ CampaignSpec CampaignSpec::FromJson(const std::string& text, const std::string& 
       s.policy_sources = j.at("policy_sources").get<std::map<std::string, std::string>>();
     }
     field = "objects";
-    s.objects = {j.at("objects").at(0).get<long long>(), j.at("objects").at(1).get<long long>()};
+    s.objects = {JsonInteger(j.at("objects").at(0), 1, kMaxInteger),
+                 JsonInteger(j.at("objects").at(1), 1, kMaxInteger)};
     field = "visible";
     if (!j.at("visible").is_null()) {
       s.visible =
@@ -491,14 +496,14 @@ CampaignSpec CampaignSpec::FromJson(const std::string& text, const std::string& 
     field = "graspable";
     s.graspable = j.contains("graspable") && j.at("graspable").get<bool>();
     field = "shard";
-    s.shard_index = j.at("shard").at(0).get<int>();
-    s.shard_count = j.at("shard").at(1).get<int>();
+    s.shard_index = static_cast<int>(JsonInteger(j.at("shard").at(0), 0, kMaxShards - 1));
+    s.shard_count = static_cast<int>(JsonInteger(j.at("shard").at(1), 1, kMaxShards));
     field = "episode_args";
     s.episode_args = j.at("episode_args").get<std::vector<std::string>>();
     field = "suite";
     if (j.contains("suite")) {
       s.suite = j.at("suite").at("name").get<std::string>();
-      s.suite_version = j.at("suite").at("version").get<int>();
+      s.suite_version = static_cast<int>(JsonInteger(j.at("suite").at("version"), 0, kMaxInt));
       s.suite_file = j.at("suite").value("file", "");
     }
     field = "scenes";
@@ -653,7 +658,7 @@ ResultLine ReadEpisodeResult(const std::filesystem::path& episode_dir, const Wor
     r.reason_kind = j.at("result").value("reason_kind", "");
     if (r.reason_kind.empty()) r.reason_kind = DeriveReasonKind(r.result, r.reason);
     field = "totals.observations";
-    r.observations = j.at("totals").at("observations").get<int>();
+    r.observations = static_cast<int>(JsonInteger(j.at("totals").at("observations"), 0, kMaxInt));
     field = "totals.cost.total";
     r.cost = j.at("totals").at("cost").at("total").get<double>();
     field = "totals.robot_time_s";
@@ -672,15 +677,20 @@ ResultLine ReadEpisodeResult(const std::filesystem::path& episode_dir, const Wor
     if (j.contains("truth_probe")) r.truth_probe = TruthProbeTotals::FromJson(j["truth_probe"]);
     field = "inputs.objects";
     if (j.contains("inputs") && j["inputs"].contains("objects")) {
-      r.objects = j["inputs"]["objects"].get<int>();
+      r.objects = static_cast<int>(JsonInteger(j["inputs"]["objects"], 0, kMaxInt));
     }
     // Version 2 (vantage.episode/2): the two metrics and the scene generator's draws.
     const nlohmann::json& result = j.at("result");
     if (result.contains("recognized")) r.recognized = result["recognized"].get<bool>() ? 1 : 0;
     if (result.contains("success")) r.success = result["success"].get<bool>() ? 1 : 0;
     if (j.contains("scene_generation") && j["scene_generation"].is_object()) {
-      r.scene_draws = j["scene_generation"].value("draws", -1);
-      r.scene_start_views = j["scene_generation"].value("start_views", -1);
+      const nlohmann::json& g = j["scene_generation"];
+      field = "scene_generation.draws";
+      if (g.contains("draws")) r.scene_draws = static_cast<int>(JsonInteger(g["draws"], 0, kMaxInt));
+      field = "scene_generation.start_views";
+      if (g.contains("start_views")) {
+        r.scene_start_views = static_cast<int>(JsonInteger(g["start_views"], 0, kMaxInt));
+      }
     }
     if (!item.scene.empty() && j.contains("inputs") && j["inputs"].contains("scene")) {
       r.scene = j["inputs"]["scene"].get<std::string>();
@@ -697,7 +707,9 @@ std::vector<RunRecord> ReadRunRecords(const std::filesystem::path& dir) {
   for (std::string line; std::getline(in, line);) {
     try {
       const nlohmann::json j = nlohmann::json::parse(line);
-      runs.push_back({j.at("ran").get<int>(), j.at("wall_s").get<double>(), j.at("jobs").get<int>(),
+      runs.push_back({static_cast<int>(JsonInteger(j.at("ran"), 0, kMaxInt)),
+                      j.at("wall_s").get<double>(),
+                      static_cast<int>(JsonInteger(j.at("jobs"), 0, kMaxInt)),
                       j.value("episode_wall_s", 0.0), j.value("episode_cpu_s", 0.0)});
     } catch (const std::exception&) {
       // A torn line of a killed run: that run reported nothing.

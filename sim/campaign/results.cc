@@ -10,12 +10,19 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
 #include <stdexcept>
 
 namespace vantage::sim {
+namespace {
+
+constexpr long long kIntMax = std::numeric_limits<int>::max();
+constexpr long long kIntMax64 = std::numeric_limits<long long>::max();
+
+}  // namespace
 
 std::string DeriveReasonKind(const std::string& result, const std::string& reason) {
   if (result == "success") return "";
@@ -48,6 +55,27 @@ std::string DeriveReasonKind(const std::string& result, const std::string& reaso
   if (starts("the sim refused the move")) return "move_refused";
   static const std::regex kNumber(R"(-?[0-9]+(\.[0-9]+)?([eE][-+]?[0-9]+)?)");
   return std::regex_replace(reason, kNumber, "#");
+}
+
+long long JsonInteger(const nlohmann::json& value, long long lo, long long hi) {
+  bool in_range = false;
+  long long number = 0;
+  if (value.is_number_unsigned()) {
+    const auto u = value.get<unsigned long long>();
+    in_range = hi >= 0 && u <= static_cast<unsigned long long>(hi) &&
+               static_cast<long long>(u) >= lo;
+    number = static_cast<long long>(u);
+  } else if (value.is_number_integer()) {
+    number = value.get<long long>();
+    in_range = lo <= number && number <= hi;
+  }
+  if (!in_range) {
+    std::string text = value.dump();
+    if (text.size() > 40) text = text.substr(0, 37) + "...";
+    throw std::runtime_error(text + " is not an integer in [" + std::to_string(lo) + ", " +
+                             std::to_string(hi) + "]");
+  }
+  return number;
 }
 
 std::string ResultLine::ToJsonLine() const {
@@ -105,9 +133,12 @@ ResultLine ResultLine::FromJson(const std::string& line) {
   }
   ResultLine r;
   std::string field = "seed";
+  // A count: absent is `absent`, else an integer in [0, INT_MAX].
+  auto optional_int = [&j](const char* key, int absent) {
+    return j.contains(key) ? static_cast<int>(JsonInteger(j.at(key), 0, kIntMax)) : absent;
+  };
   try {
-    if (!j.at("seed").is_number_integer()) throw std::runtime_error("not an integer");
-    r.seed = j.at("seed").get<long long>();
+    r.seed = JsonInteger(j.at("seed"), 0, kIntMax64);
     field = "policy";
     r.policy = j.at("policy").get<std::string>();
     if (r.policy.empty()) throw std::runtime_error("empty");
@@ -122,14 +153,13 @@ ResultLine ResultLine::FromJson(const std::string& line) {
     r.reason_kind = j.contains("reason_kind") ? j.at("reason_kind").get<std::string>()
                                               : DeriveReasonKind(r.result, r.reason);
     field = "observations";
-    r.observations = j.value("observations", 0);
-    if (r.observations < 0) throw std::runtime_error("negative");
+    r.observations = optional_int("observations", 0);
     field = "cost";
     r.cost = j.value("cost", 0.0);
     field = "robot_time_s";
     r.robot_time_s = j.value("robot_time_s", 0.0);
     field = "objects";
-    r.objects = j.value("objects", 0);
+    r.objects = optional_int("objects", 0);
     field = "visible_fraction";
     r.visible_fraction = j.value("visible_fraction", -1.0);
     field = "target_class";
@@ -143,9 +173,13 @@ ResultLine ResultLine::FromJson(const std::string& line) {
       return j.contains(key) && !j.at(key).is_null() ? (j.at(key).get<bool>() ? 1 : 0) : -1;
     };
     r.recognized = tri_state("recognized");
+    field = "success";
     r.success = tri_state("success");
-    r.scene_draws = j.value("scene_draws", -1);
-    r.scene_start_views = j.value("scene_start_views", -1);
+    field = "scene_draws";
+    r.scene_draws = optional_int("scene_draws", -1);
+    field = "scene_start_views";
+    r.scene_start_views = optional_int("scene_start_views", -1);
+    field = "scene";
     r.scene = j.value("scene", "");
     field = "truth_probe";
     if (j.contains("truth_probe")) r.truth_probe = TruthProbeTotals::FromJson(j.at("truth_probe"));

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <map>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -84,6 +85,12 @@ struct ResultLine {
 /// starts with one ("no_feasible_grasp: ..."), the categories above for the texts the episode
 /// and runner write, else the reason with every number replaced by '#'. Empty for success.
 std::string DeriveReasonKind(const std::string& result, const std::string& reason);
+
+/// `value` as an integer when it is a JSON integer in [lo, hi]. nlohmann's own get<int>() wraps
+/// a 64-bit or unsigned one (5000000000 read as 705032704, 2^64 − 1 as −1).
+/// @throws std::runtime_error "V is not an integer in [lo, hi]" otherwise (a float, a string, a
+/// number outside the range).
+long long JsonInteger(const nlohmann::json& value, long long lo, long long hi);
 
 /// Whether `line` records an environmental failure to redo: marked `environmental`, or (a line
 /// written before the mark) an `error` whose reason says the disk was full or whose worker was

@@ -228,13 +228,12 @@ SlurmPlan PrepareSlurmCampaign(const CampaignSpec& spec, SlurmOptions& o) {
                                "resume it without --slurm");
     }
     try {
-      stored_tasks = nlohmann::json::parse(ReadTextFile(ArrayJsonPath(out))).at("array_tasks");
+      // At most as many tasks as a campaign has shards (2^32 + 1 wrapped to 1 as an int).
+      stored_tasks = static_cast<int>(JsonInteger(
+          nlohmann::json::parse(ReadTextFile(ArrayJsonPath(out))).at("array_tasks"), 1,
+          10'000'000));
     } catch (const std::exception& e) {
       throw std::runtime_error(ArrayJsonPath(out).string() + ": field 'array_tasks': " + e.what());
-    }
-    if (stored_tasks < 1) {
-      throw std::runtime_error(ArrayJsonPath(out).string() + ": field 'array_tasks': " +
-                               std::to_string(stored_tasks) + " is not at least 1");
     }
     if (o.array_tasks == 0) o.array_tasks = stored_tasks;
     if (o.array_tasks != stored_tasks) {

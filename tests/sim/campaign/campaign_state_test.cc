@@ -117,6 +117,64 @@ TEST(ResultLineSchema, RefusesWhatNoRunnerWrites) {
   }
 }
 
+// Integers past an int (or past int64, read as unsigned) were wrapped by nlohmann's get<int>():
+// observations 5000000000 read as 705032704, a seed of 2^64 − 1 as −1. Each is refused naming
+// its field and the range.
+TEST(ResultLineSchema, HugeIntegersAreRefusedNotWrapped) {
+  const std::string head = R"({"policy":"greedy","result":"success",)";
+  for (const auto& [field, text] : std::vector<std::pair<std::string, std::string>>{
+           {"observations", R"("seed":1,"observations":5000000000)"},
+           {"observations", R"("seed":1,"observations":1e300)"},
+           {"objects", R"("seed":1,"objects":4294967296)"},
+           {"scene_draws", R"("seed":1,"scene_draws":2147483648)"},
+           {"scene_start_views", R"("seed":1,"scene_start_views":-3)"},
+           {"seed", R"("seed":18446744073709551615)"},
+           {"seed", R"("seed":9223372036854775808)"},
+           {"seed", R"("seed":-1)"}}) {
+    const std::string line = head + text + "}";
+    try {
+      const ResultLine r = ResultLine::FromJson(line);
+      ADD_FAILURE() << line << " read as " << r.ToJsonLine();
+    } catch (const std::runtime_error& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("field '" + field + "': ", 0), 0U) << e.what();
+      EXPECT_NE(std::string(e.what()).find("is not an integer in [0, "), std::string::npos)
+          << e.what();
+    }
+  }
+  const ResultLine most = ResultLine::FromJson(
+      head + R"("seed":9223372036854775807,"observations":2147483647,"scene_draws":0})");
+  EXPECT_EQ(most.seed, 9223372036854775807LL);
+  EXPECT_EQ(most.observations, 2147483647);
+  EXPECT_EQ(most.scene_draws, 0);
+}
+
+// The same in an episode.json a worker left: totals.observations past an int is refused.
+TEST_F(CampaignStateTest, EpisodeResultRefusesHugeIntegers) {
+  const std::filesystem::path dir = root_;
+  WorkItem item;
+  item.seed = 1;
+  item.policy = "greedy";
+  for (const auto& [field, json] : std::vector<std::pair<std::string, std::string>>{
+           {"totals.observations",
+            R"({"result":{"outcome":"success"},"totals":{"observations":4294967297,"cost":{"total":1}}})"},
+           {"inputs.objects",
+            R"({"result":{"outcome":"success"},"totals":{"observations":1,"cost":{"total":1}},"inputs":{"objects":4294967300}})"},
+           {"scene_generation.draws",
+            R"({"result":{"outcome":"success"},"totals":{"observations":1,"cost":{"total":1}},"scene_generation":{"draws":2.5e10}})"}}) {
+    WriteLines(dir / "episode.json", {json});
+    try {
+      const ResultLine r = ReadEpisodeResult(dir, item);
+      ADD_FAILURE() << json << " read as " << r.ToJsonLine();
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("field '" + field + "': "), std::string::npos)
+          << e.what();
+      EXPECT_NE(std::string(e.what()).find("is not an integer in [0, 2147483647]"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 TEST(ResultLineSchema, EnvironmentalMarkRoundTripsAndOldLinesAreRecognised) {
   ResultLine r;
   r.seed = 3;
@@ -412,6 +470,10 @@ TEST(CampaignSpec, ValuesNoCommandLineGivesAreRefusedNamingTheField) {
   for (const auto& [field, value] :
        std::vector<std::pair<std::string, nlohmann::json>>{{"shard", {0, 0}},
                                                            {"shard", {2, 2}},
+                                                           // 2^32 + 1 wrapped to 1: shard 0/1
+                                                           {"shard", {0, 4294967297LL}},
+                                                           {"seeds", {0, 18446744073709551615ULL}},
+                                                           {"seeds", {0.5, 2}},
                                                            {"seeds", {5, 2}},
                                                            {"seeds", {-1, 2}},
                                                            {"objects", {0, 3}},
@@ -427,6 +489,16 @@ TEST(CampaignSpec, ValuesNoCommandLineGivesAreRefusedNamingTheField) {
       EXPECT_EQ(std::string(e.what()).rfind("c/campaign.json: field '" + field + "'", 0), 0U)
           << e.what();
     }
+  }
+  // A suite version past an int (2^32 + 3 read as 3).
+  nlohmann::json suite = j;
+  suite["suite"] = {{"name", "visible"}, {"version", 4294967299LL}, {"file", "s.yaml"}};
+  try {
+    const CampaignSpec read = CampaignSpec::FromJson(suite.dump(), "c/campaign.json");
+    ADD_FAILURE() << "suite version read as " << read.suite_version;
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "c/campaign.json: field 'suite': 4294967299 is not an integer in [0, 2147483647]");
   }
 }
 

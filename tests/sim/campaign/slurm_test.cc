@@ -6,6 +6,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "tests/sim/campaign/campaign_fixture.h"
@@ -165,6 +166,30 @@ TEST_F(SlurmTest, PrepareChecksTheDirectoryAndTracksShards) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("array task 0: 0 of 40 episodes"), std::string::npos)
         << e.what();
+  }
+}
+
+// A task count past an int in slurm/array.json (2^32 + 3 wrapped to 3, the true count) is
+// refused naming the file and field, not resumed.
+TEST_F(SlurmTest, ResumeRefusesATaskCountPastAnInt) {
+  SlurmOptions o = Options(0);
+  PrepareSlurmCampaign(Spec(0, 59), o);
+  const std::filesystem::path array_json = o.out_dir / "slurm" / "array.json";
+  std::ifstream in(array_json);
+  nlohmann::json a = nlohmann::json::parse(in);
+  in.close();
+  ASSERT_EQ(a.at("array_tasks").get<int>(), 3);
+  a["array_tasks"] = 4294967299LL;
+  std::ofstream(array_json) << a.dump(2) << "\n";
+  SlurmOptions resume = Options(0);
+  resume.resume = true;
+  try {
+    const SlurmPlan plan = PrepareSlurmCampaign(Spec(0, 59), resume);
+    ADD_FAILURE() << "resumed with " << plan.array_tasks << " tasks";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), array_json.string() +
+                                         ": field 'array_tasks': 4294967299 is not an integer in "
+                                         "[1, 10000000]");
   }
 }
 
