@@ -92,6 +92,22 @@ struct JointTree {
 
 // The well-formedness and link-reference checks urdfdom makes without line numbers, made here
 // with them. Returns the link names in document order.
+// urdfdom passes some messages that quote attribute values to console_bridge as the format
+// string itself, so a '%' in a value (a fuzzed `size="%1$0.4 0.6"`) reached printf as a
+// directive and glibc aborted the process. No URDF value needs a '%': refuse it, naming the line.
+void RefusePercentInAttributes(const TiXmlElement* element, const std::string& where) {
+  for (; element != nullptr; element = element->NextSiblingElement()) {
+    for (const TiXmlAttribute* a = element->FirstAttribute(); a != nullptr; a = a->Next()) {
+      if (std::string_view(a->Value()).find('%') != std::string_view::npos) {
+        throw std::runtime_error(where + ":" + std::to_string(element->Row()) + ": attribute '" +
+                                 a->Name() + "' of <" + element->Value() +
+                                 "> contains '%', which no URDF value may hold");
+      }
+    }
+    RefusePercentInAttributes(element->FirstChildElement(), where);
+  }
+}
+
 std::vector<std::string> PreCheck(const std::string& xml, std::string_view source) {
   TiXmlDocument doc;
   doc.Parse(xml.c_str(), nullptr, TIXML_ENCODING_UTF8);
@@ -105,6 +121,7 @@ std::vector<std::string> PreCheck(const std::string& xml, std::string_view sourc
   if (robot == nullptr || std::string(robot->Value()) != "robot") {
     throw std::runtime_error(where + ": the root element is not <robot>");
   }
+  RefusePercentInAttributes(robot, where);
   std::vector<std::string> link_names;
   std::map<std::string, int> link_lines;
   for (const TiXmlElement* link = robot->FirstChildElement("link"); link != nullptr;

@@ -168,6 +168,17 @@ TEST(RobotModelTest, MalformedXmlNamesTheLine) {
   EXPECT_THAT(ErrorOf("<model/>"), HasSubstr("root element is not <robot>"));
 }
 
+// Before: a '%' in an attribute value reached printf inside urdfdom's logging as a format
+// directive; `%1$` made glibc abort the process (found by fuzz.urdf).
+TEST(RobotModelTest, APercentInAnAttributeIsAnErrorNotAFormat) {
+  const std::string message = ErrorOf(
+      "<robot name=\"r\">\n  <link name=\"a\">\n    <collision><geometry><box "
+      "size=\"%1$0.4 0.6\"/></geometry></collision>\n  </link>\n</robot>\n");
+  EXPECT_THAT(message, HasSubstr("bad.urdf:3: attribute 'size' of <box> contains '%'"));
+  EXPECT_THAT(ErrorOf("<robot name=\"%s%n\"><link name=\"a\"/></robot>"),
+              HasSubstr("attribute 'name' of <robot> contains '%'"));
+}
+
 TEST(RobotModelTest, JointNamingAMissingLinkIsAnError) {
   const std::string message = ErrorOf(R"(<robot name="r">
   <link name="a"/>
