@@ -496,8 +496,8 @@ CampaignSpec CampaignSpec::FromJson(const std::string& text, const std::string& 
     field = "graspable";
     s.graspable = j.contains("graspable") && j.at("graspable").get<bool>();
     field = "shard";
-    s.shard_index = static_cast<int>(JsonInteger(j.at("shard").at(0), 0, kMaxShards - 1));
-    s.shard_count = static_cast<int>(JsonInteger(j.at("shard").at(1), 1, kMaxShards));
+    s.shard_index = static_cast<int>(JsonInteger(j.at("shard").at(0), 0, kMaxShards));
+    s.shard_count = static_cast<int>(JsonInteger(j.at("shard").at(1), 0, kMaxShards));
     field = "episode_args";
     s.episode_args = j.at("episode_args").get<std::vector<std::string>>();
     field = "suite";
@@ -686,7 +686,8 @@ ResultLine ReadEpisodeResult(const std::filesystem::path& episode_dir, const Wor
     if (j.contains("scene_generation") && j["scene_generation"].is_object()) {
       const nlohmann::json& g = j["scene_generation"];
       field = "scene_generation.draws";
-      if (g.contains("draws")) r.scene_draws = static_cast<int>(JsonInteger(g["draws"], 0, kMaxInt));
+      if (g.contains("draws"))
+        r.scene_draws = static_cast<int>(JsonInteger(g["draws"], 0, kMaxInt));
       field = "scene_generation.start_views";
       if (g.contains("start_views")) {
         r.scene_start_views = static_cast<int>(JsonInteger(g["start_views"], 0, kMaxInt));

@@ -62,8 +62,8 @@ long long JsonInteger(const nlohmann::json& value, long long lo, long long hi) {
   long long number = 0;
   if (value.is_number_unsigned()) {
     const auto u = value.get<unsigned long long>();
-    in_range = hi >= 0 && u <= static_cast<unsigned long long>(hi) &&
-               static_cast<long long>(u) >= lo;
+    in_range =
+        hi >= 0 && u <= static_cast<unsigned long long>(hi) && static_cast<long long>(u) >= lo;
     number = static_cast<long long>(u);
   } else if (value.is_number_integer()) {
     number = value.get<long long>();

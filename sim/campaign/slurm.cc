@@ -229,9 +229,9 @@ SlurmPlan PrepareSlurmCampaign(const CampaignSpec& spec, SlurmOptions& o) {
     }
     try {
       // At most as many tasks as a campaign has shards (2^32 + 1 wrapped to 1 as an int).
-      stored_tasks = static_cast<int>(JsonInteger(
-          nlohmann::json::parse(ReadTextFile(ArrayJsonPath(out))).at("array_tasks"), 1,
-          10'000'000));
+      stored_tasks = static_cast<int>(
+          JsonInteger(nlohmann::json::parse(ReadTextFile(ArrayJsonPath(out))).at("array_tasks"), 1,
+                      10'000'000));
     } catch (const std::exception& e) {
       throw std::runtime_error(ArrayJsonPath(out).string() + ": field 'array_tasks': " + e.what());
     }

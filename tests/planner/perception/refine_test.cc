@@ -19,17 +19,6 @@ using testing::PartialView;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-Hypothesis MugAt(const ObjectClass& mug, double x, double y, double yaw, double z) {
-  Hypothesis h;
-  h.class_name = mug.name;
-  h.class_index = 0;
-  h.stable_pose_index = 0;
-  h.X_WO = ToIsometry(PlanarPose{x, y, yaw}, z);
-  for (const auto& p : mug.cloud.p_O) h.cloud_W.push_back(h.X_WO * p);
-  for (const auto& n : mug.cloud.n_O) h.normals_W.push_back(h.X_WO.linear() * n);
-  return h;
-}
-
 struct Fixture {
   std::vector<ObjectClass> classes{MakeCup("mug", 0.04, 0.1, true)};
   PerceptionParams params;
@@ -59,8 +48,8 @@ struct Fixture {
 
 TEST(RefineHypothesis, BringsATurnedHypothesisBackToTheTruth) {
   const Fixture f;
-  const Hypothesis off =
-      MugAt(f.classes[0], f.truth.x_m + 0.004, f.truth.y_m, f.truth.yaw_rad + 17 * kDeg, 0.7);
+  const Hypothesis off = testing::HypothesisAt(
+      f.classes[0], PlanarPose{f.truth.x_m + 0.004, f.truth.y_m, f.truth.yaw_rad + 17 * kDeg}, 0.7);
   const RefinedHypothesis r =
       RefineHypothesis(off, f.observation, f.classes, f.prepared, f.params, 0.03, 0.5);
   ASSERT_TRUE(r.refined) << r.reason;
@@ -79,8 +68,8 @@ TEST(RefineHypothesis, BringsATurnedHypothesisBackToTheTruth) {
 TEST(RefineHypothesis, ABoundOnTheMoveRefusesIt) {
   const Fixture f;
   // 6 mm off: ICP moves it back by about that much, more than the 1 mm allowed.
-  const Hypothesis off =
-      MugAt(f.classes[0], f.truth.x_m + 0.006, f.truth.y_m, f.truth.yaw_rad, 0.7);
+  const Hypothesis off = testing::HypothesisAt(
+      f.classes[0], PlanarPose{f.truth.x_m + 0.006, f.truth.y_m, f.truth.yaw_rad}, 0.7);
   const RefinedHypothesis r =
       RefineHypothesis(off, f.observation, f.classes, f.prepared, f.params, 0.001, 0.5);
   EXPECT_FALSE(r.refined);
@@ -91,7 +80,8 @@ TEST(RefineHypothesis, ABoundOnTheMoveRefusesIt) {
 
 TEST(RefineHypothesis, BadInputIsRefusedWithAReason) {
   const Fixture f;
-  Hypothesis h = MugAt(f.classes[0], f.truth.x_m, f.truth.y_m, f.truth.yaw_rad, 0.7);
+  Hypothesis h = testing::HypothesisAt(f.classes[0],
+                                       PlanarPose{f.truth.x_m, f.truth.y_m, f.truth.yaw_rad}, 0.7);
   h.class_index = 3;
   EXPECT_FALSE(RefineHypothesis(h, f.observation, f.classes, f.prepared, f.params, 1, 1).refined);
   h.class_index = 0;

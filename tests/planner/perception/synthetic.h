@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/core/hypothesis.h"
 #include "planner/core/pose.h"
 #include "planner/core/scan.h"
 #include "planner/objects/object_database.h"
@@ -156,6 +157,22 @@ inline planner::Scan MakeScan(const std::vector<Eigen::Vector3d>& objects,
   scan.p_W.insert(scan.p_W.end(), objects.begin(), objects.end());
   scan.origin_W.assign(scan.p_W.size(), sensor_W);
   return scan;
+}
+
+/// A hypothesis of `object_class` (class index 0, stable pose 0) at a planar pose on the table
+/// at height z: its template cloud, normals and grasps moved to W.
+inline planner::Hypothesis HypothesisAt(const ObjectClass& object_class,
+                                        const planner::PlanarPose& pose, double z) {
+  planner::Hypothesis h;
+  h.class_name = object_class.name;
+  h.class_index = 0;
+  h.stable_pose_index = 0;
+  h.X_WO = planner::ToIsometry(pose, z);
+  for (const auto& p : object_class.cloud.p_O) h.cloud_W.push_back(h.X_WO * p);
+  for (const auto& n : object_class.cloud.n_O) h.normals_W.push_back(h.X_WO.linear() * n);
+  for (const planner::Grasp& g : object_class.grasps) h.X_WG.push_back(h.X_WO * g.X_OG);
+  h.sector_point_W = h.X_WO.translation();
+  return h;
 }
 
 }  // namespace vantage::testing

@@ -22,19 +22,6 @@ using testing::PartialView;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-Hypothesis MugAt(const ObjectClass& mug, const PlanarPose& pose, double z) {
-  Hypothesis h;
-  h.class_name = mug.name;
-  h.class_index = 0;
-  h.stable_pose_index = 0;
-  h.X_WO = ToIsometry(pose, z);
-  for (const auto& p : mug.cloud.p_O) h.cloud_W.push_back(h.X_WO * p);
-  for (const auto& n : mug.cloud.n_O) h.normals_W.push_back(h.X_WO.linear() * n);
-  for (const Grasp& g : mug.grasps) h.X_WG.push_back(h.X_WO * g.X_OG);
-  h.sector_point_W = h.X_WO.translation();
-  return h;
-}
-
 struct Fixture {
   std::vector<ObjectClass> classes{MakeCup("mug", 0.04, 0.1, true)};
   PerceptionParams params;
@@ -65,7 +52,7 @@ TEST(TrackHypotheses, AFragmentThatBecomesTheWholeObjectPullsTheHypothesisOntoIt
   const Fixture f;
   // Born 8 mm and 6° off, as a registration of the half-body fragment may leave it.
   const PlanarPose born{f.truth.x_m + 0.008, f.truth.y_m, f.truth.yaw_rad + 6 * kDeg};
-  const std::vector<Hypothesis> belief = {MugAt(f.classes[0], born, 0.7)};
+  const std::vector<Hypothesis> belief = {testing::HypothesisAt(f.classes[0], born, 0.7)};
   const std::vector<Eigen::Isometry3d> born_W = {belief[0].X_WO};
   const std::vector<TrackedPose> t =
       TrackHypotheses(belief, {0}, born_W, f.whole, f.classes, f.prepared, f.params, 0.03, 0.35);
@@ -93,7 +80,7 @@ TEST(TrackHypotheses, AFragmentThatBecomesTheWholeObjectPullsTheHypothesisOntoIt
 TEST(TrackHypotheses, BoundsFromBirthAndNonPlanarCopiesHoldAHypothesisWhereItIs) {
   const Fixture f;
   const PlanarPose born{f.truth.x_m + 0.008, f.truth.y_m, f.truth.yaw_rad};
-  std::vector<Hypothesis> belief = {MugAt(f.classes[0], born, 0.7)};
+  std::vector<Hypothesis> belief = {testing::HypothesisAt(f.classes[0], born, 0.7)};
   // Bounded at 2 mm from birth: the 8 mm the truth needs is refused.
   const std::vector<TrackedPose> bounded = TrackHypotheses(
       belief, {0}, {belief[0].X_WO}, f.whole, f.classes, f.prepared, f.params, 0.002, 0.35);

@@ -154,13 +154,14 @@ TEST_F(CampaignStateTest, EpisodeResultRefusesHugeIntegers) {
   WorkItem item;
   item.seed = 1;
   item.policy = "greedy";
-  for (const auto& [field, json] : std::vector<std::pair<std::string, std::string>>{
-           {"totals.observations",
-            R"({"result":{"outcome":"success"},"totals":{"observations":4294967297,"cost":{"total":1}}})"},
-           {"inputs.objects",
-            R"({"result":{"outcome":"success"},"totals":{"observations":1,"cost":{"total":1}},"inputs":{"objects":4294967300}})"},
-           {"scene_generation.draws",
-            R"({"result":{"outcome":"success"},"totals":{"observations":1,"cost":{"total":1}},"scene_generation":{"draws":2.5e10}})"}}) {
+  for (
+      const auto& [field, json] : std::vector<std::pair<std::string, std::string>>{
+          {"totals.observations",
+           R"({"result":{"outcome":"success"},"totals":{"observations":4294967297,"cost":{"total":1}}})"},
+          {"inputs.objects",
+           R"({"result":{"outcome":"success"},"totals":{"observations":1,"cost":{"total":1}},"inputs":{"objects":4294967300}})"},
+          {"scene_generation.draws",
+           R"({"result":{"outcome":"success"},"totals":{"observations":1,"cost":{"total":1}},"scene_generation":{"draws":2.5e10}})"}}) {
     WriteLines(dir / "episode.json", {json});
     try {
       const ResultLine r = ReadEpisodeResult(dir, item);
