@@ -130,8 +130,8 @@ TruthProbeStep ProbeTruth(const planner::Hypothesis& truth, const planner::Objec
     auto add = [](TruthProbeStep::Witnesses& to, std::map<std::string, int>& counts,
                   const Eigen::Vector3d& p, const std::string& kind, double behind) {
       ++counts[kind];
-      if (to.examples.size() < 5) {
-        to.examples.push_back(p);
+      if (to.examples_W.size() < 5) {
+        to.examples_W.push_back(p);
         to.example_kinds.push_back(kind);
         to.example_behind_m.push_back(behind);
       }
@@ -209,8 +209,8 @@ Json TruthProbeJson(const TruthProbeStep& s) {
     Json kinds = Json::object();
     for (const auto& [kind, n] : w.by_kind) kinds[kind] = n;
     Json examples = Json::array();
-    for (size_t i = 0; i < w.examples.size(); ++i) {
-      Json e{{"p_W", {w.examples[i].x(), w.examples[i].y(), w.examples[i].z()}},
+    for (size_t i = 0; i < w.examples_W.size(); ++i) {
+      Json e{{"p_W", {w.examples_W[i].x(), w.examples_W[i].y(), w.examples_W[i].z()}},
              {"is", w.example_kinds[i]}};
       if (w.example_behind_m[i] > 0.0) e["behind_m"] = w.example_behind_m[i];
       examples.push_back(e);

@@ -48,8 +48,8 @@ struct TruthProbeStep {
   /// the nearest scan point within the visibility radius and its set, or "nothing".
   struct Witnesses {
     std::vector<std::pair<std::string, int>> by_kind;
-    std::vector<Eigen::Vector3d> examples;
-    std::vector<double> example_behind_m;  ///< free space only
+    std::vector<Eigen::Vector3d> examples_W;  ///< the first few witness points, in W
+    std::vector<double> example_behind_m;     ///< free space only
     std::vector<std::string> example_kinds;
   };
   Witnesses free_space, visibility, shape;
