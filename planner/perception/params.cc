@@ -2,12 +2,9 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <cmath>
 #include <fstream>
 #include <map>
-#include <sstream>
 #include <stdexcept>
-#include <type_traits>
 
 #include "common/yaml_fields.h"
 #include "planner/core/input_file.h"
@@ -21,24 +18,10 @@ namespace {
 // axis, threads): a request beyond them is refused, not attempted.
 using Field = common::YamlField<PerceptionParams>;
 
-std::string Range(double lo, bool lo_open, double hi) {
-  std::ostringstream s;
-  s << (lo_open ? "(" : "[") << lo << ", " << hi << "]";
-  return s.str();
-}
-
 template <typename T>
 Field MakeField(T PerceptionParams::*member, double lo, bool lo_open, double hi) {
   return common::BindYamlField(member, [lo, lo_open, hi](const YAML::Node& node) {
-    T value{};
-    if (!node.IsScalar() || !YAML::convert<T>::decode(node, value)) {
-      throw std::invalid_argument(std::is_floating_point_v<T> ? "not a number" : "not an integer");
-    }
-    const double v = static_cast<double>(value);
-    if (!std::isfinite(v) || v < lo || (lo_open && v == lo) || v > hi) {
-      throw std::invalid_argument("must be finite and lie in " + Range(lo, lo_open, hi));
-    }
-    return value;
+    return common::DecodeInRange<T>(node, lo, lo_open, hi);
   });
 }
 

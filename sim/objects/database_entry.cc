@@ -94,6 +94,12 @@ WholeSymmetry WholeObjectSymmetry(const ObjectModel& model, const planner::Templ
 
 }  // namespace
 
+bool IsClassName(std::string_view name) {
+  return !name.empty() && std::all_of(name.begin(), name.end(), [](char ch) {
+    return (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '_' || ch == '-';
+  });
+}
+
 DatabaseEntry BuildDatabaseEntry(ObjectModel model, const EntryOptions& options) {
   if (model.parts.empty()) throw std::runtime_error(model.name + ": the model has no parts");
   DatabaseEntry entry;

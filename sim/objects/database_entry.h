@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "planner/objects/object_database.h"
@@ -76,6 +77,10 @@ DatabaseEntry BuildDatabaseEntry(ObjectModel model, const EntryOptions& options 
 /// Writes `<class_dir>/object.yaml`, `mesh.obj`, `convex/piece_NN.obj` and `template.pcd`
 /// (each through a temporary file renamed into place). Removes stale `convex/piece_*.obj`.
 void WriteDatabaseEntry(const DatabaseEntry& entry, const std::filesystem::path& class_dir);
+
+/// A class name (the folder under the database): non-empty, lower-case letters, digits, '_'
+/// and '-'.
+bool IsClassName(std::string_view name);
 
 /// Writes the entry as `<db_dir>/<name>/` without leaving a half-written class behind: the
 /// files go to a staging folder `<db_dir>/.staging-<name>/<name>/`, are read back through

@@ -1,7 +1,8 @@
 #pragma once
 /// @file
 /// The kitchen-object generator: bodies of revolution (a wall profile turned about z) plus swept
-/// handles. Every dimension of every class is in `KitchenCatalog()` (generator_catalog.cc).
+/// handles. The classes' dimensions are data: a class catalog file (sim/objects/class_catalog.h,
+/// the project's assets/classes/kitchen.yaml).
 
 #include <string>
 #include <vector>
@@ -54,10 +55,6 @@ struct ClassSpec {
   /// 0: the handles are asymmetric (symmetry none); n ≥ 2: they repeat n-fold about z.
   int handle_symmetry_order = 0;
 };
-
-/// The database's classes, sorted by name: bowl, cooking_pot, cup, frying_pan, mug, pitcher,
-/// plate, saucepan.
-const std::vector<ClassSpec>& KitchenCatalog();
 
 /// Segments around z of every body of revolution.
 inline constexpr int kRevolutionSegments = 48;

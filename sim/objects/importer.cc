@@ -193,9 +193,7 @@ SymmetryChoice ParseSymmetryChoice(const std::string& text) {
 }
 
 DatabaseEntry ImportMesh(const std::filesystem::path& mesh_file, const ImportOptions& options) {
-  if (options.name.empty() || !std::all_of(options.name.begin(), options.name.end(), [](char ch) {
-        return (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '_' || ch == '-';
-      })) {
+  if (!IsClassName(options.name)) {
     throw std::runtime_error("--name: '" + options.name +
                              "' is not a class name (lower-case letters, digits, '_', '-')");
   }

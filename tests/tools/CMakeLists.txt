@@ -63,7 +63,8 @@ add_test(NAME tools.episode_cli COMMAND bash "${tools_dir}/episode_cli_test.sh"
                                         "$<TARGET_FILE:vantage>" "${PROJECT_SOURCE_DIR}")
 set_tests_properties(tools.episode_cli PROPERTIES TIMEOUT 300)
 
-# `vantage objects import|list|show`: a box imported end to end, bad input exits 1 naming the
+# `vantage objects generate|import|list|show`: a box imported end to end, a class regenerated from
+# the catalog, bad input (a mesh, an object.yaml, a class catalog) exits 1 naming the
 # file and field, nothing half-written.
 add_test(NAME tools.objects_cli COMMAND bash "${tools_dir}/objects_cli_test.sh"
                                         "$<TARGET_FILE:vantage>" "${PROJECT_SOURCE_DIR}")

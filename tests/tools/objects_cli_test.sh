@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# `vantage objects import|list|show` as a user calls them: a box imported end to end (4-fold
+# `vantage objects generate|import|list|show` as a user calls them: a box imported end to end (4-fold
 # symmetry found by `auto`, usable grasps per stable pose), and every bad input giving exit 1
 # with a message naming the file and the field, and nothing half-written.
 set -uo pipefail
@@ -115,6 +115,21 @@ check "unknown class" 1 "vantage: error: no object class 'teapot'" \
   "$vantage" objects show teapot --db "$root/assets/objects"
 check "missing database" 1 "vantage: error: object database $tmp/nowhere: not a directory" \
   "$vantage" objects list --db "$tmp/nowhere"
+
+# The class catalog `generate` reads: the shipped one regenerates the committed class byte for
+# byte; a malformed entry exits 1 naming the file, line and field, and nothing is written.
+check "generate a class from the shipped catalog" 0 '^cup: [0-9]+ template points' \
+  "$vantage" objects generate --only cup --db "$tmp/gen"
+check "it equals the committed class" 0 '' diff -r "$root/assets/objects/cup" "$tmp/gen/cup"
+sed 's/reach_m: 0.032/reach_m: -0.032/' "$root/assets/classes/kitchen.yaml" >"$tmp/catalog.yaml"
+check "malformed catalog entry" 1 \
+  "vantage: error: $tmp/catalog.yaml:[0-9]+: mug.handles\[0\].reach_m: bad value '-0.032'" \
+  "$vantage" objects generate --catalog "$tmp/catalog.yaml" --db "$tmp/gen_bad"
+absent "nothing generated from a malformed catalog" "$tmp/gen_bad"
+check "unknown --only class" 1 "vantage: error: --only: no class named 'teapot' in" \
+  "$vantage" objects generate --only teapot --db "$tmp/gen_bad"
+check "missing catalog" 1 "vantage: error: $tmp/none.yaml: class catalog: file not found" \
+  "$vantage" objects generate --catalog "$tmp/none.yaml" --db "$tmp/gen_bad"
 
 # Usage errors.
 check "import without --name" 2 '' "$vantage" objects import "$tmp/box.obj" --db "$db"

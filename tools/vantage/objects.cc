@@ -13,6 +13,7 @@
 
 #include "planner/core/pose.h"
 #include "planner/objects/object_database.h"
+#include "sim/objects/class_catalog.h"
 #include "sim/objects/database_entry.h"
 #include "sim/objects/generator.h"
 #include "sim/objects/importer.h"
@@ -24,6 +25,7 @@ namespace {
 
 struct ObjectsOptions {
   std::string db = planner::DefaultObjectDatabaseDir().string();
+  std::string catalog = sim::DefaultClassCatalogFile().string();
   std::vector<std::string> only;
   bool verbose = false;
   std::string mesh;
@@ -47,14 +49,15 @@ void PrintEntry(const sim::DatabaseEntry& e, const std::string& dir) {
 }
 
 int Generate(const ObjectsOptions& o) {
+  const std::vector<sim::ClassSpec> catalog = sim::LoadClassCatalog(o.catalog);
   for (const std::string& name : o.only) {
     bool known = false;
-    for (const sim::ClassSpec& spec : sim::KitchenCatalog()) known = known || spec.name == name;
-    if (!known) throw std::runtime_error("--only: no generated class named '" + name + "'");
+    for (const sim::ClassSpec& spec : catalog) known = known || spec.name == name;
+    if (!known) throw std::runtime_error("--only: no class named '" + name + "' in " + o.catalog);
   }
   sim::EntryOptions options;
   options.verbose = o.verbose;
-  for (const sim::ClassSpec& spec : sim::KitchenCatalog()) {
+  for (const sim::ClassSpec& spec : catalog) {
     if (!o.only.empty() && std::find(o.only.begin(), o.only.end(), spec.name) == o.only.end()) {
       continue;
     }
@@ -172,8 +175,11 @@ void AddObjectsCommand(CLI::App& app, Action& action) {
   const std::string db_help = "object database directory (default: the project's assets/objects)";
 
   CLI::App* generate = objects->add_subcommand(
-      "generate", "regenerate the kitchen classes (sim/objects/generator_catalog.cc) into --db");
+      "generate",
+      "generate the classes of a class catalog (assets/classes/kitchen.yaml) into --db");
   generate->add_option("--db", o->db, db_help);
+  generate->add_option("--catalog", o->catalog,
+                       "class catalog file (default: the project's assets/classes/kitchen.yaml)");
   generate->add_option("--only", o->only, "generate only these classes");
   generate->add_flag("--verbose", o->verbose, "print what the analysis dropped");
   generate->callback([o, &action] { action = [o] { return Generate(*o); }; });

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "planner/objects/object_database.h"
+#include "sim/objects/class_catalog.h"
 #include "sim/objects/generator.h"
 #include "sim/objects/mesh_tools.h"
 #include "tests/test_support.h"
@@ -41,7 +42,7 @@ ImportOptions Named(const std::string& name) {
 
 // A generated model written as one OBJ (so the importer sees a plain mesh).
 fs::path WriteGenerated(const std::string& name, const fs::path& dir) {
-  for (const ClassSpec& spec : KitchenCatalog()) {
+  for (const ClassSpec& spec : LoadClassCatalog(DefaultClassCatalogFile())) {
     if (spec.name != name) continue;
     const ObjectModel m = GenerateModel(spec);
     TriangleMesh all;

@@ -15,6 +15,7 @@
 #include "common/point_grid.h"
 #include "planner/objects/object_database.h"
 #include "sim/core/convert.h"
+#include "sim/objects/class_catalog.h"
 #include "sim/objects/database_entry.h"
 #include "sim/objects/generator.h"
 #include "sim/objects/grasps.h"
@@ -48,14 +49,15 @@ std::vector<fs::path> FilesUnder(const fs::path& root) {
 TEST(ObjectAssetsTest, RegenerationEqualsCommittedAssets) {
   const fs::path out = fs::temp_directory_path() / "vantage_objects_regenerated";
   fs::remove_all(out);
-  for (const ClassSpec& spec : KitchenCatalog()) {
+  const std::vector<ClassSpec> catalog = LoadClassCatalog(DefaultClassCatalogFile());
+  for (const ClassSpec& spec : catalog) {
     WriteDatabaseEntry(BuildDatabaseEntry(GenerateModel(spec)), out / spec.name);
   }
   std::vector<fs::path> committed;
   for (const fs::path& f : FilesUnder(Assets())) {
     // Only the generated classes; imported ones (if a user added some) are not regenerated.
     const std::string cls = f.begin()->string();
-    if (std::any_of(KitchenCatalog().begin(), KitchenCatalog().end(),
+    if (std::any_of(catalog.begin(), catalog.end(),
                     [&](const ClassSpec& s) { return s.name == cls; })) {
       committed.push_back(f);
     }
