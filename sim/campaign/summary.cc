@@ -475,17 +475,10 @@ std::string SummaryJson(std::vector<ResultLine> results, const SummaryOptions& o
   return j.dump(2) + "\n";
 }
 
-std::string SummaryMarkdown(std::vector<ResultLine> results, const SummaryOptions& options) {
-  SortResults(results);
-  std::ostringstream md;
-  md.setf(std::ios::fixed);
-  md.precision(3);
-  md << "# Campaign summary\n\n" << results.size() << " episodes.\n\n";
-  if (options.to_redo > 0) {
-    md << options.to_redo
-       << " more failed for an environmental reason (the disk full, a signal from outside) and "
-          "are left out: `vantage campaign --resume` redoes them.\n\n";
-  }
+namespace {
+
+// Per policy: success and recognition with their Wilson intervals, cost and observations.
+void MdPolicyTable(std::ostringstream& md, const std::vector<ResultLine>& results) {
   md << "| policy | episodes | success | 95 % Wilson | recognized | 95 % Wilson | cost mean | "
         "cost median | obs mean | obs median |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const std::string& policy : Policies(results)) {
@@ -508,6 +501,10 @@ std::string SummaryMarkdown(std::vector<ResultLine> results, const SummaryOption
   }
   md << "\nsuccess: recognized (the planner's estimate at stop has the true class and pose "
         "modulo symmetry) and the grasp worked; recognized: whether or not a grasp existed.\n";
+}
+
+// The truth probe's aggregate per policy, when the results have one.
+void MdTruthProbe(std::ostringstream& md, const std::vector<ResultLine>& results) {
   std::string probe_rows;
   for (const std::string& policy : Policies(results)) {
     probe_rows +=
@@ -520,6 +517,10 @@ std::string SummaryMarkdown(std::vector<ResultLine> results, const SummaryOption
           "(within 2 cm and 15° modulo symmetry).\n\n"
        << TruthProbeMarkdownHeader() << probe_rows;
   }
+}
+
+// Failures by kind, most frequent first, per policy, with the first example.
+void MdFailureReasons(std::ostringstream& md, const std::vector<ResultLine>& results) {
   const std::vector<FailureKind> kinds = FailureKinds(results, "");
   md << "\n## Failure reasons\n\n";
   if (kinds.empty()) {
@@ -542,6 +543,11 @@ std::string SummaryMarkdown(std::vector<ResultLine> results, const SummaryOption
       md << " | seed " << k.example->seed << " " << k.example->policy << ": " << reason << " |\n";
     }
   }
+}
+
+// The paired comparison of greedy and BFS on the seeds both ran.
+void MdGreedyVsBfs(std::ostringstream& md, const std::vector<ResultLine>& results,
+                   const SummaryOptions& options) {
   const Paired paired = PairGreedyBfs(results, options);
   if (paired.success_pairs() > 0) {
     md << "\n## Greedy vs BFS on the same seeds\n\n";
@@ -573,6 +579,11 @@ std::string SummaryMarkdown(std::vector<ResultLine> results, const SummaryOption
          << paired.losses << ".\n";
     }
   }
+}
+
+// Episodes per hour of wall time (per shard process for merged shards); sets precision 1.
+void MdThroughput(std::ostringstream& md, const std::vector<ResultLine>& results,
+                  const SummaryOptions& options) {
   if (options.wall_hours > 0.0) {
     const double episodes = TimedEpisodes(results, options);
     md.precision(1);
@@ -596,6 +607,10 @@ std::string SummaryMarkdown(std::vector<ResultLine> results, const SummaryOption
     }
     md << ".\n";
   }
+}
+
+// How many scenes and start views the seeds' scene generation drew; sets precision 2.
+void MdSceneDraws(std::ostringstream& md, const std::vector<ResultLine>& results) {
   if (const Draws d = DrawsOf(results); d.seeds > 0) {
     md.precision(2);
     md << "\nScene generation: " << d.seeds << " seeds drew " << d.mean_draws
@@ -608,43 +623,68 @@ std::string SummaryMarkdown(std::vector<ResultLine> results, const SummaryOption
     }
     md << ".\n";
   }
-  // Success per value of a key: successes/episodes per policy.
-  auto success_table = [&](const std::string& title, const std::string& column, auto key) {
-    std::map<std::string, std::map<std::string, std::pair<int, int>>> cells;
-    for (const ResultLine& r : results) {
-      auto& cell = cells[key(r)][r.policy];
-      ++cell.second;
-      if (r.Success()) ++cell.first;
+}
+
+// Success per value of a key: successes/episodes per policy.
+template <typename Key>
+void MdSuccessTable(std::ostringstream& md, const std::vector<ResultLine>& results,
+                    const std::string& title, const std::string& column, Key key) {
+  std::map<std::string, std::map<std::string, std::pair<int, int>>> cells;
+  for (const ResultLine& r : results) {
+    auto& cell = cells[key(r)][r.policy];
+    ++cell.second;
+    if (r.Success()) ++cell.first;
+  }
+  md << "\n## " << title << "\n\n| " << column;
+  for (const std::string& policy : Policies(results)) md << " | " << policy;
+  md << " |\n|---";
+  for (std::size_t i = 0; i < Policies(results).size(); ++i) md << "|---";
+  md << "|\n";
+  for (const auto& [name, per_policy] : cells) {
+    md << "| " << name;
+    for (const std::string& policy : Policies(results)) {
+      const auto it = per_policy.find(policy);
+      md << " | "
+         << (it == per_policy.end()
+                 ? std::string("–")
+                 : std::to_string(it->second.first) + "/" + std::to_string(it->second.second));
     }
-    md << "\n## " << title << "\n\n| " << column;
-    for (const std::string& policy : Policies(results)) md << " | " << policy;
-    md << " |\n|---";
-    for (std::size_t i = 0; i < Policies(results).size(); ++i) md << "|---";
-    md << "|\n";
-    for (const auto& [name, per_policy] : cells) {
-      md << "| " << name;
-      for (const std::string& policy : Policies(results)) {
-        const auto it = per_policy.find(policy);
-        md << " | "
-           << (it == per_policy.end()
-                   ? std::string("–")
-                   : std::to_string(it->second.first) + "/" + std::to_string(it->second.second));
-      }
-      md << " |\n";
-    }
-  };
+    md << " |\n";
+  }
+}
+
+}  // namespace
+
+std::string SummaryMarkdown(std::vector<ResultLine> results, const SummaryOptions& options) {
+  SortResults(results);
+  std::ostringstream md;
+  md.setf(std::ios::fixed);
+  md.precision(3);
+  md << "# Campaign summary\n\n" << results.size() << " episodes.\n\n";
+  if (options.to_redo > 0) {
+    md << options.to_redo
+       << " more failed for an environmental reason (the disk full, a signal from outside) and "
+          "are left out: `vantage campaign --resume` redoes them.\n\n";
+  }
+  // The sections in order, on one stream (a section's precision carries into the next).
+  MdPolicyTable(md, results);
+  MdTruthProbe(md, results);
+  MdFailureReasons(md, results);
+  MdGreedyVsBfs(md, results, options);
+  MdThroughput(md, results, options);
+  MdSceneDraws(md, results);
   // Results from before target_class / oracle_graspable were recorded: "unknown".
-  success_table("Success by target class", "target class", [](const ResultLine& r) {
+  MdSuccessTable(md, results, "Success by target class", "target class", [](const ResultLine& r) {
     return r.target_class.empty() ? std::string("unknown") : r.target_class;
   });
   if (std::any_of(results.begin(), results.end(),
                   [](const ResultLine& r) { return r.oracle_graspable >= 0; })) {
-    success_table("Success by whether the target could be grasped at all",
-                  "oracle knowing the pose", [](const ResultLine& r) {
-                    return std::string(r.oracle_graspable < 0    ? "unknown"
-                                       : r.oracle_graspable == 1 ? "could grasp it"
-                                                                 : "could not");
-                  });
+    MdSuccessTable(md, results, "Success by whether the target could be grasped at all",
+                   "oracle knowing the pose", [](const ResultLine& r) {
+                     return std::string(r.oracle_graspable < 0    ? "unknown"
+                                        : r.oracle_graspable == 1 ? "could grasp it"
+                                                                  : "could not");
+                   });
   }
   return md.str();
 }

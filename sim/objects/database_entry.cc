@@ -92,101 +92,108 @@ WholeSymmetry WholeObjectSymmetry(const ObjectModel& model, const planner::Templ
   return whole;
 }
 
-}  // namespace
-
-bool IsClassName(std::string_view name) {
-  return !name.empty() && std::all_of(name.begin(), name.end(), [](char ch) {
-    return (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '_' || ch == '-';
-  });
-}
-
-DatabaseEntry BuildDatabaseEntry(ObjectModel model, const EntryOptions& options) {
-  if (model.parts.empty()) throw std::runtime_error(model.name + ": the model has no parts");
-  DatabaseEntry entry;
-  std::vector<std::uint32_t> first_triangle;  // per part, in the merged mesh
-  for (const ObjectPart& part : model.parts) {
-    CheckClosedManifold(part.mesh, model.name + " " + part.name);
-    first_triangle.push_back(static_cast<std::uint32_t>(entry.mesh.triangles.size()));
-    AppendMesh(part.mesh, entry.mesh);
-  }
-  first_triangle.push_back(static_cast<std::uint32_t>(entry.mesh.triangles.size()));
-  entry.com_O = ComputeMassProperties(entry.mesh).com_M;
-  const auto box = BoundingBox(entry.mesh);
-  entry.extent_m = box[1] - box[0];
-
+// The model's parts merged into one mesh, with which part each merged triangle came from and a
+// ray caster per part (a point of one shell buried in another is not surface).
+struct MergedParts {
+  std::vector<std::uint32_t> first_triangle;  // per part, in the merged mesh; then the total
   std::vector<MeshRaycaster> part_rays;
-  for (const ObjectPart& part : model.parts) part_rays.emplace_back(part.mesh);
-  auto part_of = [&](std::uint32_t triangle) {
+
+  std::size_t PartOf(std::uint32_t triangle) const {
     std::size_t i = 0;
     while (i + 1 < first_triangle.size() && triangle >= first_triangle[i + 1]) ++i;
     return i;
-  };
-  auto inside_other = [&](const Eigen::Vector3d& p, std::size_t part) {
+  }
+  bool InsideOther(const Eigen::Vector3d& p, std::size_t part) const {
     for (std::size_t k = 0; k < part_rays.size(); ++k) {
       if (k != part && part_rays[k].Inside(p)) return true;
     }
     return false;
-  };
+  }
+};
 
-  // Dense, uniformly random samples of the real surface (shell faces buried in another shell
-  // are not surface).
+// Checks every part and merges them into `entry`'s mesh; fills its centre of mass and extent.
+MergedParts MergeParts(const ObjectModel& model, DatabaseEntry& entry) {
+  if (model.parts.empty()) throw std::runtime_error(model.name + ": the model has no parts");
+  MergedParts merged;
+  for (const ObjectPart& part : model.parts) {
+    CheckClosedManifold(part.mesh, model.name + " " + part.name);
+    merged.first_triangle.push_back(static_cast<std::uint32_t>(entry.mesh.triangles.size()));
+    AppendMesh(part.mesh, entry.mesh);
+  }
+  merged.first_triangle.push_back(static_cast<std::uint32_t>(entry.mesh.triangles.size()));
+  entry.com_O = ComputeMassProperties(entry.mesh).com_M;
+  const auto box = BoundingBox(entry.mesh);
+  entry.extent_m = box[1] - box[0];
+  for (const ObjectPart& part : model.parts) merged.part_rays.emplace_back(part.mesh);
+  return merged;
+}
+
+// Dense, uniformly random samples of the real surface (shell faces buried in another shell
+// are not surface), triangles numbered in the merged mesh. Seeded by the model's name.
+std::vector<SurfacePoint> SampleDenseSurface(const ObjectModel& model, const MergedParts& merged,
+                                             const EntryOptions& options) {
   std::mt19937_64 rng(SeedFromString(model.name));
   std::vector<SurfacePoint> dense;
-  std::vector<std::size_t> dense_part;
   for (std::size_t i = 0; i < model.parts.size(); ++i) {
     const double area = SurfaceArea(model.parts[i].mesh);
     const auto count = static_cast<std::size_t>(
         std::ceil(2.0 * area / (options.dense_spacing_m * options.dense_spacing_m)));
     for (SurfacePoint sp : SampleSurface(model.parts[i].mesh, count, rng)) {
-      if (inside_other(sp.p_M, i)) continue;
-      sp.triangle += first_triangle[i];
+      if (merged.InsideOther(sp.p_M, i)) continue;
+      sp.triangle += merged.first_triangle[i];
       dense.push_back(sp);
-      dense_part.push_back(i);
     }
   }
   if (dense.empty()) throw std::runtime_error(model.name + ": no surface to sample");
+  return dense;
+}
+
+// The template cloud: an even subset of the dense sample (random sequential adsorption covers
+// about 0.7/s² per unit area), labelled by part or by the model's labeler.
+planner::TemplateCloud MakeTemplateCloud(const ObjectModel& model, const MergedParts& merged,
+                                         const std::vector<SurfacePoint>& dense,
+                                         const EntryOptions& options) {
   double visible_area = 0.0;
   for (std::size_t i = 0; i < model.parts.size(); ++i) {
     visible_area += SurfaceArea(model.parts[i].mesh);
   }
-
-  // The template cloud: an even subset (random sequential adsorption covers about 0.7/s² per
-  // unit area), labelled.
   const double spacing = std::sqrt(0.697 * visible_area / options.template_points);
+  planner::TemplateCloud cloud;
   for (const SurfacePoint& sp : ThinEvenly(dense, spacing)) {
-    entry.cloud.p_O.push_back(sp.p_M);
-    entry.cloud.n_O.push_back(sp.n_M);
-    int label = model.parts[part_of(sp.triangle)].label;
+    cloud.p_O.push_back(sp.p_M);
+    cloud.n_O.push_back(sp.n_M);
+    int label = model.parts[merged.PartOf(sp.triangle)].label;
     if (model.labeler) label = model.labeler(sp.p_M, sp.n_M);
-    entry.cloud.label.push_back(label);
+    cloud.label.push_back(label);
   }
+  return cloud;
+}
 
-  // Stable poses, each checked by a drop in Bullet.
-  const WholeSymmetry whole = WholeObjectSymmetry(model, entry.cloud);
-  StablePoseOptions pose_options;
-  pose_options.directions = options.drop_directions;
-  pose_options.min_probability = options.min_pose_probability;
-  pose_options.revolution_axis_O = whole.revolution_axis_O;
-  pose_options.axis_point_O = whole.point_O;
-  pose_options.nfold_order = whole.nfold_order;
-  pose_options.nfold_axis_O = whole.nfold_axis_O;
+// A rotation as object.yaml holds it (a unit quaternion rounded to 6 digits).
+Eigen::Matrix3d AsWritten(const Eigen::Matrix3d& R) {
+  const Eigen::Vector4d q = Wxyz(R);
+  return Eigen::Quaterniond(std::stod(Num(q[0], 6)), std::stod(Num(q[1], 6)),
+                            std::stod(Num(q[2], 6)), std::stod(Num(q[3], 6)))
+      .normalized()
+      .toRotationMatrix();
+}
+
+// Drops every candidate pose in Bullet, as object.yaml will hold it (rounded) and robustly
+// (WorstDrop). Per candidate: where its down direction ended when the object rolled away, or
+// nothing when it stayed; a note per pose that rolled.
+std::vector<std::optional<Eigen::Vector3d>> DropCheck(const ObjectModel& model,
+                                                      const DatabaseEntry& entry,
+                                                      const WholeSymmetry& whole,
+                                                      std::vector<planner::StablePose>& candidates,
+                                                      std::vector<std::string>& notes) {
   std::vector<TriangleMesh> pieces;
   for (const ObjectPart& part : model.parts) {
     pieces.insert(pieces.end(), part.convex_pieces.begin(), part.convex_pieces.end());
   }
-  // A pose that fails hands its probability to the pose the object rolled into (if it is one
-  // of the others), else the probability is lost and the rest renormalised.
-  std::vector<planner::StablePose> candidates =
-      ComputeStablePoses(entry.mesh, entry.com_O, pose_options);
   std::vector<std::optional<Eigen::Vector3d>> rolled_to(candidates.size());
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     planner::StablePose& pose = candidates[i];
-    // Check the pose as object.yaml will hold it (rounded), and robustly (WorstDrop).
-    const Eigen::Vector4d q = Wxyz(pose.R_PO);
-    pose.R_PO = Eigen::Quaterniond(std::stod(Num(q[0], 6)), std::stod(Num(q[1], 6)),
-                                   std::stod(Num(q[2], 6)), std::stod(Num(q[3], 6)))
-                    .normalized()
-                    .toRotationMatrix();
+    pose.R_PO = AsWritten(pose.R_PO);
     pose.z_m = std::stod(Num(pose.z_m, 5));
     const DropResult drop =
         WorstDrop(pieces, entry.com_O, model.mass_kg, pose, whole.revolution_axis_O);
@@ -197,9 +204,18 @@ DatabaseEntry BuildDatabaseEntry(ObjectModel model, const EntryOptions& options)
                     "dropped a stable pose (probability %.3f, z %.4f m): in Bullet it ended "
                     "%.1f deg away",
                     pose.probability, pose.z_m, drop.tilt_error_rad * 180.0 / 3.14159265358979);
-      entry.notes.push_back(note);
+      notes.push_back(note);
     }
   }
+  return rolled_to;
+}
+
+// The poses that stayed, most probable first. A pose that rolled hands its probability to the
+// pose it rolled into (if it is one of the others, within 3°), else the probability is lost and
+// the rest renormalised.
+std::vector<planner::StablePose> KeepStablePoses(
+    const std::string& name, const std::vector<planner::StablePose>& candidates,
+    const std::vector<std::optional<Eigen::Vector3d>>& rolled_to, const WholeSymmetry& whole) {
   const auto down_of = [](const planner::StablePose& p) {
     return Eigen::Vector3d(p.R_PO.transpose() * -Eigen::Vector3d::UnitZ());
   };
@@ -227,23 +243,69 @@ DatabaseEntry BuildDatabaseEntry(ObjectModel model, const EntryOptions& options)
     }
     if (into) probability[*into] += candidates[i].probability;
   }
+  std::vector<planner::StablePose> kept_poses;
   double kept = 0.0;
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     if (rolled_to[i]) continue;
-    candidates[i].probability = probability[i];
-    entry.stable_poses.push_back(candidates[i]);
+    kept_poses.push_back(candidates[i]);
+    kept_poses.back().probability = probability[i];
     kept += probability[i];
   }
-  if (entry.stable_poses.empty()) {
-    throw std::runtime_error(model.name + ": no stable pose survived the Bullet drop check");
+  if (kept_poses.empty()) {
+    throw std::runtime_error(name + ": no stable pose survived the Bullet drop check");
   }
-  for (planner::StablePose& pose : entry.stable_poses) pose.probability /= kept;
-  std::stable_sort(entry.stable_poses.begin(), entry.stable_poses.end(),
+  for (planner::StablePose& pose : kept_poses) pose.probability /= kept;
+  std::stable_sort(kept_poses.begin(), kept_poses.end(),
                    [](const planner::StablePose& a, const planner::StablePose& b) {
                      return a.probability > b.probability;
                    });
+  return kept_poses;
+}
 
-  // Grasps.
+// Stable poses, each checked by a drop in Bullet.
+std::vector<planner::StablePose> CheckedStablePoses(const ObjectModel& model,
+                                                    const EntryOptions& options,
+                                                    DatabaseEntry& entry) {
+  const WholeSymmetry whole = WholeObjectSymmetry(model, entry.cloud);
+  StablePoseOptions pose_options;
+  pose_options.directions = options.drop_directions;
+  pose_options.min_probability = options.min_pose_probability;
+  pose_options.revolution_axis_O = whole.revolution_axis_O;
+  pose_options.axis_point_O = whole.point_O;
+  pose_options.nfold_order = whole.nfold_order;
+  pose_options.nfold_axis_O = whole.nfold_axis_O;
+  std::vector<planner::StablePose> candidates =
+      ComputeStablePoses(entry.mesh, entry.com_O, pose_options);
+  const std::vector<std::optional<Eigen::Vector3d>> rolled_to =
+      DropCheck(model, entry, whole, candidates, entry.notes);
+  return KeepStablePoses(model.name, candidates, rolled_to, whole);
+}
+
+// Whether the gripper of `g` stays clear of the table in `pose`, checked on the values
+// object.yaml will hold (so the loaded file agrees with the check).
+bool UsableIn(const planner::Grasp& g, const planner::StablePose& pose,
+              const EntryOptions& options) {
+  planner::Grasp written = g;
+  written.X_OG.linear() = AsWritten(g.X_OG.linear());
+  for (int k = 0; k < 3; ++k) {
+    written.X_OG.translation()[k] = std::stod(Num(g.X_OG.translation()[k], 5));
+  }
+  written.opening_m = std::stod(Num(g.opening_m, 4));
+  return GripperClearanceAbovePlane(written, pose.X_PO(), options.grasp_approach_m) >=
+         options.table_clearance_m;
+}
+
+void NameGrasps(std::vector<planner::Grasp>& grasps) {
+  for (std::size_t i = 0; i < grasps.size(); ++i) {
+    grasps[i].name = (i < 10 ? "g0" : "g") + std::to_string(i);
+  }
+}
+
+// The grasps (spread out over the dense sample; more for a stable pose they serve poorly) and,
+// per stable pose, the grasps usable in it.
+void AddGrasps(const ObjectModel& model, const MergedParts& merged,
+               const std::vector<SurfacePoint>& dense, const EntryOptions& options,
+               DatabaseEntry& entry) {
   std::vector<Eigen::Vector3d> dense_points;
   dense_points.reserve(dense.size());
   for (const SurfacePoint& sp : dense) dense_points.push_back(sp.p_M);
@@ -258,7 +320,7 @@ DatabaseEntry BuildDatabaseEntry(ObjectModel model, const EntryOptions& options)
   target.dense = &grid;
   if (model.parts.size() > 1) {
     target.on_surface = [&](const Eigen::Vector3d& p, std::uint32_t triangle) {
-      return !inside_other(p, part_of(triangle));
+      return !merged.InsideOther(p, merged.PartOf(triangle));
     };
   }
   GraspOptions grasp_options;
@@ -266,34 +328,15 @@ DatabaseEntry BuildDatabaseEntry(ObjectModel model, const EntryOptions& options)
   const std::vector<FoundGrasp> found =
       FindGrasps(target, ThinEvenly(dense, grasp_options.contact_spacing_m), grasp_options);
   entry.grasps = SpreadGrasps(found, options.max_grasps);
-  const auto name_grasps = [&] {
-    for (std::size_t i = 0; i < entry.grasps.size(); ++i) {
-      entry.grasps[i].name = (i < 10 ? "g0" : "g") + std::to_string(i);
-    }
-  };
-  name_grasps();
+  NameGrasps(entry.grasps);
   if (entry.grasps.empty()) entry.notes.push_back("no grasp fits the PR2 gripper");
 
-  // Per stable pose, the grasps whose gripper stays clear of the table, checked on the values
-  // object.yaml will hold (so the loaded file agrees with the check).
+  // Per stable pose, the grasps whose gripper stays clear of the table.
   entry.grasp_approach_m = options.grasp_approach_m;
-  const auto usable_in = [&](const planner::Grasp& g, const planner::StablePose& pose) {
-    planner::Grasp written = g;
-    const Eigen::Vector4d q = Wxyz(g.X_OG.linear());
-    written.X_OG.linear() = Eigen::Quaterniond(std::stod(Num(q[0], 6)), std::stod(Num(q[1], 6)),
-                                               std::stod(Num(q[2], 6)), std::stod(Num(q[3], 6)))
-                                .normalized()
-                                .toRotationMatrix();
-    for (int k = 0; k < 3; ++k) {
-      written.X_OG.translation()[k] = std::stod(Num(g.X_OG.translation()[k], 5));
-    }
-    written.opening_m = std::stod(Num(g.opening_m, 4));
-    return GripperClearanceAbovePlane(written, pose.X_PO(), options.grasp_approach_m) >=
-           options.table_clearance_m;
-  };
   const auto count_usable = [&](const planner::StablePose& pose) {
-    return static_cast<int>(std::count_if(entry.grasps.begin(), entry.grasps.end(),
-                                          [&](const auto& g) { return usable_in(g, pose); }));
+    return static_cast<int>(
+        std::count_if(entry.grasps.begin(), entry.grasps.end(),
+                      [&](const auto& g) { return UsableIn(g, pose, options); }));
   };
   // A pose the spread-out grasps serve poorly gets more, chosen among the grasps usable in it
   // (appended, so the first max_grasps stay as they are).
@@ -311,17 +354,19 @@ DatabaseEntry BuildDatabaseEntry(ObjectModel model, const EntryOptions& options)
     }
     std::vector<FoundGrasp> pool;
     for (const FoundGrasp& f : table_found) {
-      if (usable_in(f.grasp, pose)) pool.push_back(f);
+      if (UsableIn(f.grasp, pose, options)) pool.push_back(f);
     }
     for (const planner::Grasp& g : SpreadGrasps(pool, need, entry.grasps)) {
       entry.grasps.push_back(g);
     }
   }
-  name_grasps();
+  NameGrasps(entry.grasps);
   for (std::size_t i = 0; i < entry.stable_poses.size(); ++i) {
     planner::StablePose& pose = entry.stable_poses[i];
     for (std::size_t g = 0; g < entry.grasps.size(); ++g) {
-      if (usable_in(entry.grasps[g], pose)) pose.grasp_indices.push_back(static_cast<int>(g));
+      if (UsableIn(entry.grasps[g], pose, options)) {
+        pose.grasp_indices.push_back(static_cast<int>(g));
+      }
     }
     if (pose.grasp_indices.empty() && !entry.grasps.empty()) {
       char note[160];
@@ -332,6 +377,23 @@ DatabaseEntry BuildDatabaseEntry(ObjectModel model, const EntryOptions& options)
       entry.notes.push_back(note);
     }
   }
+}
+
+}  // namespace
+
+bool IsClassName(std::string_view name) {
+  return !name.empty() && std::all_of(name.begin(), name.end(), [](char ch) {
+    return (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '_' || ch == '-';
+  });
+}
+
+DatabaseEntry BuildDatabaseEntry(ObjectModel model, const EntryOptions& options) {
+  DatabaseEntry entry;
+  const MergedParts merged = MergeParts(model, entry);
+  const std::vector<SurfacePoint> dense = SampleDenseSurface(model, merged, options);
+  entry.cloud = MakeTemplateCloud(model, merged, dense, options);
+  entry.stable_poses = CheckedStablePoses(model, options, entry);
+  AddGrasps(model, merged, dense, options, entry);
   if (options.verbose) {
     for (const std::string& note : entry.notes) std::cerr << model.name << ": " << note << "\n";
   }

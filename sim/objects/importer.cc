@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <iomanip>
 #include <memory>
 #include <numbers>
@@ -192,7 +193,10 @@ SymmetryChoice ParseSymmetryChoice(const std::string& text) {
                            "' (expected auto, none, revolution-z or n-fold:N with N >= 2)");
 }
 
-DatabaseEntry ImportMesh(const std::filesystem::path& mesh_file, const ImportOptions& options) {
+namespace {
+
+// @throws std::runtime_error naming the option for a bad name, scale, mass, density or wall.
+void CheckImportOptions(const ImportOptions& options) {
   if (!IsClassName(options.name)) {
     throw std::runtime_error("--name: '" + options.name +
                              "' is not a class name (lower-case letters, digits, '_', '-')");
@@ -216,14 +220,34 @@ DatabaseEntry ImportMesh(const std::filesystem::path& mesh_file, const ImportOpt
     throw std::runtime_error("--wall: " + Format(options.wall_m) +
                              " m is not a finite number in (0, 0.05]");
   }
-  const std::string what = mesh_file.string();
-  const auto start = std::chrono::steady_clock::now();
-  const auto progress = [&](const std::string& stage) {
-    if (options.progress == nullptr) return;
+}
+
+// Progress lines "import: STAGE (SECONDS s)", seconds since the import began, when `out` is set.
+class ImportProgress {
+ public:
+  explicit ImportProgress(std::ostream* out) : out_(out) {}
+  void operator()(const std::string& stage) const {
+    if (out_ == nullptr) return;
     const double s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    *options.progress << "import: " << stage << " (" << Format(s) << " s)\n" << std::flush;
-  };
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    *out_ << "import: " << stage << " (" << Format(s) << " s)\n" << std::flush;
+  }
+
+ private:
+  std::ostream* out_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+// The mesh read, scaled, turned up, checked (size, extent, a closed manifold after welding open
+// seams) and put in frame O; with the count of folded duplicate triangles removed.
+struct ReadMesh {
+  TriangleMesh mesh;
+  int folded = 0;
+};
+
+ReadMesh ReadImportMesh(const std::filesystem::path& mesh_file, const ImportOptions& options,
+                        const ImportProgress& progress) {
+  const std::string what = mesh_file.string();
   // Throws for missing, unreadable, empty, oversized meshes and NaN vertices.
   TriangleMesh loaded = LoadMesh(mesh_file, Eigen::Vector3d::Constant(options.scale));
   for (auto& v : loaded.vertices_M) v = options.R_up * v;
@@ -233,43 +257,61 @@ DatabaseEntry ImportMesh(const std::filesystem::path& mesh_file, const ImportOpt
                              " triangles, more than the " + std::to_string(kMaxImportTriangles) +
                              " an import accepts (simplify the mesh first)");
   }
-  {
-    const auto box = BoundingBox(loaded);
-    const double largest = (box[1] - box[0]).maxCoeff();
-    if (!(largest >= kMinImportExtent_m && largest <= kMaxImportExtent_m)) {
-      throw std::runtime_error(
-          what + ": its largest extent is " + Format(largest) + " m after --scale " +
-          Format(options.scale) + ", outside the tabletop range [" + Format(kMinImportExtent_m) +
-          ", " + Format(kMaxImportExtent_m) + "] m (a mesh in mm needs --scale 0.001)");
-    }
-    if ((largest < 0.03 || largest > 0.6) && options.warnings != nullptr) {
-      *options.warnings << "vantage: warning: " << what << ": largest extent " << Format(largest)
-                        << " m is unusual for a tabletop object (0.03 to 0.6 m); check --scale\n";
-    }
+  const auto box = BoundingBox(loaded);
+  const double largest = (box[1] - box[0]).maxCoeff();
+  if (!(largest >= kMinImportExtent_m && largest <= kMaxImportExtent_m)) {
+    throw std::runtime_error(what + ": its largest extent is " + Format(largest) +
+                             " m after --scale " + Format(options.scale) +
+                             ", outside the tabletop range [" + Format(kMinImportExtent_m) + ", " +
+                             Format(kMaxImportExtent_m) + "] m (a mesh in mm needs --scale 0.001)");
+  }
+  if ((largest < 0.03 || largest > 0.6) && options.warnings != nullptr) {
+    *options.warnings << "vantage: warning: " << what << ": largest extent " << Format(largest)
+                      << " m is unusual for a tabletop object (0.03 to 0.6 m); check --scale\n";
   }
   // Scans split vertices along texture seams: close open seams by welding their vertices
   // (exact duplicates first, then within 1 µm); closed-up vertices are left alone.
-  TriangleMesh mesh = WeldOpenSeams(loaded, 0.0);
-  const int folded = RemoveFoldedDuplicates(mesh);
+  ReadMesh read;
+  read.mesh = WeldOpenSeams(loaded, 0.0);
+  read.folded = RemoveFoldedDuplicates(read.mesh);
   try {
-    CheckClosedManifold(mesh, what);
+    CheckClosedManifold(read.mesh, what);
   } catch (const std::runtime_error&) {
-    mesh = WeldOpenSeams(mesh, 1e-6);
-    CheckClosedManifold(mesh, what);
+    read.mesh = WeldOpenSeams(read.mesh, 1e-6);
+    CheckClosedManifold(read.mesh, what);
   }
   progress("checked a closed manifold");
-  mesh = ToObjectFrame(mesh, what);
+  read.mesh = ToObjectFrame(read.mesh, what);
   progress("found the resting face");
+  return read;
+}
 
-  ObjectModel model;
-  model.name = options.name;
-  model.description = "imported from " + mesh_file.filename().string();
-  model.source = "imported mesh " + mesh_file.string() + " (vantage objects import)";
-  ObjectPart part;
-  part.name = "mesh";
-  part.label = 0;
-  part.mesh = mesh;
+// Labels by neighbourhood (a point is invariant when most dense samples within 8 mm are): a
+// template point takes the label of the nearest dense sample, by comparing its distance to
+// the invariant ones with its distance to all.
+std::function<int(const Eigen::Vector3d&, const Eigen::Vector3d&)> NeighbourhoodLabeler(
+    const std::vector<Eigen::Vector3d>& dense, std::shared_ptr<common::PointGrid> surface,
+    const Axis& axis, int order, double tol) {
+  const std::vector<bool> flags =
+      SmoothFlags(dense, InvariantPoints(dense, *surface, axis, order, tol), 0.008);
+  std::vector<Eigen::Vector3d> invariant_points;
+  for (std::size_t i = 0; i < dense.size(); ++i) {
+    if (flags[i]) invariant_points.push_back(dense[i]);
+  }
+  auto invariant = std::make_shared<common::PointGrid>(invariant_points, 0.005);
+  return [surface, invariant](const Eigen::Vector3d& p, const Eigen::Vector3d&) {
+    const common::PointGrid::Hit all = surface->Nearest(p, 0.02);
+    const common::PointGrid::Hit yes = invariant->Nearest(p, 0.02);
+    return (yes.index >= 0 && all.index >= 0 && yes.distance_m <= all.distance_m + 1e-12)
+               ? kLabelRevolution
+               : kLabelAsymmetric;
+  };
+}
 
+// The mesh's symmetry (detected, or as `--symmetry` chose) and the labels it gives: its
+// definitions and labeler go into `model`. A vertical axis is moved onto O's origin (with the
+// mesh). Returns the axis, for the convex decomposition.
+Axis AddSymmetry(const ImportOptions& options, TriangleMesh& mesh, ObjectModel& model) {
   // An even surface sample for symmetry tests.
   std::mt19937_64 rng(SeedFromString(options.name));
   const double area = SurfaceArea(mesh);
@@ -319,7 +361,6 @@ DatabaseEntry ImportMesh(const std::filesystem::path& mesh_file, const ImportOpt
     for (auto& p : dense) p -= shift;
     surface = std::make_shared<common::PointGrid>(dense, 0.005);
     axis.point_O -= shift;
-    part.mesh = mesh;
   }
   if (body.type != planner::SymmetryType::kNone) {
     body.axis_O = axis.axis_O;
@@ -338,29 +379,29 @@ DatabaseEntry ImportMesh(const std::filesystem::path& mesh_file, const ImportOpt
       rest.point_O = axis.point_O;
     }
     model.symmetries.push_back(rest);
-    // Label by neighbourhood: a point is invariant when most points within 8 mm are.
-    const std::vector<bool> flags =
-        SmoothFlags(dense, InvariantPoints(dense, *surface, axis, order, tol), 0.008);
-    auto invariant = std::make_shared<common::PointGrid>(
-        [&] {
-          std::vector<Eigen::Vector3d> yes;
-          for (std::size_t i = 0; i < dense.size(); ++i) {
-            if (flags[i]) yes.push_back(dense[i]);
-          }
-          return yes;
-        }(),
-        0.005);
-    // A template point takes the label of the nearest dense sample, by comparing its distance
-    // to the invariant ones with its distance to all.
-    model.labeler = [surface, invariant](const Eigen::Vector3d& p, const Eigen::Vector3d&) {
-      const common::PointGrid::Hit all = surface->Nearest(p, 0.02);
-      const common::PointGrid::Hit yes = invariant->Nearest(p, 0.02);
-      return (yes.index >= 0 && all.index >= 0 && yes.distance_m <= all.distance_m + 1e-12)
-                 ? kLabelRevolution
-                 : kLabelAsymmetric;
-    };
+    model.labeler = NeighbourhoodLabeler(dense, surface, axis, order, tol);
   }
+  return axis;
+}
+
+}  // namespace
+
+DatabaseEntry ImportMesh(const std::filesystem::path& mesh_file, const ImportOptions& options) {
+  CheckImportOptions(options);
+  const ImportProgress progress(options.progress);
+  ReadMesh read = ReadImportMesh(mesh_file, options, progress);
+  TriangleMesh& mesh = read.mesh;
+
+  ObjectModel model;
+  model.name = options.name;
+  model.description = "imported from " + mesh_file.filename().string();
+  model.source = "imported mesh " + mesh_file.string() + " (vantage objects import)";
+  const Axis axis = AddSymmetry(options, mesh, model);
   progress("symmetry and labels");
+  ObjectPart part;
+  part.name = "mesh";
+  part.label = 0;
+  part.mesh = mesh;
   part.convex_pieces = SectorPieces(mesh, axis);
   progress("convex decomposition");
   // A shell's mass: area × wall × density (thin walls; the 0.18 kg pitcher weighed 6.1 kg as a
@@ -370,9 +411,9 @@ DatabaseEntry ImportMesh(const std::filesystem::path& mesh_file, const ImportOpt
                       ? SurfaceArea(mesh) * options.wall_m * options.density_kg_m3
                       : ComputeMassProperties(mesh).volume_m3 * options.density_kg_m3;
   model.parts.push_back(std::move(part));
-  if (folded > 0) {
+  if (read.folded > 0) {
     model.description +=
-        " (" + std::to_string(folded) + " folded duplicate triangles removed on import)";
+        " (" + std::to_string(read.folded) + " folded duplicate triangles removed on import)";
   }
   EntryOptions entry_options = options.entry;
   entry_options.verbose = options.verbose;

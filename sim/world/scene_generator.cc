@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -97,9 +98,11 @@ std::string CheckVisibleBand(std::pair<double, double> band, int objects) {
   return why.str();
 }
 
-GeneratedScene GenerateScene(const RandomSceneSpec& spec, const ObjectCatalog& catalog,
-                             const Pr2Model& pr2, const LaserParams& laser, int threads,
-                             const WorldOptions& options) {
+namespace {
+
+// The classes to draw from. @throws std::runtime_error for a spec no draw can satisfy: no
+// objects, too many, unknown classes, a visible band no target can meet.
+std::vector<std::string> CheckedClasses(const RandomSceneSpec& spec, const ObjectCatalog& catalog) {
   if (spec.objects < (spec.base ? 0 : 1)) {
     throw std::runtime_error("a random scene needs at least one object");
   }
@@ -127,174 +130,255 @@ GeneratedScene GenerateScene(const RandomSceneSpec& spec, const ObjectCatalog& c
       throw std::runtime_error("visible band: " + why);
     }
   }
-  SceneRejections rejections;
-  for (int draw = 0; draw < spec.max_draws; ++draw) {
-    ++rejections.draws;
-    const std::uint64_t seed =
-        draw == 0 ? spec.seed : common::SplitMix64(spec.seed * 1000003ULL + draw);
-    std::mt19937_64 rng(common::SplitMix64(seed ^ 0x5CE11E5ULL));
-    Scene scene;
-    if (spec.base) {
-      scene = *spec.base;
-    } else {
-      scene.table = spec.table;
-      scene.start_view = spec.start_view;
+  return classes;
+}
+
+// One draw's scene before settling: the base (or the spec's table and view) and the objects
+// drawn from `classes`.
+Scene DrawScene(const RandomSceneSpec& spec, const std::vector<std::string>& classes,
+                std::uint64_t seed, std::mt19937_64& rng) {
+  Scene scene;
+  if (spec.base) {
+    scene = *spec.base;
+  } else {
+    scene.table = spec.table;
+    scene.start_view = spec.start_view;
+  }
+  scene.seed = seed;
+  for (int i = 0; i < spec.objects; ++i) {
+    SceneObject object;
+    object.class_name = classes[Pick(rng, classes.size())];
+    object.name = object.class_name + "_" + std::to_string(scene.objects.size());
+    scene.objects.push_back(object);
+  }
+  return scene;
+}
+
+// 0 .. n-1 in a seeded order.
+std::vector<std::size_t> SeededOrder(std::mt19937_64& rng, std::size_t n) {
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[Pick(rng, i)]);
+  return order;
+}
+
+// Start views: the scene's own first, then the others around the table in a seeded order.
+std::vector<planner::ViewPose> StartViews(const RandomSceneSpec& spec,
+                                          const planner::ViewPose& start, std::uint64_t seed) {
+  std::vector<planner::ViewPose> views{start};
+  std::vector<planner::ViewPose> others;
+  for (int k = 1; k < spec.start_angles; ++k) {
+    others.push_back(
+        {planner::WrapAngle(start.base_angle_rad + 2.0 * std::numbers::pi * k / spec.start_angles),
+         start.torso_m});
+  }
+  std::mt19937_64 view_rng(common::SplitMix64(seed ^ 0x57A127ULL));
+  for (std::size_t i = others.size(); i > 1; --i) {
+    std::swap(others[i - 1], others[Pick(view_rng, i)]);
+  }
+  views.insert(views.end(), others.begin(), others.end());
+  return views;
+}
+
+// Places the robot at `view`. Why it cannot start there (it touches an object, there or at a
+// view of its ring), or "" when it can.
+std::string StartViewBlocked(World& world, const RandomSceneSpec& spec,
+                             const planner::ViewPose& view, SceneRejections& rejections) {
+  if (const std::vector<std::string> hit = world.PlaceRobotAt(view); !hit.empty()) {
+    ++rejections.start_view_collisions;
+    return "the robot touches " + hit.front();
+  }
+  if (!spec.ring) return "";
+  for (const planner::ViewPose& v : planner::MakeActionGrid(*spec.ring, view)) {
+    if (const std::vector<std::string> hit = world.RobotCollisions(v); !hit.empty()) {
+      std::ostringstream at;
+      at << "the robot at the ring view (θ " << v.base_angle_rad << ", h " << v.torso_m
+         << ") touches " << hit.front();
+      ++rejections.ring_collisions;
+      return at.str();
     }
-    scene.seed = seed;
-    for (int i = 0; i < spec.objects; ++i) {
-      SceneObject object;
-      object.class_name = classes[Pick(rng, classes.size())];
-      object.name = object.class_name + "_" + std::to_string(scene.objects.size());
-      scene.objects.push_back(object);
+  }
+  return "";
+}
+
+// The target condition's answers for one draw's world (they do not depend on the view).
+class TargetRefusals {
+ public:
+  TargetRefusals(const RandomSceneSpec& spec, const World& world) : spec_(spec), world_(world) {}
+
+  // Whether the condition refuses `name` (asked once per name); a refusal becomes last().
+  bool Refused(const std::string& name) {
+    if (!spec_.target_condition) return false;
+    auto it = answers_.find(name);
+    if (it == answers_.end())
+      it = answers_.emplace(name, spec_.target_condition(world_, name)).first;
+    if (!it->second.empty()) last_ = it->second;
+    return !it->second.empty();
+  }
+  // The condition's last refusal at this view.
+  const std::string& last() const { return last_; }
+  void ClearLast() { last_.clear(); }
+  // Whether it was asked about all `objects` and refused every one.
+  bool RefusedAll(std::size_t objects) const {
+    return answers_.size() == objects &&
+           std::all_of(answers_.begin(), answers_.end(),
+                       [](const auto& answer) { return !answer.second.empty(); });
+  }
+
+ private:
+  const RandomSceneSpec& spec_;
+  const World& world_;
+  std::map<std::string, std::string> answers_;
+  std::string last_;
+};
+
+// The target chosen from the current view, with its hits in the world and alone.
+struct TargetPick {
+  std::string name;
+  int hits = 0;
+  int alone = 0;
+};
+
+// The scene's own target, else the first object in `order` the spec accepts (any, or in the
+// visible band) and the condition does not refuse; nothing when none is.
+std::optional<TargetPick> PickTarget(const World& world, const Scene& scene,
+                                     const RandomSceneSpec& spec,
+                                     const std::vector<std::size_t>& order,
+                                     const LaserParams& laser, int threads,
+                                     TargetRefusals& refusals) {
+  if (scene.objects.empty()) return TargetPick{};
+  if (!scene.target.empty()) {
+    const auto [hits, alone] = TargetVisibility(world, scene.target, laser, threads);
+    return TargetPick{scene.target, hits, alone};
+  }
+  refusals.ClearLast();
+  if (spec.target_choice == RandomSceneSpec::TargetChoice::kAny) {
+    for (std::size_t index : order) {
+      if (!refusals.Refused(scene.objects[index].name)) {
+        return TargetPick{scene.objects[index].name, 0, 0};
+      }
     }
-    std::optional<World> world;
-    try {
-      world.emplace(World::Build(scene, catalog, pr2, options));
-    } catch (const SettleError& e) {
-      ++rejections.did_not_settle;
-      rejections.last_error = e.what();
+    return std::nullopt;
+  }
+  const std::map<int, int> hits_by_body = HitsByBody(world, laser, threads);
+  for (std::size_t index : order) {
+    const std::string& name = scene.objects[index].name;
+    const auto it = hits_by_body.find(BodyIdOf(world, name));
+    const int hits = it == hits_by_body.end() ? 0 : it->second;
+    if (hits == 0) continue;
+    const int alone = HitsAlone(world, name, laser, threads);
+    if (alone == 0) continue;
+    const double fraction = static_cast<double>(hits) / alone;
+    if (spec.visible && (fraction < spec.visible->first || fraction > spec.visible->second)) {
       continue;
     }
-    // The objects in a seeded order (drawn before the start views' order: the first view's
-    // choice is the same as when only one view was tried).
-    std::vector<std::size_t> order(scene.objects.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[Pick(rng, i)]);
-    // Start views: the scene's own first, then the others in a seeded order.
-    std::vector<planner::ViewPose> views{scene.start_view};
-    {
-      std::vector<planner::ViewPose> others;
-      for (int k = 1; k < spec.start_angles; ++k) {
-        others.push_back({planner::WrapAngle(scene.start_view.base_angle_rad +
-                                             2.0 * std::numbers::pi * k / spec.start_angles),
-                          scene.start_view.torso_m});
-      }
-      std::mt19937_64 view_rng(common::SplitMix64(seed ^ 0x57A127ULL));
-      for (std::size_t i = others.size(); i > 1; --i) {
-        std::swap(others[i - 1], others[Pick(view_rng, i)]);
-      }
-      views.insert(views.end(), others.begin(), others.end());
+    if (refusals.Refused(name)) continue;
+    return TargetPick{name, hits, alone};
+  }
+  return std::nullopt;
+}
+
+// One draw: the scene drawn, built and settled, then each start view in turn until one has an
+// accepted target. Nothing when the draw is rejected (counted in `rejections`, with the message
+// of the view that got furthest: blocked < out of band < refused by the condition).
+std::optional<GeneratedScene> TryDraw(const RandomSceneSpec& spec, const ObjectCatalog& catalog,
+                                      const std::vector<std::string>& classes, const Pr2Model& pr2,
+                                      const LaserParams& laser, int threads,
+                                      const WorldOptions& options, int draw,
+                                      SceneRejections& rejections) {
+  ++rejections.draws;
+  const std::uint64_t seed =
+      draw == 0 ? spec.seed : common::SplitMix64(spec.seed * 1000003ULL + draw);
+  std::mt19937_64 rng(common::SplitMix64(seed ^ 0x5CE11E5ULL));
+  const Scene scene = DrawScene(spec, classes, seed, rng);
+  std::optional<World> world;
+  try {
+    world.emplace(World::Build(scene, catalog, pr2, options));
+  } catch (const SettleError& e) {
+    ++rejections.did_not_settle;
+    rejections.last_error = e.what();
+    return std::nullopt;
+  }
+  // The objects in a seeded order (drawn before the start views' order: the first view's
+  // choice is the same as when only one view was tried).
+  const std::vector<std::size_t> order = SeededOrder(rng, scene.objects.size());
+  const SettleReport settle = world->build_report();
+  TargetRefusals refusals(spec, *world);
+  enum class Why { kNone, kBlocked, kBand, kRefused } why = Why::kNone;
+  std::string why_message;
+  std::ostringstream message;
+  auto reject_view = [&](Why view_why) {
+    if (view_why > why) {
+      why = view_why;
+      why_message = message.str();
     }
-    const SettleReport settle = world->build_report();
-    std::map<std::string, std::string> refusals;  // target_condition's answers (view-independent)
-    std::string refusal;                          // the condition's last answer
-    auto refused = [&](const std::string& name) {
-      if (!spec.target_condition) return false;
-      auto it = refusals.find(name);
-      if (it == refusals.end())
-        it = refusals.emplace(name, spec.target_condition(*world, name)).first;
-      if (!it->second.empty()) refusal = it->second;
-      return !it->second.empty();
-    };
-    // Why the draw was rejected: the furthest any start view got (blocked < out of band <
-    // refused by the condition), with that view's message.
-    enum class Why { kNone, kBlocked, kBand, kRefused } why = Why::kNone;
-    std::string why_message;
-    std::ostringstream message;
-    auto reject_view = [&](Why view_why) {
-      if (view_why > why) {
-        why = view_why;
-        why_message = message.str();
-      }
-    };
-    for (const planner::ViewPose& view : views) {
-      ++rejections.views;
-      message.str("");
-      message << "no start view of draw " << draw << " (seed " << seed << ") was accepted; at "
-              << "base angle " << view.base_angle_rad << " rad ";
-      if (const std::vector<std::string> hit = world->PlaceRobotAt(view); !hit.empty()) {
-        ++rejections.start_view_collisions;
-        message << "the robot touches " << hit.front();
-        reject_view(Why::kBlocked);
-        continue;
-      }
-      if (spec.ring) {
-        std::string blocked;
-        for (const planner::ViewPose& v : planner::MakeActionGrid(*spec.ring, view)) {
-          if (const std::vector<std::string> hit = world->RobotCollisions(v); !hit.empty()) {
-            std::ostringstream at;
-            at << "the robot at the ring view (θ " << v.base_angle_rad << ", h " << v.torso_m
-               << ") touches " << hit.front();
-            blocked = at.str();
-            break;
-          }
-        }
-        if (!blocked.empty()) {
-          ++rejections.ring_collisions;
-          message << blocked;
-          reject_view(Why::kBlocked);
-          continue;
-        }
-      }
+  };
+  for (const planner::ViewPose& view : StartViews(spec, scene.start_view, seed)) {
+    ++rejections.views;
+    message.str("");
+    message << "no start view of draw " << draw << " (seed " << seed << ") was accepted; at "
+            << "base angle " << view.base_angle_rad << " rad ";
+    if (const std::string blocked = StartViewBlocked(*world, spec, view, rejections);
+        !blocked.empty()) {
+      message << blocked;
+      reject_view(Why::kBlocked);
+      continue;
+    }
+    if (const std::optional<TargetPick> pick =
+            PickTarget(*world, scene, spec, order, laser, threads, refusals)) {
       GeneratedScene generated;
-      auto accept = [&](const std::string& target, int hits, int alone) {
-        generated.scene = world->SettledScene();
-        generated.settle = settle;
-        generated.scene.target = target;
-        generated.target_points = hits;
-        generated.target_points_alone = alone;
-        generated.visible_fraction = alone > 0 ? static_cast<double>(hits) / alone : 0.0;
-        generated.rejections = rejections;
-        return generated;
-      };
-      if (scene.objects.empty()) return accept("", 0, 0);
-      if (!scene.target.empty()) {
-        const auto [hits, alone] = TargetVisibility(*world, scene.target, laser, threads);
-        return accept(scene.target, hits, alone);
-      }
-      refusal.clear();
-      if (spec.target_choice == RandomSceneSpec::TargetChoice::kAny) {
-        for (std::size_t index : order) {
-          if (!refused(scene.objects[index].name)) return accept(scene.objects[index].name, 0, 0);
-        }
-      } else {
-        const std::map<int, int> hits_by_body = HitsByBody(*world, laser, threads);
-        for (std::size_t index : order) {
-          const std::string& name = scene.objects[index].name;
-          const auto it = hits_by_body.find(BodyIdOf(*world, name));
-          const int hits = it == hits_by_body.end() ? 0 : it->second;
-          if (hits == 0) continue;
-          const int alone = HitsAlone(*world, name, laser, threads);
-          if (alone == 0) continue;
-          const double fraction = static_cast<double>(hits) / alone;
-          if (spec.visible && (fraction < spec.visible->first || fraction > spec.visible->second)) {
-            continue;
-          }
-          if (refused(name)) continue;
-          return accept(name, hits, alone);
-        }
-      }
-      if (!refusal.empty()) {
-        message << "no object was accepted as the target; last refusal: " << refusal;
-        reject_view(Why::kRefused);
-        // The condition does not depend on the view: when it refused every object, no other
-        // start view can do better.
-        if (refusals.size() == scene.objects.size() &&
-            std::all_of(refusals.begin(), refusals.end(),
-                        [](const auto& answer) { return !answer.second.empty(); })) {
-          break;
-        }
-        continue;
-      }
-      if (spec.visible) {
-        message << "no object had a visible fraction in [" << spec.visible->first << ", "
-                << spec.visible->second << "]";
-      } else {
-        message << "no object was visible";
-      }
-      reject_view(Why::kBand);
+      generated.scene = world->SettledScene();
+      generated.settle = settle;
+      generated.scene.target = pick->name;
+      generated.target_points = pick->hits;
+      generated.target_points_alone = pick->alone;
+      generated.visible_fraction =
+          pick->alone > 0 ? static_cast<double>(pick->hits) / pick->alone : 0.0;
+      generated.rejections = rejections;
+      return generated;
     }
-    switch (why) {
-      case Why::kBlocked:
-        ++rejections.start_view_blocked;
-        break;
-      case Why::kRefused:
-        ++rejections.target_refused;
-        break;
-      default:
-        ++rejections.target_out_of_band;
+    if (!refusals.last().empty()) {
+      message << "no object was accepted as the target; last refusal: " << refusals.last();
+      reject_view(Why::kRefused);
+      // The condition does not depend on the view: when it refused every object, no other
+      // start view can do better.
+      if (refusals.RefusedAll(scene.objects.size())) break;
+      continue;
     }
-    rejections.last_error = why_message;
+    if (spec.visible) {
+      message << "no object had a visible fraction in [" << spec.visible->first << ", "
+              << spec.visible->second << "]";
+    } else {
+      message << "no object was visible";
+    }
+    reject_view(Why::kBand);
+  }
+  switch (why) {
+    case Why::kBlocked:
+      ++rejections.start_view_blocked;
+      break;
+    case Why::kRefused:
+      ++rejections.target_refused;
+      break;
+    default:
+      ++rejections.target_out_of_band;
+  }
+  rejections.last_error = why_message;
+  return std::nullopt;
+}
+
+}  // namespace
+
+GeneratedScene GenerateScene(const RandomSceneSpec& spec, const ObjectCatalog& catalog,
+                             const Pr2Model& pr2, const LaserParams& laser, int threads,
+                             const WorldOptions& options) {
+  const std::vector<std::string> classes = CheckedClasses(spec, catalog);
+  SceneRejections rejections;
+  for (int draw = 0; draw < spec.max_draws; ++draw) {
+    if (std::optional<GeneratedScene> generated =
+            TryDraw(spec, catalog, classes, pr2, laser, threads, options, draw, rejections)) {
+      return std::move(*generated);
+    }
   }
   std::ostringstream message;
   message << "seed " << spec.seed << ": no scene in " << rejections.draws << " draws was accepted ("

@@ -191,27 +191,31 @@ int RunOnSlurm(const CampaignArgs& args, const sim::CampaignSpec& spec,
   return kExitOk;
 }
 
-}  // namespace
+// The scene options a suite fixes, and --policies: the callback asks whether they were given.
+struct SceneOptions {
+  CLI::Option* policies = nullptr;
+  CLI::Option* objects = nullptr;
+  CLI::Option* visible = nullptr;
+  CLI::Option* graspable = nullptr;
+};
 
-void AddCampaignCommand(CLI::App& app, Action& action) {
-  CLI::App* cmd = app.add_subcommand(
-      "campaign", "run many randomized episodes (seeds × policies) in worker processes");
-  auto args = std::make_shared<CampaignArgs>();
+// Every option of `vantage campaign` (not those of `merge`), bound to `args`.
+SceneOptions AddCampaignOptions(CLI::App* cmd, const std::shared_ptr<CampaignArgs>& args) {
+  SceneOptions scene;
   cmd->add_option("--suite", args->suite,
                   "a benchmark suite: NAME of assets/suites/NAME.yaml, or a suite file (fixes the "
                   "scenes; --seeds and --policies override its dev seeds and policies)");
   cmd->add_option("--seeds", args->seeds,
                   "seed range A..B (inclusive); with a suite of scene files, scene indices");
-  CLI::Option* policies_opt =
+  scene.policies =
       cmd->add_option("--policies", args->policies,
                       "comma-separated policies: greedy, bfs, random, py:FILE.py:CLASS (Python)")
           ->capture_default_str();
-  CLI::Option* objects_opt =
-      cmd->add_option("--objects", args->objects, "object count range per scene")
-          ->capture_default_str();
-  CLI::Option* visible_opt =
+  scene.objects = cmd->add_option("--objects", args->objects, "object count range per scene")
+                      ->capture_default_str();
+  scene.visible =
       cmd->add_option("--visible", args->visible, "target visible-fraction band, e.g. 0.2..0.6");
-  CLI::Option* graspable_opt =
+  scene.graspable =
       cmd->add_flag("--graspable", args->graspable,
                     "only targets an oracle knowing the pose could grasp (fair comparisons)");
   cmd->add_option("--db", args->db,
@@ -264,6 +268,11 @@ void AddCampaignCommand(CLI::App& app, Action& action) {
       ->needs(slurm)
       ->excludes(no_submit);
 
+  return scene;
+}
+
+// `vantage campaign merge DIRS --out DIR [--partial]`.
+void AddMergeCommand(CLI::App* cmd, const std::shared_ptr<CampaignArgs>& args, Action& action) {
   CLI::App* merge = cmd->add_subcommand("merge", "merge campaign directories (e.g. shards)");
   merge->add_option("dirs", args->merge_dirs, "campaign directories")->required();
   merge->add_option("--out", args->merge_out, "merged campaign directory")->required();
@@ -283,168 +292,199 @@ void AddCampaignCommand(CLI::App& app, Action& action) {
       return kExitOk;
     };
   });
+}
 
-  cmd->callback([&action, args, cmd, policies_opt, objects_opt, visible_opt, graspable_opt] {
+// The campaign the arguments ask for: a suite's (with --seeds and --policies overriding its own)
+// or random clutter from the scene options; seeds, shard, episode arguments and database checked.
+// `scene_option`: a scene option given (refused with a suite).
+sim::CampaignSpec CampaignSpecOf(const CampaignArgs& args, bool policies_given,
+                                 const std::string& scene_option) {
+  // Counts given explicitly must be usable (unset: their defaults).
+  if (args.jobs) CheckOptionRange("--jobs", *args.jobs, 1, false, 1024);
+  if (args.threads_per_episode) {
+    CheckOptionRange("--threads-per-episode", *args.threads_per_episode, 1, false, 256);
+  }
+  if (args.array_tasks) CheckOptionRange("--array-tasks", *args.array_tasks, 1, false, 10000);
+  sim::CampaignSpec spec;
+  if (!args.suite.empty()) {
+    const sim::Suite suite = sim::FindSuite(args.suite);
+    if (!scene_option.empty()) {
+      throw std::runtime_error(scene_option + ": the suite '" + suite.name +
+                               "' fixes the scenes; run the suite as it is, or give the "
+                               "scene options without --suite");
+    }
+    spec = sim::SuiteCampaign(suite);
+    if (!args.seeds.empty()) {
+      spec.seeds = sim::ParseIntRange(args.seeds, "--seeds");
+      if (!suite.scenes.empty() && (spec.seeds.first < 0 || spec.seeds.last > suite.seeds.last)) {
+        throw std::runtime_error(
+            "--seeds: the suite '" + suite.name + "' has " + std::to_string(suite.scenes.size()) +
+            " scene files; their indices are 0.." + std::to_string(suite.seeds.last));
+      }
+    }
+    if (policies_given) spec.policies = SplitPolicies(args.policies, spec.policy_sources);
+  } else {
+    if (args.seeds.empty()) {
+      throw std::runtime_error("--seeds A..B is required (or --suite NAME)");
+    }
+    spec.seeds = sim::ParseIntRange(args.seeds, "--seeds");
+    spec.policies = SplitPolicies(args.policies, spec.policy_sources);
+    spec.objects = sim::ParseIntRange(args.objects, "--objects");
+    if (spec.objects.first < 1) throw std::runtime_error("--objects: at least 1 object");
+    if (spec.objects.last > sim::kMaxSceneObjects) {
+      throw std::runtime_error("--objects: " + args.objects + " goes beyond the " +
+                               std::to_string(sim::kMaxSceneObjects) + " objects a scene holds");
+    }
+    spec.graspable = args.graspable;
+    if (!args.visible.empty()) {
+      spec.visible = sim::ParseRealRange(args.visible, "--visible");
+      if (spec.visible->lo < 0.0 || spec.visible->hi > 1.0) {
+        throw std::runtime_error("--visible: the band must lie within 0..1");
+      }
+      // A band no scene can meet is refused now, not as an error per episode.
+      const std::string why = sim::CheckVisibleBand({spec.visible->lo, spec.visible->hi},
+                                                    static_cast<int>(spec.objects.first));
+      if (!why.empty()) {
+        throw std::runtime_error("--visible " + args.visible + ": " + why +
+                                 (spec.objects.first < 2
+                                      ? " (--objects " + args.objects + " draws " +
+                                            std::to_string(spec.objects.first) + ")"
+                                      : std::string()));
+      }
+    }
+  }
+  if (spec.seeds.first < 0) throw std::runtime_error("--seeds: seeds must be ≥ 0");
+  if (spec.seeds.size() > kMaxSeeds) {
+    throw std::runtime_error("--seeds: '" + args.seeds + "' holds more than " +
+                             std::to_string(kMaxSeeds) + " seeds");
+  }
+  std::tie(spec.shard_index, spec.shard_count) = sim::ParseShard(args.shard);
+  spec.episode_args = args.episode_args;
+  if (!args.db.empty()) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(args.db, ec)) {
+      throw std::runtime_error("--db: " + args.db + " is not a directory");
+    }
+    for (const std::string& a : spec.episode_args) {
+      if (a == "--db" || a.rfind("--db=", 0) == 0) {
+        throw std::runtime_error("--db: the database is also given as --episode-arg=" + a +
+                                 "; give it once, as --db");
+      }
+    }
+    spec.db = std::filesystem::absolute(args.db).lexically_normal().string();
+  }
+  return spec;
+}
+
+// How the campaign runs: its directory, the worker (forked or a `vantage episode` process, or the
+// $VANTAGE_WORKER override `worker`), jobs, timeouts, progress, threads per episode.
+sim::RunnerOptions RunnerOptionsOf(const CampaignArgs& args, const sim::CampaignSpec& spec,
+                                   const std::string& worker) {
+  sim::RunnerOptions options;
+  const std::string range =
+      std::to_string(spec.seeds.first) + "-" + std::to_string(spec.seeds.last);
+  options.out_dir = !args.out.empty() ? std::filesystem::path(args.out)
+                    : spec.suite.empty()
+                        ? std::filesystem::path("campaigns") / ("seeds-" + range)
+                        : std::filesystem::path("campaigns") / (spec.suite + "-" + range);
+  options.episode_command = worker.empty() ? std::vector<std::string>{SelfExe(), "episode"}
+                                           : std::vector<std::string>{worker};
+  if (worker.empty() && args.worker_mode == "fork") {
+    options.in_process = RunEpisodeCommand;
+    // Loaded once in this process when there is something to run, timed with the campaign;
+    // every forked worker inherits it (database, catalog, preparation).
+    std::vector<std::string> warm_args = spec.episode_args;
+    if (!spec.db.empty()) warm_args.insert(warm_args.end(), {"--db", spec.db});
+    options.before_workers = [warm_args] { WarmEpisodeResources(warm_args); };
+  }
+  options.jobs = args.jobs.value_or(UsableCores());
+  if (!(args.timeout_s > 0.0)) throw std::runtime_error("--episode-timeout must be > 0");
+  options.episode_timeout_s = args.timeout_s;
+  if (!(args.progress_every_s >= 0.0)) {
+    throw std::runtime_error("--progress-every must be ≥ 0");
+  }
+  options.progress_every_s = args.progress_every_s;
+  // Threads per episode: the cores shared among the workers (never more threads than cores).
+  if (args.failure_snapshots < 0) {
+    throw std::runtime_error("--failure-snapshots must be ≥ 0");
+  }
+  options.episode_threads =
+      args.threads_per_episode.value_or(std::max(1, UsableCores() / options.jobs));
+  return options;
+}
+
+// --failure-snapshots N: re-runs up to N failures with snapshots into DIR/failures.
+void SnapshotCampaignFailures(int max_episodes, const sim::RunnerOptions& options) {
+  sim::FailureSnapshotOptions o;
+  o.max_episodes = max_episodes;
+  o.episode_command = options.episode_command;
+  o.in_process = options.in_process;
+  if (options.before_workers) options.before_workers();  // loaded once: a no-op when warm
+  o.threads = UsableCores();
+  o.episode_timeout_s = options.episode_timeout_s;
+  o.log = &std::cout;
+  for (const sim::FailureSnapshot& s : sim::SnapshotFailures(options.out_dir, o)) {
+    std::cout << s.dir << ": " << s.images.size() << " snapshots"
+              << (s.note.empty() ? "" : "; " + s.note) << "\n";
+  }
+}
+
+// Runs the campaign the arguments ask for (locally, or on Slurm); prints where the results went.
+int RunCampaignArgs(const CampaignArgs& args, bool policies_given,
+                    const std::string& scene_option) {
+  const sim::CampaignSpec spec = CampaignSpecOf(args, policies_given, scene_option);
+  if (args.out_given && args.out.empty()) throw std::runtime_error("--out: empty path");
+  const std::string worker = WorkerOverride();
+  sim::RunnerOptions options = RunnerOptionsOf(args, spec, worker);
+  if (args.slurm) return RunOnSlurm(args, spec, options.out_dir, worker);
+  options.resume = args.resume;
+  options.repair = args.repair;
+  options.progress = &std::cerr;
+  options.progress_is_tty = ::isatty(STDERR_FILENO) != 0;
+  const sim::CampaignReport report = sim::RunCampaign(spec, options);
+  std::cout << "campaign " << options.out_dir.string() << ": " << report.ran << " ran, "
+            << report.skipped << " already done, of " << report.planned << " in " << report.wall_s
+            << " s\n"
+            << "results: " << (options.out_dir / "results.jsonl").string() << "\n"
+            << "summary: " << (options.out_dir / "summary.md").string() << "\n"
+            << std::flush;
+  if (report.stopped_by_signal != 0) {
+    std::cerr << "vantage: error: campaign " << options.out_dir.string() << " stopped by "
+              << SignalName(report.stopped_by_signal) << " with "
+              << report.planned - report.skipped - report.ran
+              << " episodes not done; the summary holds what is done; finish it with the "
+                 "same command and --resume\n";
+    return 128 + report.stopped_by_signal;
+  }
+  if (report.to_redo > 0) {
+    std::cerr << "vantage: error: campaign " << options.out_dir.string() << ": " << report.to_redo
+              << " episodes failed for an environmental reason (the disk full, a signal "
+                 "from outside; see results.jsonl's \"environmental\"); they are left out "
+                 "of the summary: redo them with the same command and --resume\n";
+    return kExitError;
+  }
+  if (args.failure_snapshots > 0) SnapshotCampaignFailures(args.failure_snapshots, options);
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddCampaignCommand(CLI::App& app, Action& action) {
+  CLI::App* cmd = app.add_subcommand(
+      "campaign", "run many randomized episodes (seeds × policies) in worker processes");
+  auto args = std::make_shared<CampaignArgs>();
+  const SceneOptions scene = AddCampaignOptions(cmd, args);
+  AddMergeCommand(cmd, args, action);
+  cmd->callback([&action, args, cmd, scene] {
     if (cmd->got_subcommand("merge")) return;
-    const bool policies_given = policies_opt->count() > 0;
+    const bool policies_given = scene.policies->count() > 0;
     // Options that define the scenes, refused with a suite (the suite fixes them).
     std::string scene_option;
-    if (objects_opt->count() > 0) scene_option = "--objects";
-    if (visible_opt->count() > 0) scene_option = "--visible";
-    if (graspable_opt->count() > 0) scene_option = "--graspable";
+    if (scene.objects->count() > 0) scene_option = "--objects";
+    if (scene.visible->count() > 0) scene_option = "--visible";
+    if (scene.graspable->count() > 0) scene_option = "--graspable";
     action = [args, policies_given, scene_option] {
-      // Counts given explicitly must be usable (unset: their defaults).
-      if (args->jobs) CheckOptionRange("--jobs", *args->jobs, 1, false, 1024);
-      if (args->threads_per_episode) {
-        CheckOptionRange("--threads-per-episode", *args->threads_per_episode, 1, false, 256);
-      }
-      if (args->array_tasks) CheckOptionRange("--array-tasks", *args->array_tasks, 1, false, 10000);
-      sim::CampaignSpec spec;
-      if (!args->suite.empty()) {
-        const sim::Suite suite = sim::FindSuite(args->suite);
-        if (!scene_option.empty()) {
-          throw std::runtime_error(scene_option + ": the suite '" + suite.name +
-                                   "' fixes the scenes; run the suite as it is, or give the "
-                                   "scene options without --suite");
-        }
-        spec = sim::SuiteCampaign(suite);
-        if (!args->seeds.empty()) {
-          spec.seeds = sim::ParseIntRange(args->seeds, "--seeds");
-          if (!suite.scenes.empty() &&
-              (spec.seeds.first < 0 || spec.seeds.last > suite.seeds.last)) {
-            throw std::runtime_error("--seeds: the suite '" + suite.name + "' has " +
-                                     std::to_string(suite.scenes.size()) +
-                                     " scene files; their indices are 0.." +
-                                     std::to_string(suite.seeds.last));
-          }
-        }
-        if (policies_given) spec.policies = SplitPolicies(args->policies, spec.policy_sources);
-      } else {
-        if (args->seeds.empty()) {
-          throw std::runtime_error("--seeds A..B is required (or --suite NAME)");
-        }
-        spec.seeds = sim::ParseIntRange(args->seeds, "--seeds");
-        spec.policies = SplitPolicies(args->policies, spec.policy_sources);
-        spec.objects = sim::ParseIntRange(args->objects, "--objects");
-        if (spec.objects.first < 1) throw std::runtime_error("--objects: at least 1 object");
-        if (spec.objects.last > sim::kMaxSceneObjects) {
-          throw std::runtime_error("--objects: " + args->objects + " goes beyond the " +
-                                   std::to_string(sim::kMaxSceneObjects) +
-                                   " objects a scene holds");
-        }
-        spec.graspable = args->graspable;
-        if (!args->visible.empty()) {
-          spec.visible = sim::ParseRealRange(args->visible, "--visible");
-          if (spec.visible->lo < 0.0 || spec.visible->hi > 1.0) {
-            throw std::runtime_error("--visible: the band must lie within 0..1");
-          }
-          // A band no scene can meet is refused now, not as an error per episode.
-          const std::string why = sim::CheckVisibleBand({spec.visible->lo, spec.visible->hi},
-                                                        static_cast<int>(spec.objects.first));
-          if (!why.empty()) {
-            throw std::runtime_error("--visible " + args->visible + ": " + why +
-                                     (spec.objects.first < 2
-                                          ? " (--objects " + args->objects + " draws " +
-                                                std::to_string(spec.objects.first) + ")"
-                                          : std::string()));
-          }
-        }
-      }
-      if (spec.seeds.first < 0) throw std::runtime_error("--seeds: seeds must be ≥ 0");
-      if (spec.seeds.size() > kMaxSeeds) {
-        throw std::runtime_error("--seeds: '" + args->seeds + "' holds more than " +
-                                 std::to_string(kMaxSeeds) + " seeds");
-      }
-      std::tie(spec.shard_index, spec.shard_count) = sim::ParseShard(args->shard);
-      spec.episode_args = args->episode_args;
-      if (!args->db.empty()) {
-        std::error_code ec;
-        if (!std::filesystem::is_directory(args->db, ec)) {
-          throw std::runtime_error("--db: " + args->db + " is not a directory");
-        }
-        for (const std::string& a : spec.episode_args) {
-          if (a == "--db" || a.rfind("--db=", 0) == 0) {
-            throw std::runtime_error("--db: the database is also given as --episode-arg=" + a +
-                                     "; give it once, as --db");
-          }
-        }
-        spec.db = std::filesystem::absolute(args->db).lexically_normal().string();
-      }
-      sim::RunnerOptions options;
-      if (args->out_given && args->out.empty()) throw std::runtime_error("--out: empty path");
-      const std::string range =
-          std::to_string(spec.seeds.first) + "-" + std::to_string(spec.seeds.last);
-      options.out_dir = !args->out.empty() ? std::filesystem::path(args->out)
-                        : spec.suite.empty()
-                            ? std::filesystem::path("campaigns") / ("seeds-" + range)
-                            : std::filesystem::path("campaigns") / (spec.suite + "-" + range);
-      const std::string worker = WorkerOverride();
-      options.episode_command = worker.empty() ? std::vector<std::string>{SelfExe(), "episode"}
-                                               : std::vector<std::string>{worker};
-      if (worker.empty() && args->worker_mode == "fork") {
-        options.in_process = RunEpisodeCommand;
-        // Loaded once in this process when there is something to run, timed with the campaign;
-        // every forked worker inherits it (database, catalog, preparation).
-        std::vector<std::string> warm_args = spec.episode_args;
-        if (!spec.db.empty()) warm_args.insert(warm_args.end(), {"--db", spec.db});
-        options.before_workers = [warm_args] { WarmEpisodeResources(warm_args); };
-      }
-      options.jobs = args->jobs.value_or(UsableCores());
-      if (!(args->timeout_s > 0.0)) throw std::runtime_error("--episode-timeout must be > 0");
-      options.episode_timeout_s = args->timeout_s;
-      if (!(args->progress_every_s >= 0.0)) {
-        throw std::runtime_error("--progress-every must be ≥ 0");
-      }
-      options.progress_every_s = args->progress_every_s;
-      // Threads per episode: the cores shared among the workers (never more threads than cores).
-      if (args->failure_snapshots < 0) {
-        throw std::runtime_error("--failure-snapshots must be ≥ 0");
-      }
-      options.episode_threads =
-          args->threads_per_episode.value_or(std::max(1, UsableCores() / options.jobs));
-      if (args->slurm) return RunOnSlurm(*args, spec, options.out_dir, worker);
-      options.resume = args->resume;
-      options.repair = args->repair;
-      options.progress = &std::cerr;
-      options.progress_is_tty = ::isatty(STDERR_FILENO) != 0;
-      const sim::CampaignReport report = sim::RunCampaign(spec, options);
-      std::cout << "campaign " << options.out_dir.string() << ": " << report.ran << " ran, "
-                << report.skipped << " already done, of " << report.planned << " in "
-                << report.wall_s << " s\n"
-                << "results: " << (options.out_dir / "results.jsonl").string() << "\n"
-                << "summary: " << (options.out_dir / "summary.md").string() << "\n"
-                << std::flush;
-      if (report.stopped_by_signal != 0) {
-        std::cerr << "vantage: error: campaign " << options.out_dir.string() << " stopped by "
-                  << SignalName(report.stopped_by_signal) << " with "
-                  << report.planned - report.skipped - report.ran
-                  << " episodes not done; the summary holds what is done; finish it with the "
-                     "same command and --resume\n";
-        return 128 + report.stopped_by_signal;
-      }
-      if (report.to_redo > 0) {
-        std::cerr << "vantage: error: campaign " << options.out_dir.string() << ": "
-                  << report.to_redo
-                  << " episodes failed for an environmental reason (the disk full, a signal "
-                     "from outside; see results.jsonl's \"environmental\"); they are left out "
-                     "of the summary: redo them with the same command and --resume\n";
-        return kExitError;
-      }
-      if (args->failure_snapshots > 0) {
-        sim::FailureSnapshotOptions o;
-        o.max_episodes = args->failure_snapshots;
-        o.episode_command = options.episode_command;
-        o.in_process = options.in_process;
-        if (options.before_workers) options.before_workers();  // loaded once: a no-op when warm
-        o.threads = UsableCores();
-        o.episode_timeout_s = options.episode_timeout_s;
-        o.log = &std::cout;
-        for (const sim::FailureSnapshot& s : sim::SnapshotFailures(options.out_dir, o)) {
-          std::cout << s.dir << ": " << s.images.size() << " snapshots"
-                    << (s.note.empty() ? "" : "; " + s.note) << "\n";
-        }
-      }
-      return kExitOk;
+      return RunCampaignArgs(*args, policies_given, scene_option);
     };
   });
 }
