@@ -208,18 +208,18 @@ ResultLine WorkerResult(const Running& worker, int status, bool over_time, doubl
     std::ostringstream reason;
     reason << "worker exceeded the episode timeout of " << timeout_s << " s";
     line.reason = reason.str();
-    line.reason_kind = "timeout";
+    line.reason_kind = ToString({WorkerFailureKind::Kind::kTimeout, 0});
   } else if (WIFSIGNALED(status)) {
     line.result = "error";
     line.reason = std::string("worker killed by signal ") + std::to_string(WTERMSIG(status)) +
                   " (" + ::strsignal(WTERMSIG(status)) + ")";
-    line.reason_kind = "signal_" + std::to_string(WTERMSIG(status));
+    line.reason_kind = ToString({WorkerFailureKind::Kind::kSignal, WTERMSIG(status)});
     line.environmental = IsEnvironmentalSignal(WTERMSIG(status));
   } else if (WIFEXITED(status) && WEXITSTATUS(status) != 0) {
     const std::string last = LastLine(worker.dir / "worker.log");
     line.result = "error";
     line.reason = "worker exited with status " + std::to_string(WEXITSTATUS(status)) + ": " + last;
-    line.reason_kind = "exit_status_" + std::to_string(WEXITSTATUS(status));
+    line.reason_kind = ToString({WorkerFailureKind::Kind::kExitStatus, WEXITSTATUS(status)});
     line.environmental = WEXITSTATUS(status) == kExitEnvironmental || IsEnvironmentalMessage(last);
   } else {
     try {
@@ -227,7 +227,7 @@ ResultLine WorkerResult(const Running& worker, int status, bool over_time, doubl
     } catch (const std::runtime_error& e) {
       line.result = "error";
       line.reason = std::string("worker finished but its result is unreadable: ") + e.what();
-      line.reason_kind = "unreadable_result";
+      line.reason_kind = ToString({WorkerFailureKind::Kind::kUnreadableResult, 0});
     }
   }
   return line;

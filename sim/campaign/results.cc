@@ -15,6 +15,7 @@
 #include <regex>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace vantage::sim {
 namespace {
@@ -24,18 +25,54 @@ constexpr long long kIntMax64 = std::numeric_limits<long long>::max();
 
 }  // namespace
 
+std::string ToString(const WorkerFailureKind& kind) {
+  using Kind = WorkerFailureKind::Kind;
+  switch (kind.kind) {
+    case Kind::kTimeout:
+      return "timeout";
+    case Kind::kSignal:
+      return "signal_" + std::to_string(kind.number);
+    case Kind::kExitStatus:
+      return "exit_status_" + std::to_string(kind.number);
+    case Kind::kUnreadableResult:
+      return "unreadable_result";
+  }
+  return "";
+}
+
+std::optional<WorkerFailureKind> ParseWorkerFailureKind(const std::string& reason_kind) {
+  using Kind = WorkerFailureKind::Kind;
+  if (reason_kind == "timeout") return WorkerFailureKind{Kind::kTimeout, 0};
+  if (reason_kind == "unreadable_result") return WorkerFailureKind{Kind::kUnreadableResult, 0};
+  for (const auto& [prefix, kind] : {std::pair{std::string("signal_"), Kind::kSignal},
+                                     std::pair{std::string("exit_status_"), Kind::kExitStatus}}) {
+    if (reason_kind.rfind(prefix, 0) != 0) continue;
+    const std::string digits = reason_kind.substr(prefix.size());
+    if (digits.empty() || digits.size() > 3 ||
+        !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }) ||
+        (digits.size() > 1 && digits[0] == '0')) {
+      return std::nullopt;
+    }
+    return WorkerFailureKind{kind, std::stoi(digits)};
+  }
+  return std::nullopt;
+}
+
 std::string DeriveReasonKind(const std::string& result, const std::string& reason) {
+  using Kind = WorkerFailureKind::Kind;
   if (result == "success") return "";
-  if (result == "timeout") return "timeout";
+  if (result == "timeout") return ToString({Kind::kTimeout, 0});
   auto starts = [&reason](const char* prefix) { return reason.rfind(prefix, 0) == 0; };
   int number = 0;
   if (std::sscanf(reason.c_str(), "worker killed by signal %d", &number) == 1) {
-    return "signal_" + std::to_string(number);
+    return ToString({Kind::kSignal, number});
   }
   if (std::sscanf(reason.c_str(), "worker exited with status %d", &number) == 1) {
-    return "exit_status_" + std::to_string(number);
+    return ToString({Kind::kExitStatus, number});
   }
-  if (starts("worker finished but its result is unreadable")) return "unreadable_result";
+  if (starts("worker finished but its result is unreadable")) {
+    return ToString({Kind::kUnreadableResult, 0});
+  }
   // A give-up reason: "no_feasible_grasp: f >= Q but ...".
   const std::size_t colon = reason.find(':');
   if (colon != std::string::npos && colon > 0 &&
@@ -215,9 +252,9 @@ bool IsEnvironmentalSignal(int signal_number) {
 bool NeedsRedo(const ResultLine& line) {
   if (line.environmental) return true;
   if (line.result != "error") return false;
-  int number = 0;
-  if (std::sscanf(line.reason_kind.c_str(), "signal_%d", &number) == 1 &&
-      IsEnvironmentalSignal(number)) {
+  if (const std::optional<WorkerFailureKind> kind = ParseWorkerFailureKind(line.reason_kind);
+      kind && kind->kind == WorkerFailureKind::Kind::kSignal &&
+      IsEnvironmentalSignal(kind->number)) {
     return true;
   }
   return IsEnvironmentalMessage(line.reason);

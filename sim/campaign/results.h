@@ -80,6 +80,31 @@ struct ResultLine {
   bool SameResult(const ResultLine& other) const;
 };
 
+/// The reason kinds of the outcomes the campaign runner writes itself, for a worker that did not
+/// deliver its episode's result. In results.jsonl (ResultLine::reason_kind, a string, as the
+/// episode's own kinds are an open set) they read "timeout", "signal_N", "exit_status_N" and
+/// "unreadable_result" (ToString, ParseWorkerFailureKind).
+struct WorkerFailureKind {
+  enum class Kind {
+    kTimeout,           ///< killed for being over the episode timeout (outcome timeout)
+    kSignal,            ///< killed by signal `number` (outcome error)
+    kExitStatus,        ///< exited with status `number` ≠ 0 (outcome error)
+    kUnreadableResult,  ///< finished, but its result does not read (outcome error)
+  };
+  Kind kind = Kind::kTimeout;
+  int number = 0;  ///< kSignal: the signal; kExitStatus: the exit status; else 0
+
+  bool operator==(const WorkerFailureKind&) const = default;
+};
+
+/// "timeout", "signal_N", "exit_status_N" or "unreadable_result".
+std::string ToString(const WorkerFailureKind& kind);
+
+/// The runner's kind a results.jsonl reason_kind names (ToString's spelling exactly, N a
+/// number of at most three digits), or nullopt for any other kind (an episode's own, a derived
+/// one).
+std::optional<WorkerFailureKind> ParseWorkerFailureKind(const std::string& reason_kind);
+
 /// The category of a failure reason when its episode recorded none (an episode.json or a
 /// results.jsonl line from before `reason_kind`): the give-up reason's name where the reason
 /// starts with one ("no_feasible_grasp: ..."), the categories above for the texts the episode

@@ -12,8 +12,12 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
+#include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "sim/campaign/campaign.h"
 #include "tests/sim/campaign/campaign_fixture.h"
@@ -173,6 +177,27 @@ TEST_F(CampaignStateTest, EpisodeResultRefusesHugeIntegers) {
                 std::string::npos)
           << e.what();
     }
+  }
+}
+
+TEST(WorkerFailureKindTest, SpellingsRoundTripAndOthersAreNotTheRunners) {
+  using Kind = WorkerFailureKind::Kind;
+  const std::vector<std::pair<WorkerFailureKind, std::string>> kinds = {
+      {{Kind::kTimeout, 0}, "timeout"},
+      {{Kind::kSignal, 11}, "signal_11"},
+      {{Kind::kSignal, 9}, "signal_9"},
+      {{Kind::kExitStatus, 1}, "exit_status_1"},
+      {{Kind::kExitStatus, 255}, "exit_status_255"},
+      {{Kind::kUnreadableResult, 0}, "unreadable_result"}};
+  for (const auto& [kind, text] : kinds) {
+    EXPECT_EQ(ToString(kind), text);
+    EXPECT_EQ(ParseWorkerFailureKind(text), kind) << text;
+  }
+  // An episode's own kinds, derived ones and near misses are not the runner's.
+  for (const char* text : {"no_feasible_grasp", "budget_exhausted", "rotation", "Timeout",
+                           "signal_", "signal_x", "signal_011", "signal_1234", "signal_15 ",
+                           "exit_status_-1", "exit_status_", "The move to (θ #, h #) failed"}) {
+    EXPECT_EQ(ParseWorkerFailureKind(text), std::nullopt) << text;
   }
 }
 
