@@ -69,6 +69,14 @@ T DecodeInRange(const YAML::Node& node, double lo, bool lo_open, double hi) {
   return value;
 }
 
+/// A row for `member`, a number read by DecodeInRange<T>(node, lo, lo_open, hi).
+template <typename Params, typename T>
+YamlField<Params> BindRangeField(T Params::*member, double lo, bool lo_open, double hi) {
+  return BindYamlField(member, [lo, lo_open, hi](const YAML::Node& node) {
+    return DecodeInRange<T>(node, lo, lo_open, hi);
+  });
+}
+
 /// Writes every row of `fields` as a key and its value, in the table's order.
 template <typename Params>
 void EmitYamlFields(const YamlFields<Params>& fields, const Params& params, YAML::Emitter& out) {

@@ -20,9 +20,7 @@ using Field = common::YamlField<PerceptionParams>;
 
 template <typename T>
 Field MakeField(T PerceptionParams::*member, double lo, bool lo_open, double hi) {
-  return common::BindYamlField(member, [lo, lo_open, hi](const YAML::Node& node) {
-    return common::DecodeInRange<T>(node, lo, lo_open, hi);
-  });
+  return common::BindRangeField(member, lo, lo_open, hi);
 }
 
 // Shorthands: lengths in m up to 10 m, angles in degrees up to 90 or 180, shares up to 1,

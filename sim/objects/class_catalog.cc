@@ -33,13 +33,7 @@ struct Where {
   throw std::runtime_error(origin + line + ": " + field + ": " + what);
 }
 
-// Rows whose numbers are range-checked (common::DecodeInRange), for any of the three specs.
-template <typename Spec, typename T>
-common::YamlField<Spec> Number(T Spec::*member, double lo, bool lo_open, double hi) {
-  return common::BindYamlField(member, [lo, lo_open, hi](const YAML::Node& node) {
-    return common::DecodeInRange<T>(node, lo, lo_open, hi);
-  });
-}
+using common::BindRangeField;
 
 // An angle given in degrees in the file, held in radians.
 common::YamlField<HandleSpec> Degrees(double HandleSpec::*member, double lo, double hi) {
@@ -66,13 +60,13 @@ constexpr double kMaxWall_m = 0.05;
 const common::YamlFields<BodySpec>& BodyFields() {
   using B = BodySpec;
   static const common::YamlFields<BodySpec> fields = {
-      {"bottom_radius_m", Number(&B::bottom_radius_m, 0.0, true, kMaxRadius_m)},
-      {"top_radius_m", Number(&B::top_radius_m, 0.0, true, kMaxRadius_m)},
-      {"wall_height_m", Number(&B::wall_height_m, 0.0, true, kMaxLength_m)},
-      {"curve", Number(&B::curve, 1.0, false, 10.0)},
-      {"wall_m", Number(&B::wall_m, 0.0, true, kMaxWall_m)},
-      {"base_m", Number(&B::base_m, 0.0, true, kMaxWall_m)},
-      {"wall_bands", Number(&B::wall_bands, 1.0, false, 16.0)},
+      {"bottom_radius_m", BindRangeField(&B::bottom_radius_m, 0.0, true, kMaxRadius_m)},
+      {"top_radius_m", BindRangeField(&B::top_radius_m, 0.0, true, kMaxRadius_m)},
+      {"wall_height_m", BindRangeField(&B::wall_height_m, 0.0, true, kMaxLength_m)},
+      {"curve", BindRangeField(&B::curve, 1.0, false, 10.0)},
+      {"wall_m", BindRangeField(&B::wall_m, 0.0, true, kMaxWall_m)},
+      {"base_m", BindRangeField(&B::base_m, 0.0, true, kMaxWall_m)},
+      {"wall_bands", BindRangeField(&B::wall_bands, 1.0, false, 16.0)},
   };
   return fields;
 }
@@ -81,13 +75,13 @@ const common::YamlFields<HandleSpec>& HandleFields() {
   using H = HandleSpec;
   static const common::YamlFields<HandleSpec> fields = {
       {"azimuth_deg", Degrees(&H::azimuth_rad, -360.0, 360.0)},
-      {"z_low_m", Number(&H::z_low_m, 0.0, false, kMaxLength_m)},
-      {"z_high_m", Number(&H::z_high_m, 0.0, true, kMaxLength_m)},
-      {"reach_m", Number(&H::reach_m, 0.0, true, kMaxLength_m)},
-      {"span_m", Number(&H::span_m, 0.0, true, kMaxLength_m)},
+      {"z_low_m", BindRangeField(&H::z_low_m, 0.0, false, kMaxLength_m)},
+      {"z_high_m", BindRangeField(&H::z_high_m, 0.0, true, kMaxLength_m)},
+      {"reach_m", BindRangeField(&H::reach_m, 0.0, true, kMaxLength_m)},
+      {"span_m", BindRangeField(&H::span_m, 0.0, true, kMaxLength_m)},
       {"rise_deg", Degrees(&H::rise_rad, -89.0, 89.0)},
-      {"width_m", Number(&H::width_m, 0.0, true, kMaxWall_m * 2)},
-      {"thickness_m", Number(&H::thickness_m, 0.0, true, kMaxWall_m * 2)},
+      {"width_m", BindRangeField(&H::width_m, 0.0, true, kMaxWall_m * 2)},
+      {"thickness_m", BindRangeField(&H::thickness_m, 0.0, true, kMaxWall_m * 2)},
   };
   return fields;
 }
@@ -106,8 +100,8 @@ const common::YamlFields<ClassSpec>& ClassFields() {
                                      })},
       {"description", Text(&C::description)},
       {"source", Text(&C::source)},
-      {"mass_kg", Number(&C::mass_kg, 0.0, true, 50.0)},
-      {"handle_symmetry_order", Number(&C::handle_symmetry_order, 0.0, false, 16.0)},
+      {"mass_kg", BindRangeField(&C::mass_kg, 0.0, true, 50.0)},
+      {"handle_symmetry_order", BindRangeField(&C::handle_symmetry_order, 0.0, false, 16.0)},
   };
   return fields;
 }
