@@ -43,6 +43,7 @@
 #include "planner/perception/params.h"
 #include "planner/perception/pcd_io.h"
 #include "sim/campaign/results.h"
+#include "sim/objects/class_catalog.h"
 #include "sim/robot/package_paths.h"
 #include "sim/robot/robot_model.h"
 #include "sim/world/scene.h"
@@ -174,6 +175,14 @@ std::map<std::string, Reader> MakeReaders(const fs::path& source, const fs::path
     planner::LoadObjectClass(mug);
   };
   readers["object_yaml"] = object;
+
+  Reader catalog;
+  catalog.name = "fuzz-catalog.yaml";
+  catalog.corpus = {Slurp(source / "assets" / "classes" / "kitchen.yaml")};
+  catalog.run = [](const std::string& text) {
+    sim::ClassCatalogFromYaml(text, "fuzz-catalog.yaml");
+  };
+  readers["class_catalog"] = catalog;
 
   // PCD: the same bytes through the three readers that hand files to PCL.
   Reader pcd;

@@ -7,7 +7,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <numbers>
 #include <regex>
@@ -30,8 +30,10 @@ const ClassSpec& Named(const std::vector<ClassSpec>& catalog, const std::string&
 }
 
 TEST(ClassCatalogTest, ShippedCatalogLoads) {
-  const fs::path file = DefaultClassCatalogFile();
-  EXPECT_EQ(file, testing::SourceDir() / "assets" / "classes" / "kitchen.yaml");
+  const fs::path file = testing::SourceDir() / "assets" / "classes" / "kitchen.yaml";
+  if (std::getenv("VANTAGE_CLASS_CATALOG") == nullptr) {
+    EXPECT_EQ(DefaultClassCatalogFile(), file);
+  }
   const std::vector<ClassSpec> catalog = LoadClassCatalog(file);
   std::vector<std::string> names;
   for (const ClassSpec& c : catalog) names.push_back(c.name);
@@ -58,7 +60,7 @@ TEST(ClassCatalogTest, ShippedCatalogLoads) {
 
 // The shipped file with one edit (a regex replacement of its first match), as a file.
 fs::path EditedCatalog(const std::string& pattern, const std::string& replacement) {
-  std::ifstream in(DefaultClassCatalogFile());
+  std::ifstream in(testing::SourceDir() / "assets" / "classes" / "kitchen.yaml");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::string edited = std::regex_replace(text, std::regex(pattern), replacement,
                                                 std::regex_constants::format_first_only);
