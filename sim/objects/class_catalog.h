@@ -19,7 +19,7 @@ std::filesystem::path DefaultClassCatalogFile();
 /// The classes of a catalog file, sorted by name. Every field is required unless the format
 /// says otherwise, every number is range-checked, unknown keys are refused.
 /// @throws std::runtime_error "FILE:LINE: FIELD: what is wrong" (FIELD such as
-///         "mug: handles[0].reach_m") for a missing, unreadable or oversized file, malformed
+///         "mug.handles[0].reach_m") for a missing, unreadable or oversized file, malformed
 ///         YAML, an unknown or missing key, a value out of range, a field the handle's shape
 ///         does not take, or a class name that is malformed or given twice.
 std::vector<ClassSpec> LoadClassCatalog(const std::filesystem::path& file);
