@@ -1,9 +1,9 @@
 #include "sim/campaign/campaign.h"
 
 #include <fcntl.h>
-#include <sys/file.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -16,6 +16,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <set>
@@ -352,7 +353,30 @@ std::size_t ApplyAudit(const std::filesystem::path& dir, const ResultsAudit& aud
 
 }  // namespace
 
-CampaignLock::CampaignLock(const std::filesystem::path& dir) {
+namespace {
+
+// The campaign locks this process holds, by .lock's (device, inode), each with the pid that took
+// it (a forked child inherits the table but not the record locks). Guards against a second
+// CampaignLock on one directory in one process, which a record lock would grant, and whose close
+// would drop the first one's lock.
+struct HeldLocks {
+  std::mutex mutex;
+  std::map<std::pair<unsigned long long, unsigned long long>, pid_t> held;
+};
+HeldLocks& Held() {
+  static HeldLocks* const held = new HeldLocks;  // never destroyed: a lock may outlive statics
+  return *held;
+}
+
+std::runtime_error DirectoryInUse(const std::filesystem::path& dir, const std::string& holder) {
+  return std::runtime_error(dir.string() + " is in use by another vantage campaign" +
+                            (holder.empty() ? std::string() : " (pid " + holder + ")") +
+                            "; wait for it to finish or stop it first");
+}
+
+}  // namespace
+
+CampaignLock::CampaignLock(const std::filesystem::path& dir, std::chrono::milliseconds wait) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec || ::access(dir.c_str(), W_OK) != 0) {
@@ -360,27 +384,77 @@ CampaignLock::CampaignLock(const std::filesystem::path& dir) {
                              (ec ? ": " + ec.message() : std::string(": not writable")));
   }
   const std::filesystem::path path = dir / ".lock";
-  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd_ < 0) {
-    throw std::runtime_error("cannot write to campaign directory " + dir.string() + ": " +
-                             std::strerror(errno));
+  HeldLocks& held = Held();
+  {
+    // Checked before .lock is opened: opening and closing it again here would drop the lock.
+    const std::lock_guard<std::mutex> guard(held.mutex);
+    struct stat st {};
+    if (::stat(path.c_str(), &st) == 0) {
+      const auto it = held.held.find({st.st_dev, st.st_ino});
+      if (it != held.held.end() && it->second == ::getpid()) {
+        throw DirectoryInUse(dir, std::to_string(::getpid()));
+      }
+    }
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) {
+      throw std::runtime_error("cannot write to campaign directory " + dir.string() + ": " +
+                               std::strerror(errno));
+    }
+    if (::fstat(fd_, &st) != 0) {
+      const int error = errno;
+      ::close(fd_);
+      throw std::runtime_error("cannot lock " + path.string() + ": " + std::strerror(error));
+    }
+    file_ = {st.st_dev, st.st_ino};
+    held.held[file_] = ::getpid();  // reserved while the lock is waited for
   }
-  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-    const std::string holder = ReadTextFile(path);
+  auto give_up = [&](const std::runtime_error& error) {
+    {
+      const std::lock_guard<std::mutex> guard(held.mutex);
+      held.held.erase(file_);
+    }
     ::close(fd_);
     fd_ = -1;
-    throw std::runtime_error(dir.string() + " is in use by another vantage campaign" +
-                             (holder.empty() ? std::string() : " (pid " + holder + ")") +
-                             "; wait for it to finish or stop it first");
+    return error;
+  };
+  struct flock whole {};
+  whole.l_type = F_WRLCK;
+  whole.l_whence = SEEK_SET;  // l_start = l_len = 0: the whole file
+  const auto deadline = Clock::now() + wait;
+  while (::fcntl(fd_, F_SETLK, &whole) != 0) {
+    if (errno == EINTR) continue;
+    if (errno != EACCES && errno != EAGAIN) {
+      throw give_up(
+          std::runtime_error("cannot lock " + path.string() + ": " + std::strerror(errno)));
+    }
+    if (Clock::now() >= deadline) {
+      // The holder as the kernel names it; else as it wrote it (another pid namespace, NFS).
+      struct flock probe = whole;
+      std::string holder;
+      if (::fcntl(fd_, F_GETLK, &probe) == 0 && probe.l_type != F_UNLCK && probe.l_pid > 0) {
+        holder = std::to_string(probe.l_pid);
+      } else {
+        try {
+          holder = ReadTextFile(path);
+        } catch (const std::exception&) {
+        }
+      }
+      throw give_up(DirectoryInUse(dir, holder));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   const std::string pid = std::to_string(::getpid());
-  if (::ftruncate(fd_, 0) != 0 || ::write(fd_, pid.data(), pid.size()) < 0) {
+  if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, pid.data(), pid.size(), 0) < 0) {
     // The pid is only for the message of a refused second run; the lock itself holds.
   }
 }
 
 CampaignLock::~CampaignLock() {
-  if (fd_ >= 0) ::close(fd_);
+  if (fd_ < 0) return;
+  HeldLocks& held = Held();
+  const std::lock_guard<std::mutex> guard(held.mutex);
+  held.held.erase(file_);
+  ::close(fd_);  // drops the record lock
 }
 
 IntRange ParseIntRange(const std::string& text, const std::string& what) {

@@ -4,12 +4,14 @@
 /// that a crash or a hang costs one result and not the campaign, appended to
 /// `DIR/results.jsonl` as they finish, resumable, shardable, summarised.
 
+#include <chrono>
 #include <filesystem>
 #include <functional>
 #include <iosfwd>
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sim/campaign/results.h"
@@ -74,20 +76,32 @@ struct CampaignSpec {
   std::string FirstDifference(const CampaignSpec& other) const;
 };
 
-/// An exclusive lock on a campaign directory (flock on DIR/.lock, held while the object lives and
-/// released by the kernel even after kill -9), so that two runs never write one directory at once.
+/// An exclusive lock on a campaign directory, so that two runs never write one directory at once:
+/// a POSIX record lock (fcntl F_SETLK) on all of DIR/.lock, held while the object lives. The
+/// kernel drops it when the process ends, even by kill -9, and, unlike an flock, a forked worker
+/// does not share it: a worker still between fork and exec (or orphaned and not yet ended) when
+/// its campaign is killed does not keep the directory locked. Record locks do not conflict within
+/// one process, so the process also keeps a table of the locks it holds and refuses a second on
+/// the same directory.
 class CampaignLock {
  public:
-  /// Creates `dir` if needed and locks it.
-  /// @throws std::runtime_error when the directory cannot be written, or another process holds
-  ///         the lock (the message names its pid).
-  explicit CampaignLock(const std::filesystem::path& dir);
+  /// How long a busy directory is waited for before it is refused: a campaign just killed
+  /// (kill -9 returns before the process has ended) or stopping on SIGTERM / SIGINT (its workers
+  /// stopped, its run record and summary written) frees it within this.
+  static constexpr std::chrono::milliseconds kDefaultWait{2000};
+
+  /// Creates `dir` if needed and locks it, waiting up to `wait` while another process holds it.
+  /// @throws std::runtime_error when the directory cannot be written or locked, or another
+  ///         process (or an earlier lock of this one) holds the lock (the message names its pid).
+  explicit CampaignLock(const std::filesystem::path& dir,
+                        std::chrono::milliseconds wait = kDefaultWait);
   ~CampaignLock();
   CampaignLock(const CampaignLock&) = delete;
   CampaignLock& operator=(const CampaignLock&) = delete;
 
  private:
   int fd_ = -1;
+  std::pair<unsigned long long, unsigned long long> file_{};  ///< .lock's (device, inode)
 };
 
 /// One episode to run.

@@ -161,19 +161,20 @@ same_results "repaired equals the uninterrupted run" "$tmp/bad" "$tmp/ref"
 
 # --- one directory, one run at a time (a lock the kernel drops even after kill -9) ---------------
 "$vantage" campaign --seeds 0..11 --policies greedy --jobs 1 --out "$tmp/busy" \
-  --episode-arg=--sleep-ms --episode-arg=200 >/dev/null 2>&1 &
+  --episode-arg=--sleep-ms --episode-arg=400 >/dev/null 2>&1 &
 bg_pid=$!
+# 12 x 400 ms: still running when the second run has waited its 2 s for the lock and gives up.
 for _ in $(seq 200); do [ -s "$tmp/busy/.lock" ] && break; sleep 0.02; done
 check "a second run on a directory in use is refused, naming the holder" 1 \
   "busy is in use by another vantage campaign \(pid $bg_pid\)" \
   "$vantage" campaign --seeds 0..11 --policies greedy --out "$tmp/busy" --resume \
-  --episode-arg=--sleep-ms --episode-arg=200
+  --episode-arg=--sleep-ms --episode-arg=400
 kill -9 "$bg_pid"
+check "right after kill -9 (not yet waited for) the directory is free again" 0 ' already done, of 12' \
+  "$vantage" campaign --seeds 0..11 --policies greedy --out "$tmp/busy" --resume \
+  --episode-arg=--sleep-ms --episode-arg=400
 wait "$bg_pid" 2>/dev/null
 bg_pid=
-check "after kill -9 the directory is free again" 0 ' already done, of 12' \
-  "$vantage" campaign --seeds 0..11 --policies greedy --out "$tmp/busy" --resume \
-  --episode-arg=--sleep-ms --episode-arg=200
 check "each item once after all that" 0 '' test "$(lines "$tmp/busy/results.jsonl")" = 12
 
 # --- a crashing and a hanging worker ------------------------------------------------------------

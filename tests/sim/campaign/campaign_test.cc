@@ -162,6 +162,97 @@ TEST_F(CampaignTest, KilledCampaignResumesToTheUninterruptedResult) {
   ExpectSameResults(ByKey(options.out_dir), ByKey(reference.out_dir));
 }
 
+// A campaign killed while a worker it just forked still has the lock's descriptor (between
+// fork and closing it, or orphaned and not yet ended): the directory is free as soon as the
+// campaign itself has ended, not when the last such worker does.
+TEST_F(CampaignTest, AKilledCampaignsForkedChildDoesNotHoldItsLock) {
+  const std::filesystem::path dir = root_ / "forked";
+  int ready[2], hold[2];
+  ASSERT_EQ(::pipe(ready), 0);
+  ASSERT_EQ(::pipe(hold), 0);
+  const pid_t campaign = ::fork();
+  ASSERT_GE(campaign, 0);
+  if (campaign == 0) {
+    ::close(hold[1]);
+    const CampaignLock lock(dir);
+    const pid_t worker = ::fork();
+    if (worker == 0) {  // keeps every descriptor until the test closes hold[1]
+      char c = 0;
+      (void)!::read(hold[0], &c, 1);
+      ::_exit(0);
+    }
+    (void)!::write(ready[1], &worker, sizeof worker);
+    for (;;) ::pause();
+  }
+  ::close(ready[1]);
+  ::close(hold[0]);
+  pid_t worker = -1;
+  ASSERT_EQ(::read(ready[0], &worker, sizeof worker), static_cast<ssize_t>(sizeof worker));
+  ::close(ready[0]);
+  ::kill(campaign, SIGKILL);
+  int status = 0;
+  ::waitpid(campaign, &status, 0);
+  EXPECT_EQ(::kill(worker, 0), 0) << "the worker should still be alive";
+  EXPECT_NO_THROW(CampaignLock lock(dir));
+  ::close(hold[1]);
+  ::kill(worker, SIGKILL);
+}
+
+// A campaign that really runs is refused, named; once killed (not yet reaped: a zombie) its
+// directory is free at once. Within one process a second lock on a directory is refused too,
+// and leaves the first one held.
+TEST_F(CampaignTest, ALiveHolderIsRefusedAndAKilledOneIsNot) {
+  const std::filesystem::path dir = root_ / "held";
+  int ready[2];
+  ASSERT_EQ(::pipe(ready), 0);
+  const pid_t campaign = ::fork();
+  ASSERT_GE(campaign, 0);
+  if (campaign == 0) {
+    const CampaignLock lock(dir);
+    (void)!::write(ready[1], "x", 1);
+    for (;;) ::pause();
+  }
+  ::close(ready[1]);
+  char c = 0;
+  ASSERT_EQ(::read(ready[0], &c, 1), 1);
+  ::close(ready[0]);
+  try {
+    CampaignLock lock(dir, std::chrono::milliseconds(100));
+    ADD_FAILURE() << "expected a refusal";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("held is in use by another vantage campaign (pid " +
+                                         std::to_string(campaign) + ")"),
+              std::string::npos)
+        << e.what();
+  }
+  ::kill(campaign, SIGKILL);  // kill(2) returns before it has ended; the lock waits for that
+  EXPECT_NO_THROW(CampaignLock lock(dir));
+  int status = 0;
+  ::waitpid(campaign, &status, 0);
+
+  const CampaignLock first(dir);
+  try {
+    CampaignLock second(dir, std::chrono::milliseconds(0));
+    ADD_FAILURE() << "expected a refusal";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("(pid " + std::to_string(::getpid()) + ")"),
+              std::string::npos)
+        << e.what();
+  }
+  const pid_t other = ::fork();  // another process finds it held still
+  ASSERT_GE(other, 0);
+  if (other == 0) {
+    try {
+      CampaignLock lock(dir, std::chrono::milliseconds(0));
+    } catch (const std::runtime_error&) {
+      ::_exit(1);
+    }
+    ::_exit(0);
+  }
+  ::waitpid(other, &status, 0);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 1) << status;
+}
+
 TEST_F(CampaignTest, ResumeRefusesOtherOptionsAndNamesThem) {
   const RunnerOptions options = Options("resume");
   RunCampaign(Spec(0, 1), options);
