@@ -3,6 +3,9 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <sstream>
+#include <stdexcept>
+#include <string>
 
 namespace vantage::common {
 namespace {
@@ -49,9 +52,30 @@ void ChessboardDistance(std::vector<std::uint8_t>& d, int nx, int ny, int nz) {
   }
 }
 
+std::string Number(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+// Cells per axis a query's coordinates are pulled to, at most, outside the grid (keeps every
+// cell index far inside an int).
+constexpr double kFarCells = 1 << 24;
+
 }  // namespace
 
 GridShape ShapeGrid(const Eigen::Vector3d& extent, double cell_m, double max_cells) {
+  if (!std::isfinite(cell_m) || !(cell_m >= kMinGridCellM)) {
+    throw std::invalid_argument("grid cell_m = " + Number(cell_m) +
+                                " m: must be finite and at least " + Number(kMinGridCellM) + " m");
+  }
+  if (!extent.allFinite() || (extent.array() < 0.0).any()) {
+    throw std::invalid_argument("grid extent (" + Number(extent.x()) + ", " + Number(extent.y()) +
+                                ", " + Number(extent.z()) + ") m: must be finite and non-negative");
+  }
+  if (!(max_cells >= 1.0)) {
+    throw std::invalid_argument("grid max_cells = " + Number(max_cells) + ": must be at least 1");
+  }
   GridShape shape;
   shape.cell_m = cell_m;
   auto cells_for = [&](double c) {
@@ -67,7 +91,8 @@ GridShape ShapeGrid(const Eigen::Vector3d& extent, double cell_m, double max_cel
 }
 
 PointGrid::PointGrid(std::vector<Eigen::Vector3d> points, double cell_m, PointGridOptions options)
-    : points_(std::move(points)), cell_m_(cell_m > 0.0 && std::isfinite(cell_m) ? cell_m : 1.0) {
+    : points_(std::move(points)),
+      cell_m_(cell_m > 0.0 && std::isfinite(cell_m) ? std::max(cell_m, kMinGridCellM) : 1.0) {
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
   Eigen::Vector3d hi = -lo;
   std::vector<int> finite;
@@ -79,6 +104,12 @@ PointGrid::PointGrid(std::vector<Eigen::Vector3d> points, double cell_m, PointGr
     hi = hi.cwiseMax(points_[i]);
   }
   if (finite.empty()) return;
+  // Points ±1e308 apart: their span is infinite and no cell count is finite.
+  if (!(hi - lo).allFinite()) {
+    throw std::invalid_argument("PointGrid: the points' extent (" + Number(hi.x() - lo.x()) + ", " +
+                                Number(hi.y() - lo.y()) + ", " + Number(hi.z() - lo.z()) +
+                                ") m is more than a double holds");
+  }
   origin_ = lo;
   double cells = 0.0;
   if (options.max_cells > 0.0) {
@@ -166,9 +197,13 @@ PointGrid::PointGrid(std::vector<Eigen::Vector3d> points, double cell_m, PointGr
 
 Eigen::Array3i PointGrid::CellOf(const Eigen::Vector3d& p) const {
   const Eigen::Array3d f = ((p - origin_) / cell_m_).array().floor();
-  // Clamp far-away queries to a range that cannot overflow int (and holds every cell).
-  const Eigen::Array3d clamped = f.max(-1.0e7).min(1.0e7);
-  return clamped.cast<int>();
+  // Clamp far-away queries to a range that cannot overflow int (and holds every cell); a NaN
+  // coordinate goes to the low end, so a box with one holds no cell.
+  Eigen::Array3i cell;
+  for (int a = 0; a < 3; ++a) {
+    cell[a] = f[a] >= -1.0e7 ? static_cast<int>(std::min(f[a], 1.0e7)) : -10000000;
+  }
+  return cell;
 }
 
 std::pair<std::int32_t, std::int32_t> PointGrid::CellRange(int x, int y, int z) const {
@@ -193,14 +228,23 @@ void PointGrid::Search(const Eigen::Vector3d& q, double radius_m, Visit&& visit)
   const Eigen::Vector3d outside =
       (origin_ - q).cwiseMax(q - box_hi).cwiseMax(Eigen::Vector3d::Zero());
   if (outside.squaredNorm() > bound2) return;
-  // q is now within radius of the box, so its cell index is within max_ring of the grid.
-  const double rings = std::min(std::ceil(radius_m / cell_m_), 1.0e6);
-  const int max_ring = static_cast<int>(rings) + 1;
-  const Eigen::Vector3d r = (q - origin_) / cell_m_;
+  // q's cell coordinates, each pulled to within kFarCells cells of the grid: that moves q
+  // towards the box along each axis without entering it, so its distance to every grid point
+  // only shrinks and the shell bounds below stay lower bounds for q, while the cell indices stay
+  // far inside an int (a query 1e12 m from a grid of 1e-4 m cells overflowed them).
+  const int nx = dims_.x(), ny = dims_.y(), nz = dims_.z();
+  const Eigen::Vector3d r =
+      ((q - origin_) / cell_m_)
+          .cwiseMax(Eigen::Vector3d::Constant(-kFarCells))
+          .cwiseMin(dims_.cast<double>().matrix() + Eigen::Vector3d::Constant(kFarCells));
   const int cx = static_cast<int>(std::floor(r.x()));
   const int cy = static_cast<int>(std::floor(r.y()));
   const int cz = static_cast<int>(std::floor(r.z()));
-  const int nx = dims_.x(), ny = dims_.y(), nz = dims_.z();
+  // No shell past the one through the grid's farthest cell holds a cell; the radius may end the
+  // search sooner. (A fixed cap on the shells missed points of a long grid.)
+  const int last_ring = std::max({cx, nx - 1 - cx, cy, ny - 1 - cy, cz, nz - 1 - cz});
+  const int max_ring = static_cast<int>(
+      std::min(std::ceil(radius_m / cell_m_) + 1.0, static_cast<double>(last_ring)));
   const bool inside = cx >= 0 && cy >= 0 && cz >= 0 && cx < nx && cy < ny && cz < nz;
   const std::size_t own = inside ? (static_cast<std::size_t>(cz) * ny + cy) * nx + cx : 0;
   // No point within reach of q's cell: none within a radius up to the reach.
@@ -209,8 +253,10 @@ void PointGrid::Search(const Eigen::Vector3d& q, double radius_m, Visit&& visit)
   // (ring − 1 + margin) cells from q.
   const Eigen::Vector3d f = r - Eigen::Vector3d(cx, cy, cz);
   const double margin = std::clamp(f.cwiseMin(Eigen::Vector3d::Ones() - f).minCoeff(), 0.0, 0.5);
-  // The shells nearer than the nearest non-empty cell hold nothing.
-  const int first_ring = inside && !empty_rings_.empty() ? empty_rings_[own] : 0;
+  // The shells nearer than the nearest non-empty cell hold nothing; from outside the grid, those
+  // nearer than its box hold no cell.
+  int first_ring = std::max({-cx, cx - (nx - 1), -cy, cy - (ny - 1), -cz, cz - (nz - 1), 0});
+  if (inside && !empty_rings_.empty()) first_ring = empty_rings_[own];
   for (int ring = first_ring; ring <= max_ring; ++ring) {
     // Any point in a cell `ring` shells away is at least (ring − 1 + margin)·cell from q.
     if (ring >= 1) {

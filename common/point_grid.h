@@ -25,6 +25,10 @@
 
 namespace vantage::common {
 
+/// The least cell length a grid takes (1 nm, below any sensor's resolution): the inverse of a
+/// cell and the cell counts stay finite.
+inline constexpr double kMinGridCellM = 1e-9;
+
 /// The cells of a uniform grid over a box with lower corner at its origin and the given
 /// extent: the cell size (`cell_m`, grown by 1.5× until at most `max_cells` cells are needed)
 /// and the cell counts per axis (floor(extent / cell) + 1).
@@ -34,6 +38,9 @@ struct GridShape {
   int nx = 0, ny = 0, nz = 0;
   std::size_t cells() const { return static_cast<std::size_t>(nx) * ny * nz; }
 };
+/// @throws std::invalid_argument when `cell_m` is not finite or below kMinGridCellM, `extent`
+/// is not finite and non-negative, or `max_cells` is below 1 (each would make the cell counts
+/// infinite or NaN, or the growth loop endless).
 GridShape ShapeGrid(const Eigen::Vector3d& extent, double cell_m, double max_cells = 2.0e6);
 
 /// How a PointGrid lays out its cells.
@@ -67,8 +74,11 @@ class PointGrid {
   };
 
   PointGrid() = default;
-  /// Indexes `points` in cubic cells of `cell_m` (a non-positive or non-finite size means 1 m).
-  /// Non-finite points are kept in points() but never found.
+  /// Indexes `points` in cubic cells of `cell_m` (a non-positive or non-finite size means 1 m; a
+  /// positive one below kMinGridCellM means kMinGridCellM). Non-finite points are kept in
+  /// points() but never found.
+  /// @throws std::invalid_argument when the finite points span more than a double holds
+  /// (coordinates near ±1.8e308 of both signs): no grid covers them.
   PointGrid(std::vector<Eigen::Vector3d> points, double cell_m, PointGridOptions options = {});
 
   /// The points as given to the constructor, in their order.
@@ -80,6 +90,7 @@ class PointGrid {
   /// then y, then x) and by ascending index within a cell.
   template <typename F>
   void ForEachWithin(const Eigen::Vector3d& q, double radius_m, F&& f) const {
+    if (!q.allFinite() || !(radius_m >= 0.0)) return;
     const double r2 = radius_m * radius_m;
     ForEachInCells(q - Eigen::Vector3d::Constant(radius_m), q + Eigen::Vector3d::Constant(radius_m),
                    [&](std::int32_t s) {

@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "tests/common/random_points.h"
@@ -185,6 +187,85 @@ TEST(PointGrid, EmptyAndNonFinite) {
   EXPECT_EQ(one.Nearest({0.015, 0, 0}, 1.0).index, 0);
   EXPECT_NEAR(one.Nearest({0.3, 0.4, 0}, 1.0).distance_m, 0.5, 1e-15);
   EXPECT_EQ(one.Nearest({0.3, 0.4, 0}, 0.49).index, -1);
+}
+
+// A subnormal cell (its inverse is infinite) or points whose span exceeds a double made the cell
+// counts infinite or NaN before they were converted to int, or the cell-growing loop endless:
+// ShapeGrid refuses such values naming them, a grid's cell is raised to kMinGridCellM, and a
+// grid over points ±1e308 apart is refused.
+TEST(PointGrid, CellsAndExtentsBeyondADouble) {
+  EXPECT_THROW(ShapeGrid(Eigen::Vector3d::Constant(1.0), 1e-320), std::invalid_argument);
+  EXPECT_THROW(ShapeGrid(Eigen::Vector3d(HUGE_VAL, 0, 0), 0.01), std::invalid_argument);
+  EXPECT_THROW(ShapeGrid(Eigen::Vector3d(std::nan(""), 0, 0), 0.01), std::invalid_argument);
+  EXPECT_THROW(ShapeGrid(Eigen::Vector3d::Constant(1.0), 0.01, 0.0), std::invalid_argument);
+  try {
+    ShapeGrid(Eigen::Vector3d::Constant(1.0), std::nan(""));
+    ADD_FAILURE() << "a NaN cell was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("cell_m"), std::string::npos) << e.what();
+  }
+  const std::vector<Eigen::Vector3d> points = {{0, 0, 0}, {3e-9, 0, 0}};
+  for (const PointGridOptions& options : Layouts()) {
+    const PointGrid tiny(points, 1e-320, options);
+    EXPECT_GE(tiny.cell_m(), kMinGridCellM);
+    EXPECT_EQ(tiny.Nearest({3e-9, 0, 0}, 0.0).index, 1);
+    EXPECT_EQ(tiny.Nearest({-1e-300, 0, 0}, 1.0).index, 0);
+    const PointGrid single({{1, 2, 3}}, 1e-320, options);
+    EXPECT_EQ(single.Nearest({1, 2, 3}, 0.0).index, 0);
+    try {
+      const PointGrid grid({{-1e308, 0, 0}, {1e308, 0, 0}}, 0.01, options);
+      ADD_FAILURE() << "a span past a double was accepted, grid cell " << grid.cell_m();
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("extent"), std::string::npos) << e.what();
+    }
+  }
+  // A huge but finite span still indexes and answers exactly.
+  const PointGrid wide({{0, 0, 0}, {1e300, 0, 0}}, 1e-4);
+  EXPECT_EQ(wide.Nearest({9e299, 0, 0}, 2e299).index, 1);
+  EXPECT_EQ(wide.Nearest({1e299, 0, 0}, 2e299).index, 0);
+  // Non-finite queries and radii find nothing and visit nothing.
+  int visits = 0;
+  wide.ForEachWithin({std::nan(""), 0, 0}, 1.0, [&](int, double) { ++visits; });
+  wide.ForEachWithin({0, 0, 0}, std::nan(""), [&](int, double) { ++visits; });
+  EXPECT_EQ(visits, 0);
+}
+
+// Queries from far outside the grid with radii of many cells: the cell index of a query 1e12 m
+// away overflowed an int, and a cap of 10^6 shells missed points more shells away than that.
+TEST(PointGrid, FarQueriesAndLongGridsMatchBruteForce) {
+  const std::vector<Eigen::Vector3d> points = {{0, 0, 0}, {0.5, 0.2, 0.1}, {1.0, 0, 0}};
+  for (const PointGridOptions& options : Layouts()) {
+    const PointGrid grid(points, 0.01, options);
+    for (const Eigen::Vector3d& q :
+         {Eigen::Vector3d(1e12, 0, 0), Eigen::Vector3d(-3e11, 2e11, 1e9),
+          Eigen::Vector3d(0.7, -5e10, 0), Eigen::Vector3d(0.4, 0.1, 3.0)}) {
+      int best = -1;
+      double best_d2 = HUGE_VAL;
+      for (int i = 0; i < 3; ++i) {
+        const double d2 = (points[i] - q).squaredNorm();
+        if (d2 < best_d2) {
+          best_d2 = d2;
+          best = i;
+        }
+      }
+      const double best_d = std::sqrt(best_d2);
+      const PointGrid::Hit hit = grid.Nearest(q, 2e12);
+      EXPECT_EQ(hit.index, best) << q.transpose();
+      EXPECT_DOUBLE_EQ(hit.distance_m, best_d) << q.transpose();
+      EXPECT_TRUE(grid.AnyWithin(q, 2e12));
+      EXPECT_FALSE(grid.AnyWithin(q, best_d * 0.999));
+      EXPECT_EQ(grid.CountWithin(q, 2e12), 3);
+    }
+  }
+  // About 2 million cells along x: from one end, the other is ~2·10^6 shells away.
+  const std::vector<Eigen::Vector3d> line = {{0, 0, 0}, {199.99, 0, 0}};
+  const PointGrid long_grid(line, 1e-4);
+  ASSERT_LT(long_grid.cell_m(), 2e-4) << "the grid was coarsened; the test needs many shells";
+  const std::uint8_t only_far[] = {0, 1};
+  EXPECT_EQ(long_grid.Nearest({0, 0, 0}, 300.0, only_far).index, 1);
+  PointGrid::Hit hits[2];
+  ASSERT_EQ(long_grid.KNearest({-1, 0, 0}, 300.0, 2, hits), 2);
+  EXPECT_EQ(hits[1].index, 1);
 }
 
 TEST(PointGrid, NearestAndRadiusSearchEqualBruteForce) {
