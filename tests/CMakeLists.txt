@@ -12,7 +12,9 @@ function(vantage_test source)
   target_link_libraries(${name} PRIVATE ${ARGN} vantage_test_support GTest::gmock GTest::gtest_main)
   vantage_strict(${name})
   set(labels "")
-  if(name MATCHES "${vantage_sanitizer_ci_tests}")
+  # A test linking the simulator library stays out of the subset (sim_campaign_suite_test: it
+  # would pull Bullet, urdfdom, assimp and OSMesa sources into the sanitized build).
+  if(name MATCHES "${vantage_sanitizer_ci_tests}" AND NOT "vantage_sim" IN_LIST ARGN)
     set(labels sanitizer_ci)
     add_dependencies(sanitizer_ci_tests ${name})
   endif()

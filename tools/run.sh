@@ -29,8 +29,9 @@ usage: tools/run.sh COMMAND [ARGS...]
 
 environment: VANTAGE_BUILD_DIR (default build/), VANTAGE_BUILD_TYPE (default Release),
              VANTAGE_SANITIZE=1 (ASan+UBSan build in build-asan/), VANTAGE_JOBS (default nproc),
-             VANTAGE_CI_SANITIZE=1: 'test' also runs the planner's and campaign runner's
-             tests under ASan+UBSan in build-asan/
+             VANTAGE_CI_SANITIZE: 'test' without ARGS then also builds and runs the common,
+             planner and campaign-runner tests under ASan+UBSan in build-asan/ (ctest label
+             sanitizer_ci); 0 skips that, 1 runs it also with ARGS
 USAGE
 }
 
@@ -63,7 +64,7 @@ sanitizer_ci_tests() {
       -DVANTAGE_SANITIZE=ON "${launcher[@]}" >/dev/null
   fi
   cmake --build "$asan" -j "$jobs" --target sanitizer_ci_tests
-  ctest --test-dir "$asan" --output-on-failure -j "$jobs" -L sanitizer_ci
+  ctest --test-dir "$asan" --output-on-failure -j "$jobs" -L sanitizer_ci "$@"
   echo "== ASan + UBSan tests took $((SECONDS - start)) s"
 }
 
@@ -86,11 +87,17 @@ case "$cmd" in
   test)
     build
     ctest --test-dir "$build" --output-on-failure -j "$jobs" "$@"
-    # With VANTAGE_CI_SANITIZE=1, also the planner's and the campaign runner's tests under
-    # ASan + UBSan, in build-asan/: only their targets are built (tests/CMakeLists.txt, label
-    # sanitizer_ci). Not on by default: its CI cost and a clean run are not yet measured.
-    if [ "${VANTAGE_SANITIZE:-0}" != 1 ] && [ "${VANTAGE_CI_SANITIZE:-0}" = 1 ]; then
-      sanitizer_ci_tests
+    # Then the common, planner and campaign-runner tests under ASan + UBSan, in build-asan/:
+    # only their targets are built (tests/CMakeLists.txt, label sanitizer_ci). CI runs this too
+    # (.ci/run; its cost is in docs/cli.md). Skipped in a sanitized build (the whole suite is
+    # sanitized there), with VANTAGE_CI_SANITIZE=0, and when ctest ARGS narrow the run, unless
+    # VANTAGE_CI_SANITIZE=1.
+    ci_sanitize=${VANTAGE_CI_SANITIZE:-}
+    if [ -z "$ci_sanitize" ]; then
+      if [ $# -eq 0 ]; then ci_sanitize=1; else ci_sanitize=0; fi
+    fi
+    if [ "${VANTAGE_SANITIZE:-0}" != 1 ] && [ "$ci_sanitize" = 1 ]; then
+      sanitizer_ci_tests "$@"
     fi
     ;;
   bench)
