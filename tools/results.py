@@ -178,6 +178,37 @@ def fixed(x, digits=2):
     return "–" if x is None else f"{x:.{digits}f}"
 
 
+PRIORS = ("collision", "visibility", "free_space", "shape")
+
+
+def percent(x):
+    return "–" if x is None else f"{100.0 * x:.1f} %"
+
+
+def truth_probe_table(summary):
+    """The truth probe per policy (docs/episodes.md#the-truth-probe): the share of views in
+    which each prior vetoed the true hypothesis, its median fitness weight, and how often the
+    belief held it; nothing for summaries without the probe."""
+    probes = {p: s["truth_probe"] for p, s in summary["policies"].items() if s.get("truth_probe")}
+    if not probes:
+        return []
+    lines = ["", "Truth probe (the true hypothesis weighed at every view with the planner's own "
+             "weight function): share of views each prior vetoed it, its median fitness weight, "
+             "and whether the belief held it.", "",
+             "| policy | views | " + " | ".join(p.replace("_", " ") + " veto" for p in PRIORS) +
+             " | median fitness weight | truth generated | in belief at end | MAP at end |",
+             "|---|---|" + "---|" * len(PRIORS) + "---|---|---|---|"]
+    for policy, t in probes.items():
+        priors = t.get("priors", {})
+        vetoes = " | ".join(percent(priors.get(p, {}).get("view_rate")) for p in PRIORS)
+        weight = t.get("fitness_weight", {}).get("median")
+        lines.append(f"| {policy} | {t.get('views', 0)} | {vetoes} | {fixed(weight, 3)} | "
+                     f"{percent(t.get('generated_rate'))} | "
+                     f"{percent(t.get('in_belief_at_end_rate'))} | "
+                     f"{percent(t.get('most_probable_at_end_rate'))} |")
+    return lines
+
+
 def suite_section(suite, summary, command):
     lines = [f"### {suite}: {SUITE_TEXT[suite]}", "", f"`{command}`", ""]
     has_recognized = any("recognized" in s or "recognized_rate" in s
@@ -218,6 +249,7 @@ def suite_section(suite, summary, command):
                          f"{paired['paired_seeds']} seeds both finished: "
                          f"{fixed(paired['cost_ratio'])} "
                          f"({interval(paired['cost_ratio_bootstrap95'])}).")
+    lines += truth_probe_table(summary)
     t = summary.get("throughput")
     if t:
         cpu = f", {t['mean_episode_cpu_s']:.2f} s CPU per episode" \

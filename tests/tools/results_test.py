@@ -49,6 +49,9 @@ def main():
         check("the suite table has both policies with intervals",
               re.search(r"^\| greedy \| 1 \| [01] \(\d\.\d\d\) \| \[\d\.\d\d, \d\.\d\d\] \|", page, re.M)
               and re.search(r"^\| bfs \| 1 \|", page, re.M), page)
+        check("the suite has the truth probe per policy",
+              re.search(r"^\| greedy \| \d+ \| (\d+\.\d %|–) \| (\d+\.\d %|–) \|", page, re.M)
+              and "free space veto" in page, page)
         check("the suite says how it was run",
               "--visible 0.9..1 --graspable" in page or "--suite visible" in page, page)
         check("the paper scene row", re.search(r"^\| paper_scene_4 \| \w+, 1 observations", page,
