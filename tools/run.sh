@@ -56,7 +56,7 @@ vantage_bin() { echo "$build/tools/vantage"; }
 sanitizer_ci_tests() {
   local asan=${VANTAGE_ASAN_BUILD_DIR:-$root/build-asan}
   local start=$SECONDS
-  echo "== ASan + UBSan: the planner's and the campaign runner's tests ($asan)"
+  echo "== ASan + UBSan: the common, planner and campaign-runner tests ($asan)"
   if [ ! -f "$asan/CMakeCache.txt" ]; then
     local launcher=()
     command -v ccache >/dev/null 2>&1 && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
