@@ -206,7 +206,7 @@ def truth_probe_table(summary):
                      f"{percent(t.get('generated_rate'))} | "
                      f"{percent(t.get('in_belief_at_end_rate'))} | "
                      f"{percent(t.get('most_probable_at_end_rate'))} |")
-    return lines
+    return lines + [""]
 
 
 def suite_section(suite, summary, command):
